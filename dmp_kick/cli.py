@@ -20,6 +20,90 @@ def _export_model(args: argparse.Namespace) -> int:
     return 0
 
 
+def _make_demo(args: argparse.Namespace) -> int:
+    from dmp_kick.bag.demonstration import write_demonstration_bag
+    from dmp_kick.bag.io import BagError
+    from dmp_kick.core.demonstration import STYLES, make_demonstration
+
+    styles = args.style or list(STYLES)
+    for style in styles:
+        try:
+            demo = make_demonstration(style, args.rate)
+        except ValueError as error:
+            raise CommandError(str(error)) from error
+        path = Path(args.out) / style
+        try:
+            write_demonstration_bag(path, demo.times, demo.foot, demo.pelvis)
+        except BagError as error:
+            raise CommandError(str(error)) from error
+        print(f"{path}: {len(demo.times)} samples at {args.rate:g} Hz, {demo.times[-1]:.2f} s")
+    return 0
+
+
+def _learn(args: argparse.Namespace) -> int:
+    from dmp_kick.bag.demonstration import read_demonstration_bag
+    from dmp_kick.bag.io import BagError
+    from dmp_kick.core.primitive import LearningOptions, learn_primitive
+    from dmp_kick.core.primitive_io import save_primitive
+
+    try:
+        demos = [read_demonstration_bag(Path(bag)) for bag in args.bags]
+        primitive = learn_primitive(demos, LearningOptions(n_bases=args.bases))
+    except (BagError, ValueError) as error:
+        raise CommandError(str(error)) from error
+    save_primitive(primitive, Path(args.out))
+    print(
+        f"{args.out}: {len(demos)} demonstration(s), contact at {primitive.contact_time:.3f} s, "
+        f"kick {primitive.duration:.3f} s"
+    )
+    return 0
+
+
+def _plan(args: argparse.Namespace) -> int:
+    import json
+
+    import numpy as np
+
+    from dmp_kick.core.kick_geometry import BallRefused
+    from dmp_kick.core.plan import PlanOptions, plan_kick
+    from dmp_kick.core.primitive_io import load_primitive
+    from dmp_kick.resources import default_primitive_file
+
+    try:
+        primitive = load_primitive(Path(args.primitive) if args.primitive else default_primitive_file())
+        options = PlanOptions(method=args.method, kick_foot=args.kick_foot)
+        plan = plan_kick(primitive, np.array([args.ball[0], args.ball[1], 0.05]), options)
+    except (BallRefused, ValueError) as error:
+        raise CommandError(str(error)) from error
+    summary = {
+        "kick_side": plan.kick_side,
+        "method": plan.method,
+        "ball": plan.ball.tolist(),
+        "contact_point": plan.contact_point.tolist(),
+        "duration": float(plan.times[-1]),
+        "samples": len(plan.times),
+        "zmp_violation": plan.zmp_violation,
+        "planning_time": plan.planning_time,
+    }
+    if args.json:
+        summary |= {
+            "times": plan.times.tolist(),
+            "foot": plan.foot.tolist(),
+            "pelvis": plan.pelvis.tolist(),
+            "pelvis_pattern": plan.pelvis_pattern.tolist(),
+            "zmp": plan.zmp.tolist(),
+            "zmp_lower": plan.zmp_lower.tolist(),
+            "zmp_upper": plan.zmp_upper.tolist(),
+            "joint_names": list(plan.joint_names),
+            "joint_positions": plan.joint_positions.tolist(),
+        }
+        print(json.dumps(summary))
+    else:
+        for key, value in summary.items():
+            print(f"{key}: {value}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dmp-kick",
@@ -32,6 +116,28 @@ def build_parser() -> argparse.ArgumentParser:
     )
     export.add_argument("directory", metavar="DIR")
     export.set_defaults(handler=_export_model)
+
+    demo = commands.add_parser(
+        "make-demo", help="write the synthesised kick demonstrations as rosbag2 bags"
+    )
+    demo.add_argument("--out", default="data/demonstrations", metavar="DIR")
+    demo.add_argument("--style", action="append", help="kick style (default: all)")
+    demo.add_argument("--rate", type=float, default=200.0, help="sample rate, Hz")
+    demo.set_defaults(handler=_make_demo)
+
+    learn = commands.add_parser("learn", help="learn a kick primitive from demonstration bags")
+    learn.add_argument("bags", nargs="+", metavar="BAG")
+    learn.add_argument("--out", default="data/primitives/kick.yaml", metavar="FILE")
+    learn.add_argument("--bases", type=int, default=50, help="basis functions per dimension")
+    learn.set_defaults(handler=_learn)
+
+    plan = commands.add_parser("plan", help="plan a kick for a ball (base_footprint, m)")
+    plan.add_argument("--ball", nargs=2, type=float, required=True, metavar=("X", "Y"))
+    plan.add_argument("--method", default="qp", choices=("qp", "paper", "none"))
+    plan.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
+    plan.add_argument("--primitive", metavar="FILE", help="primitive YAML (default: shipped)")
+    plan.add_argument("--json", action="store_true", help="print the whole plan as JSON")
+    plan.set_defaults(handler=_plan)
     return parser
 
 

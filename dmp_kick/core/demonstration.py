@@ -61,8 +61,8 @@ STYLES: dict[str, KickStyle] = {
         foot=(
             KeyPose(0.00, FOOT_REST),
             KeyPose(0.60, FOOT_REST),
-            KeyPose(0.80, (-0.020, -0.100, 0.035)),
-            KeyPose(1.00, (-0.070, -0.100, 0.045)),
+            KeyPose(0.80, (-0.020, -0.100, 0.030)),
+            KeyPose(1.00, (-0.055, -0.100, 0.040)),
             KeyPose(1.18, (0.100, -0.100, 0.030)),
             KeyPose(1.40, (0.010, -0.100, 0.020)),
             KeyPose(1.55, FOOT_REST),

@@ -1,0 +1,244 @@
+"""Leg inverse kinematics for the kick (paper section 2.3): pelvis and foot points to joint angles.
+
+The support sole is fixed flat at the origin of the support-sole frame S, the torso is upright (the
+paper's erect upper body: torso frame axes = S axes), and the arms and head hold their posture.
+Both HipYawPitch joints share one angle (one motor on NAO) held at ``hip_yaw_pitch`` (0 by
+default): with it fixed, each leg is a roll-pitch-pitch-pitch-roll chain and the feet-flat
+solution is closed form, exact and vectorised over the whole kick. pinocchio then checks every
+sample by forward kinematics, so a solution is never trusted without the full model.
+
+A target out of reach or a joint beyond its limit is reported (how far, which joint, which
+sample) in an :class:`IKReport`; nothing is clipped silently.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+from dmp_kick.model import center_of_mass, load_pinocchio_model
+from dmp_kick.model.nao_table import (
+    FOOT_HEIGHT,
+    HIP_OFFSET_Y,
+    HIP_OFFSET_Z,
+    STAND_INIT,
+    THIGH_LENGTH,
+    TIBIA_LENGTH,
+    joint_limits,
+    joint_names,
+)
+
+Array = NDArray[np.float64]
+
+SIDES = ("left", "right")
+
+
+def side_sign(side: str) -> float:
+    """+1 for the left leg (hip at +y), −1 for the right leg."""
+    if side not in SIDES:
+        raise ValueError(f"side must be 'left' or 'right', got {side!r}")
+    return 1.0 if side == "left" else -1.0
+
+
+def leg_joint_names(side: str) -> tuple[str, ...]:
+    prefix = "L" if side_sign(side) > 0 else "R"
+    return tuple(
+        prefix + joint
+        for joint in ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")
+    )
+
+
+@dataclass(frozen=True)
+class LimitViolation:
+    joint: str
+    sample: int
+    value: float
+    lower: float
+    upper: float
+
+    @property
+    def excess(self) -> float:
+        """How far beyond the limit, rad (positive)."""
+        return max(self.lower - self.value, self.value - self.upper)
+
+
+@dataclass
+class IKReport:
+    """Reachability of a solved kick: empty lists and zero ``out_of_reach`` mean fully reachable."""
+
+    out_of_reach: Array  # (T,) m the ankle target lies beyond the leg's reach, per sample
+    limit_violations: list[LimitViolation] = field(default_factory=list)
+    fk_position_error: float = 0.0  # max pinocchio FK error of pelvis/foot, m
+    fk_torso_tilt: float = 0.0  # max torso orientation error, rad
+
+    @property
+    def reachable(self) -> bool:
+        return not self.limit_violations and float(np.max(self.out_of_reach, initial=0.0)) == 0.0
+
+    def describe(self) -> str:
+        if self.reachable:
+            return "reachable"
+        parts = []
+        if np.any(self.out_of_reach > 0.0):
+            worst = int(np.argmax(self.out_of_reach))
+            parts.append(
+                f"target {1000 * self.out_of_reach[worst]:.1f} mm beyond the leg's reach "
+                f"at sample {worst}"
+            )
+        if self.limit_violations:
+            worst_limit = max(self.limit_violations, key=lambda v: v.excess)
+            parts.append(
+                f"{len(self.limit_violations)} joint-limit violations, worst {worst_limit.joint} "
+                f"= {worst_limit.value:.3f} rad at sample {worst_limit.sample} "
+                f"(limits {worst_limit.lower:.3f} .. {worst_limit.upper:.3f}, "
+                f"{worst_limit.excess:.3f} rad beyond)"
+            )
+        return "; ".join(parts)
+
+
+@dataclass
+class IKSolution:
+    joint_names: tuple[str, ...]
+    positions: Array  # (T, J) rad, columns in ``joint_names`` order
+    report: IKReport
+
+
+def solve_leg(hip: Array, ankle: Array, side: str) -> tuple[Array, Array]:
+    """Closed-form feet-flat leg angles for hip → ankle vectors, HipYawPitch = 0.
+
+    ``hip`` and ``ankle`` are (T,3) positions in torso-aligned axes. Returns ((T,5) angles in the
+    order HipRoll, HipPitch, KneePitch, AnklePitch, AnkleRoll; (T,) distance beyond reach).
+    """
+    side_sign(side)
+    d = ankle - hip
+    # Hip roll turns the leg plane about x; inside that plane the thigh–tibia pair is planar.
+    roll = np.arctan2(d[:, 1], -d[:, 2])
+    height = np.hypot(d[:, 1], d[:, 2])
+    reach = np.hypot(d[:, 0], height)
+    longest = THIGH_LENGTH + TIBIA_LENGTH
+    shortest = abs(THIGH_LENGTH - TIBIA_LENGTH)
+    out_of_reach = np.maximum(reach - longest, 0.0) + np.maximum(shortest - reach, 0.0)
+    cos_knee = (reach**2 - THIGH_LENGTH**2 - TIBIA_LENGTH**2) / (2.0 * THIGH_LENGTH * TIBIA_LENGTH)
+    knee = np.arccos(np.clip(cos_knee, -1.0, 1.0))
+    swing = np.arctan2(-d[:, 0], height)
+    hip_pitch = swing - np.arctan2(
+        TIBIA_LENGTH * np.sin(knee), THIGH_LENGTH + TIBIA_LENGTH * np.cos(knee)
+    )
+    # Feet flat with the torso upright: the ankle undoes the hip's pitch and roll.
+    ankle_pitch = -(hip_pitch + knee)
+    ankle_roll = -roll
+    return np.column_stack([roll, hip_pitch, knee, ankle_pitch, ankle_roll]), out_of_reach
+
+
+class KickIK:
+    """Pelvis point P and kicking-foot point E (in S) to all 26 NAO joint angles."""
+
+    def __init__(self, kick_side: str = "right", hip_yaw_pitch: float = 0.0) -> None:
+        self.kick_side = kick_side
+        self.support_side = "left" if side_sign(kick_side) < 0 else "right"
+        self.hip_yaw_pitch = hip_yaw_pitch
+        if hip_yaw_pitch != 0.0:
+            raise ValueError("the closed-form solver holds HipYawPitch at 0")
+        self.joint_names = joint_names()
+        self._limits = joint_limits()
+        self._index = {name: i for i, name in enumerate(self.joint_names)}
+        self._posture = np.array([STAND_INIT.get(name, 0.0) for name in self.joint_names])
+        self._model = load_pinocchio_model()
+        self._data = self._model.createData()
+        self._q_index = {
+            self._model.names[j]: self._model.joints[j].idx_q for j in range(1, self._model.njoints)
+        }
+        self._torso_frame = self._model.getFrameId("torso")
+        self._sole_frame = {
+            side: self._model.getFrameId("l_sole" if side == "left" else "r_sole") for side in SIDES
+        }
+
+    def hip_positions(self, pelvis: Array, side: str) -> Array:
+        return pelvis + np.array([0.0, side_sign(side) * HIP_OFFSET_Y, 0.0])
+
+    def solve(self, pelvis: Array, foot: Array, verify: bool = True) -> IKSolution:
+        """Joint angles (T,26) for pelvis P (T,3) and kicking foot E (T,3) in S."""
+        pelvis = np.atleast_2d(np.asarray(pelvis, dtype=float))
+        foot = np.atleast_2d(np.asarray(foot, dtype=float))
+        if pelvis.shape != foot.shape or pelvis.shape[1] != 3:
+            raise ValueError(f"pelvis {pelvis.shape} and foot {foot.shape} must both be (T, 3)")
+        if not (np.all(np.isfinite(pelvis)) and np.all(np.isfinite(foot))):
+            raise ValueError("pelvis and foot targets must be finite")
+        ankle_above_sole = np.array([0.0, 0.0, FOOT_HEIGHT])
+        positions = np.tile(self._posture, (len(pelvis), 1))
+        out_of_reach = np.zeros(len(pelvis))
+        for side, sole in ((self.support_side, np.zeros_like(foot)), (self.kick_side, foot)):
+            angles, beyond = solve_leg(
+                self.hip_positions(pelvis, side), sole + ankle_above_sole, side
+            )
+            names = leg_joint_names(side)
+            positions[:, self._index[names[0]]] = self.hip_yaw_pitch
+            for column, name in enumerate(names[1:]):
+                positions[:, self._index[name]] = angles[:, column]
+            out_of_reach = np.maximum(out_of_reach, beyond)
+        report = IKReport(
+            out_of_reach=out_of_reach, limit_violations=self._limit_violations(positions)
+        )
+        if verify:
+            report.fk_position_error, report.fk_torso_tilt = self._fk_errors(
+                positions, pelvis, foot
+            )
+        return IKSolution(joint_names=self.joint_names, positions=positions, report=report)
+
+    def _limit_violations(self, positions: Array) -> list[LimitViolation]:
+        violations = []
+        for column, name in enumerate(self.joint_names):
+            lower, upper = self._limits[name]
+            for sample in np.flatnonzero(
+                (positions[:, column] < lower) | (positions[:, column] > upper)
+            ):
+                violations.append(
+                    LimitViolation(
+                        name, int(sample), float(positions[sample, column]), lower, upper
+                    )
+                )
+        return violations
+
+    def to_configuration(self, joint_positions: Array) -> Array:
+        """pinocchio configuration vector for one row of joint angles."""
+        q = pin.neutral(self._model)
+        for name, value in zip(self.joint_names, joint_positions, strict=True):
+            q[self._q_index[name]] = value
+        return q
+
+    def com_in_support_frame(self, joint_positions: Array, pelvis: Array) -> Array:
+        """Whole-body COM (T,3) in S with pinocchio, the torso upright above ``pelvis``."""
+        com = np.empty((len(joint_positions), 3))
+        torso_offset = np.array([0.0, 0.0, HIP_OFFSET_Z])
+        for i, row in enumerate(joint_positions):
+            com[i] = center_of_mass(self._model, self._data, self.to_configuration(row))
+        return com + pelvis + torso_offset
+
+    def _fk_errors(self, positions: Array, pelvis: Array, foot: Array) -> tuple[float, float]:
+        """Max position error of the kicking sole and max torso tilt, from pinocchio FK."""
+        position_error = 0.0
+        tilt = 0.0
+        for i, row in enumerate(positions):
+            pin.framesForwardKinematics(self._model, self._data, self.to_configuration(row))
+            support = self._data.oMf[self._sole_frame[self.support_side]]
+            kick = self._data.oMf[self._sole_frame[self.kick_side]]
+            # Express everything in the support sole frame: torso pose = support⁻¹.
+            torso_in_s = support.inverse()
+            kick_in_s = torso_in_s * kick
+            pelvis_fk = torso_in_s.translation - torso_in_s.rotation @ np.array(
+                [0, 0, HIP_OFFSET_Z]
+            )
+            position_error = max(
+                position_error,
+                float(np.linalg.norm(kick_in_s.translation - foot[i])),
+                float(np.linalg.norm(pelvis_fk - pelvis[i])),
+            )
+            tilt = max(
+                tilt,
+                float(np.linalg.norm(pin.log3(torso_in_s.rotation))),
+                float(np.linalg.norm(pin.log3(kick_in_s.rotation))),
+            )
+        return position_error, tilt

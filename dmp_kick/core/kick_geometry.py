@@ -1,0 +1,95 @@
+"""Where the ball is, which foot kicks, and where the foot meets the ball.
+
+Plans are made for a right-foot kick in the support-sole frame S (docs/CONVENTIONS.md). A left
+kick is its mirror image: the ball is mirrored (y → −y) before planning and every planned
+trajectory is mirrored back, so one learned primitive serves both feet.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y
+
+Array = NDArray[np.float64]
+
+KICK_FOOT_CHOICES = ("auto", "left", "right")
+
+
+class BallRefused(ValueError):
+    """A ball pose no kick is planned for; the message says why."""
+
+
+@dataclass(frozen=True)
+class Workspace:
+    """Reachable ball centres for a right kick, in ``base_footprint`` (m); mirrored for the left.
+
+    The box is what the evaluation (docs/EVALUATION.md) shows the ``qp`` method kicks
+    successfully; outside it a ball is refused rather than kicked badly.
+    """
+
+    x_min: float = 0.15
+    x_max: float = 0.20
+    y_min: float = -0.09
+    y_max: float = -0.02
+
+    def __post_init__(self) -> None:
+        if not (self.x_min < self.x_max and self.y_min < self.y_max):
+            raise ValueError(f"workspace bounds must be ordered (min < max): {self}")
+
+    def check(self, ball_xy_right: Array) -> None:
+        """Raise :class:`BallRefused` unless the (right-kick) ball centre is inside the box."""
+        x, y = float(ball_xy_right[0]), float(ball_xy_right[1])
+        if not (self.x_min <= x <= self.x_max and self.y_min <= y <= self.y_max):
+            raise BallRefused(
+                f"ball at x={x:.3f} y={y:.3f} m (kicking-foot side) is outside the reachable "
+                f"workspace x {self.x_min:.3f}..{self.x_max:.3f}, y {self.y_min:.3f}..{self.y_max:.3f}"
+            )
+
+
+@dataclass(frozen=True)
+class KickTarget:
+    """A ball to kick: which foot, and the ball centre in the right-kick support frame S."""
+
+    kick_side: str
+    ball_in_support: Array  # (3,) ball centre in (right-kick) S
+
+
+def choose_kick_side(ball_y: float, kick_foot: str) -> str:
+    """``auto`` kicks with the foot on the ball's side (y < 0 → right)."""
+    if kick_foot not in KICK_FOOT_CHOICES:
+        raise ValueError(f"kick_foot must be one of {KICK_FOOT_CHOICES}, got {kick_foot!r}")
+    if kick_foot != "auto":
+        return kick_foot
+    return "right" if ball_y <= 0.0 else "left"
+
+
+def kick_target(ball_in_footprint: Array, kick_foot: str, workspace: Workspace) -> KickTarget:
+    """Validate a ball centre given in ``base_footprint`` and express it for planning."""
+    ball = np.asarray(ball_in_footprint, dtype=float).reshape(3)
+    if not np.all(np.isfinite(ball)):
+        raise BallRefused(f"ball position is not finite: {ball.tolist()}")
+    side = choose_kick_side(float(ball[1]), kick_foot)
+    mirrored = ball * np.array([1.0, -1.0, 1.0]) if side == "left" else ball.copy()
+    workspace.check(mirrored[:2])
+    # Support sole (left for a right kick) sits at +HIP_OFFSET_Y in base_footprint; the ball
+    # rests on the floor whatever z the message carried.
+    in_support = mirrored - np.array([0.0, HIP_OFFSET_Y, 0.0])
+    in_support[2] = BALL_RADIUS
+    return KickTarget(kick_side=side, ball_in_support=in_support)
+
+
+def mirror_if_left(points: Array, kick_side: str) -> Array:
+    """Trajectories planned for a right kick, as the ``kick_side`` foot must execute them."""
+    if kick_side == "right":
+        return points
+    return points * np.array([1.0, -1.0, 1.0][: points.shape[-1]])
+
+
+def support_to_footprint(points: Array, kick_side: str) -> Array:
+    """Points (…,3) in the executing support frame S to ``base_footprint``."""
+    support_y = HIP_OFFSET_Y if kick_side == "right" else -HIP_OFFSET_Y
+    return points + np.array([0.0, support_y, 0.0])

@@ -1,0 +1,231 @@
+"""The learned kick: foot and pelvis DMPs segmented from rest to rest, and their file format.
+
+A kick demonstration (foot point E and pelvis point P in S, docs/CONVENTIONS.md) is cut into
+
+* the active part, from the first to the last sample that moves (speed above ``rest_speed``),
+  padded by ``rest_padding`` of rest on either side;
+* the strike, from the start to ball contact, taken as the instant of the largest forward
+  foot speed: the foot DMP of the strike is then driven to the ball (paper section 2.1);
+* the retraction, from contact back to rest; it starts from the strike's end state.
+
+The pelvis pattern is one DMP over the whole active part (its z is used as is, eq. 1–2; x and y
+are the pattern the ZMP plan stays close to).
+
+Several demonstrations are time-normalised per segment (start → contact → end, linearly),
+averaged sample by sample, and one primitive is fitted to the mean kick, with the mean segment
+durations: the primitive is the average kick of the recordings.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.interpolate import CubicSpline
+
+from dmp_kick.core.dmp import DMP
+
+Array = NDArray[np.float64]
+
+PRIMITIVE_FORMAT_VERSION = 1
+#: Fewest samples a demonstration segment must have to fit a DMP to it.
+MIN_SEGMENT_SAMPLES = 20
+
+
+class DemonstrationError(ValueError):
+    """A demonstration no primitive can be learned from; the message says why."""
+
+
+@dataclass(frozen=True)
+class LearningOptions:
+    n_bases: int = 50
+    regularization: float = 1e-8
+    rest_speed: float = 0.005  # m/s: slower than this counts as rest
+    rest_padding: float = 0.05  # s of rest kept before and after the motion
+    resample_rate: float = 200.0  # Hz, grid of the averaged kick when several are given
+
+    def __post_init__(self) -> None:
+        if self.n_bases < 2:
+            raise ValueError(f"n_bases must be at least 2, got {self.n_bases}")
+        if self.regularization < 0.0 or self.rest_speed <= 0.0 or self.rest_padding < 0.0:
+            raise ValueError("regularization, rest_padding must be ≥ 0 and rest_speed > 0")
+        if self.resample_rate <= 0.0:
+            raise ValueError(f"resample_rate must be positive, got {self.resample_rate}")
+
+
+@dataclass(frozen=True)
+class KickSegments:
+    """Sample indices of one demonstration: start, contact, end (inclusive)."""
+
+    start: int
+    contact: int
+    end: int
+
+
+@dataclass(frozen=True)
+class KickPrimitive:
+    """Foot strike, foot retraction and pelvis DMPs of one kick, all in the support frame S."""
+
+    foot_strike: DMP
+    foot_retract: DMP
+    pelvis: DMP
+    demonstrations: int = 1
+
+    @property
+    def contact_time(self) -> float:
+        return self.foot_strike.duration
+
+    @property
+    def duration(self) -> float:
+        return self.foot_strike.duration + self.foot_retract.duration
+
+    @property
+    def contact_position(self) -> Array:
+        return self.foot_strike.goal
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "format_version": PRIMITIVE_FORMAT_VERSION,
+            "kind": "dmp_kick/KickPrimitive",
+            "frame": "support_sole",
+            "demonstrations": self.demonstrations,
+            "foot_strike": self.foot_strike.to_dict(),
+            "foot_retract": self.foot_retract.to_dict(),
+            "pelvis": self.pelvis.to_dict(),
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> KickPrimitive:
+        if not isinstance(data, Mapping):
+            raise ValueError(f"a kick primitive must be a mapping, got {type(data).__name__}")
+        version = data.get("format_version")
+        if version != PRIMITIVE_FORMAT_VERSION:
+            raise ValueError(
+                f"kick primitive format_version {version!r} is not supported "
+                f"(expected {PRIMITIVE_FORMAT_VERSION})"
+            )
+        parts = {}
+        for key in ("foot_strike", "foot_retract", "pelvis"):
+            if key not in data:
+                raise ValueError(f"kick primitive lacks '{key}'")
+            try:
+                parts[key] = DMP.from_dict(data[key])
+            except ValueError as error:
+                raise ValueError(f"kick primitive '{key}': {error}") from error
+            if parts[key].n_dims != 3:
+                raise ValueError(f"kick primitive '{key}' must have 3 dimensions")
+        demonstrations = data.get("demonstrations", 1)
+        if not isinstance(demonstrations, int) or demonstrations < 1:
+            raise ValueError(f"'demonstrations' must be a positive integer, got {demonstrations!r}")
+        return cls(demonstrations=demonstrations, **parts)
+
+
+def _validate(times: Array, foot: Array, pelvis: Array) -> None:
+    if times.ndim != 1 or foot.shape != (len(times), 3) or pelvis.shape != (len(times), 3):
+        raise DemonstrationError(
+            f"expected times (T,), foot (T,3), pelvis (T,3); got {times.shape}, "
+            f"{foot.shape}, {pelvis.shape}"
+        )
+    if len(times) < 3 * MIN_SEGMENT_SAMPLES:
+        raise DemonstrationError(
+            f"demonstration has {len(times)} samples; at least {3 * MIN_SEGMENT_SAMPLES} needed"
+        )
+    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(foot)) and np.all(np.isfinite(pelvis))):
+        raise DemonstrationError("demonstration contains NaN or infinite values")
+    steps = np.diff(times)
+    if np.any(steps <= 0.0):
+        bad = int(np.flatnonzero(steps <= 0.0)[0])
+        raise DemonstrationError(
+            f"demonstration timestamps must increase strictly; sample {bad + 1} at "
+            f"{times[bad + 1]:.6f} s does not follow {times[bad]:.6f} s"
+        )
+    median = float(np.median(steps))
+    if np.max(steps) > 10.0 * median:
+        gap = int(np.argmax(steps))
+        raise DemonstrationError(
+            f"demonstration has a gap of {steps[gap]:.3f} s after {times[gap]:.3f} s "
+            f"(median step {median:.4f} s)"
+        )
+
+
+def segment_kick(times: Array, foot: Array, pelvis: Array, options: LearningOptions) -> KickSegments:
+    """Rest-to-rest span and contact instant of one demonstration (see the module docstring)."""
+    _validate(times, foot, pelvis)
+    foot_velocity = np.gradient(foot, times, axis=0)
+    speed = np.maximum(
+        np.linalg.norm(foot_velocity, axis=1),
+        np.linalg.norm(np.gradient(pelvis, times, axis=0), axis=1),
+    )
+    moving = np.flatnonzero(speed > options.rest_speed)
+    if moving.size == 0:
+        raise DemonstrationError("demonstration never moves (no kick found)")
+    start = int(np.searchsorted(times, times[moving[0]] - options.rest_padding))
+    end = int(np.searchsorted(times, times[moving[-1]] + options.rest_padding, side="right")) - 1
+    contact = start + int(np.argmax(foot_velocity[start : end + 1, 0]))
+    if foot_velocity[contact, 0] <= options.rest_speed:
+        raise DemonstrationError("the kicking foot never moves forward (no strike found)")
+    for name, count in (("strike", contact - start + 1), ("retraction", end - contact + 1)):
+        if count < MIN_SEGMENT_SAMPLES:
+            raise DemonstrationError(
+                f"kick {name} has only {count} samples; at least {MIN_SEGMENT_SAMPLES} needed "
+                "(demonstration too short or too coarsely sampled)"
+            )
+    return KickSegments(start, contact, end)
+
+
+def _fit(times: Array, positions: Array, options: LearningOptions) -> DMP:
+    return DMP.fit(
+        times - times[0], positions, n_bases=options.n_bases, regularization=options.regularization
+    )
+
+
+def learn_primitive(
+    demonstrations: Sequence[tuple[Array, Array, Array]], options: LearningOptions = LearningOptions()
+) -> KickPrimitive:
+    """Fit a :class:`KickPrimitive` to one or more (times, foot, pelvis) demonstrations."""
+    if not demonstrations:
+        raise DemonstrationError("no demonstration given")
+    arrays = [tuple(np.asarray(a, dtype=float) for a in demo) for demo in demonstrations]
+    segments = [segment_kick(t, f, p, options) for t, f, p in arrays]
+    if len(arrays) == 1:
+        (times, foot, pelvis), seg = arrays[0], segments[0]
+    else:
+        times, foot, pelvis, seg = _average(arrays, segments, options)
+    strike = slice(seg.start, seg.contact + 1)
+    retract = slice(seg.contact, seg.end + 1)
+    span = slice(seg.start, seg.end + 1)
+    return KickPrimitive(
+        foot_strike=_fit(times[strike], foot[strike], options),
+        foot_retract=_fit(times[retract], foot[retract], options),
+        pelvis=_fit(times[span], pelvis[span], options),
+        demonstrations=len(arrays),
+    )
+
+
+def _average(
+    arrays: list[tuple[Array, ...]], segments: list[KickSegments], options: LearningOptions
+) -> tuple[Array, Array, Array, KickSegments]:
+    """Mean kick: each demonstration warped linearly per segment onto the mean timing."""
+    strike = float(np.mean([t[s.contact] - t[s.start] for (t, _, _), s in zip(arrays, segments, strict=True)]))
+    retract = float(np.mean([t[s.end] - t[s.contact] for (t, _, _), s in zip(arrays, segments, strict=True)]))
+    n_strike = max(round(strike * options.resample_rate), MIN_SEGMENT_SAMPLES)
+    n_retract = max(round(retract * options.resample_rate), MIN_SEGMENT_SAMPLES)
+    times = np.concatenate(
+        [np.linspace(0.0, strike, n_strike + 1), strike + np.linspace(0.0, retract, n_retract + 1)[1:]]
+    )
+    foot_sum = np.zeros((len(times), 3))
+    pelvis_sum = np.zeros((len(times), 3))
+    for (t, f, p), s in zip(arrays, segments, strict=True):
+        # Map the mean timeline back onto this demonstration's own timeline, segment by segment.
+        own = np.where(
+            times <= strike,
+            t[s.start] + times / strike * (t[s.contact] - t[s.start]),
+            t[s.contact] + (times - strike) / retract * (t[s.end] - t[s.contact]),
+        )
+        foot_sum += CubicSpline(t, f, axis=0)(own)
+        pelvis_sum += CubicSpline(t, p, axis=0)(own)
+    count = len(arrays)
+    return times, foot_sum / count, pelvis_sum / count, KickSegments(0, n_strike, len(times) - 1)

@@ -1,0 +1,29 @@
+"""Where the package's shipped files live: the source tree, or share/dmp_kick when installed."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+SOURCE_ROOT = Path(__file__).resolve().parents[1]
+
+
+def share_directory() -> Path:
+    """The source checkout when running from it (editable install), else the ament share dir."""
+    if (SOURCE_ROOT / "package.xml").is_file():
+        return SOURCE_ROOT
+    from ament_index_python.packages import get_package_share_directory
+
+    return Path(get_package_share_directory("dmp_kick"))
+
+
+def demonstration_bag(style: str = "instep") -> Path:
+    return share_directory() / "data" / "demonstrations" / style
+
+
+def default_primitive_file() -> Path:
+    """The primitive learned from the shipped instep demonstration (``make primitive``)."""
+    return share_directory() / "data" / "primitives" / "kick.yaml"
+
+
+def config_file(node: str) -> Path:
+    return share_directory() / "config" / f"{node}.yaml"

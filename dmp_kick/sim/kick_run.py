@@ -1,0 +1,167 @@
+"""Run a planned kick on the MuJoCo NAO and measure it (no ROS; the nodes do the same over DDS).
+
+The world frame is ``base_footprint``: the robot is put into the plan's first posture with both
+soles flat on the floor at y = ±0.05 m, the ball at the planned ball position, and the joint
+trajectory is streamed at the control rate with the support-ankle feedback of
+:mod:`dmp_kick.core.balance`. The run continues until the ball has stopped (or ``roll_time``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+from dmp_kick.core.balance import BalanceFeedback, BalanceGains
+from dmp_kick.core.kick_geometry import support_to_footprint
+from dmp_kick.core.plan import KickPlan
+from dmp_kick.core.support import signed_distance
+from dmp_kick.model.mjcf import BALL_PARK_POSITION, ROOT_JOINT
+from dmp_kick.model.nao_table import COUPLED_JOINTS, HIP_OFFSET_Y, sole_frame, sole_hull
+from dmp_kick.sim.world import NaoWorld
+
+Array = NDArray[np.float64]
+
+#: Success thresholds of the evaluation (issue "Evaluation"), also used by ``make kick``.
+MIN_BALL_TRAVEL = 0.30  # m
+MAX_SOLE_TILT = np.radians(1.0)
+MIN_COP_MARGIN = 0.005  # m inside the support polygon edge
+MIN_COP_SHARE = 0.99  # of single-support samples
+BALL_STOPPED_SPEED = 0.01  # m/s
+
+
+def stand_in_posture(world: NaoWorld, joints: Mapping[str, float], support_side: str) -> None:
+    """Place the robot with ``joints``, torso upright, the support sole flat at y = ±0.05."""
+    model, data = world.model, world.data
+    mujoco.mj_resetData(model, data)
+    for name, value in joints.items():
+        data.qpos[model.joint(name).qposadr[0]] = value
+    world.set_targets({k: v for k, v in joints.items() if k not in COUPLED_JOINTS})
+    root = model.joint(ROOT_JOINT).qposadr[0]
+    data.qpos[root : root + 3] = 0.0
+    data.qpos[root + 3 : root + 7] = (1.0, 0.0, 0.0, 0.0)
+    mujoco.mj_kinematics(model, data)
+    sole = data.site_xpos[model.site(sole_frame(support_side)).id].copy()
+    wanted = np.array([0.0, HIP_OFFSET_Y if support_side == "left" else -HIP_OFFSET_Y, 0.0])
+    data.qpos[root : root + 3] = wanted - sole
+    world.place_ball(BALL_PARK_POSITION)
+
+
+@dataclass
+class KickRecord:
+    """Per control period: time, support CoP (world), kicking foot in contact, torso up-z,
+    support sole tilt, kicking sole position, ball position."""
+
+    times: list[float] = field(default_factory=list)
+    cop: list[Array | None] = field(default_factory=list)
+    kick_foot_down: list[bool] = field(default_factory=list)
+    torso_up: list[float] = field(default_factory=list)
+    sole_tilt: list[float] = field(default_factory=list)
+    kick_sole: list[Array] = field(default_factory=list)
+    ball: list[Array] = field(default_factory=list)
+    kick_end_index: int = 0
+
+
+@dataclass(frozen=True)
+class KickOutcome:
+    """What a kick did, with the evaluation's success rule applied to the measured numbers."""
+
+    fell: bool
+    foot_ball_error: float  # m, closest approach of the kicking sole to its planned contact point
+    ball_travel: float  # m
+    ball_direction: float  # rad, atan2 of the ball displacement
+    min_cop_margin: float  # m, single support (negative: CoP on/over the edge)
+    cop_share_inside: float  # share of single-support samples with margin ≥ MIN_COP_MARGIN
+    max_sole_tilt: float  # rad, support sole
+    single_support_samples: int
+
+    @property
+    def success(self) -> bool:
+        return (
+            not self.fell
+            and self.ball_travel >= MIN_BALL_TRAVEL
+            and self.max_sole_tilt < MAX_SOLE_TILT
+            and self.cop_share_inside >= MIN_COP_SHARE
+        )
+
+    def as_dict(self) -> dict[str, float | bool | int]:
+        return {**asdict(self), "success": self.success}
+
+
+def execute_plan(
+    world: NaoWorld,
+    plan: KickPlan,
+    gains: BalanceGains = BalanceGains(),
+    settle_time: float = 0.3,
+    after_time: float = 2.0,
+    roll_time: float = 6.0,
+) -> KickRecord:
+    """Stream ``plan`` into ``world`` and record the run (see the module docstring)."""
+    support_side = "left" if plan.kick_side == "right" else "right"
+    first = dict(zip(plan.joint_names, plan.joint_positions[0], strict=True))
+    stand_in_posture(world, first, support_side)
+    world.step(round(settle_time / world.control_period))
+    world.place_ball(plan.ball[:2])
+    feedback = BalanceFeedback(support_side, gains, world.control_period)
+    record = KickRecord()
+    steps_kick = len(plan.times)
+    steps_after = round(after_time / world.control_period)
+    steps_roll = round(roll_time / world.control_period)
+    for k in range(steps_kick + max(steps_after, steps_roll)):
+        row = plan.joint_positions[min(k, steps_kick - 1)]
+        targets = dict(zip(plan.joint_names, row, strict=True))
+        torso = world.torso_pose()
+        targets = feedback.apply(targets, torso.rotation)
+        world.set_targets({n: v for n, v in targets.items() if n not in COUPLED_JOINTS})
+        _log(world, record, plan.kick_side, support_side)
+        world.step()
+        if k >= steps_kick + steps_after and np.linalg.norm(world.ball_velocity()[:2]) < BALL_STOPPED_SPEED:
+            break
+    record.kick_end_index = steps_kick
+    return record
+
+
+def _log(world: NaoWorld, record: KickRecord, kick_side: str, support_side: str) -> None:
+    cop = world.center_of_pressure(support_side)
+    record.times.append(world.time)
+    record.cop.append(None if cop is None else cop.point[:2].copy())
+    record.kick_foot_down.append(world.foot_in_contact(kick_side))
+    torso = world.torso_pose()
+    record.torso_up.append(float(torso.rotation[2, 2]))
+    record.sole_tilt.append(world.sole_pose(support_side).tilt)
+    record.kick_sole.append(world.sole_pose(kick_side).position.copy())
+    record.ball.append(world.ball_position())
+
+
+def kick_outcome(record: KickRecord, plan: KickPlan, fall_window: float = 2.0) -> KickOutcome:
+    """Measured numbers and success of a recorded kick."""
+    support_side = "left" if plan.kick_side == "right" else "right"
+    support_origin = support_to_footprint(np.zeros(3), plan.kick_side)[:2]
+    polygon = np.array(sole_hull(support_side)) + support_origin
+    dt = record.times[1] - record.times[0]
+    window = min(len(record.times), record.kick_end_index + round(fall_window / dt))
+    fell = bool(np.min(record.torso_up[:window]) < np.cos(np.radians(30.0)))
+    kick = slice(0, record.kick_end_index)
+    single = [
+        c for c, down in zip(record.cop[kick], record.kick_foot_down[kick], strict=True)
+        if not down and c is not None
+    ]
+    margins = signed_distance(np.array(single), polygon) if single else np.array([np.inf])
+    ball_start = record.ball[0][:2]
+    ball_end = record.ball[-1][:2]
+    contact = support_to_footprint(plan.contact_point, plan.kick_side)
+    reach = np.linalg.norm(np.array(record.kick_sole[kick]) - contact, axis=1)
+    travel = ball_end - ball_start
+    return KickOutcome(
+        fell=fell,
+        foot_ball_error=float(np.min(reach)),
+        ball_travel=float(np.linalg.norm(travel)),
+        ball_direction=float(np.arctan2(travel[1], travel[0])),
+        min_cop_margin=float(np.min(margins)),
+        cop_share_inside=float(np.mean(margins >= MIN_COP_MARGIN)) if single else 0.0,
+        max_sole_tilt=float(np.max(record.sole_tilt[kick])),
+        single_support_samples=len(single),
+    )
