@@ -1,0 +1,258 @@
+"""The MuJoCo world: standing, servo lag, ball kick and rolling, measurements and helpers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from dmp_kick.model.mjcf import FOOT_SHELL_HEIGHT
+from dmp_kick.model.nao_table import BALL_RADIUS, STAND_INIT, sole_hull
+from dmp_kick.model.servo import SimParameters
+from dmp_kick.sim.contact import convex_hull, polygon_margin
+from dmp_kick.sim.world import NaoWorld
+
+GRAVITY = 9.81
+SQUAT_FREQUENCY = 1.0
+SQUAT_KNEE_AMPLITUDE = 0.10
+
+
+def fitted_phase(times: np.ndarray, signal: np.ndarray, frequency: float) -> float:
+    """Phase (rad) of the ``frequency`` component of ``signal`` by least squares.
+
+    An offset and a linear trend are fitted too, so the slow settling of the stance does not
+    leak into the phase.
+    """
+    omega = 2.0 * math.pi * frequency
+    basis = np.column_stack(
+        [np.sin(omega * times), np.cos(omega * times), np.ones_like(times), times]
+    )
+    sine, cosine, _, _ = np.linalg.lstsq(basis, signal, rcond=None)[0]
+    return math.atan2(cosine, sine)
+
+
+def squat_lag(params: SimParameters, joint: str = "RKneePitch") -> float:
+    """Lag (s) of ``joint`` behind a 1 Hz standing squat (both knees, hips and ankles).
+
+    The targets change every physics step, so the only extra lag is half a step of hold.
+    """
+    world = NaoWorld(params, control_period=params.timestep)
+    world.step(round(0.5 / params.timestep))
+    start = world.time
+    times, commanded, measured = [], [], []
+    while world.time - start < 4.0:
+        t = world.time - start
+        wave = math.sin(2.0 * math.pi * SQUAT_FREQUENCY * t)
+        targets = {}
+        for side in "LR":
+            targets[f"{side}KneePitch"] = (
+                STAND_INIT[f"{side}KneePitch"] + SQUAT_KNEE_AMPLITUDE * wave
+            )
+            for pitch in ("HipPitch", "AnklePitch"):
+                name = f"{side}{pitch}"
+                targets[name] = STAND_INIT[name] - 0.5 * SQUAT_KNEE_AMPLITUDE * wave
+        world.set_targets(targets)
+        times.append(t)
+        commanded.append(targets[joint])
+        world.step()
+        measured.append(world.joint_positions([joint])[joint])
+    assert not world.fallen()
+    # Skip the first period, where the servo settles into the periodic response.
+    steady = np.array(times) >= 1.0
+    t = np.array(times)[steady]
+    # A measurement is taken one step after its command was set.
+    command_phase = fitted_phase(t, np.array(commanded)[steady], SQUAT_FREQUENCY)
+    response_phase = fitted_phase(t + params.timestep, np.array(measured)[steady], SQUAT_FREQUENCY)
+    # Wrapped to (-pi, pi]: hip and ankle move against the knee, so their phases sit near +-pi.
+    difference = (command_phase - response_phase + math.pi) % (2.0 * math.pi) - math.pi
+    lag = difference / (2.0 * math.pi * SQUAT_FREQUENCY)
+    print(f"{joint} lag behind a 1 Hz squat: {1000.0 * lag:.1f} ms")
+    return lag
+
+
+def test_stands_ten_seconds_with_cop_on_the_com_projection() -> None:
+    world = NaoWorld()
+    start = world.torso_pose()
+    weight = world.robot_mass * GRAVITY
+    cop_offsets = []
+    while world.time < 10.0 - 1e-9:
+        world.step()
+        cop = world.center_of_pressure()
+        assert cop is not None
+        assert polygon_margin(cop.point, world.support_polygon()) > 0.03
+        if world.time >= 2.0:
+            cop_offsets.append(np.linalg.norm(cop.point[:2] - world.com()[:2]))
+            assert cop.normal_force == pytest.approx(weight, rel=1e-3)
+    end = world.torso_pose()
+    # StandInit itself pitches the torso 5.73 deg forward; the servos must hold that posture.
+    assert math.degrees(abs(end.tilt - start.tilt)) < 2.0
+    assert np.linalg.norm(end.position - start.position) < 0.005
+    assert max(cop_offsets) < 0.001
+    left, right = world.center_of_pressure("left"), world.center_of_pressure("right")
+    assert left is not None and right is not None
+    assert left.normal_force == pytest.approx(0.5 * weight, rel=0.05)
+    total = (left.point * left.normal_force + right.point * right.normal_force) / (
+        left.normal_force + right.normal_force
+    )
+    np.testing.assert_allclose(world.center_of_pressure().point, total, atol=1e-12)
+    assert not world.fallen()
+
+
+def test_leg_tracks_a_1hz_motion_within_20ms() -> None:
+    lag = squat_lag(SimParameters())
+    assert 0.0 < lag < 0.020
+    assert 0.0 < squat_lag(SimParameters(), joint="LHipPitch") < 0.020
+
+
+def test_actuator_delay_adds_its_latency_to_the_lag() -> None:
+    undelayed = squat_lag(SimParameters())
+    delayed = squat_lag(SimParameters(actuator_delay=0.020))
+    assert delayed - undelayed == pytest.approx(0.020, abs=0.003)
+
+
+def ramp(start: float, end: float, fraction: float) -> float:
+    """Cosine blend from ``start`` to ``end`` as ``fraction`` goes 0 -> 1 (clamped)."""
+    s = min(max(fraction, 0.0), 1.0)
+    return start + (end - start) * (0.5 - 0.5 * math.cos(math.pi * s))
+
+
+def test_right_foot_kicks_the_ball_which_rolls_and_stops() -> None:
+    world = NaoWorld()
+    world.step(50)
+    # Held at the torso so the scripted swing cannot topple the robot; the left foot stays down.
+    world.hold_torso()
+    sole = world.sole_pose("right")
+    toe = max(x for x, _ in sole_hull("right"))
+    # Touching the top front edge of the foot shell, on the toe's lateral position.
+    reach = math.sqrt(BALL_RADIUS**2 - (BALL_RADIUS - FOOT_SHELL_HEIGHT) ** 2)
+    ball_start = sole.position + sole.rotation @ [toe + reach + 0.002, 0.01, 0.0]
+    world.place_ball(ball_start[:2])
+    world.step(20)
+    np.testing.assert_allclose(world.ball_position()[:2], ball_start[:2], atol=1e-4)
+
+    stand = {name: STAND_INIT[name] for name in ("RHipPitch", "RKneePitch", "RAnklePitch")}
+    back = {"RHipPitch": -0.30, "RKneePitch": 1.30, "RAnklePitch": -0.75}
+    through = {"RHipPitch": -0.70, "RKneePitch": 0.80, "RAnklePitch": -0.30}
+    touched: set[str] = set()
+    kick_start = world.time
+    top_speed = 0.0
+    while world.time - kick_start < 5.0:
+        t = world.time - kick_start
+        if t < 0.4:
+            targets = {k: ramp(stand[k], back[k], t / 0.4) for k in stand}
+        elif t < 0.7:
+            targets = {k: ramp(back[k], through[k], (t - 0.4) / 0.3) for k in stand}
+        else:
+            targets = {k: ramp(through[k], stand[k], (t - 0.8) / 0.5) for k in stand}
+        world.set_targets(targets)
+        touched |= world.ball_contacts()
+        world.step()
+        top_speed = max(top_speed, float(np.linalg.norm(world.ball_velocity())))
+    travelled = world.ball_position() - ball_start
+    print(f"ball: top speed {top_speed:.2f} m/s, travelled {travelled[0]:.3f} m, touched {touched}")
+    assert touched & {"r_foot", "r_shin"}
+    assert top_speed > 0.3
+    assert travelled[0] > 0.2
+    assert abs(travelled[1]) < 0.5 * travelled[0]
+    assert np.linalg.norm(world.ball_velocity()) < 0.01
+    assert world.ball_position()[2] == pytest.approx(BALL_RADIUS, abs=1e-3)
+
+
+def test_ball_rolls_out_like_on_carpet() -> None:
+    world = NaoWorld()
+    world.place_ball((0.0, 1.0), velocity=(1.0, 0.0, 0.0))
+    samples = []
+    while world.time < 6.0:
+        world.step()
+        samples.append((world.time, float(np.linalg.norm(world.ball_velocity()))))
+    times, speeds = np.array(samples).T
+    # The ball slides first, then rolls (at 5/7 of the speed for a solid sphere).
+    rolling = (times > 0.5) & (times < 1.5)
+    slope, intercept = np.polyfit(times[rolling], speeds[rolling], 1)
+    assert -slope == pytest.approx(SimParameters().ball_rolling_deceleration, rel=0.1)
+    assert intercept == pytest.approx(5.0 / 7.0, abs=0.03)
+    assert speeds[-1] < 0.01
+
+
+def test_hold_torso_keeps_the_robot_in_the_air() -> None:
+    world = NaoWorld()
+    world.step()
+    world.hold_torso()
+    lifted = world.torso_pose().position
+    # Fold both legs up: the feet leave the floor while the torso stays where it was held.
+    for side in "LR":
+        world.set_targets(
+            {f"{side}HipPitch": -1.0, f"{side}KneePitch": 2.0, f"{side}AnklePitch": -1.0}
+        )
+    world.step(100)
+    assert np.linalg.norm(world.torso_pose().position - lifted) < 0.002
+    assert world.center_of_pressure() is None
+    assert world.sole_pose("left").position[2] > 0.05
+    world.hold_torso(False)
+    world.step(100)
+    assert world.center_of_pressure() is not None
+
+
+def test_fallen_when_the_ankles_tip_the_robot_over() -> None:
+    world = NaoWorld()
+    world.step(10)
+    assert not world.fallen()
+    world.set_targets({"LAnklePitch": 0.5, "RAnklePitch": 0.5})
+    world.step(300)
+    assert world.fallen()
+    assert world.torso_pose().tilt > math.radians(30.0)
+
+
+def test_targets_by_name_with_the_coupled_hip() -> None:
+    world = NaoWorld()
+    world.set_targets({"RHipYawPitch": -0.2})
+    assert world.targets()["LHipYawPitch"] == -0.2
+    assert world.targets()["RHipYawPitch"] == -0.2
+    world.set_targets({"LHipYawPitch": -0.1, "RHipYawPitch": -0.1, "HeadYaw": 0.3})
+    assert world.targets()["HeadYaw"] == 0.3
+    with pytest.raises(ValueError):
+        world.set_targets({"LHipYawPitch": -0.1, "RHipYawPitch": 0.1})
+    with pytest.raises(KeyError):
+        world.set_targets({"LToe": 0.0})
+    world.step(50)
+    positions = world.joint_positions()
+    assert len(positions) == 26
+    assert positions["RHipYawPitch"] == pytest.approx(positions["LHipYawPitch"], abs=1e-3)
+    assert positions["HeadYaw"] == pytest.approx(0.3, abs=0.01)
+    assert set(world.joint_velocities(["HeadYaw"])) == {"HeadYaw"}
+
+
+def test_measurements_follow_new_targets_before_stepping() -> None:
+    world = NaoWorld()
+    world.step(100)
+    before = world.center_of_pressure()
+    world.set_targets({"LAnklePitch": STAND_INIT["LAnklePitch"] + 0.05})
+    after = world.center_of_pressure()
+    assert before is not None and after is not None
+    # The new ankle torque moves the pressure at once, before anything has moved.
+    assert abs(after.point[0] - before.point[0]) > 0.002
+
+
+def test_polygon_helpers() -> None:
+    square = convex_hull([(0, 0), (1, 0), (1, 1), (0, 1), (0.5, 0.5), (1, 0.5)])
+    assert len(square) == 4
+    area = 0.5 * np.sum(
+        square[:, 0] * np.roll(square[:, 1], -1) - np.roll(square[:, 0], -1) * square[:, 1]
+    )
+    assert area == pytest.approx(1.0)
+    assert polygon_margin((0.5, 0.5), square) == pytest.approx(0.5)
+    assert polygon_margin((0.9, 0.5), square) == pytest.approx(0.1)
+    assert polygon_margin((2.0, 0.5), square) == pytest.approx(-1.0)
+    assert polygon_margin((2.0, 2.0), square) == pytest.approx(-math.sqrt(2.0))
+
+
+def test_support_polygon_covers_both_soles() -> None:
+    world = NaoWorld()
+    world.step(10)
+    polygon = world.support_polygon()
+    xs, ys = polygon[:, 0], polygon[:, 1]
+    assert xs.min() == pytest.approx(-0.05072, abs=1e-3)
+    assert xs.max() == pytest.approx(0.09942, abs=1e-3)
+    assert ys.max() == pytest.approx(0.05 + 0.05002, abs=1e-3)
+    assert ys.min() == pytest.approx(-0.05 - 0.05002, abs=1e-3)
