@@ -1,0 +1,25 @@
+# Defaults of node 'player', generated from dmp_kick.nodes.player.PARAMETERS
+# by `python -m dmp_kick.nodes.parameters`: change the specs there, not this file.
+player:
+  ros__parameters:
+    # Bag to play: a rosbag2 directory or a bare .mcap/.db3 file; empty: idle until set. Setting it
+    #   starts a new playback.
+    bag_path: ""
+    # Topics to play; empty plays every topic of the bag. A listed topic missing from the bag is an
+    #   error.
+    # absolute topic names, each listed once
+    topics: []
+    # Playback speed factor (2.0 plays twice as fast); a change applies at once.
+    # range [0.01, 100.0]
+    rate: 1.0
+    # Seconds after the bag's first message at which playback starts.
+    # range [0.0, 1000000.0]
+    start_offset: 0.0
+    # Start over from start_offset after the last message, until stopped.
+    loop: false
+    # Hold playback (its clock stops) while true. Starting paused and unpausing once the subscribers
+    #   are matched loses no message to discovery.
+    paused: false
+    # History depth (KEEP_LAST) of the replay publishers.
+    # range [1, 100000]; read-only
+    queue_depth: 100
