@@ -1,0 +1,294 @@
+"""Node `recorder`: records topics into a new bag, as the serialized bytes it receives.
+
+Each topic gets a raw subscription (no decoding) whose bytes go straight to the bag, stamped
+with the DDS receive time. Topics are found on the graph every ``discovery_period``: the listed
+``topics``, or every topic but ``exclude_topics`` when the list is empty. A subscription is
+reliable with a deep KEEP_LAST history, adapted to what the topic's publishers offer:
+
+* best-effort if any publisher is best-effort (a reliable subscription would not match it),
+* transient-local if every publisher is transient-local, so a latched message sent before the
+  recorder started is still recorded.
+
+The offered QoS profiles go into the bag's metadata, so that the player can replay latched
+topics latched. SIGINT and SIGTERM end the spin through rclpy's signal handlers; the bag is then
+closed in the main thread (never inside a handler, where a write could be half done), which
+writes metadata.yaml. ``~/status`` (diagnostic_msgs/msg/DiagnosticStatus, reliable,
+transient-local, depth 1) reports the bag and the count written, every ``status_period``.
+See msg_docs/recorder.md.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+import time
+from concurrent.futures import Future, ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.subscription import Subscription
+from rclpy.topic_endpoint_info import TopicEndpointInfo
+
+from dmp_kick.bag.io import BagError, Storage
+from dmp_kick.bag.ros import bag_qos, message_class
+from dmp_kick.bag.writer import BagWriter
+from dmp_kick.nodes.parameters import (
+    TOPIC_NAMES,
+    ParameterError,
+    ParameterSpec,
+    ParameterTable,
+    Rule,
+)
+
+PARAMETERS = ParameterTable(
+    node="recorder",
+    specs=(
+        ParameterSpec(
+            "bag_path",
+            "",
+            "Bag to create, a new directory; empty: rosbag2_<date>-<time> in the working"
+            " directory. An existing path is never overwritten: the node refuses to start.",
+            read_only=True,
+        ),
+        ParameterSpec(
+            "storage",
+            "mcap",
+            "Storage format of the bag.",
+            choices=tuple(s.value for s in Storage),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "topics",
+            [],
+            "Topics to record; empty records every topic except exclude_topics.",
+            item_type=str,
+            validator=TOPIC_NAMES,
+            read_only=True,
+        ),
+        ParameterSpec(
+            "exclude_topics",
+            ["/rosout", "/parameter_events"],
+            "Topics left out when recording every topic (the node's own ~/status always is).",
+            validator=TOPIC_NAMES,
+            read_only=True,
+        ),
+        ParameterSpec(
+            "queue_depth",
+            30000,
+            "History depth (KEEP_LAST) of each subscription: how many messages may wait for"
+            " the writer before the oldest is dropped (30 s at 1 kHz).",
+            range=(1, 1000000),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "discovery_period",
+            0.5,
+            "Seconds between looks at the graph for new topics.",
+            range=(0.05, 60.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "status_period",
+            1.0,
+            "Seconds between ~/status messages.",
+            range=(0.1, 60.0),
+            read_only=True,
+        ),
+    ),
+    rules=(
+        Rule(
+            ("topics", "exclude_topics"),
+            lambda topics, excluded: not set(topics) & set(excluded),
+            "a topic cannot be both listed in topics and excluded",
+        ),
+    ),
+)
+
+
+def subscription_qos(publishers: list[TopicEndpointInfo], depth: int) -> QoSProfile:
+    """Reliable and volatile unless the publishers need otherwise (see the module docstring)."""
+    reliable = all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in publishers)
+    latched = all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in publishers)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+    )
+
+
+# ~/status: reliable and transient-local, so that a late subscriber still gets the latest one.
+STATUS_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=1,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+
+
+class Recorder(Node):
+    """Records into a new bag; see the module docstring. Raises BagError if the bag exists."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("recorder", **kwargs)
+        self._params = PARAMETERS.declare(self)
+        path = self._params.get("bag_path", str) or time.strftime("rosbag2_%Y_%m_%d-%H_%M_%S")
+        # The bag is opened, written and closed on one worker thread: an sqlite3 connection
+        # only works on the thread that opened it, and disk writes then never hold up the
+        # executor taking messages from DDS. The pool runs its calls in submission order.
+        self._io = ThreadPoolExecutor(max_workers=1, thread_name_prefix="bag_writer")
+        storage = self._params.get("storage", str)
+        try:
+            self._writer = self._io.submit(BagWriter, Path(path), storage=storage).result()
+        except BagError:
+            self._io.shutdown()
+            raise
+        self._write_failed = False
+        self._status = self.create_publisher(DiagnosticStatus, "~/status", STATUS_QOS)
+        self._recordings: dict[str, Subscription] = {}
+        self._counts: dict[str, int] = {}
+        # Topics that cannot be recorded (several types, type not installed or not known to
+        # the bag's typestore): warned about once, not retried every discovery.
+        self._skipped: set[str] = set()
+        self._closed = False
+        self.get_logger().info(f"recording to {self._writer.path}")
+        self._discover()
+        self.create_timer(self._params.get("discovery_period", float), self._discover)
+        self.create_timer(self._params.get("status_period", float), self._publish_status)
+
+    @property
+    def path(self) -> Path:
+        return self._writer.path
+
+    @property
+    def message_count(self) -> int:
+        return self._writer.message_count
+
+    @property
+    def recorded_topics(self) -> list[str]:
+        """The topics subscribed to so far."""
+        return sorted(self._recordings)
+
+    def _wanted(self, topic: str) -> bool:
+        listed = self._params.get("topics", list)
+        if listed:
+            return topic in listed
+        excluded = self._params.get("exclude_topics", list)
+        return topic not in excluded and topic != self._status.topic_name
+
+    def _discover(self) -> None:
+        """Subscribe to every wanted topic that has appeared on the graph since last time."""
+        added = False
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self._recordings or topic in self._skipped or not self._wanted(topic):
+                continue
+            publishers = self.get_publishers_info_by_topic(topic)
+            if not publishers:
+                # Only subscribers so far: nothing to record yet, look again later.
+                continue
+            try:
+                if len(types) != 1:
+                    raise LookupError(f"it has several types: {', '.join(types)}")
+                msgtype = types[0]
+                msg_class = message_class(msgtype)
+                offered = [bag_qos(p.qos_profile) for p in publishers]
+                self._io.submit(
+                    self._writer.add_topic, topic, msgtype, offered_qos=offered
+                ).result()
+            except (LookupError, BagError) as err:
+                self.get_logger().warning(f"not recording {topic}: {err}")
+                self._skipped.add(topic)
+                continue
+            self._counts[topic] = 0
+            self._recordings[topic] = self.create_subscription(
+                msg_class,
+                topic,
+                functools.partial(self._on_message, topic),
+                subscription_qos(publishers, self._params.get("queue_depth", int)),
+                raw=True,
+            )
+            self.get_logger().info(f"recording {topic} ({msgtype})")
+            added = True
+        if added:
+            self._publish_status()
+
+    def _on_message(self, topic: str, data: bytes, info: dict[str, int]) -> None:
+        # One callback at a time (the node's default callback group is mutually exclusive),
+        # and close() runs only after spinning has stopped.
+        if self._closed:
+            return
+        # The rmw's receive time; an rmw that does not fill it in reports 0.
+        stamp = info.get("received_timestamp") or time.time_ns()
+        self._io.submit(self._writer.write, topic, stamp, data).add_done_callback(self._written)
+        self._counts[topic] += 1
+
+    def _written(self, future: Future[None]) -> None:
+        if (err := future.exception()) is not None and not self._write_failed:
+            # Logged once: a full disk would otherwise log every message.
+            self._write_failed = True
+            self.get_logger().error(f"writing to the bag failed: {err}")
+
+    def _publish_status(self) -> None:
+        values = {
+            "bag_path": str(self._writer.path),
+            "storage": self._writer.storage.value,
+            "messages_written": str(self._writer.message_count),
+            "topics": ",".join(sorted(self._recordings)),
+            "waiting_for": ",".join(
+                t for t in self._params.get("topics", list) if t not in self._recordings
+            ),
+        }
+        values |= {f"count {topic}": str(n) for topic, n in sorted(self._counts.items())}
+        self._status.publish(
+            DiagnosticStatus(
+                level=DiagnosticStatus.OK,
+                name=self.get_fully_qualified_name(),
+                message=f"recording {len(self._recordings)} topics to {self._writer.path}",
+                values=[KeyValue(key=k, value=v) for k, v in values.items()],
+            )
+        )
+
+    def close(self) -> None:
+        """Stop recording and close the bag (writes metadata.yaml); later calls do nothing."""
+        if self._closed:
+            return
+        self._closed = True
+        # After every write submitted before it.
+        self._io.submit(self._writer.close).result()
+        self._io.shutdown()
+        self.get_logger().info(
+            f"closed {self._writer.path}: {self._writer.message_count} messages on"
+            f" {len(self._recordings)} topics"
+        )
+
+    def destroy_node(self) -> None:
+        self.close()
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    try:
+        recorder = Recorder()
+    except (ParameterError, BagError) as err:
+        rclpy.logging.get_logger("recorder").fatal(str(err))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(recorder)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
+        pass
+    finally:
+        recorder.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
