@@ -70,7 +70,9 @@ def _plan(args: argparse.Namespace) -> int:
     from dmp_kick.resources import default_primitive_file
 
     try:
-        primitive = load_primitive(Path(args.primitive) if args.primitive else default_primitive_file())
+        primitive = load_primitive(
+            Path(args.primitive) if args.primitive else default_primitive_file()
+        )
         options = PlanOptions(method=args.method, kick_foot=args.kick_foot)
         plan = plan_kick(primitive, np.array([args.ball[0], args.ball[1], 0.05]), options)
     except (BallRefused, ValueError) as error:

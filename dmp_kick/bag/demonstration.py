@@ -72,6 +72,13 @@ def read_demonstration_bag(path: Path) -> tuple[Array, Array, Array]:
                 raise BagError(path, f"{message.topic} holds {message.msgtype}, not {POSE_TYPE}")
             pose = reader.deserialize(message)
             stamp = pose.header.stamp.sec * 1_000_000_000 + pose.header.stamp.nanosec
+            # Positions in any other frame would be learned as if they were in S.
+            if pose.header.frame_id != SUPPORT_FRAME:
+                raise BagError(
+                    path,
+                    f"{message.topic} has a pose in frame '{pose.header.frame_id}' "
+                    f"(stamp {stamp * 1e-9:.3f} s), not '{SUPPORT_FRAME}'",
+                )
             p = pose.pose.position
             samples[message.topic][stamp] = np.array([p.x, p.y, p.z])
     stamps = sorted(samples[FOOT_TOPIC].keys() & samples[PELVIS_TOPIC].keys())

@@ -46,7 +46,8 @@ class Workspace:
         if not (self.x_min <= x <= self.x_max and self.y_min <= y <= self.y_max):
             raise BallRefused(
                 f"ball at x={x:.3f} y={y:.3f} m (kicking-foot side) is outside the reachable "
-                f"workspace x {self.x_min:.3f}..{self.x_max:.3f}, y {self.y_min:.3f}..{self.y_max:.3f}"
+                f"workspace x {self.x_min:.3f}..{self.x_max:.3f}, "
+                f"y {self.y_min:.3f}..{self.y_max:.3f}"
             )
 
 

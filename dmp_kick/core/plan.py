@@ -23,7 +23,8 @@ from dmp_kick.core.kick_geometry import (
     kick_target,
     mirror_if_left,
 )
-from dmp_kick.core.pelvis import PELVIS_METHODS, plan_pelvis
+from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
+from dmp_kick.core.pelvis import plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.support import zmp_bounds
 from dmp_kick.model.nao_table import sole_hull
@@ -42,6 +43,7 @@ class PlanOptions:
     method: str = "qp"
     kick_foot: str = "auto"
     dt: float = 0.01  # s, NAO's motion cycle
+    time_scale: float = 1.0  # DMP temporal scaling: > 1 kicks slower than demonstrated
     zmp_margin: float = 0.015  # m kept between the model ZMP and the support polygon edge
     lift_height: float = 0.002  # m above which the kicking foot counts as lifted
     #: Kicking-foot point E relative to the ball centre at contact (toe front meets the ball).
@@ -56,6 +58,8 @@ class PlanOptions:
             raise ValueError(f"method must be one of {PELVIS_METHODS}, got {self.method!r}")
         if not self.dt > 0.0:
             raise ValueError(f"dt must be positive, got {self.dt}")
+        if not 0.25 <= self.time_scale <= 4.0:
+            raise ValueError(f"time_scale must be within 0.25 .. 4, got {self.time_scale}")
         if self.zmp_margin < 0.0:
             raise ValueError(f"zmp_margin must be non-negative, got {self.zmp_margin}")
         if self.com_correction_iterations < 0:
@@ -93,24 +97,25 @@ class KickPlan:
     def zmp_violation(self) -> float:
         """Largest excursion of the model ZMP beyond its bounds (m); 0 when inside."""
         return float(
-            max(np.max(self.zmp_lower - self.zmp, initial=0.0), np.max(self.zmp - self.zmp_upper, initial=0.0))
+            max(
+                np.max(self.zmp_lower - self.zmp, initial=0.0),
+                np.max(self.zmp - self.zmp_upper, initial=0.0),
+            )
         )
 
 
 def _foot_trajectory(
-    primitive: KickPrimitive, contact: Array, dt: float
+    primitive: KickPrimitive, contact: Array, dt: float, time_scale: float
 ) -> tuple[Array, Array, Array, int]:
     """Strike driven exactly through ``contact`` at its end, then the retraction from there."""
-    strike_steps = max(round(primitive.contact_time / dt), 2)
+    strike_steps = max(round(time_scale * primitive.contact_time / dt), 2)
     strike_duration = strike_steps * dt
     start = np.array(FOOT_REST)
     goal = primitive.foot_strike.goal_for_endpoint(
         contact, dt=dt, start=start, duration=strike_duration
     )
-    strike = primitive.foot_strike.rollout(
-        dt=dt, start=start, goal=goal, duration=strike_duration
-    )
-    retract_steps = max(round(primitive.foot_retract.duration / dt), 2)
+    strike = primitive.foot_strike.rollout(dt=dt, start=start, goal=goal, duration=strike_duration)
+    retract_steps = max(round(time_scale * primitive.foot_retract.duration / dt), 2)
     retract = primitive.foot_retract.rollout(
         dt=dt,
         start=strike.position[-1],
@@ -128,9 +133,7 @@ def _foot_trajectory(
 
 def _pelvis_pattern(primitive: KickPrimitive, samples: int, dt: float) -> Array:
     rest = np.array(PELVIS_REST)
-    pattern = primitive.pelvis.rollout(
-        dt=dt, start=rest, goal=rest, duration=(samples - 1) * dt
-    )
+    pattern = primitive.pelvis.rollout(dt=dt, start=rest, goal=rest, duration=(samples - 1) * dt)
     return pattern.position[:samples]
 
 
@@ -167,11 +170,13 @@ def plan_kick(
     cannot follow the plan; the message says by how much.
     """
     started = time.perf_counter()
-    target = kick_target(np.asarray(ball_position, dtype=float), options.kick_foot, options.workspace)
+    target = kick_target(
+        np.asarray(ball_position, dtype=float), options.kick_foot, options.workspace
+    )
     model = com_model if com_model is not None else calibrated_com_model()[0]
     contact = target.ball_in_support + np.array(options.contact_offset)
     foot, foot_velocity, foot_acceleration, contact_index = _foot_trajectory(
-        primitive, contact, options.dt
+        primitive, contact, options.dt, options.time_scale
     )
     samples = len(foot)
     times = np.arange(samples) * options.dt
@@ -179,18 +184,24 @@ def plan_kick(
 
     support = np.array(sole_hull("left"))
     lower, upper = zmp_bounds(
-        foot[:, 2], support, np.array(sole_hull("right")), foot[:, :2], options.zmp_margin,
+        foot[:, 2],
+        support,
+        np.array(sole_hull("right")),
+        foot[:, :2],
+        options.zmp_margin,
         lift_height=options.lift_height,
     )
     pelvis_plan = plan_pelvis(
-        options.method,
-        dt=options.dt,
-        pattern=pattern,
-        foot=foot,
-        foot_acceleration=foot_acceleration,
-        com_model=model,
-        zmp_lower=lower,
-        zmp_upper=upper,
+        options.dt,
+        foot,
+        foot_acceleration,
+        pattern,
+        model,
+        lower,
+        upper,
+        start_position=np.array(PELVIS_REST),
+        start_velocity=np.zeros(3),
+        method=options.method,
     )
     pelvis = pelvis_plan.position
     solver = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
@@ -200,7 +211,9 @@ def plan_kick(
         )
     solution = solver.solve(pelvis, foot, verify=options.verify_ik)
     if not solution.report.reachable:
-        raise KickUnreachable(f"kick to ball {np.round(ball_position, 3).tolist()}: {solution.report.describe()}")
+        raise KickUnreachable(
+            f"kick to ball {np.round(ball_position, 3).tolist()}: {solution.report.describe()}"
+        )
 
     side = target.kick_side
     joints = solution.positions
@@ -218,7 +231,7 @@ def plan_kick(
         foot_velocity=mirror_if_left(foot_velocity, side),
         foot_acceleration=mirror_if_left(foot_acceleration, side),
         pelvis=mirror_if_left(pelvis, side),
-        pelvis_velocity=mirror_if_left(np.gradient(pelvis, options.dt, axis=0), side),
+        pelvis_velocity=mirror_if_left(pelvis_plan.velocity, side),
         pelvis_acceleration=mirror_if_left(pelvis_plan.acceleration, side),
         pelvis_pattern=mirror_if_left(pattern, side),
         zmp=mirror_if_left(pelvis_plan.zmp, side),
@@ -244,7 +257,15 @@ def _mirror_bounds(lower: Array, upper: Array) -> tuple[Array, Array]:
 
 
 #: Joints whose angle changes sign in the left–right mirror (rotations about x and z).
-_SIGN_FLIPPED = ("HipRoll", "AnkleRoll", "ShoulderRoll", "ElbowYaw", "ElbowRoll", "WristYaw", "HeadYaw")
+_SIGN_FLIPPED = (
+    "HipRoll",
+    "AnkleRoll",
+    "ShoulderRoll",
+    "ElbowYaw",
+    "ElbowRoll",
+    "WristYaw",
+    "HeadYaw",
+)
 
 
 def mirror_joints(names: tuple[str, ...], positions: Array) -> tuple[tuple[str, ...], Array]:

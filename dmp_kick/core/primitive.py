@@ -31,6 +31,9 @@ from dmp_kick.core.dmp import DMP
 Array = NDArray[np.float64]
 
 PRIMITIVE_FORMAT_VERSION = 1
+_PRIMITIVE_KEYS = frozenset(
+    {"format_version", "kind", "frame", "demonstrations", "foot_strike", "foot_retract", "pelvis"}
+)
 #: Fewest samples a demonstration segment must have to fit a DMP to it.
 MIN_SEGMENT_SAMPLES = 20
 
@@ -107,6 +110,12 @@ class KickPrimitive:
                 f"kick primitive format_version {version!r} is not supported "
                 f"(expected {PRIMITIVE_FORMAT_VERSION})"
             )
+        # A file of another kind or frame would otherwise be read as a kick in S without a word.
+        for key, expected in (("kind", "dmp_kick/KickPrimitive"), ("frame", "support_sole")):
+            if data.get(key) != expected:
+                raise ValueError(f"kick primitive '{key}' is {data.get(key)!r}, not {expected!r}")
+        if unknown := sorted(str(k) for k in data if k not in _PRIMITIVE_KEYS):
+            raise ValueError(f"kick primitive has unknown key(s): {', '.join(unknown)}")
         parts = {}
         for key in ("foot_strike", "foot_retract", "pelvis"):
             if key not in data:
@@ -118,7 +127,7 @@ class KickPrimitive:
             if parts[key].n_dims != 3:
                 raise ValueError(f"kick primitive '{key}' must have 3 dimensions")
         demonstrations = data.get("demonstrations", 1)
-        if not isinstance(demonstrations, int) or demonstrations < 1:
+        if type(demonstrations) is not int or demonstrations < 1:
             raise ValueError(f"'demonstrations' must be a positive integer, got {demonstrations!r}")
         return cls(demonstrations=demonstrations, **parts)
 
@@ -133,7 +142,9 @@ def _validate(times: Array, foot: Array, pelvis: Array) -> None:
         raise DemonstrationError(
             f"demonstration has {len(times)} samples; at least {3 * MIN_SEGMENT_SAMPLES} needed"
         )
-    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(foot)) and np.all(np.isfinite(pelvis))):
+    if not (
+        np.all(np.isfinite(times)) and np.all(np.isfinite(foot)) and np.all(np.isfinite(pelvis))
+    ):
         raise DemonstrationError("demonstration contains NaN or infinite values")
     steps = np.diff(times)
     if np.any(steps <= 0.0):
@@ -151,7 +162,9 @@ def _validate(times: Array, foot: Array, pelvis: Array) -> None:
         )
 
 
-def segment_kick(times: Array, foot: Array, pelvis: Array, options: LearningOptions) -> KickSegments:
+def segment_kick(
+    times: Array, foot: Array, pelvis: Array, options: LearningOptions
+) -> KickSegments:
     """Rest-to-rest span and contact instant of one demonstration (see the module docstring)."""
     _validate(times, foot, pelvis)
     foot_velocity = np.gradient(foot, times, axis=0)
@@ -183,7 +196,8 @@ def _fit(times: Array, positions: Array, options: LearningOptions) -> DMP:
 
 
 def learn_primitive(
-    demonstrations: Sequence[tuple[Array, Array, Array]], options: LearningOptions = LearningOptions()
+    demonstrations: Sequence[tuple[Array, Array, Array]],
+    options: LearningOptions = LearningOptions(),
 ) -> KickPrimitive:
     """Fit a :class:`KickPrimitive` to one or more (times, foot, pelvis) demonstrations."""
     if not demonstrations:
@@ -209,12 +223,19 @@ def _average(
     arrays: list[tuple[Array, ...]], segments: list[KickSegments], options: LearningOptions
 ) -> tuple[Array, Array, Array, KickSegments]:
     """Mean kick: each demonstration warped linearly per segment onto the mean timing."""
-    strike = float(np.mean([t[s.contact] - t[s.start] for (t, _, _), s in zip(arrays, segments, strict=True)]))
-    retract = float(np.mean([t[s.end] - t[s.contact] for (t, _, _), s in zip(arrays, segments, strict=True)]))
+    strike = float(
+        np.mean([t[s.contact] - t[s.start] for (t, _, _), s in zip(arrays, segments, strict=True)])
+    )
+    retract = float(
+        np.mean([t[s.end] - t[s.contact] for (t, _, _), s in zip(arrays, segments, strict=True)])
+    )
     n_strike = max(round(strike * options.resample_rate), MIN_SEGMENT_SAMPLES)
     n_retract = max(round(retract * options.resample_rate), MIN_SEGMENT_SAMPLES)
     times = np.concatenate(
-        [np.linspace(0.0, strike, n_strike + 1), strike + np.linspace(0.0, retract, n_retract + 1)[1:]]
+        [
+            np.linspace(0.0, strike, n_strike + 1),
+            strike + np.linspace(0.0, retract, n_retract + 1)[1:],
+        ]
     )
     foot_sum = np.zeros((len(times), 3))
     pelvis_sum = np.zeros((len(times), 3))

@@ -1,0 +1,46 @@
+# Defaults of node 'planner', generated from dmp_kick.nodes.planner.PARAMETERS
+# by `python -m dmp_kick.nodes.parameters`: change the specs there, not this file.
+planner:
+  ros__parameters:
+    # Kick primitive YAML loaded at start-up; empty: the one learned from the shipped demonstration.
+    #   A primitive on /learner/primitive replaces it.
+    primitive_file: ""
+    # Pelvis method (paper section 2.2).
+    # one of: qp, paper, none
+    method: "qp"
+    # Kicking foot; auto kicks with the foot on the ball's side.
+    # one of: auto, left, right
+    kick_foot: "auto"
+    # The frame ball poses must be given in.
+    frame_id: "base_footprint"
+    # Plan sample period, s (NAO motion cycle).
+    # range [0.002, 0.05]
+    dt: 0.01
+    # DMP temporal scaling of the kick: > 1 kicks slower than demonstrated.
+    # range [0.25, 4.0]
+    time_scale: 1.0
+    # Distance kept between the model ZMP and the sole edge, m.
+    # range [0.0, 0.04]
+    zmp_margin: 0.015
+    # Reachable ball x, lower bound, m.
+    # range [0.0, 0.5]
+    workspace_x_min: 0.15
+    # Reachable ball x, upper bound, m.
+    # range [0.0, 0.5]
+    workspace_x_max: 0.2
+    # Reachable ball y (right kick), lower bound, m.
+    # range [-0.3, 0.0]
+    workspace_y_min: -0.09
+    # Reachable ball y (right kick), upper bound, m.
+    # range [-0.3, 0.0]
+    workspace_y_max: -0.02
+    # Kicking-foot point E relative to the ball centre at contact (x, y, z), m.
+    contact_offset: [-0.15, 0.0, -0.015]
+    # A ball pose older (or further in the future) than this is stale, s.
+    # range [0.01, 60.0]
+    max_ball_age: 1.0
+    # After a plan, new balls are refused for the kick's duration plus this, s.
+    # range [0.0, 30.0]
+    busy_margin: 1.0
+    # Re-solve the pelvis so the whole-body COM follows the planned COM.
+    com_correction: true

@@ -1,0 +1,90 @@
+"""Message ↔ numpy conversions shared by the nodes (no node logic here)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+
+import numpy as np
+from builtin_interfaces.msg import Duration, Time
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+from numpy.typing import NDArray
+from std_msgs.msg import Header
+
+Array = NDArray[np.float64]
+
+SUPPORT_FRAMES = {"left": "l_sole", "right": "r_sole"}
+#: |q| may differ from 1 by this much before a quaternion counts as unnormalised.
+QUATERNION_TOLERANCE = 1e-3
+
+
+def time_to_ns(stamp: Time) -> int:
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+def ns_to_time(ns: int) -> Time:
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def seconds_to_duration(seconds: float) -> Duration:
+    ns = round(seconds * 1e9)
+    return Duration(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def duration_to_seconds(duration: Duration) -> float:
+    return duration.sec + duration.nanosec * 1e-9
+
+
+def pose_problem(msg: PoseStamped) -> str | None:
+    """Why a pose cannot be used (non-finite position, bad quaternion), or None."""
+    p, q = msg.pose.position, msg.pose.orientation
+    position = (p.x, p.y, p.z)
+    if not all(math.isfinite(v) for v in position):
+        return f"position is not finite: {position}"
+    quaternion = (q.x, q.y, q.z, q.w)
+    if not all(math.isfinite(v) for v in quaternion):
+        return f"orientation is not finite: {quaternion}"
+    norm = math.sqrt(sum(v * v for v in quaternion))
+    if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+        return f"orientation quaternion is not normalised (|q| = {norm:.6g})"
+    return None
+
+
+def path_message(frame_id: str, start_ns: int, times: Array, points: Array) -> Path:
+    """A Path of identity-orientation poses at ``points`` (T,3), stamped start + times."""
+    path = Path(header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns)))
+    for t, point in zip(times, points, strict=True):
+        pose = PoseStamped(
+            header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns + round(t * 1e9)))
+        )
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = (float(v) for v in point)
+        pose.pose.orientation.w = 1.0
+        path.poses.append(pose)
+    return path
+
+
+def path_arrays(path: Path) -> tuple[Array, Array]:
+    """(times from the path's header stamp in s (T,), positions (T,3)) of a Path."""
+    start = time_to_ns(path.header.stamp)
+    times = np.array([(time_to_ns(p.header.stamp) - start) * 1e-9 for p in path.poses])
+    points = np.array(
+        [[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in path.poses]
+    ).reshape(-1, 3)
+    return times, points
+
+
+def status_message(
+    name: str,
+    level: bytes,
+    message: str,
+    values: Mapping[str, object] | Iterable[tuple[str, object]] = (),
+) -> DiagnosticStatus:
+    items = values.items() if isinstance(values, Mapping) else values
+    return DiagnosticStatus(
+        level=level,
+        name=name,
+        message=message,
+        values=[KeyValue(key=str(k), value=str(v)) for k, v in items],
+    )

@@ -1,0 +1,283 @@
+"""``planner`` node: a ball pose in, the foot and pelvis plan of a balanced kick out.
+
+A thin adapter over :func:`dmp_kick.core.plan.plan_kick`; see msg_docs/planner.md for the
+interface and the rules (what is refused, what happens to a ball while a kick runs).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path as PathMsg
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
+
+from dmp_kick.core.com_calibration import calibrated_com_model
+from dmp_kick.core.ik import KickIK
+from dmp_kick.core.kick_geometry import KICK_FOOT_CHOICES, BallRefused, Workspace
+from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
+from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
+from dmp_kick.core.primitive import KickPrimitive
+from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
+from dmp_kick.nodes.conversions import (
+    SUPPORT_FRAMES,
+    path_message,
+    pose_problem,
+    status_message,
+    time_to_ns,
+)
+from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
+from dmp_kick.resources import default_primitive_file
+
+# The core's defaults are the node's defaults: one source of truth.
+_DEFAULTS = PlanOptions()
+
+PARAMETERS = ParameterTable(
+    node="planner",
+    specs=(
+        ParameterSpec(
+            "primitive_file",
+            "",
+            "Kick primitive YAML loaded at start-up; empty: the one learned from the shipped"
+            " demonstration. A primitive on /learner/primitive replaces it.",
+        ),
+        ParameterSpec(
+            "method", _DEFAULTS.method, "Pelvis method (paper section 2.2).", choices=PELVIS_METHODS
+        ),
+        ParameterSpec(
+            "kick_foot",
+            _DEFAULTS.kick_foot,
+            "Kicking foot; auto kicks with the foot on the ball's side.",
+            choices=KICK_FOOT_CHOICES,
+        ),
+        ParameterSpec("frame_id", "base_footprint", "The frame ball poses must be given in."),
+        ParameterSpec(
+            "dt", _DEFAULTS.dt, "Plan sample period, s (NAO motion cycle).", range=(0.002, 0.05)
+        ),
+        ParameterSpec(
+            "time_scale",
+            _DEFAULTS.time_scale,
+            "DMP temporal scaling of the kick: > 1 kicks slower than demonstrated.",
+            range=(0.25, 4.0),
+        ),
+        ParameterSpec(
+            "zmp_margin",
+            _DEFAULTS.zmp_margin,
+            "Distance kept between the model ZMP and the sole edge, m.",
+            range=(0.0, 0.04),
+        ),
+        ParameterSpec(
+            "workspace_x_min",
+            _DEFAULTS.workspace.x_min,
+            "Reachable ball x, lower bound, m.",
+            range=(0.0, 0.5),
+        ),
+        ParameterSpec(
+            "workspace_x_max",
+            _DEFAULTS.workspace.x_max,
+            "Reachable ball x, upper bound, m.",
+            range=(0.0, 0.5),
+        ),
+        ParameterSpec(
+            "workspace_y_min",
+            _DEFAULTS.workspace.y_min,
+            "Reachable ball y (right kick), lower bound, m.",
+            range=(-0.3, 0.0),
+        ),
+        ParameterSpec(
+            "workspace_y_max",
+            _DEFAULTS.workspace.y_max,
+            "Reachable ball y (right kick), upper bound, m.",
+            range=(-0.3, 0.0),
+        ),
+        ParameterSpec(
+            "contact_offset",
+            list(_DEFAULTS.contact_offset),
+            "Kicking-foot point E relative to the ball centre at contact (x, y, z), m.",
+        ),
+        ParameterSpec(
+            "max_ball_age",
+            1.0,
+            "A ball pose older (or further in the future) than this is stale, s.",
+            range=(0.01, 60.0),
+        ),
+        ParameterSpec(
+            "busy_margin",
+            1.0,
+            "After a plan, new balls are refused for the kick's duration plus this, s.",
+            range=(0.0, 30.0),
+        ),
+        ParameterSpec(
+            "com_correction",
+            _DEFAULTS.com_correction,
+            "Re-solve the pelvis so the whole-body COM follows the planned COM.",
+        ),
+    ),
+    rules=(
+        Rule(
+            ("workspace_x_min", "workspace_x_max"), lambda lo, hi: lo < hi, "x_min must be < x_max"
+        ),
+        Rule(
+            ("workspace_y_min", "workspace_y_max"), lambda lo, hi: lo < hi, "y_min must be < y_max"
+        ),
+        Rule(
+            ("contact_offset",),
+            lambda offset: len(offset) == 3 and all(abs(v) < 0.5 for v in offset),
+            "contact_offset must be three values, each within ±0.5 m",
+        ),
+    ),
+)
+
+
+class Planner(Node):
+    def __init__(self, **node_options: Any) -> None:
+        super().__init__("planner", **node_options)
+        self.params = PARAMETERS.declare(self)
+        self.primitive: KickPrimitive | None = None
+        self._busy_until_ns = 0
+        # Built once: the COM fit and the pinocchio model would otherwise cost the first kick.
+        self.com_model = calibrated_com_model()[0]
+        self.ik = KickIK("right")
+        file = self.params.get("primitive_file", str)
+        try:
+            self.primitive = load_primitive(Path(file) if file else default_primitive_file())
+            self.get_logger().info(f"loaded primitive {file or default_primitive_file()}")
+        except ValueError as error:
+            self.get_logger().warning(f"no primitive yet: {error}")
+        self.foot_pub = self.create_publisher(PathMsg, "/planner/foot_path", LATCHED)
+        self.pelvis_pub = self.create_publisher(PathMsg, "/planner/pelvis_path", LATCHED)
+        self.zmp_pub = self.create_publisher(PathMsg, "/planner/zmp", LATCHED)
+        self.bounds_pub = self.create_publisher(Float64MultiArray, "/planner/zmp_bounds", LATCHED)
+        self.status_pub = self.create_publisher(DiagnosticStatus, "/planner/status", LATCHED)
+        self.create_subscription(String, "/learner/primitive", self.on_primitive, LATCHED)
+        self.create_subscription(PoseStamped, "/ball_pose", self.on_ball, RELIABLE_LATEST)
+
+    def options(self) -> PlanOptions:
+        p = self.params
+        return PlanOptions(
+            method=p.get("method", str),
+            kick_foot=p.get("kick_foot", str),
+            dt=p.get("dt", float),
+            zmp_margin=p.get("zmp_margin", float),
+            contact_offset=tuple(p.get("contact_offset", list)),
+            com_correction=p.get("com_correction", bool),
+            time_scale=p.get("time_scale", float),
+            workspace=Workspace(
+                p.get("workspace_x_min", float),
+                p.get("workspace_x_max", float),
+                p.get("workspace_y_min", float),
+                p.get("workspace_y_max", float),
+            ),
+        )
+
+    def report(self, level: bytes, message: str, **values: object) -> None:
+        # rclpy ties a severity to the calling line, so each severity gets its own call.
+        if level == DiagnosticStatus.OK:
+            self.get_logger().info(message)
+        else:
+            self.get_logger().warning(message)
+        self.status_pub.publish(status_message("planner", level, message, values))
+
+    def on_primitive(self, msg: String) -> None:
+        try:
+            self.primitive = primitive_from_yaml(msg.data, "/learner/primitive")
+        except ValueError as error:
+            self.report(
+                DiagnosticStatus.ERROR, f"primitive refused, keeping the previous one: {error}"
+            )
+            return
+        self.report(
+            DiagnosticStatus.OK, "primitive received from /learner/primitive", state="ready"
+        )
+
+    def refusal(self, msg: PoseStamped, now_ns: int) -> str | None:
+        """Why this ball pose is not kicked, or None."""
+        if self.primitive is None:
+            return "no primitive loaded or received yet"
+        if msg.header.frame_id != self.params.get("frame_id", str):
+            return (
+                f"ball pose frame '{msg.header.frame_id}' is not "
+                f"'{self.params.get('frame_id', str)}'"
+            )
+        if (problem := pose_problem(msg)) is not None:
+            return f"ball pose {problem}"
+        age = (now_ns - time_to_ns(msg.header.stamp)) * 1e-9
+        if abs(age) > self.params.get("max_ball_age", float):
+            limit = self.params["max_ball_age"]
+            return f"ball pose stamp is {age:+.3f} s from now (stale; limit ±{limit} s)"
+        if now_ns < self._busy_until_ns:
+            return f"a kick is running for another {(self._busy_until_ns - now_ns) * 1e-9:.2f} s"
+        return None
+
+    def on_ball(self, msg: PoseStamped) -> None:
+        now_ns = self.get_clock().now().nanoseconds
+        if (reason := self.refusal(msg, now_ns)) is not None:
+            self.report(DiagnosticStatus.WARN, f"ball refused: {reason}", state="refused")
+            return
+        ball = np.array([msg.pose.position.x, msg.pose.position.y, msg.pose.position.z])
+        try:
+            plan = plan_kick(self.primitive, ball, self.options(), self.com_model, self.ik)
+        except (BallRefused, ValueError) as error:
+            self.report(DiagnosticStatus.WARN, f"ball refused: {error}", state="refused")
+            return
+        self.publish_plan(plan, now_ns)
+        self._busy_until_ns = now_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
+        self.report(
+            DiagnosticStatus.OK,
+            f"planned a {plan.kick_side} kick ({plan.method}) to ball "
+            f"({ball[0]:.3f}, {ball[1]:.3f}) in {1000 * plan.planning_time:.1f} ms",
+            state="planned",
+            kick_side=plan.kick_side,
+            method=plan.method,
+            planning_time=f"{plan.planning_time:.6f}",
+            duration=f"{plan.times[-1]:.3f}",
+            stamp_ns=now_ns,
+        )
+
+    def publish_plan(self, plan: KickPlan, start_ns: int) -> None:
+        support = "left" if plan.kick_side == "right" else "right"
+        frame = SUPPORT_FRAMES[support]
+        self.foot_pub.publish(path_message(frame, start_ns, plan.times, plan.foot))
+        self.pelvis_pub.publish(path_message(frame, start_ns, plan.times, plan.pelvis))
+        zmp = np.column_stack([plan.zmp, np.zeros(len(plan.zmp))])
+        self.zmp_pub.publish(path_message(frame, start_ns, plan.times, zmp))
+        bounds = np.column_stack(
+            [plan.zmp_lower[:, 0], plan.zmp_upper[:, 0], plan.zmp_lower[:, 1], plan.zmp_upper[:, 1]]
+        )
+        layout = Float64MultiArray()
+        layout.layout.dim = [
+            MultiArrayDimension(label="sample", size=len(bounds), stride=bounds.size),
+            MultiArrayDimension(label="x_min,x_max,y_min,y_max", size=4, stride=4),
+        ]
+        layout.data = bounds.ravel().tolist()
+        self.bounds_pub.publish(layout)
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    try:
+        node = Planner()
+    except ParameterError as error:
+        rclpy.logging.get_logger("planner").fatal(str(error))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

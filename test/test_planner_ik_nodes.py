@@ -1,0 +1,195 @@
+"""planner and ik nodes in-process: real rclpy, real DDS, messages asserted by value."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticStatus
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path as PathMsg
+from rclpy.parameter import Parameter
+from ros_helpers import StatusProbe, ros_context, spinning, wait_for
+from std_msgs.msg import String
+from trajectory_msgs.msg import JointTrajectory
+
+from dmp_kick.core.plan import PlanOptions, plan_kick
+from dmp_kick.core.primitive_io import load_primitive, primitive_to_yaml
+from dmp_kick.model.nao_table import joint_limits
+from dmp_kick.nodes.conversions import duration_to_seconds, path_arrays, time_to_ns
+from dmp_kick.nodes.ik import IKNode
+from dmp_kick.nodes.planner import Planner
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
+from dmp_kick.resources import default_primitive_file
+
+DEFAULT_BALL = (0.165, -0.05)
+
+
+class Listener:
+    """Keeps the plan and trajectory messages stamped after it was made (latched messages of
+    an earlier test's nodes may still be delivered while their participant goes away)."""
+
+    def __init__(self, node) -> None:
+        self.foot: list[PathMsg] = []
+        self.pelvis: list[PathMsg] = []
+        self.trajectories: list[JointTrajectory] = []
+        self.since_ns = node.get_clock().now().nanoseconds
+        for topic, kind, store in (
+            ("/planner/foot_path", PathMsg, self.foot),
+            ("/planner/pelvis_path", PathMsg, self.pelvis),
+            ("/kick/joint_trajectory", JointTrajectory, self.trajectories),
+        ):
+            node.create_subscription(kind, topic, self._keeper(store), LATCHED)
+        self.ball = node.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
+        self.node = node
+
+    def _keeper(self, store: list):
+        def keep(msg) -> None:
+            if time_to_ns(msg.header.stamp) >= self.since_ns:
+                store.append(msg)
+
+        return keep
+
+    def send_ball(
+        self,
+        x: float,
+        y: float,
+        frame: str = "base_footprint",
+        age: float = 0.0,
+        quaternion: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
+    ) -> None:
+        msg = PoseStamped()
+        msg.header.frame_id = frame
+        stamp = self.node.get_clock().now().nanoseconds - round(age * 1e9)
+        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+        msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = x, y, 0.05
+        (
+            msg.pose.orientation.x,
+            msg.pose.orientation.y,
+            msg.pose.orientation.z,
+            msg.pose.orientation.w,
+        ) = quaternion
+        self.ball.publish(msg)
+
+
+@pytest.fixture
+def pipeline():
+    with ros_context() as context:
+        planner = Planner(
+            context=context, parameter_overrides=[Parameter("busy_margin", value=0.0)]
+        )
+        ik = IKNode(context=context)
+        probe_node = rclpy_node(context)
+        listener = Listener(probe_node)
+        status = StatusProbe(probe_node, "/planner/status")
+        nodes = (planner, ik, probe_node)
+        try:
+            with spinning(context, *nodes):
+                wait_for(lambda: listener.ball.get_subscription_count() > 0, 10, "planner up")
+                yield planner, listener, status
+        finally:
+            # Gone from the graph before the next test starts, latched messages and all.
+            for node in nodes:
+                node.destroy_node()
+
+
+def rclpy_node(context):
+    from rclpy.node import Node
+
+    return Node("test_probe", context=context)
+
+
+def test_ball_pose_gives_plan_and_trajectory_equal_to_the_core(pipeline) -> None:
+    _, listener, status = pipeline
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: listener.trajectories, 20, "a joint trajectory")
+    primitive = load_primitive(default_primitive_file())
+    expected = plan_kick(primitive, np.array([*DEFAULT_BALL, 0.05]), PlanOptions())
+
+    times, foot = path_arrays(listener.foot[-1])
+    _, pelvis = path_arrays(listener.pelvis[-1])
+    assert listener.foot[-1].header.frame_id == "l_sole"  # right kick, left support
+    np.testing.assert_allclose(times, expected.times, atol=1e-9)
+    np.testing.assert_allclose(foot, expected.foot, atol=1e-9)
+    np.testing.assert_allclose(pelvis, expected.pelvis, atol=1e-9)
+
+    trajectory = listener.trajectories[-1]
+    names = list(trajectory.joint_names)
+    assert len(names) == 26
+    positions = np.array([p.positions for p in trajectory.points])
+    columns = [list(expected.joint_names).index(n) for n in names]
+    # The ik node solves the published paths again: the same joints as the planner's own IK.
+    np.testing.assert_allclose(positions, expected.joint_positions[:, columns], atol=1e-9)
+    point_times = [duration_to_seconds(p.time_from_start) for p in trajectory.points]
+    np.testing.assert_allclose(point_times, expected.times, atol=1e-9)
+    limits = joint_limits()
+    for column, name in enumerate(names):
+        lower, upper = limits[name]
+        assert lower <= positions[:, column].min() and positions[:, column].max() <= upper
+    assert status.values.get("state") == "planned"
+
+
+def test_left_ball_is_kicked_with_the_left_foot(pipeline) -> None:
+    _, listener, _ = pipeline
+    listener.send_ball(DEFAULT_BALL[0], -DEFAULT_BALL[1])
+    wait_for(lambda: listener.trajectories, 20, "a joint trajectory")
+    assert listener.foot[-1].header.frame_id == "r_sole"
+    _, foot = path_arrays(listener.foot[-1])
+    # Mirror of the right kick: the kicking foot rests at +0.1 m from the right support sole.
+    assert foot[0, 1] == pytest.approx(0.1, abs=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("ball", "kwargs", "reason"),
+    [
+        ((math.nan, -0.05), {}, "not finite"),
+        ((0.165, -0.05), {"frame": "map"}, "frame 'map'"),
+        ((0.165, -0.05), {"age": 5.0}, "stale"),
+        ((0.165, -0.05), {"quaternion": (0.0, 0.0, 0.0, 2.0)}, "not normalised"),
+        ((0.5, -0.05), {}, "outside the reachable workspace"),
+        ((0.05, 0.0), {}, "outside the reachable workspace"),
+    ],
+)
+def test_bad_ball_is_refused_with_a_reason_and_nothing_is_planned(pipeline, ball, kwargs, reason):
+    _, listener, status = pipeline
+    listener.send_ball(*ball, **kwargs)
+    wait_for(lambda: status.history, 10, "a planner status")
+    assert status.level == DiagnosticStatus.WARN
+    assert reason in status.message
+    assert not listener.foot and not listener.trajectories
+    # The node is still up and plans the next good ball.
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: listener.trajectories, 20, "a trajectory after the refusal")
+
+
+def test_ball_during_a_running_kick_is_refused(pipeline) -> None:
+    planner, listener, status = pipeline
+    planner.set_parameters([Parameter("busy_margin", value=5.0)])
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: listener.foot, 20, "the first plan")
+    listener.send_ball(0.17, -0.04)
+    wait_for(lambda: "kick is running" in status.message, 10, "a busy refusal")
+    assert len(listener.foot) == 1
+
+
+def test_primitive_on_the_topic_replaces_the_file_and_garbage_is_refused(pipeline) -> None:
+    planner, listener, status = pipeline
+    publisher = listener.node.create_publisher(String, "/learner/primitive", LATCHED)
+    publisher.publish(String(data="format_version: 99"))
+    wait_for(lambda: "primitive refused" in status.message, 10, "a refused primitive")
+    before = planner.primitive
+    assert before is not None
+    good = primitive_to_yaml(load_primitive(default_primitive_file()))
+    publisher.publish(String(data=good))
+    wait_for(lambda: planner.primitive is not before, 10, "the new primitive")
+
+
+def test_invalid_parameter_change_is_rejected_and_old_value_kept(pipeline) -> None:
+    planner, _, _ = pipeline
+    result = planner.set_parameters([Parameter("workspace_x_min", value=0.3)])[0]
+    assert not result.successful and "x_min must be < x_max" in result.reason
+    assert planner.params["workspace_x_min"] == PlanOptions().workspace.x_min
+    result = planner.set_parameters([Parameter("method", value="magic")])[0]
+    assert not result.successful
+    assert planner.params["method"] == "qp"
