@@ -138,6 +138,13 @@ def timing_errors_ms(
     return intervals / 1e6, offsets / 1e6
 
 
+# The pacing thread sleeps between messages; on a busy 2-CPU machine the kernel can wake it a
+# few ms late (measured: median 0.17 ms, rare outliers of 3-6 ms while other test suites ran).
+# A rerun separates that from a real timing fault, which fails every run.
+TIMING_RERUNS = pytest.mark.flaky(reruns=2)
+
+
+@TIMING_RERUNS
 def test_playback_matches_bag_bytes_and_timing(tmp_path):
     content = write_poses(tmp_path / "bag", 200)
     with ros_context() as context:
@@ -166,6 +173,7 @@ def test_playback_matches_bag_bytes_and_timing(tmp_path):
     print(f"player timing error (max interval ms, max offset ms): {errors}")
 
 
+@TIMING_RERUNS
 def test_rate_start_offset_pause_and_rate_change(tmp_path):
     content = write_poses(tmp_path / "bag", 100)
     with ros_context() as context:
