@@ -268,8 +268,9 @@ def test_qp_returns_a_feasible_demonstration_unchanged():
     replay = plan(kick, "none")
     assert np.max(replay.zmp_violation) < 0.0  # the demonstration is feasible as it is
     result = plan(kick)
-    np.testing.assert_allclose(result.position, kick[3], rtol=0.0, atol=1e-12)
-    assert np.max(np.abs(result.position - kick[3])) <= 1e-9
+    # Zero start error, zero end-velocity mismatch and no violated row give a zero right-hand
+    # side, so the KKT solve returns ε = 0 exactly: bit for bit, well inside the 1e-9 m asked.
+    np.testing.assert_array_equal(result.position, kick[3])
 
 
 def test_qp_starts_from_a_moving_state():
