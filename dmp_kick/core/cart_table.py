@@ -4,10 +4,14 @@ Symbols (paper section 2.2; all positions in the support-sole frame S, docs/CONV
 
 * eq. 3, cart-table ZMP: ``x_ZMP = x_COG − (l/g)·ẍ_COG`` (same for y), where ``l`` is the
   pendulum length (COM height above the support sole) and ``g`` the gravity.
-* eq. 4, COM from two points: ``x_COG = k1·x_P + k2·x_E`` and ``y_COG = k3·y_P + k4·y_E + k5``,
-  with ``P`` the pelvis point and ``E`` the kicking-foot point. The x model has no offset by the
-  paper's choice; ``k5`` absorbs the lateral offset of the bent-knee posture.
-* eq. 5, eq. 4 put into eq. 3: ``x_ZMP = k1·x_P + k2·x_E − (l/g)·(k1·ẍ_P + k2·ẍ_E)`` and
+* eq. 4, COM from two points: ``x_COG = k1·x_P + k2·x_E + k0`` and
+  ``y_COG = k3·y_P + k4·y_E + k5``,
+  with ``P`` the pelvis point and ``E`` the kicking-foot point. ``k5`` absorbs the lateral
+  offset of the bent-knee posture. The paper's x model has no offset; ``k0`` is ours: in S the
+  NAO's COM sits about 16 mm ahead of ``k1·x_P + k2·x_E`` (arms held forward, knees bent), and
+  without ``k0`` the fit leaves a 16 mm RMS residual, with it ~1 mm (docs/EVALUATION.md and
+  test_com_calibration.py measure it). ``k0 = 0`` is the paper's model.
+* eq. 5, eq. 4 put into eq. 3: ``x_ZMP = k1·x_P + k2·x_E + k0 − (l/g)·(k1·ẍ_P + k2·ẍ_E)`` and
   ``y_ZMP = k3·y_P + k4·y_E + k5 − (l/g)·(k3·ÿ_P + k4·ÿ_E)``.
 """
 
@@ -23,7 +27,8 @@ Array = NDArray[np.float64]
 
 @dataclass(frozen=True)
 class ComModel:
-    """Eq. 4 COM coefficients ``k1…k5`` and the eq. 3 pendulum length ``l`` (m), gravity (m/s²)."""
+    """Eq. 4 COM coefficients ``k1…k5`` (and our x offset ``k0``, m), the eq. 3 pendulum length
+    ``l`` (m) and gravity (m/s²)."""
 
     k1: float
     k2: float
@@ -32,6 +37,7 @@ class ComModel:
     k5: float
     l: float  # noqa: E741 - the paper's symbol for the pendulum length
     gravity: float = 9.81
+    k0: float = 0.0
 
     def __post_init__(self) -> None:
         if not self.l > 0.0 or not self.gravity > 0.0:
@@ -41,7 +47,7 @@ class ComModel:
         """Eq. 4: horizontal COM (..., 2) from pelvis and kicking-foot positions (..., 2)."""
         p = np.asarray(pelvis_xy, dtype=float)
         e = np.asarray(foot_xy, dtype=float)
-        x = self.k1 * p[..., 0] + self.k2 * e[..., 0]
+        x = self.k1 * p[..., 0] + self.k2 * e[..., 0] + self.k0
         y = self.k3 * p[..., 1] + self.k4 * e[..., 1] + self.k5
         return np.stack([x, y], axis=-1)
 
@@ -53,8 +59,8 @@ class ComModel:
         foot_acc_xy: ArrayLike,
     ) -> Array:
         """Eq. 5: cart-table ZMP (..., 2) from positions and accelerations (..., 2) of P and E."""
-        # The COM acceleration is eq. 4 without the constant k5, so reuse com() and remove it.
-        com_acc = self.com(pelvis_acc_xy, foot_acc_xy) - np.array([0.0, self.k5])
+        # The COM acceleration is eq. 4 without the constants k0, k5: reuse com(), remove them.
+        com_acc = self.com(pelvis_acc_xy, foot_acc_xy) - np.array([self.k0, self.k5])
         return self.com(pelvis_xy, foot_xy) - (self.l / self.gravity) * com_acc
 
 
@@ -80,8 +86,8 @@ class ComFitReport:
 
 
 def _regressors(pelvis: Array, foot: Array) -> tuple[Array, Array]:
-    """Eq. 4 design matrices: x from (x_P, x_E); y from (y_P, y_E, 1)."""
-    ax = np.column_stack([pelvis[:, 0], foot[:, 0]])
+    """Eq. 4 design matrices: x from (x_P, x_E, 1); y from (y_P, y_E, 1)."""
+    ax = np.column_stack([pelvis[:, 0], foot[:, 0], np.ones(len(pelvis))])
     ay = np.column_stack([pelvis[:, 1], foot[:, 1], np.ones(len(pelvis))])
     return ax, ay
 
@@ -110,7 +116,7 @@ def fit_com_model(
     """Least-squares fit of eq. 4 (and ``l``) to whole-body COMs of sampled postures.
 
     All inputs are (N,3) in S, one row per posture: the pelvis point P, the kicking-foot point E
-    and the whole-body COM. ``k1, k2`` come from an LS fit of the COM x on (x_P, x_E),
+    and the whole-body COM. ``k1, k2, k0`` come from an LS fit of the COM x on (x_P, x_E, 1),
     ``k3, k4, k5`` from an LS fit of the COM y on (y_P, y_E, 1). ``l`` is the mean COM height
     above the support sole (z = 0 in S): eq. 3 takes ``l`` constant, and the mean is exactly the
     LS fit of a constant to the heights, so "mean" and "LS" are the same estimate.
@@ -147,6 +153,7 @@ def fit_com_model(
         k5=float(ky[2]),
         l=float(np.mean(heights)),
         gravity=gravity,
+        k0=float(kx[2]),
     )
     residual_x = ax @ kx - com[:, 0]
     residual_y = ay @ ky - com[:, 1]

@@ -65,5 +65,7 @@ def sample_postures(
 @cache
 def calibrated_com_model() -> tuple[ComModel, ComFitReport]:
     """The eq. 4 model of this NAO (cached: the fit depends only on the model and the arms)."""
-    pelvis, foot, com = sample_postures()
-    return fit_com_model(pelvis, foot, com)
+    kicks_per_style = 6
+    pelvis, foot, com = sample_postures(kicks_per_style)
+    # Hold out one whole kick (the last one): neighbouring samples of a kick are near copies.
+    return fit_com_model(pelvis, foot, com, held_out_fraction=1.0 / (kicks_per_style * len(STYLES)))

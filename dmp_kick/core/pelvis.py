@@ -205,7 +205,7 @@ def plan_pelvis(
 
 def _axis_terms(model: ComModel) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
     """Eq. 5 per axis: (pelvis gain, foot gain, offset) for x and for y."""
-    return (model.k1, model.k2, 0.0), (model.k3, model.k4, model.k5)
+    return (model.k1, model.k2, model.k0), (model.k3, model.k4, model.k5)
 
 
 def _paper_recursion(
