@@ -106,6 +106,29 @@ def _plan(args: argparse.Namespace) -> int:
     return 0
 
 
+def _kick(args: argparse.Namespace) -> int:
+    import json
+    import time
+
+    from dmp_kick.kick_session import SessionError, SessionOptions, format_summary, run_session
+
+    out = Path(args.out) if args.out else Path("out") / time.strftime("kick-%Y%m%d-%H%M%S")
+    options = SessionOptions(
+        ball=(args.ball[0], args.ball[1]),
+        method=args.method,
+        kick_foot=args.kick_foot,
+        out=out,
+        demonstration=args.demonstration,
+        figures=not args.no_figures,
+    )
+    try:
+        summary = run_session(options)
+    except SessionError as error:
+        raise CommandError(f"{error} (node logs in {out / 'logs'})") from error
+    print(json.dumps(summary, indent=2) if args.json else format_summary(summary))
+    return 0 if summary["success"] else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dmp-kick",
@@ -140,6 +163,18 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--primitive", metavar="FILE", help="primitive YAML (default: shipped)")
     plan.add_argument("--json", action="store_true", help="print the whole plan as JSON")
     plan.set_defaults(handler=_plan)
+
+    kick = commands.add_parser(
+        "kick", help="run the whole pipeline as node processes and kick a ball in MuJoCo"
+    )
+    kick.add_argument("--ball", nargs=2, type=float, default=(0.165, -0.05), metavar=("X", "Y"))
+    kick.add_argument("--method", default="qp", choices=("qp", "paper", "none"))
+    kick.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
+    kick.add_argument("--demonstration", default="instep", help="shipped demonstration to learn")
+    kick.add_argument("--out", metavar="DIR", help="output folder (default out/kick-<time>)")
+    kick.add_argument("--json", action="store_true", help="print the summary as JSON")
+    kick.add_argument("--no-figures", action="store_true", help="skip plots and snapshots")
+    kick.set_defaults(handler=_kick)
     return parser
 
 

@@ -1,0 +1,91 @@
+"""A recorded kick, read back from its bag, measured with the same rule as the pure-core runs.
+
+The bag holds what the nodes published: ``/joint_states``, ``/sim/torso_pose``, ``/sim/ball_pose``
+and ``/sim/zmp`` every control period, stamped with the simulation time. Sole poses are not
+published, so they are recomputed by forward kinematics of the recorded state on the same MuJoCo
+model; the kicking foot counts as down while its sole is within ``FOOT_DOWN_HEIGHT`` of the floor.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+from dmp_kick.bag.reader import BagReader
+from dmp_kick.model import load_mujoco_model
+from dmp_kick.model.mjcf import ROOT_JOINT
+from dmp_kick.model.nao_table import sole_frame
+from dmp_kick.sim.kick_run import KickRecord
+
+Array = NDArray[np.float64]
+
+STATE_TOPICS = ("/joint_states", "/sim/torso_pose", "/sim/ball_pose", "/sim/zmp")
+#: A sole lower than this above the floor (m) is taken to be standing on it.
+FOOT_DOWN_HEIGHT = 0.002
+
+
+@dataclass(frozen=True)
+class KickReference:
+    """What a kick was meant to do: the kicking side and the planned contact point (S frame)."""
+
+    kick_side: str
+    contact_point: Array
+
+
+def _stamp_ns(header: object) -> int:
+    return header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
+
+
+def read_states(path: Path) -> dict[str, dict[int, object]]:
+    """Messages of the state topics, by topic and header stamp."""
+    states: dict[str, dict[int, object]] = {topic: {} for topic in STATE_TOPICS}
+    with BagReader(path, topics=STATE_TOPICS) as reader:
+        for message in reader.messages(STATE_TOPICS):
+            decoded = reader.deserialize(message)
+            states[message.topic][_stamp_ns(decoded.header)] = decoded
+    return states
+
+
+def kick_record_from_bag(
+    path: Path, kick_side: str, start_ns: int, duration: float
+) -> KickRecord:
+    """The KickRecord of the kick that started at sim time ``start_ns`` and lasted ``duration``."""
+    states = read_states(path)
+    stamps = sorted(set.intersection(*(set(s) for s in states.values())))
+    stamps = [s for s in stamps if s >= start_ns]
+    if not stamps:
+        raise ValueError(f"bag {path} holds no complete simulation state after the kick start")
+    model = load_mujoco_model()
+    data = mujoco.MjData(model)
+    root = model.joint(ROOT_JOINT).qposadr[0]
+    support_side = "left" if kick_side == "right" else "right"
+    support_site = model.site(sole_frame(support_side)).id
+    kick_site = model.site(sole_frame(kick_side)).id
+    record = KickRecord()
+    for stamp in stamps:
+        joints = states["/joint_states"][stamp]
+        for name, position in zip(joints.name, joints.position, strict=True):
+            data.qpos[model.joint(name).qposadr[0]] = position
+        torso = states["/sim/torso_pose"][stamp].pose
+        data.qpos[root : root + 3] = (torso.position.x, torso.position.y, torso.position.z)
+        q = torso.orientation
+        data.qpos[root + 3 : root + 7] = (q.w, q.x, q.y, q.z)
+        mujoco.mj_kinematics(model, data)
+        rotation = data.site_xmat[support_site].reshape(3, 3)
+        kick_sole = data.site_xpos[kick_site].copy()
+        torso_up = 1.0 - 2.0 * (q.x * q.x + q.y * q.y)  # z of the torso's up axis
+        cop = states["/sim/zmp"][stamp].point
+        ball = states["/sim/ball_pose"][stamp].pose.position
+        record.times.append((stamp - start_ns) * 1e-9)
+        record.cop.append(np.array([cop.x, cop.y]))
+        record.kick_foot_down.append(bool(kick_sole[2] < FOOT_DOWN_HEIGHT))
+        record.torso_up.append(float(torso_up))
+        record.sole_tilt.append(float(np.arccos(np.clip(rotation[2, 2], -1.0, 1.0))))
+        record.kick_sole.append(kick_sole)
+        record.ball.append(np.array([ball.x, ball.y, ball.z]))
+    record.kick_end_index = int(np.searchsorted(record.times, duration))
+    return record

@@ -1,0 +1,192 @@
+"""``dmp-kick kick``: the whole pipeline as separate node processes, recorded and summarised.
+
+What a launch file would do, done by hand (the PyPI ROS wheels have no launch): every node is
+started as its own process with its ``config/<node>.yaml`` on a ROS domain of its own; the
+shipped demonstration is replayed to the learner, the ball is placed in the simulator and its
+pose published to the planner, the kick runs in lock-step simulation, the recorder records
+every topic, and the bag is read back to measure the kick.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TextIO
+
+import numpy as np
+
+from dmp_kick.resources import config_file, demonstration_bag
+
+NODES = ("sim", "sim_bridge", "ik", "planner", "learner", "recorder")
+SIM_TIME_NODES = ("sim_bridge", "planner")
+
+
+class SessionError(RuntimeError):
+    """The pipeline did not get through a step; the message says which and why."""
+
+
+@dataclass
+class SessionOptions:
+    ball: tuple[float, float] = (0.165, -0.05)
+    method: str = "qp"
+    kick_foot: str = "auto"
+    out: Path = Path("out/kick")
+    demonstration: str = "instep"
+    domain_id: int | None = None
+    step_timeout: float = 60.0  # wall s allowed for each step
+    roll_time: float = 6.0  # sim s after the kick for the ball to stop
+    figures: bool = True
+    progress: TextIO = sys.stderr
+
+
+@dataclass
+class NodeProcess:
+    name: str
+    process: subprocess.Popen
+    log: Path
+
+
+@dataclass
+class Session:
+    options: SessionOptions
+    env: dict[str, str]
+    processes: list[NodeProcess] = field(default_factory=list)
+
+    def start(self, name: str, *parameters: str) -> NodeProcess:
+        args = [sys.executable, "-m", f"dmp_kick.nodes.{name}", "--ros-args"]
+        args += ["--params-file", str(config_file(name))]
+        for parameter in (*parameters, *(["use_sim_time:=true"] if name in SIM_TIME_NODES else [])):
+            args += ["-p", parameter]
+        log = self.options.out / "logs" / f"{name}.log"
+        log.parent.mkdir(parents=True, exist_ok=True)
+        with log.open("w") as handle:
+            process = subprocess.Popen(args, env=self.env, stdout=handle, stderr=subprocess.STDOUT)
+        node = NodeProcess(name, process, log)
+        self.processes.append(node)
+        return node
+
+    def check_alive(self) -> None:
+        for node in self.processes:
+            if node.process.poll() is not None:
+                tail = node.log.read_text(errors="replace").strip().splitlines()[-5:]
+                raise SessionError(
+                    f"node {node.name} exited with {node.process.returncode}: " + " | ".join(tail)
+                )
+
+    def stop(self, name: str | None = None, timeout: float = 10.0) -> None:
+        """SIGINT (what Ctrl-C in a launch does), then SIGKILL for one that hangs."""
+        for node in [n for n in self.processes if name in (None, n.name)]:
+            if node.process.poll() is None:
+                node.process.send_signal(signal.SIGINT)
+        for node in [n for n in self.processes if name in (None, n.name)]:
+            try:
+                node.process.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                node.process.kill()
+                node.process.wait()
+
+
+def free_domain_id() -> int:
+    """A domain of our own: derived from the pid so parallel sessions differ."""
+    return 1 + (os.getpid() * 7919) % 100
+
+
+def _progress(options: SessionOptions, step: int, total: int, text: str) -> None:
+    print(f"[{step}/{total}] {text}", file=options.progress, flush=True)
+
+
+def run_session(options: SessionOptions) -> dict[str, Any]:
+    """Run one kick end to end; returns the summary (also written to OUT/summary.json)."""
+    options.out = Path(options.out)
+    if (options.out / "bag").exists():
+        raise SessionError(f"{options.out / 'bag'} exists; choose another --out")
+    options.out.mkdir(parents=True, exist_ok=True)
+    env = dict(os.environ)
+    env["ROS_DOMAIN_ID"] = str(options.domain_id if options.domain_id is not None else free_domain_id())
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    # The orchestrating node below lives in this process: same domain as the nodes.
+    os.environ.update({k: env[k] for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")})
+    session = Session(options, env)
+    total = 7
+    try:
+        _progress(options, 1, total, f"starting {', '.join(NODES)} (domain {env['ROS_DOMAIN_ID']})")
+        session.start("recorder", f"bag_path:={options.out / 'bag'}")
+        session.start("sim")
+        session.start("sim_bridge")
+        session.start("ik")
+        session.start("planner", f"method:={options.method}", f"kick_foot:={options.kick_foot}")
+        session.start("learner", f"output_file:={options.out / 'primitive.yaml'}")
+        from dmp_kick.session_node import drive_kick
+
+        result = drive_kick(session, options, lambda step, text: _progress(options, step, total, text))
+    finally:
+        session.stop("player")
+        _progress(options, 6, total, "closing the bag (recorder SIGINT) and stopping the nodes")
+        session.stop("recorder", timeout=30.0)
+        session.stop()
+    _progress(options, 7, total, "measuring the kick from the bag")
+    summary = summarise(options, result)
+    (options.out / "summary.json").write_text(json.dumps(summary, indent=2))
+    return summary
+
+
+def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]:
+    from dmp_kick.bag.kick_analysis import KickReference, kick_record_from_bag
+    from dmp_kick.sim.kick_run import kick_outcome
+
+    reference = KickReference(result["kick_side"], np.array(result["contact_point"]))
+    record = kick_record_from_bag(
+        options.out / "bag", result["kick_side"], result["start_ns"], result["duration"]
+    )
+    outcome = kick_outcome(record, reference)
+    summary = {
+        "ball_target": list(options.ball),
+        "method": options.method,
+        "kick_side": result["kick_side"],
+        "foot_ball_error_mm": 1000 * outcome.foot_ball_error,
+        "kick_distance_m": outcome.ball_travel,
+        "kick_direction_deg": float(np.degrees(outcome.ball_direction)),
+        "fell": outcome.fell,
+        "min_zmp_margin_mm": 1000 * outcome.min_cop_margin,
+        "zmp_share_inside": outcome.cop_share_inside,
+        "max_sole_tilt_deg": float(np.degrees(outcome.max_sole_tilt)),
+        "planning_time_ms": 1000 * result["planning_time"],
+        "success": bool(outcome.success),
+        "bag": str(options.out / "bag"),
+    }
+    if options.figures:
+        summary["figures"] = write_figures(options, result, record)
+    return summary
+
+
+def write_figures(options: SessionOptions, result: dict[str, Any], record: object) -> list[str]:
+    """Fig. 2/4-style plots and Fig. 3-style snapshots, when the report module is available."""
+    try:
+        from dmp_kick.report.session_figures import session_figures
+    except ImportError:
+        return []
+    return [str(p) for p in session_figures(options.out, result, record)]
+
+
+def format_summary(summary: dict[str, Any]) -> str:
+    lines = [
+        f"ball target        ({summary['ball_target'][0]:.3f}, {summary['ball_target'][1]:.3f}) m,"
+        f" {summary['kick_side']} foot, method {summary['method']}",
+        f"foot–ball error    {summary['foot_ball_error_mm']:.1f} mm",
+        f"kick distance      {summary['kick_distance_m']:.2f} m"
+        f" (direction {summary['kick_direction_deg']:+.1f}°)",
+        f"fell               {'yes' if summary['fell'] else 'no'}",
+        f"min ZMP margin     {summary['min_zmp_margin_mm']:.1f} mm (measured CoP, single support;"
+        f" {100 * summary['zmp_share_inside']:.1f} % of samples ≥ 5 mm inside)",
+        f"support sole tilt  {summary['max_sole_tilt_deg']:.2f}° max",
+        f"planning time      {summary['planning_time_ms']:.1f} ms",
+        f"success            {'yes' if summary['success'] else 'no'}",
+        f"bag                {summary['bag']}",
+    ]
+    return "\n".join(lines)

@@ -1,0 +1,155 @@
+"""The node that drives one ``dmp-kick kick`` session: it talks to the node processes over DDS."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus
+from geometry_msgs.msg import PointStamped, PoseStamped
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
+from dmp_kick.core.plan import PlanOptions, plan_kick
+from dmp_kick.core.primitive_io import primitive_from_yaml
+from dmp_kick.nodes.conversions import ns_to_time
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
+from dmp_kick.resources import demonstration_bag
+
+if TYPE_CHECKING:
+    from dmp_kick.kick_session import Session, SessionOptions
+
+
+class SessionNode(Node):
+    """Listens to the statuses, the primitive and the ball; sends the ball and the reset."""
+
+    def __init__(self) -> None:
+        super().__init__("kick_session", parameter_overrides=[Parameter("use_sim_time", value=True)])
+        self.primitive_yaml: str | None = None
+        self.status: dict[str, dict[str, str]] = {}
+        self.ball_speed = np.inf
+        self.create_subscription(String, "/learner/primitive", self._on_primitive, LATCHED)
+        for topic in ("/planner/status", "/sim_bridge/status", "/learner/status", "/ik/status"):
+            self.create_subscription(
+                DiagnosticStatus, topic, lambda m, t=topic: self._on_status(t, m),
+                LATCHED if topic != "/sim_bridge/status" else RELIABLE_10,
+            )
+        self.create_subscription(PoseStamped, "/sim/ball_pose", self._on_ball, RELIABLE_10)
+        self.ball_pub = self.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
+        self.place_pub = self.create_publisher(PointStamped, "/sim/place_ball", RELIABLE_10)
+        self.reset_client = self.create_client(Trigger, "/sim/reset")
+        self._last_ball: tuple[int, np.ndarray] | None = None
+
+    def _on_primitive(self, msg: String) -> None:
+        self.primitive_yaml = msg.data
+
+    def _on_status(self, topic: str, msg: DiagnosticStatus) -> None:
+        self.status[topic] = {kv.key: kv.value for kv in msg.values} | {
+            "_message": msg.message, "_level": str(int.from_bytes(msg.level, "little"))
+        }
+
+    def _on_ball(self, msg: PoseStamped) -> None:
+        stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        position = np.array([msg.pose.position.x, msg.pose.position.y])
+        if self._last_ball is not None and stamp > self._last_ball[0]:
+            self.ball_speed = float(
+                np.linalg.norm(position - self._last_ball[1]) / ((stamp - self._last_ball[0]) * 1e-9)
+            )
+        self._last_ball = (stamp, position)
+
+    def now_ns(self) -> int:
+        return self.get_clock().now().nanoseconds
+
+
+def _wait(
+    executor: SingleThreadedExecutor, session: Session, condition: Callable[[], bool],
+    timeout: float, what: str,
+) -> None:
+    from dmp_kick.kick_session import SessionError
+
+    deadline = time.monotonic() + timeout
+    while not condition():
+        executor.spin_once(timeout_sec=0.05)
+        session.check_alive()
+        if time.monotonic() > deadline:
+            raise SessionError(f"timed out after {timeout:.0f} s waiting for {what}")
+
+
+def drive_kick(
+    session: Session, options: SessionOptions, progress: Callable[[int, str], None]
+) -> dict[str, Any]:
+    """Steps 2–5 of the session; returns what the analysis needs."""
+    rclpy.init()
+    node = SessionNode()
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    timeout = options.step_timeout
+    try:
+        progress(2, f"replaying the {options.demonstration} demonstration to the learner")
+        _wait(executor, session, lambda: node.count_subscribers("/demonstration/foot_pose") > 0
+              and "/learner/status" in node.status, timeout, "the learner")
+        session.start("player", f"bag_path:={demonstration_bag(options.demonstration)}")
+        _wait(executor, session, lambda: node.primitive_yaml is not None, timeout,
+              "the learned primitive on /learner/primitive")
+        _wait(executor, session,
+              lambda: "primitive received" in node.status.get("/planner/status", {}).get("_message", ""),
+              timeout, "the planner to take the primitive")
+
+        progress(3, f"resetting the simulation and placing the ball at {options.ball}")
+        _wait(executor, session, lambda: node.reset_client.service_is_ready(), timeout, "/sim/reset")
+        future = node.reset_client.call_async(Trigger.Request())
+        _wait(executor, session, future.done, timeout, "the simulation reset")
+        place = PointStamped()
+        place.header.frame_id = "base_footprint"
+        place.point.x, place.point.y = options.ball
+        node.place_pub.publish(place)
+        settle_until = node.now_ns() + 300_000_000
+        _wait(executor, session, lambda: node.now_ns() > settle_until and node.ball_speed < 0.01,
+              timeout, "the ball to rest in the simulation")
+
+        progress(4, "publishing the ball pose; planning and kicking")
+        ball = PoseStamped()
+        ball.header.frame_id = "base_footprint"
+        ball.header.stamp = ns_to_time(node.now_ns())
+        ball.pose.position.x, ball.pose.position.y, ball.pose.position.z = (*options.ball, 0.05)
+        ball.pose.orientation.w = 1.0
+        node.ball_pub.publish(ball)
+        _wait(executor, session,
+              lambda: node.status.get("/planner/status", {}).get("state") in ("planned", "refused"),
+              timeout, "the planner")
+        planner = node.status["/planner/status"]
+        if planner["state"] == "refused":
+            from dmp_kick.kick_session import SessionError
+
+            raise SessionError(f"the planner refused the ball: {planner['_message']}")
+        _wait(executor, session,
+              lambda: node.status.get("/sim_bridge/status", {}).get("state") == "done",
+              timeout * 3, "the kick to finish in the simulation")
+        kick_done_ns = node.now_ns()
+        progress(5, "letting the ball roll")
+        _wait(executor, session,
+              lambda: node.ball_speed < 0.01 or node.now_ns() - kick_done_ns > options.roll_time * 1e9,
+              timeout * 3, "the ball to stop")
+        primitive = primitive_from_yaml(node.primitive_yaml, "/learner/primitive")
+        reference = plan_kick(
+            primitive, np.array([*options.ball, 0.05]),
+            PlanOptions(method=options.method, kick_foot=options.kick_foot),
+        )
+        return {
+            "kick_side": planner["kick_side"],
+            "contact_point": reference.contact_point.tolist(),
+            "start_ns": int(planner["stamp_ns"]),
+            "duration": float(planner["duration"]),
+            "planning_time": float(planner["planning_time"]),
+            "plan": reference,
+        }
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
