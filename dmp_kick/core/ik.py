@@ -19,7 +19,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
-from dmp_kick.model import center_of_mass, load_pinocchio_model
+from dmp_kick.model import load_pinocchio_model
 from dmp_kick.model.nao_table import (
     FOOT_HEIGHT,
     HIP_OFFSET_Y,
@@ -144,13 +144,28 @@ class KickIK:
             raise ValueError("the closed-form solver holds HipYawPitch at 0")
         self.joint_names = joint_names()
         self._limits = joint_limits()
+        self._lower = np.array([self._limits[name][0] for name in self.joint_names])
+        self._upper = np.array([self._limits[name][1] for name in self.joint_names])
         self._index = {name: i for i, name in enumerate(self.joint_names)}
         self._posture = np.array([STAND_INIT.get(name, 0.0) for name in self.joint_names])
         self._model = load_pinocchio_model()
         self._data = self._model.createData()
-        self._q_index = {
+        q_index = {
             self._model.names[j]: self._model.joints[j].idx_q for j in range(1, self._model.njoints)
         }
+        # Column i of a joint-angle row goes to q[self._q_columns[i]]: one fancy-indexed
+        # assignment instead of a per-joint Python loop (that loop was half of the IK check).
+        self._q_columns = np.array([q_index[name] for name in self.joint_names])
+        self._neutral = pin.neutral(self._model)
+        # The fixed-base torso's inertia sits on the universe joint, which pinocchio's COM leaves
+        # out (see dmp_kick.model.center_of_mass); its share is constant, so it is read once.
+        root = self._model.inertias[0]
+        self._root_mass = float(root.mass)
+        self._root_lever = np.array(root.lever)
+        # The moving bodies' mass as center_of_mass takes it, data.mass[0] after a COM call
+        # (computeTotalMass sums in another order and differs in the last bit).
+        pin.centerOfMass(self._model, self._data, self._neutral)
+        self._moving_mass = float(self._data.mass[0])
         self._torso_frame = self._model.getFrameId("torso")
         self._sole_frame = {
             side: self._model.getFrameId("l_sole" if side == "left" else "r_sole") for side in SIDES
@@ -189,56 +204,96 @@ class KickIK:
         return IKSolution(joint_names=self.joint_names, positions=positions, report=report)
 
     def _limit_violations(self, positions: Array) -> list[LimitViolation]:
-        violations = []
-        for column, name in enumerate(self.joint_names):
-            lower, upper = self._limits[name]
-            for sample in np.flatnonzero(
-                (positions[:, column] < lower) | (positions[:, column] > upper)
-            ):
-                violations.append(
-                    LimitViolation(
-                        name, int(sample), float(positions[sample, column]), lower, upper
-                    )
-                )
-        return violations
+        """Every (joint, sample) beyond a limit, ordered by joint column, then by sample."""
+        # One comparison over the whole (T, J) array; Python only touches the violations.
+        outside = (positions < self._lower) | (positions > self._upper)
+        columns, samples = np.nonzero(outside.T)
+        return [
+            LimitViolation(
+                self.joint_names[column],
+                int(sample),
+                float(positions[sample, column]),
+                *self._limits[self.joint_names[column]],
+            )
+            for column, sample in zip(columns, samples, strict=True)
+        ]
 
     def to_configuration(self, joint_positions: Array) -> Array:
         """pinocchio configuration vector for one row of joint angles."""
-        q = pin.neutral(self._model)
-        for name, value in zip(self.joint_names, joint_positions, strict=True):
-            q[self._q_index[name]] = value
+        row = np.asarray(joint_positions, dtype=float)
+        if row.shape != (len(self.joint_names),):
+            raise ValueError(f"expected {len(self.joint_names)} joint angles, got {row.shape}")
+        return self._configurations(row[np.newaxis])[0]
+
+    def _configurations(self, joint_positions: Array) -> Array:
+        """pinocchio configurations (T, nq) for rows of joint angles (T, J), all at once."""
+        q = np.tile(self._neutral, (len(joint_positions), 1))
+        q[:, self._q_columns] = joint_positions
         return q
 
     def com_in_support_frame(self, joint_positions: Array, pelvis: Array) -> Array:
         """Whole-body COM (T,3) in S with pinocchio, the torso upright above ``pelvis``."""
-        com = np.empty((len(joint_positions), 3))
+        moving = np.empty((len(joint_positions), 3))
+        for i, q in enumerate(self._configurations(joint_positions)):
+            moving[i] = pin.centerOfMass(self._model, self._data, q, False)
+        # dmp_kick.model.center_of_mass per sample, with its constant root terms hoisted out.
+        com = (self._moving_mass * moving + self._root_mass * self._root_lever) / (
+            self._moving_mass + self._root_mass
+        )
         torso_offset = np.array([0.0, 0.0, HIP_OFFSET_Z])
-        for i, row in enumerate(joint_positions):
-            com[i] = center_of_mass(self._model, self._data, self.to_configuration(row))
         return com + pelvis + torso_offset
 
     def _fk_errors(self, positions: Array, pelvis: Array, foot: Array) -> tuple[float, float]:
-        """Max position error of the kicking sole and max torso tilt, from pinocchio FK."""
-        position_error = 0.0
-        tilt = 0.0
-        for i, row in enumerate(positions):
-            pin.framesForwardKinematics(self._model, self._data, self.to_configuration(row))
-            support = self._data.oMf[self._sole_frame[self.support_side]]
-            kick = self._data.oMf[self._sole_frame[self.kick_side]]
-            # Express everything in the support sole frame: torso pose = support⁻¹.
-            torso_in_s = support.inverse()
-            kick_in_s = torso_in_s * kick
-            pelvis_fk = torso_in_s.translation - torso_in_s.rotation @ np.array(
-                [0, 0, HIP_OFFSET_Z]
-            )
-            position_error = max(
-                position_error,
-                float(np.linalg.norm(kick_in_s.translation - foot[i])),
-                float(np.linalg.norm(pelvis_fk - pelvis[i])),
-            )
-            tilt = max(
-                tilt,
-                float(np.linalg.norm(pin.log3(torso_in_s.rotation))),
-                float(np.linalg.norm(pin.log3(kick_in_s.rotation))),
-            )
+        """Max position error of the kicking sole and max torso tilt, from pinocchio FK.
+
+        pinocchio computes the joint placements of every sample and the two sole frames; the
+        rest (poses in the support sole frame, errors, rotation angles) is vectorised over the
+        samples, which is what makes checking every sample affordable in the planning budget.
+        """
+        support_frame = self._sole_frame[self.support_side]
+        kick_frame = self._sole_frame[self.kick_side]
+        # Homogeneous 4x4 placements: one copy out of pinocchio per frame, not two.
+        support = np.empty((len(positions), 4, 4))
+        kick = np.empty((len(positions), 4, 4))
+        model, data = self._model, self._data
+        for i, q in enumerate(self._configurations(positions)):
+            pin.forwardKinematics(model, data, q)
+            support[i] = pin.updateFramePlacement(model, data, support_frame).homogeneous
+            kick[i] = pin.updateFramePlacement(model, data, kick_frame).homogeneous
+        support_rotation, support_translation = support[:, :3, :3], support[:, :3, 3]
+        kick_rotation, kick_translation = kick[:, :3, :3], kick[:, :3, 3]
+        # Express everything in the support sole frame: torso pose = support⁻¹.
+        torso_rotation = np.swapaxes(support_rotation, 1, 2)
+        torso_translation = -np.einsum("nij,nj->ni", torso_rotation, support_translation)
+        kick_in_s_rotation = torso_rotation @ kick_rotation
+        kick_in_s_translation = torso_translation + np.einsum(
+            "nij,nj->ni", torso_rotation, kick_translation
+        )
+        pelvis_fk = torso_translation - torso_rotation[:, :, 2] * HIP_OFFSET_Z
+        position_error = max(
+            float(np.max(np.linalg.norm(kick_in_s_translation - foot, axis=1), initial=0.0)),
+            float(np.max(np.linalg.norm(pelvis_fk - pelvis, axis=1), initial=0.0)),
+        )
+        tilt = max(
+            float(np.max(_rotation_angle(torso_rotation), initial=0.0)),
+            float(np.max(_rotation_angle(kick_in_s_rotation), initial=0.0)),
+        )
         return position_error, tilt
+
+
+def _rotation_angle(rotation: Array) -> Array:
+    """Angle (T,) of rotation matrices (T,3,3), i.e. ‖log3(R)‖, accurate near 0 as log3 is.
+
+    atan2(|sin θ|, cos θ) from the skew part and the trace; arccos of the trace alone would lose
+    half the digits for the tiny angles an exact IK gives.
+    """
+    skew = np.stack(
+        [
+            rotation[:, 2, 1] - rotation[:, 1, 2],
+            rotation[:, 0, 2] - rotation[:, 2, 0],
+            rotation[:, 1, 0] - rotation[:, 0, 1],
+        ],
+        axis=1,
+    )
+    trace = np.trace(rotation, axis1=1, axis2=2)
+    return np.arctan2(0.5 * np.linalg.norm(skew, axis=1), 0.5 * (trace - 1.0))
