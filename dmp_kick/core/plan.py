@@ -24,7 +24,7 @@ from dmp_kick.core.kick_geometry import (
     mirror_if_left,
 )
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
-from dmp_kick.core.pelvis import plan_pelvis
+from dmp_kick.core.pelvis import InfeasiblePelvisPlan, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.support import zmp_bounds
 from dmp_kick.model.nao_table import sole_hull
@@ -191,18 +191,23 @@ def plan_kick(
         options.zmp_margin,
         lift_height=options.lift_height,
     )
-    pelvis_plan = plan_pelvis(
-        options.dt,
-        foot,
-        foot_acceleration,
-        pattern,
-        model,
-        lower,
-        upper,
-        start_position=np.array(PELVIS_REST),
-        start_velocity=np.zeros(3),
-        method=options.method,
-    )
+    try:
+        pelvis_plan = plan_pelvis(
+            options.dt,
+            foot,
+            foot_acceleration,
+            pattern,
+            model,
+            lower,
+            upper,
+            start_position=np.array(PELVIS_REST),
+            start_velocity=np.zeros(3),
+            method=options.method,
+        )
+    except InfeasiblePelvisPlan as error:
+        raise KickUnreachable(
+            f"kick to ball {np.round(ball_position, 3).tolist()}: {error}"
+        ) from error
     pelvis = pelvis_plan.position
     solver = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
     if options.com_correction and options.method != "none":
