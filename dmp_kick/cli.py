@@ -129,6 +129,25 @@ def _kick(args: argparse.Namespace) -> int:
     return 0 if summary["success"] else 1
 
 
+def _eval(args: argparse.Namespace) -> int:
+    import os
+
+    # MuJoCo picks its GL backend at its first import: headless EGL must be chosen before.
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from dmp_kick.report.evaluation import DEFAULT_WORKERS, run_evaluation
+
+    if args.workers < 1:
+        raise CommandError(f"--workers must be at least 1, got {args.workers}")
+    command = "dmp-kick eval" + " --quick" * args.quick
+    command += f" --out {args.out}" if args.out != "docs" else ""
+    command += f" --workers {args.workers}" if args.workers != DEFAULT_WORKERS else ""
+    evaluation = run_evaluation(Path(args.out), args.quick, args.workers, command)
+    for method, rate in evaluation.method_rates.items():
+        print(f"{method}: {rate['success']}/{rate['kicks']} successful kicks")
+    print(f"{Path(args.out) / 'EVALUATION.md'} written in {evaluation.meta['runtime_s']:.0f} s")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dmp-kick",
@@ -175,6 +194,14 @@ def build_parser() -> argparse.ArgumentParser:
     kick.add_argument("--json", action="store_true", help="print the summary as JSON")
     kick.add_argument("--no-figures", action="store_true", help="skip plots and snapshots")
     kick.set_defaults(handler=_kick)
+
+    evaluate = commands.add_parser(
+        "eval", help="kick a workspace grid in MuJoCo; write EVALUATION.md, JSON and figures"
+    )
+    evaluate.add_argument("--quick", action="store_true", help="three balls only (for CI)")
+    evaluate.add_argument("--out", default="docs", metavar="DIR", help="output folder")
+    evaluate.add_argument("--workers", type=int, default=2, help="worker processes")
+    evaluate.set_defaults(handler=_eval)
     return parser
 
 

@@ -1,0 +1,975 @@
+"""``dmp-kick eval``: the paper's figures and a measured evaluation, written from its own runs.
+
+What runs (the generated ``EVALUATION.md`` states the same for the reader):
+
+* Figures 2-4 of the paper for three balls (a)-(c) with method ``qp``, plus the planned ZMP
+  against the measured CoP of kick (a).
+* A grid over the documented reachable workspace (:class:`~dmp_kick.core.kick_geometry.
+  Workspace`, right box and its mirror for the left foot), every ball planned with methods
+  ``none``, ``paper`` and ``qp`` and kicked in MuJoCo (``execute_plan`` + ``kick_outcome``). A
+  ball the planner refuses (``ValueError``: ``BallRefused``, ``KickUnreachable``,
+  ``InfeasiblePelvisPlan``) is a failure with the planner's reason.
+* Robustness of ``qp`` on the same grid: errors in the PLANNER's model only (kicking-leg mass
+  ±10 %, COM height ±10 %) and a 20 ms actuator delay in the simulator.
+* Both shipped demonstrations (primitives learned from their bags): does the demonstrated pelvis,
+  replayed as is (``none``), keep the model ZMP in its bounds, and where it does not, do the
+  generated plans?
+
+Kicks run in a ``spawn`` process pool (each worker builds its own NaoWorld and KickIK; spawn
+rather than fork so no parent thread or GL state is inherited), with a text progress bar on
+stderr. Raw results go to ``evaluation.json`` next to the markdown.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import multiprocessing
+import os
+import platform
+import subprocess
+import sys
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any, TextIO
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+from dmp_kick.bag.demonstration import read_demonstration_bag
+from dmp_kick.core.cart_table import ComFitReport, ComModel, fit_com_model
+from dmp_kick.core.com_calibration import calibrated_com_model, sample_postures
+from dmp_kick.core.ik import KickIK
+from dmp_kick.core.kick_geometry import Workspace, choose_kick_side
+from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
+from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
+from dmp_kick.core.primitive import KickPrimitive, learn_primitive
+from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.model import center_of_mass, load_pinocchio_model
+from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Z, leg_joints
+from dmp_kick.model.servo import SimParameters
+from dmp_kick.report import figures, snapshots
+from dmp_kick.resources import SOURCE_ROOT, default_primitive_file, demonstration_bag
+from dmp_kick.sim import kick_run
+from dmp_kick.sim.kick_run import execute_plan, kick_outcome
+from dmp_kick.sim.world import NaoWorld
+
+Array = NDArray[np.float64]
+
+#: Evaluation order of the methods (the planner's names).
+METHODS: tuple[str, ...] = ("none", "paper", "qp")
+DEMONSTRATION_STYLES = ("instep", "quick")
+#: The paper's three kicks (a)-(c): the default ball, a far-outside right ball, a left ball.
+FIGURE_BALLS: tuple[tuple[float, float], ...] = ((0.165, -0.050), (0.190, -0.030), (0.175, 0.060))
+FIGURE_LABELS = ("a", "b", "c")
+#: Balls per workspace axis and foot in the full run (5 × 5 × 2 feet = 50 balls).
+GRID_PER_AXIS = 5
+#: Model ZMP farther than this outside its bounds counts as outside (m); the QP meets the bounds
+#: to ~1e-14 m, so 1 µm only separates real excursions from rounding.
+ZMP_OUTSIDE_TOLERANCE = 1e-6
+DEFAULT_WORKERS = 2
+
+
+@dataclass(frozen=True)
+class Condition:
+    """One evaluation setting: planner-model errors and simulator parameters."""
+
+    name: str
+    description: str
+    com_height_scale: float = 1.0  # planner's ComModel.l × this
+    leg_mass_scale: float = 1.0  # planner's kicking-leg link masses × this (model refitted)
+    actuator_delay: float = 0.0  # s, simulator servo latency
+
+    @property
+    def sim_parameters(self) -> SimParameters:
+        return SimParameters(actuator_delay=self.actuator_delay)
+
+
+NOMINAL = Condition("nominal", "planner model as calibrated, simulator as built")
+ROBUSTNESS: tuple[Condition, ...] = (
+    Condition(
+        "leg mass -10%",
+        "planner's kicking-leg link masses × 0.9 (eq. 4 refitted, COM correction)",
+        leg_mass_scale=0.9,
+    ),
+    Condition(
+        "leg mass +10%",
+        "planner's kicking-leg link masses × 1.1 (eq. 4 refitted, COM correction)",
+        leg_mass_scale=1.1,
+    ),
+    Condition("COM height -10%", "planner's pendulum length l × 0.9", com_height_scale=0.9),
+    Condition("COM height +10%", "planner's pendulum length l × 1.1", com_height_scale=1.1),
+    Condition(
+        "delay 20 ms", "simulator servo delay 20 ms (MuJoCo actuator delay)", actuator_delay=0.02
+    ),
+)
+
+
+def workspace_grid(workspace: Workspace, per_axis: int) -> list[tuple[float, float]]:
+    """``per_axis`` × ``per_axis`` balls over the right-kick box, then their left mirrors."""
+    xs = np.linspace(workspace.x_min, workspace.x_max, per_axis)
+    ys = np.linspace(workspace.y_min, workspace.y_max, per_axis)
+    right = [(float(x), float(y)) for x in xs for y in ys]
+    return right + [(x, -y) for x, y in right]
+
+
+class LegMassErrorIK(KickIK):
+    """A right-kick :class:`KickIK` that believes the kicking leg's links weigh ``scale`` times
+    their true mass: its whole-body COM (``com_in_support_frame``, which ``plan_kick``'s COM
+    correction uses) comes from a pinocchio model with those masses scaled. Joint solutions are
+    the true ones (kinematics do not depend on mass)."""
+
+    def __init__(self, scale: float) -> None:
+        super().__init__("right")
+        self.leg_mass_scale = scale
+        self._believed = load_pinocchio_model()
+        for name in leg_joints("right"):
+            joint = self._believed.getJointId(name)
+            inertia = self._believed.inertias[joint]
+            self._believed.inertias[joint] = pin.Inertia(
+                inertia.mass * scale, inertia.lever.copy(), inertia.inertia * scale
+            )
+        self._believed_data = self._believed.createData()
+
+    def com_in_support_frame(self, joint_positions: Array, pelvis: Array) -> Array:
+        com = np.array(
+            [
+                center_of_mass(self._believed, self._believed_data, self.to_configuration(row))
+                for row in joint_positions
+            ]
+        )
+        # As KickIK's: the torso upright, HIP_OFFSET_Z above the pelvis point.
+        return com + pelvis + np.array([0.0, 0.0, HIP_OFFSET_Z])
+
+
+def planner_ik(leg_mass_scale: float) -> KickIK:
+    return KickIK("right") if leg_mass_scale == 1.0 else LegMassErrorIK(leg_mass_scale)
+
+
+def leg_mass_model(scale: float) -> ComModel:
+    """The eq. 4 model fitted as :func:`calibrated_com_model` does, on the same postures, but
+    with the COMs of :class:`LegMassErrorIK` (kicking-leg link masses × ``scale``).
+
+    A uniform scaling of ALL masses would change no COM and so no coefficient (the robot's mass
+    cancels from eq. 3-5); the planner-relevant mass error is one of the distribution, here the
+    swinging leg's share (its links from the hip to the foot). A left kick is planned mirrored
+    as a right one, so this is its kicking leg too.
+    """
+    pelvis, foot, _ = sample_postures()
+    ik = LegMassErrorIK(scale)
+    positions = ik.solve(pelvis, foot, verify=False).positions
+    return fit_com_model(pelvis, foot, ik.com_in_support_frame(positions, pelvis))[0]
+
+
+def planner_model(condition: Condition, nominal: ComModel) -> ComModel:
+    model = nominal if condition.leg_mass_scale == 1.0 else leg_mass_model(condition.leg_mass_scale)
+    if condition.com_height_scale != 1.0:
+        model = dataclasses.replace(model, l=model.l * condition.com_height_scale)
+    return model
+
+
+@dataclass(frozen=True)
+class KickTask:
+    ball: tuple[float, float]
+    method: str
+    condition: Condition
+    com_model: ComModel
+
+
+def _plain(value: Any) -> Any:
+    """JSON-safe Python value: numpy scalars unwrapped, non-finite floats as None."""
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _short_reason(error: Exception) -> str:
+    """The planner's message without the repeated ball, first clause only, with its class."""
+    text = str(error)
+    if text.startswith("kick to ball") and "]: " in text:
+        text = text.split("]: ", 1)[1]
+    return f"{type(error).__name__}: {text.split(';')[0]}"
+
+
+def pelvis_deviation(plan: KickPlan) -> tuple[float, float]:
+    """RMS and max (m) of |pelvis − demonstrated pelvis pattern| in x, y over the kick."""
+    distance = np.linalg.norm(plan.pelvis[:, :2] - plan.pelvis_pattern[:, :2], axis=1)
+    return float(np.sqrt(np.mean(distance**2))), float(np.max(distance))
+
+
+def evaluate_kick(
+    primitive: KickPrimitive, task: KickTask, world: NaoWorld, ik: KickIK
+) -> dict[str, Any]:
+    """Plan and kick one ball; the JSON row (see ``EVALUATION.md`` for the fields)."""
+    ball = np.array([task.ball[0], task.ball[1], BALL_RADIUS])
+    row: dict[str, Any] = {
+        "condition": task.condition.name,
+        "method": task.method,
+        "kick_side": choose_kick_side(task.ball[1], "auto"),
+        "ball_x": task.ball[0],
+        "ball_y": task.ball[1],
+        "planned": False,
+        "reason": "",
+        "planning_time": None,
+        "zmp_violation": None,
+        "pelvis_deviation_rms": None,
+        "pelvis_deviation_max": None,
+        "outcome": None,
+        "success": False,
+    }
+    started = time.perf_counter()
+    try:
+        plan = plan_kick(primitive, ball, PlanOptions(method=task.method), task.com_model, ik)
+    except ValueError as error:
+        row["reason"] = _short_reason(error)
+        row["planning_time"] = time.perf_counter() - started
+        return row
+    rms, worst = pelvis_deviation(plan)
+    outcome = kick_outcome(execute_plan(world, plan), plan)
+    measured = {k: _plain(v) for k, v in dataclasses.asdict(outcome).items()}
+    row |= {
+        "planned": True,
+        "planning_time": plan.planning_time,
+        "zmp_violation": plan.zmp_violation,
+        "pelvis_deviation_rms": rms,
+        "pelvis_deviation_max": worst,
+        "outcome": measured,
+        "success": bool(outcome.success),
+    }
+    return row
+
+
+# --- worker pool --------------------------------------------------------------------------
+
+_worker: dict[str, Any] = {}
+
+
+def _init_worker(primitive: dict[str, Any]) -> None:
+    _worker["primitive"] = KickPrimitive.from_dict(primitive)
+    _worker["iks"] = {}
+    _worker["worlds"] = {}
+
+
+def _run_task(indexed: tuple[int, KickTask]) -> tuple[int, dict[str, Any]]:
+    """One task in a worker; worlds and IK solvers are built once per setting and reused."""
+    index, task = indexed
+    condition = task.condition
+    worlds: dict[float, NaoWorld] = _worker["worlds"]
+    if condition.actuator_delay not in worlds:
+        worlds[condition.actuator_delay] = NaoWorld(condition.sim_parameters)
+    iks: dict[float, KickIK] = _worker["iks"]
+    if condition.leg_mass_scale not in iks:
+        iks[condition.leg_mass_scale] = planner_ik(condition.leg_mass_scale)
+    world, ik = worlds[condition.actuator_delay], iks[condition.leg_mass_scale]
+    return index, evaluate_kick(_worker["primitive"], task, world, ik)
+
+
+class ProgressBar:
+    """``label [#####-----] done/total elapsed`` on one line of ``stream``."""
+
+    def __init__(
+        self, total: int, label: str, stream: TextIO = sys.stderr, width: int = 30
+    ) -> None:
+        self.total, self.label, self.stream, self.width = total, label, stream, width
+        self.started = time.perf_counter()
+
+    def update(self, done: int) -> None:
+        filled = round(self.width * done / max(self.total, 1))
+        elapsed = time.perf_counter() - self.started
+        self.stream.write(
+            f"\r{self.label} [{'#' * filled}{'-' * (self.width - filled)}] "
+            f"{done}/{self.total} {elapsed:5.0f} s"
+        )
+        if done >= self.total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def run_tasks(
+    primitive: KickPrimitive, tasks: Sequence[KickTask], workers: int, progress: ProgressBar
+) -> list[dict[str, Any]]:
+    """All tasks' rows, in task order; ``workers`` ≤ 1 runs in this process."""
+    results: list[dict[str, Any] | None] = [None] * len(tasks)
+    indexed = list(enumerate(tasks))
+    progress.update(0)
+    if workers <= 1:
+        _init_worker(primitive.to_dict())
+        rows: Iterable[tuple[int, dict[str, Any]]] = map(_run_task, indexed)
+        for done, (index, row) in enumerate(rows, start=1):
+            results[index] = row
+            progress.update(done)
+    else:
+        context = multiprocessing.get_context("spawn")
+        with context.Pool(workers, _init_worker, (primitive.to_dict(),)) as pool:
+            for done, (index, row) in enumerate(pool.imap_unordered(_run_task, indexed), start=1):
+                results[index] = row
+                progress.update(done)
+    return [row for row in results if row is not None]
+
+
+# --- demonstrations ------------------------------------------------------------------------
+
+
+def _plan_or_reason(
+    primitive: KickPrimitive, ball: tuple[float, float], method: str, model: ComModel, ik: KickIK
+) -> KickPlan | str:
+    try:
+        return plan_kick(
+            primitive,
+            np.array([ball[0], ball[1], BALL_RADIUS]),
+            PlanOptions(method=method),
+            model,
+            ik,
+        )
+    except ValueError as error:
+        return _short_reason(error)
+
+
+def demonstration_check(
+    style: str, balls: Sequence[tuple[float, float]], model: ComModel, ik: KickIK
+) -> dict[str, Any]:
+    """Model-ZMP check of one demonstration over ``balls`` (planning only, no simulation)."""
+    primitive = learn_primitive([read_demonstration_bag(demonstration_bag(style))])
+    rows = []
+    for ball in balls:
+        row: dict[str, Any] = {"ball_x": ball[0], "ball_y": ball[1]}
+        for method in PELVIS_METHODS:
+            plan = _plan_or_reason(primitive, ball, method, model, ik)
+            planned = not isinstance(plan, str)
+            row[method] = {
+                "planned": planned,
+                "reason": "" if planned else plan,
+                "zmp_violation": plan.zmp_violation if planned else None,
+            }
+        rows.append(row)
+
+    def outside(entry: dict[str, Any]) -> bool:
+        return entry["planned"] and entry["zmp_violation"] > ZMP_OUTSIDE_TOLERANCE
+
+    def inside(entry: dict[str, Any]) -> bool:
+        return entry["planned"] and entry["zmp_violation"] <= ZMP_OUTSIDE_TOLERANCE
+
+    demo_outside = [r for r in rows if outside(r["none"])]
+    summary = {
+        "balls": len(rows),
+        "none_planned": sum(r["none"]["planned"] for r in rows),
+        "demo_outside": len(demo_outside),
+        "demo_inside": sum(inside(r["none"]) for r in rows),
+        "demo_max_violation": max(
+            (r["none"]["zmp_violation"] for r in rows if r["none"]["planned"]), default=None
+        ),
+    }
+    for method in ("qp", "paper"):
+        summary[f"{method}_inside_where_demo_outside"] = sum(
+            inside(r[method]) for r in demo_outside
+        )
+        summary[f"{method}_refused_where_demo_outside"] = sum(
+            not r[method]["planned"] for r in demo_outside
+        )
+    return {"style": style, "summary": summary, "balls": rows}
+
+
+# --- figures -------------------------------------------------------------------------------
+
+
+def _figure_outputs(
+    primitive: KickPrimitive, model: ComModel, kicks: Sequence[dict[str, Any]], image_dir: Path
+) -> dict[str, Any]:
+    """Fig. 2, 3 (one strip per kick), 4, the ZMP/CoP plot of kick (a) and the workspace map of
+    the nominal ``qp`` ``kicks``; measured outcomes and eq. 8 band statistics of (a)-(c)."""
+    ik = KickIK("right")
+    plans = [
+        plan_kick(primitive, np.array([x, y, BALL_RADIUS]), PlanOptions(method="qp"), model, ik)
+        for x, y in FIGURE_BALLS
+    ]
+    files = {
+        "fig2": figures.plot_fig2(plans, primitive, image_dir / "fig2.png", FIGURE_LABELS),
+        "fig4": figures.plot_fig4(plans, image_dir / "fig4.png", FIGURE_LABELS),
+    }
+    qp_rows = [r for r in kicks if r["method"] == "qp"]
+    files["workspace"] = figures.plot_workspace_map(
+        np.array([[r["ball_x"], r["ball_y"]] for r in qp_rows]),
+        [r["success"] for r in qp_rows],
+        np.array(
+            [
+                np.nan
+                if r["outcome"] is None or r["outcome"]["min_cop_margin"] is None
+                else r["outcome"]["min_cop_margin"]
+                for r in qp_rows
+            ]
+        ),
+        [not r["planned"] for r in qp_rows],
+        image_dir / "workspace_qp.png",
+        "qp, nominal",
+    )
+    kicks = []
+    for label, plan in zip(FIGURE_LABELS, plans, strict=True):
+        times = snapshots.snapshot_times(plan)
+        frames, record, mj_model = snapshots.kick_snapshots(plan, times)
+        files[f"fig3_{label}"] = snapshots.render_snapshots(
+            frames,
+            mj_model,
+            image_dir / f"fig3_{label}.png",
+            labels=[f"t = {t:.2f} s" for t in times],
+        )
+        if label == FIGURE_LABELS[0]:
+            files["zmp_cop"] = figures.plot_zmp(plan, record, image_dir / "zmp_cop_a.png")
+        outcome = kick_outcome(record, plan)
+        lower, upper = figures.eq8_pelvis_bounds(plan)
+        demo_lower, demo_upper = figures.eq8_pelvis_bounds(plan, plan.pelvis_pattern)
+        kicks.append(
+            {
+                "label": label,
+                "ball": plan.ball[:2].tolist(),
+                "kick_side": plan.kick_side,
+                "snapshot_times": times,
+                "outcome": {k: _plain(v) for k, v in dataclasses.asdict(outcome).items()},
+                "success": bool(outcome.success),
+                "zmp_violation": plan.zmp_violation,
+                "demo_zmp_violation": float(
+                    np.max(
+                        np.maximum(
+                            figures.pattern_zmp(plan) - plan.zmp_upper,
+                            plan.zmp_lower - figures.pattern_zmp(plan),
+                        ),
+                        initial=0.0,
+                    )
+                ),
+                "eq8_band_mean": float(np.mean(upper - lower)),
+                "eq8_excursion_generated": _excursion(plan.pelvis[:, :2], lower, upper),
+                "eq8_excursion_demonstrated": _excursion(
+                    plan.pelvis_pattern[:, :2], demo_lower, demo_upper
+                ),
+            }
+        )
+    return {
+        "files": {k: str(v.relative_to(image_dir.parent)) for k, v in files.items()},
+        "kicks": kicks,
+    }
+
+
+def _excursion(values: Array, lower: Array, upper: Array) -> float:
+    """Largest distance (m) of ``values`` outside [lower, upper], 0 when inside."""
+    return float(max(np.max(lower - values, initial=0.0), np.max(values - upper, initial=0.0)))
+
+
+# --- summaries -----------------------------------------------------------------------------
+
+
+def success_rates(rows: Sequence[dict[str, Any]], key: str) -> dict[str, dict[str, int]]:
+    """Per value of ``key`` (method or condition): kicks, successes, refused, fell."""
+    rates: dict[str, dict[str, int]] = {}
+    for row in rows:
+        entry = rates.setdefault(row[key], {"kicks": 0, "success": 0, "refused": 0, "fell": 0})
+        entry["kicks"] += 1
+        entry["success"] += int(row["success"])
+        entry["refused"] += int(not row["planned"])
+        entry["fell"] += int(row["planned"] and bool(row["outcome"]["fell"]))
+    return rates
+
+
+def _git_commit() -> str:
+    def git(*args: str) -> str:
+        return subprocess.run(
+            ["git", *args], cwd=SOURCE_ROOT, capture_output=True, text=True, check=True
+        ).stdout.strip()
+
+    try:
+        commit = git("rev-parse", "HEAD")
+        dirty = bool(git("status", "--porcelain", "--untracked-files=no"))
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+    return commit + (" (with uncommitted changes to tracked files)" if dirty else "")
+
+
+def _cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def machine_info() -> dict[str, Any]:
+    usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return {
+        "cpu": _cpu_name(),
+        "logical_cores": os.cpu_count(),
+        "usable_cores": usable,
+        "platform": platform.platform(),
+        "python": platform.python_version(),
+        "mujoco": mujoco.__version__,
+    }
+
+
+@dataclass
+class Evaluation:
+    """Everything ``run_evaluation`` measured; ``to_json`` is ``evaluation.json``."""
+
+    meta: dict[str, Any]
+    com_model: ComModel
+    com_fit: ComFitReport
+    balls: list[tuple[float, float]]
+    kicks: list[dict[str, Any]]
+    robustness: list[dict[str, Any]]
+    demonstrations: list[dict[str, Any]]
+    figures: dict[str, Any]
+    method_rates: dict[str, dict[str, int]] = field(init=False)
+    condition_rates: dict[str, dict[str, int]] = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.method_rates = success_rates(self.kicks, "method")
+        nominal_qp = [row for row in self.kicks if row["method"] == "qp"]
+        self.condition_rates = success_rates(nominal_qp + self.robustness, "condition")
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "meta": self.meta,
+            "com_model": dataclasses.asdict(self.com_model),
+            "com_fit": dataclasses.asdict(self.com_fit),
+            "success_thresholds": _thresholds(),
+            "balls": self.balls,
+            "method_rates": self.method_rates,
+            "condition_rates": self.condition_rates,
+            "kicks": self.kicks,
+            "robustness": self.robustness,
+            "demonstrations": self.demonstrations,
+            "figures": self.figures,
+        }
+
+
+def _thresholds() -> dict[str, float]:
+    return {
+        "min_ball_travel": kick_run.MIN_BALL_TRAVEL,
+        "max_sole_tilt": float(kick_run.MAX_SOLE_TILT),
+        "min_cop_margin": kick_run.MIN_COP_MARGIN,
+        "min_cop_share": kick_run.MIN_COP_SHARE,
+    }
+
+
+def run_evaluation(
+    out_dir: Path,
+    quick: bool = False,
+    workers: int = DEFAULT_WORKERS,
+    command: str = "dmp-kick eval",
+    stream: TextIO = sys.stderr,
+) -> Evaluation:
+    """Run the evaluation and write ``EVALUATION.md``, ``evaluation.json`` and ``img/`` into
+    ``out_dir``. ``quick``: the three figure balls instead of the workspace grid (for CI)."""
+    started = time.perf_counter()
+    out_dir = Path(out_dir)
+    image_dir = out_dir / "img"
+    image_dir.mkdir(parents=True, exist_ok=True)
+    primitive = load_primitive(default_primitive_file())
+    nominal_model, fit = calibrated_com_model()
+    balls = list(FIGURE_BALLS) if quick else workspace_grid(Workspace(), GRID_PER_AXIS)
+
+    models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
+    tasks = [KickTask(b, m, NOMINAL, models[NOMINAL.name]) for b in balls for m in METHODS]
+    tasks += [KickTask(b, "qp", c, models[c.name]) for c in ROBUSTNESS for b in balls]
+    rows = run_tasks(primitive, tasks, workers, ProgressBar(len(tasks), "kicks", stream))
+    kicks = [r for r in rows if r["condition"] == NOMINAL.name]
+    robustness = [r for r in rows if r["condition"] != NOMINAL.name]
+
+    stream.write("demonstrations and figures ...\n")
+    ik = KickIK("right")
+    demonstrations = [
+        demonstration_check(style, balls, nominal_model, ik) for style in DEMONSTRATION_STYLES
+    ]
+    figure_data = _figure_outputs(primitive, nominal_model, kicks, image_dir)
+
+    meta = {
+        "date": datetime.now(UTC).isoformat(timespec="seconds"),
+        "commit": _git_commit(),
+        "machine": machine_info(),
+        "command": command,
+        "quick": quick,
+        "workers": workers,
+        "runtime_s": time.perf_counter() - started,
+        "conditions": [dataclasses.asdict(c) for c in (NOMINAL, *ROBUSTNESS)],
+        "planner_models": {name: dataclasses.asdict(m) for name, m in models.items()},
+    }
+    evaluation = Evaluation(
+        meta, nominal_model, fit, balls, kicks, robustness, demonstrations, figure_data
+    )
+    (out_dir / "evaluation.json").write_text(
+        json.dumps(evaluation.to_json(), indent=1, default=_plain, allow_nan=False) + "\n",
+        encoding="utf-8",
+    )
+    (out_dir / "EVALUATION.md").write_text(render_markdown(evaluation), encoding="utf-8")
+    return evaluation
+
+
+# --- markdown ------------------------------------------------------------------------------
+
+#: Headings of the per-method rates and of the per-kick table; tests find the tables under them.
+RATE_TABLE_HEADING = "### Success per method (nominal)"
+KICK_TABLE_HEADING = "### Every kick (nominal)"
+
+
+def _number(value: float | None, scale: float = 1.0, digits: int = 1) -> str:
+    if value is None or not math.isfinite(value):
+        return "–"
+    return f"{value * scale:.{digits}f}"
+
+
+def _rate(entry: dict[str, int]) -> str:
+    share = 100.0 * entry["success"] / entry["kicks"]
+    return f"{entry['success']}/{entry['kicks']} ({share:.0f} %)"
+
+
+def _table(header: Sequence[str], rows: Iterable[Sequence[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(cell.replace("|", "\\|") for cell in row) + " |" for row in rows]
+    return lines
+
+
+def _kick_cells(row: dict[str, Any]) -> list[str]:
+    cells = [row["kick_side"], f"{row['ball_x']:.4f}", f"{row['ball_y']:.4f}", row["method"]]
+    outcome = row["outcome"]
+    if outcome is None:
+        return [*cells, "refused: " + row["reason"], *["–"] * 11, "no"]
+    return [
+        *cells,
+        "kicked",
+        "yes" if outcome["fell"] else "no",
+        _number(outcome["foot_ball_error"], 1000.0),
+        _number(outcome["ball_travel"], 1.0, 2),
+        _number(outcome["ball_direction"], 180.0 / math.pi),
+        _number(outcome["min_cop_margin"], 1000.0),
+        _number(outcome["cop_share_inside"], 100.0, 0),
+        _number(outcome["max_sole_tilt"], 180.0 / math.pi),
+        f"{_number(row['pelvis_deviation_rms'], 1000.0)} / "
+        f"{_number(row['pelvis_deviation_max'], 1000.0)}",
+        _number(row["zmp_violation"], 1000.0, 2),
+        _number(row["planning_time"], 1000.0, 0),
+        str(outcome["single_support_samples"]),
+        "yes" if row["success"] else "no",
+    ]
+
+
+def _median(values: Iterable[float | None], scale: float = 1.0, digits: int = 1) -> str:
+    finite = [v for v in values if v is not None and math.isfinite(v)]
+    return _number(float(np.median(finite)) if finite else None, scale, digits)
+
+
+def render_markdown(evaluation: Evaluation) -> str:
+    meta = evaluation.meta
+    machine = meta["machine"]
+    model = evaluation.com_model
+    fit = evaluation.com_fit
+    th = _thresholds()
+    ws = Workspace()
+    files = evaluation.figures["files"]
+    lines = [
+        "# Evaluation",
+        "",
+        "Written by `dmp-kick eval` (`make eval`) from its own runs; do not edit by hand.",
+        "",
+        f"- Date: {meta['date']}",
+        f"- Commit: `{meta['commit']}`",
+        f"- Machine: {machine['cpu']}, {machine['usable_cores']} usable of "
+        f"{machine['logical_cores']} logical cores; {machine['platform']}; Python "
+        f"{machine['python']}, MuJoCo {machine['mujoco']}",
+        f"- Command: `{meta['command']}` ({meta['workers']} worker processes)",
+        f"- Runtime: {meta['runtime_s']:.0f} s wall clock"
+        + (" (quick run: the three figure balls only)" if meta["quick"] else ""),
+        "- Raw results: [`evaluation.json`](evaluation.json)",
+        "",
+        "## Setup",
+        "",
+        "- Primitive: `data/primitives/kick.yaml` (learned from the `instep` demonstration). "
+        "Plans at 100 Hz, `PlanOptions` defaults (ZMP margin 15 mm).",
+        f"- Planner COM model (eq. 4, fitted on pinocchio COMs, `calibrated_com_model`): "
+        f"k0 = {model.k0:.4f} m, k1 = {model.k1:.4f}, k2 = {model.k2:.4f}, k3 = {model.k3:.4f}, "
+        f"k4 = {model.k4:.4f}, k5 = {model.k5:.4f} m, l = {model.l:.4f} m. Fit residual RMS "
+        f"x/y in sample {fit.rms_in_sample_x * 1000:.2f}/{fit.rms_in_sample_y * 1000:.2f} mm, "
+        f"held-out kick {fit.rms_held_out_x * 1000:.2f}/{fit.rms_held_out_y * 1000:.2f} mm, "
+        f"COM height spread {fit.height_std * 1000:.1f} mm ({fit.n_samples} postures).",
+        f"- Success (`KickOutcome.success`, dmp_kick/sim/kick_run.py): the robot did not fall "
+        f"(torso tilt < 30° within 2 s after the kick), ball travel ≥ "
+        f"{th['min_ball_travel']:.2f} m, "
+        f"support-sole tilt < {math.degrees(th['max_sole_tilt']):.1f}°, and ≥ "
+        f"{th['min_cop_share'] * 100:.0f} % of the single-support samples have the measured CoP "
+        f"≥ {th['min_cop_margin'] * 1000:.0f} mm inside the support sole.",
+        "- Measured numbers are from the simulated run of the plan (`execute_plan`: the joint "
+        "trajectory streamed at 100 Hz with the support-ankle feedback, until the ball stops). "
+        "Foot–ball error: closest approach of the kicking sole to the planned contact point. "
+        "Ball direction: atan2 of the ball displacement (0° = straight ahead). CoP margin: "
+        "signed distance of the support foot's CoP to its sole outline over single-support "
+        "samples (negative: on or past the edge). Pelvis deviation: |pelvis − demonstrated "
+        "pelvis pattern| in x, y over the kick (planned). Model ZMP excess: how far the plan's "
+        "eq. 5 ZMP leaves its eq. 6 bounds (0 = inside).",
+        "- Refused: the planner raised (`BallRefused`, `KickUnreachable` for joint limits or "
+        "reach, `InfeasiblePelvisPlan`); the kick counts as a failure and the reason is given.",
+        "",
+        "## Figures 2-4: three kicks (a)-(c), method `qp`",
+        "",
+        f"![Fig. 2]({files['fig2']})",
+        "",
+        "Fig. 2. Red: generated, blue: demonstration (foot: the primitive rolled out to the "
+        "demonstration's own goal; pelvis: the demonstrated pelvis pattern; both mirrored for the "
+        "left kick (c)). Rows 3-4, dotted: the eq. 8 pelvis bounds of the red trajectory, from its "
+        "own two previous samples (backward differences). Rows 5-6: the model ZMP (eq. 5) of the "
+        "plan (red) and of the demonstrated pelvis with the planned foot (blue, what method `none` "
+        "replays) against the eq. 6 bounds (dotted). All in the support frame S.",
+        "",
+        "The eq. 8 band is narrow: given the pelvis's last two samples the next one has almost no "
+        "freedom (|x⁺ − x⁻| / |k1(1 − l/(gΔt²))|). The paper prints the denominator as "
+        "k1 − l/(gΔt²), which drops k1 from the pelvis acceleration of eq. 5/7; the figure uses "
+        "the eq. 5-consistent form. The red pelvis can leave its eq. 8 band by a fraction of a "
+        "millimetre for two reasons: the QP constrains the ZMP with central differences (the "
+        "backward-difference ZMP one sample later, but with the foot term one sample earlier), "
+        "and the executed pelvis carries plan_kick's COM correction (pelvis moved by a few mm so "
+        "that pinocchio's COM equals the eq. 4 COM). The ZMP rows show the constraint that is "
+        "actually enforced.",
+        "",
+    ]
+    lines += _table(
+        [
+            "kick",
+            "ball (m)",
+            "foot",
+            "eq. 8 band mean (mm)",
+            "red outside its band, max (mm)",
+            "blue outside its band, max (mm)",
+            "plan ZMP excess (mm)",
+            "demo pelvis ZMP excess (mm)",
+            "simulated: success / travel (m) / min CoP margin (mm)",
+        ],
+        (
+            [
+                f"({k['label']})",
+                f"({k['ball'][0]:.3f}, {k['ball'][1]:.3f})",
+                k["kick_side"],
+                _number(k["eq8_band_mean"], 1000.0, 2),
+                _number(k["eq8_excursion_generated"], 1000.0, 2),
+                _number(k["eq8_excursion_demonstrated"], 1000.0, 2),
+                _number(k["zmp_violation"], 1000.0, 2),
+                _number(k["demo_zmp_violation"], 1000.0, 1),
+                f"{'yes' if k['success'] else 'no'} / "
+                f"{_number(k['outcome']['ball_travel'], 1.0, 2)} / "
+                f"{_number(k['outcome']['min_cop_margin'], 1000.0)}",
+            ]
+            for k in evaluation.figures["kicks"]
+        ),
+    )
+    lines += [
+        "",
+        "Fig. 3. Simulation snapshots (MuJoCo, camera `kick_cam`), times from the kick start.",
+        "",
+    ]
+    for k in evaluation.figures["kicks"]:
+        lines += [
+            f"({k['label']}) ball ({k['ball'][0]:.3f}, {k['ball'][1]:.3f}) m, "
+            f"{k['kick_side']} foot:",
+            "",
+            f"![Fig. 3 ({k['label']})]({files['fig3_' + k['label']]})",
+            "",
+        ]
+    lines += [
+        f"![Fig. 4]({files['fig4']})",
+        "",
+        "Fig. 4. Kicking-foot paths E in `base_footprint` (x forward, y left); filled circles: "
+        "the balls at their radius (to scale); solid black: support sole; grey dashed: kicking "
+        "sole at rest; dotted: kicking sole at the planned contact.",
+        "",
+        f"![ZMP and CoP]({files['zmp_cop']})",
+        "",
+        "Planned model ZMP (red) with its eq. 6 bounds (dotted) against the measured support-foot "
+        "CoP (green) of kick (a), in `base_footprint`.",
+        "",
+        f"## Workspace grid: {len(evaluation.balls)} balls × {len(METHODS)} methods",
+        "",
+        f"Balls: {GRID_PER_AXIS} × {GRID_PER_AXIS} over the documented reachable box of a right "
+        f"kick (x {ws.x_min:.3f}..{ws.x_max:.3f} m, y {ws.y_min:.3f}..{ws.y_max:.3f} m, "
+        "`base_footprint`) and the same box mirrored for the left foot."
+        if not meta["quick"]
+        else "Quick run: only the three figure balls.",
+        "",
+        RATE_TABLE_HEADING,
+        "",
+    ]
+    lines += _table(
+        ["method", "success", "refused by the planner", "fell", "median planning time (ms)"],
+        (
+            [
+                method,
+                _rate(evaluation.method_rates[method]),
+                str(evaluation.method_rates[method]["refused"]),
+                str(evaluation.method_rates[method]["fell"]),
+                _median(
+                    (
+                        r["planning_time"]
+                        for r in evaluation.kicks
+                        if r["method"] == method and r["planned"]
+                    ),
+                    1000.0,
+                    0,
+                ),
+            ]
+            for method in METHODS
+        ),
+    )
+    lines += [
+        "",
+        f"![Workspace map, qp]({files['workspace']})",
+        "",
+        "Method `qp`, nominal: success (left) and the minimum measured single-support CoP "
+        "margin (right) per ball; × marks balls the planner refused.",
+    ]
+    lines += [
+        "",
+        KICK_TABLE_HEADING,
+        "",
+        "Units: mm unless stated; direction and tilt in degrees; pelvis deviation RMS / max; "
+        "SS samples: single-support samples the CoP numbers are over.",
+        "",
+    ]
+    lines += _table(
+        [
+            "foot",
+            "ball x (m)",
+            "ball y (m)",
+            "method",
+            "result",
+            "fell",
+            "foot–ball error",
+            "ball travel (m)",
+            "direction (°)",
+            "min CoP margin",
+            "CoP ≥ 5 mm inside (%)",
+            "max sole tilt (°)",
+            "pelvis deviation",
+            "model ZMP excess",
+            "planning (ms)",
+            "SS samples",
+            "success",
+        ],
+        (_kick_cells(r) for r in evaluation.kicks),
+    )
+    lines += [
+        "",
+        "## Robustness (method `qp`, same balls)",
+        "",
+        "Model errors are in the PLANNER only; the simulated robot is unchanged. Mass: a uniform "
+        "±10 % error of all masses cancels from eq. 3-5 (the COM is a mass-weighted mean), so the "
+        "error tested is one of the mass distribution: the kicking leg's link masses (hip to foot) "
+        "scaled by 0.9 / 1.1 in the planner's pinocchio model, which both the eq. 4 refit (same "
+        "calibration postures) and plan_kick's COM correction use (`LegMassErrorIK`); with the "
+        "true masses in the correction, it would cancel the coefficient error. COM height: the "
+        "pendulum length l scaled by 0.9 / 1.1. Delay: the simulator's "
+        "servos act 20 ms late (MuJoCo actuator delay), the plan is unchanged.",
+        "",
+    ]
+    conditions = (NOMINAL, *ROBUSTNESS)
+    planner_models = meta["planner_models"]
+    lines += _table(
+        [
+            "condition",
+            "what changes",
+            "planner k2 / k4 / l",
+            "success",
+            "refused",
+            "fell",
+            "median min CoP margin (mm)",
+            "median ball travel (m)",
+        ],
+        (
+            [
+                c.name,
+                c.description,
+                f"{planner_models[c.name]['k2']:.4f} / {planner_models[c.name]['k4']:.4f} / "
+                f"{planner_models[c.name]['l']:.4f}",
+                _rate(evaluation.condition_rates[c.name]),
+                str(evaluation.condition_rates[c.name]["refused"]),
+                str(evaluation.condition_rates[c.name]["fell"]),
+                _median(
+                    (
+                        r["outcome"]["min_cop_margin"]
+                        for r in _condition_rows(evaluation, c)
+                        if r["planned"]
+                    ),
+                    1000.0,
+                ),
+                _median(
+                    (
+                        r["outcome"]["ball_travel"]
+                        for r in _condition_rows(evaluation, c)
+                        if r["planned"]
+                    ),
+                    1.0,
+                    2,
+                ),
+            ]
+            for c in conditions
+        ),
+    )
+    lines += [
+        "",
+        "## Demonstrations: does the demonstrated pelvis keep the model ZMP in its bounds?",
+        "",
+        "For each shipped demonstration a primitive is learned from its bag "
+        "(`read_demonstration_bag` + `learn_primitive`) and every ball of the grid is planned "
+        "(no simulation) with `none` (the demonstrated pelvis replayed as is), `qp` and `paper`. "
+        f"Outside means the model ZMP leaves the eq. 6 bounds by more than "
+        f"{ZMP_OUTSIDE_TOLERANCE * 1e6:.0f} µm. The paper's claim (demonstration outside, "
+        "generated inside) is checked on the balls where the demonstration is outside.",
+        "",
+    ]
+    lines += _table(
+        [
+            "demonstration",
+            "balls",
+            "`none` planned",
+            "demo outside / inside",
+            "demo max excess (mm)",
+            "of those outside: `qp` inside / refused",
+            "of those outside: `paper` inside / refused",
+        ],
+        (
+            [
+                d["style"],
+                str(s["balls"]),
+                str(s["none_planned"]),
+                f"{s['demo_outside']} / {s['demo_inside']}",
+                _number(s["demo_max_violation"], 1000.0),
+                f"{s['qp_inside_where_demo_outside']} / {s['qp_refused_where_demo_outside']}",
+                f"{s['paper_inside_where_demo_outside']} / {s['paper_refused_where_demo_outside']}",
+            ]
+            for d in evaluation.demonstrations
+            for s in (d["summary"],)
+        ),
+    )
+    paper_reasons = sorted(
+        {
+            r["paper"]["reason"].split(":")[0]
+            for d in evaluation.demonstrations
+            for r in d["balls"]
+            if not r["paper"]["planned"]
+        }
+    )
+    if paper_reasons:
+        lines += [
+            "",
+            f"`paper` refusals raise {', '.join(paper_reasons)}: the eq. 9 recursion runs the "
+            "inverted pendulum forward, in its unstable direction, so the pelvis diverges within "
+            "the kick and the legs cannot follow (dmp_kick/core/pelvis.py explains the growth).",
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def _condition_rows(evaluation: Evaluation, condition: Condition) -> list[dict[str, Any]]:
+    if condition.name == NOMINAL.name:
+        return [r for r in evaluation.kicks if r["method"] == "qp"]
+    return [r for r in evaluation.robustness if r["condition"] == condition.name]

@@ -1,0 +1,135 @@
+"""``dmp-kick eval --quick``: it runs, and its table agrees with its raw numbers and the rule."""
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from dmp_kick.cli import main
+from dmp_kick.core.com_calibration import calibrated_com_model
+from dmp_kick.core.kick_geometry import Workspace
+from dmp_kick.report import evaluation
+from dmp_kick.sim.kick_run import KickOutcome
+
+OUTCOME_FIELDS = [f.name for f in dataclasses.fields(KickOutcome)]
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    """One quick evaluation through the CLI (2 worker processes): (out dir, JSON, markdown)."""
+    out = tmp_path_factory.mktemp("eval")
+    assert main(["eval", "--quick", "--out", str(out)]) == 0
+    data = json.loads((out / "evaluation.json").read_text(encoding="utf-8"))
+    return out, data, (out / "EVALUATION.md").read_text(encoding="utf-8")
+
+
+def table_after(markdown, heading):
+    """Rows (lists of cells) of the first markdown table after ``heading``."""
+    lines = markdown.splitlines()
+    start = lines.index(heading)
+    rows = []
+    for line in lines[start + 1 :]:
+        if line.startswith("|"):
+            rows.append([cell.strip() for cell in line.strip("|").split(" | ")])
+        elif rows:
+            break
+    return rows[0], rows[2:]  # header, body (the separator row dropped)
+
+
+def measured_outcome(row):
+    values = dict(row["outcome"])
+    # JSON has no infinity: an undefined margin (no single-support sample) is stored as null.
+    if values["min_cop_margin"] is None:
+        values["min_cop_margin"] = math.inf
+    return KickOutcome(**{name: values[name] for name in OUTCOME_FIELDS})
+
+
+def test_quick_run_writes_the_report_and_figures(quick):
+    out, data, markdown = quick
+    meta = data["meta"]
+    assert meta["quick"] and meta["workers"] == 2
+    assert meta["command"].startswith("dmp-kick eval --quick")
+    for key in ("date", "commit", "machine", "runtime_s"):
+        assert meta[key]
+    assert meta["machine"]["cpu"] and meta["machine"]["logical_cores"] >= 1
+    assert meta["commit"] in markdown and meta["command"] in markdown
+    for relative in data["figures"]["files"].values():
+        image = out / relative
+        assert image.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"]({relative})" in markdown
+    balls = [tuple(b) for b in data["balls"]]
+    assert balls == [tuple(b) for b in evaluation.FIGURE_BALLS]
+    assert len(data["kicks"]) == len(balls) * len(evaluation.METHODS)
+    assert len(data["robustness"]) == len(balls) * len(evaluation.ROBUSTNESS)
+
+
+def test_every_success_flag_is_the_rule_applied_to_the_reported_numbers(quick):
+    _, data, _ = quick
+    for row in data["kicks"] + data["robustness"]:
+        if row["planned"]:
+            assert row["success"] == measured_outcome(row).success, row
+            assert row["reason"] == ""
+        else:
+            assert row["success"] is False and row["outcome"] is None
+            assert row["reason"], row
+
+
+def test_per_method_success_rate_equals_the_count_in_the_table(quick):
+    _, data, markdown = quick
+    header, body = table_after(markdown, evaluation.KICK_TABLE_HEADING)
+    method, success = header.index("method"), header.index("success")
+    assert len(body) == len(data["kicks"])
+    rate_header, summary = table_after(markdown, evaluation.RATE_TABLE_HEADING)
+    rates = {cells[0]: cells[rate_header.index("success")] for cells in summary}
+    for name in evaluation.METHODS:
+        rows = [cells for cells in body if cells[method] == name]
+        table_count = sum(cells[success] == "yes" for cells in rows)
+        json_count = sum(r["success"] for r in data["kicks"] if r["method"] == name)
+        assert table_count == json_count == data["method_rates"][name]["success"]
+        assert rates[name].startswith(f"{table_count}/{len(rows)} ")
+
+
+def test_robustness_rates_equal_the_rows(quick):
+    _, data, _ = quick
+    for condition in evaluation.ROBUSTNESS:
+        rows = [r for r in data["robustness"] if r["condition"] == condition.name]
+        entry = data["condition_rates"][condition.name]
+        assert entry["kicks"] == len(rows)
+        assert entry["success"] == sum(r["success"] for r in rows)
+        assert entry["refused"] == sum(not r["planned"] for r in rows)
+
+
+def test_demonstration_summary_counts_its_balls(quick):
+    _, data, _ = quick
+    assert [d["style"] for d in data["demonstrations"]] == list(evaluation.DEMONSTRATION_STYLES)
+    for demo in data["demonstrations"]:
+        rows, summary = demo["balls"], demo["summary"]
+        tolerance = evaluation.ZMP_OUTSIDE_TOLERANCE
+        outside = [
+            r for r in rows if r["none"]["planned"] and r["none"]["zmp_violation"] > tolerance
+        ]
+        assert summary["demo_outside"] == len(outside)
+        assert summary["qp_inside_where_demo_outside"] == sum(
+            r["qp"]["planned"] and r["qp"]["zmp_violation"] <= tolerance for r in outside
+        )
+
+
+def test_workspace_grid_spans_both_boxes():
+    workspace = Workspace()
+    balls = np.array(evaluation.workspace_grid(workspace, 5))
+    assert len(balls) == 50
+    right, left = balls[:25], balls[25:]
+    np.testing.assert_allclose(left, right * [1.0, -1.0])
+    assert right[:, 0].min() == workspace.x_min and right[:, 0].max() == workspace.x_max
+    assert right[:, 1].min() == workspace.y_min and right[:, 1].max() == workspace.y_max
+
+
+def test_unscaled_leg_mass_refit_is_the_calibrated_model():
+    nominal = calibrated_com_model()[0]
+    refit = evaluation.leg_mass_model(1.0)
+    for name, value in dataclasses.asdict(nominal).items():
+        assert getattr(refit, name) == pytest.approx(value, rel=1e-9, abs=1e-12)
+    heavier = evaluation.leg_mass_model(1.1)
+    assert heavier.k2 > nominal.k2 and heavier.k4 > nominal.k4  # the swinging leg weighs more
