@@ -46,6 +46,7 @@ def measured_outcome(row):
     return KickOutcome(**{name: values[name] for name in OUTCOME_FIELDS})
 
 
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
 def test_quick_run_writes_the_report_and_figures(quick):
     out, data, markdown = quick
     meta = data["meta"]
@@ -65,6 +66,7 @@ def test_quick_run_writes_the_report_and_figures(quick):
     assert len(data["robustness"]) == len(balls) * len(evaluation.ROBUSTNESS)
 
 
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
 def test_every_success_flag_is_the_rule_applied_to_the_reported_numbers(quick):
     _, data, _ = quick
     for row in data["kicks"] + data["robustness"]:
@@ -76,6 +78,7 @@ def test_every_success_flag_is_the_rule_applied_to_the_reported_numbers(quick):
             assert row["reason"], row
 
 
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
 def test_per_method_success_rate_equals_the_count_in_the_table(quick):
     _, data, markdown = quick
     header, body = table_after(markdown, evaluation.KICK_TABLE_HEADING)
@@ -91,6 +94,7 @@ def test_per_method_success_rate_equals_the_count_in_the_table(quick):
         assert rates[name].startswith(f"{table_count}/{len(rows)} ")
 
 
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
 def test_robustness_rates_equal_the_rows(quick):
     _, data, _ = quick
     for condition in evaluation.ROBUSTNESS:
@@ -101,6 +105,7 @@ def test_robustness_rates_equal_the_rows(quick):
         assert entry["refused"] == sum(not r["planned"] for r in rows)
 
 
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
 def test_demonstration_summary_counts_its_balls(quick):
     _, data, _ = quick
     assert [d["style"] for d in data["demonstrations"]] == list(evaluation.DEMONSTRATION_STYLES)

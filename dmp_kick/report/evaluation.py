@@ -476,6 +476,19 @@ def success_rates(rows: Sequence[dict[str, Any]], key: str) -> dict[str, dict[st
     return rates
 
 
+def criterion_misses(rows: Iterable[dict[str, Any]]) -> tuple[int, int, int]:
+    """Of the kicked rows: how many miss the ball-travel, the sole-tilt and the CoP-share part
+    of the success rule (a kick can miss several). For the reader only; the success flags are
+    ``KickOutcome.success`` itself."""
+    th = _thresholds()
+    outcomes = [r["outcome"] for r in rows if r["planned"]]
+    return (
+        sum(o["ball_travel"] < th["min_ball_travel"] for o in outcomes),
+        sum(o["max_sole_tilt"] >= th["max_sole_tilt"] for o in outcomes),
+        sum(o["cop_share_inside"] < th["min_cop_share"] for o in outcomes),
+    )
+
+
 def _git_commit() -> str:
     def git(*args: str) -> str:
         return subprocess.run(
@@ -509,6 +522,8 @@ def machine_info() -> dict[str, Any]:
         "platform": platform.platform(),
         "python": platform.python_version(),
         "mujoco": mujoco.__version__,
+        # The machine may be shared: the load says how much of it the run really had.
+        "load_average_1min": os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
     }
 
 
@@ -567,6 +582,7 @@ def run_evaluation(
     """Run the evaluation and write ``EVALUATION.md``, ``evaluation.json`` and ``img/`` into
     ``out_dir``. ``quick``: the three figure balls instead of the workspace grid (for CI)."""
     started = time.perf_counter()
+    machine = machine_info()  # before the run, so the load average is the competing load
     out_dir = Path(out_dir)
     image_dir = out_dir / "img"
     image_dir.mkdir(parents=True, exist_ok=True)
@@ -591,7 +607,7 @@ def run_evaluation(
     meta = {
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
         "commit": _git_commit(),
-        "machine": machine_info(),
+        "machine": machine,
         "command": command,
         "quick": quick,
         "workers": workers,
@@ -680,7 +696,9 @@ def render_markdown(evaluation: Evaluation) -> str:
         f"- Commit: `{meta['commit']}`",
         f"- Machine: {machine['cpu']}, {machine['usable_cores']} usable of "
         f"{machine['logical_cores']} logical cores; {machine['platform']}; Python "
-        f"{machine['python']}, MuJoCo {machine['mujoco']}",
+        f"{machine['python']}, MuJoCo {machine['mujoco']}; 1-min load average at the start "
+        f"{_number(machine['load_average_1min'], 1.0, 1)} (other jobs shared the machine if "
+        f"above the worker count)",
         f"- Command: `{meta['command']}` ({meta['workers']} worker processes)",
         f"- Runtime: {meta['runtime_s']:.0f} s wall clock"
         + (" (quick run: the three figure balls only)" if meta["quick"] else ""),
@@ -801,13 +819,24 @@ def render_markdown(evaluation: Evaluation) -> str:
         "",
     ]
     lines += _table(
-        ["method", "success", "refused by the planner", "fell", "median planning time (ms)"],
+        [
+            "method",
+            "success",
+            "refused by the planner",
+            "fell",
+            "kicked but missed: travel / sole tilt / CoP share",
+            "median planning time (ms)",
+        ],
         (
             [
                 method,
                 _rate(evaluation.method_rates[method]),
                 str(evaluation.method_rates[method]["refused"]),
                 str(evaluation.method_rates[method]["fell"]),
+                " / ".join(
+                    str(n)
+                    for n in criterion_misses(r for r in evaluation.kicks if r["method"] == method)
+                ),
                 _median(
                     (
                         r["planning_time"]
