@@ -1,0 +1,39 @@
+# Defaults of node 'sim', generated from dmp_kick.nodes.sim.PARAMETERS
+# by `python -m dmp_kick.nodes.parameters`: change the specs there, not this file.
+sim:
+  ros__parameters:
+    # lockstep: advance one control period per command stamped with the current sim time
+    #   (reproducible); realtime: advance with the wall clock, latest command wins.
+    # one of: lockstep, realtime; read-only
+    mode: "lockstep"
+    # Seconds of simulation per command and per published state.
+    # range [0.001, 0.1]; read-only
+    control_period: 0.01
+    # Lock-step: wall seconds without a command after which the current state and clock are
+    #   published again (same stamp).
+    # range [0.01, 10.0]; read-only
+    republish_period: 0.1
+    # Seconds between a command's instant and the instant it takes effect (robustness tests).
+    # range [0.0, 1.0]; read-only
+    actuation_delay: 0.0
+    # MuJoCo physics step, s.
+    # range [0.0001, 0.01]; read-only
+    params_timestep: 0.002
+    # Servo position error at which a servo reaches its effort limit (kp = effort / this), rad.
+    # range [0.005, 1.0]; read-only
+    params_saturation_error: 0.04
+    # Servo velocity gain over position gain (kv = kp * this), s.
+    # range [0.0, 0.1]; read-only
+    params_derivative_time: 0.01
+    # Viscous damping of every joint, N m s/rad.
+    # range [0.0, 1.0]; read-only
+    params_joint_damping: 0.01
+    # Dry friction of every joint, N m.
+    # range [0.0, 1.0]; read-only
+    params_frictionloss: 0.03
+    # Sliding friction coefficient between the floor and everything on it.
+    # range [0.05, 5.0]; read-only
+    params_floor_friction: 1.0
+    # Deceleration of a ball rolling on the floor, m/s².
+    # range [0.0, 5.0]; read-only
+    params_ball_rolling_deceleration: 0.3

@@ -1,0 +1,465 @@
+"""Node `sim`: the MuJoCo NAO on a floor with a ball (``NaoWorld``), driven over ROS.
+
+Every control period the node publishes, all stamped with the simulation time: ``/clock``, the
+torso, ball, centre of pressure, centre of mass and fall flag on ``/sim/...``, and last
+``/joint_states`` (26 joints: position, velocity, effort), the message a controller answers.
+Position targets arrive on ``/joint_commands``.
+
+Modes (parameter ``mode``):
+
+* ``lockstep``: physics advances one control period only when the command stamped with the
+  current simulation time has arrived, so a run is the same under any CPU load. Commands stamped
+  earlier are stale and ignored; later ones are out of turn and ignored with a warning. While no
+  command comes, the state is published again every ``republish_period`` wall seconds (same
+  stamp), so a controller that starts late, or missed a message to discovery, picks up.
+* ``realtime``: physics advances on a wall-clock timer with the latest valid command.
+
+Commands: every name must be a NAO joint, listed once, with a finite position (a subset of the
+joints is fine: the others keep their targets). A bad command is rejected with a log line naming
+the problem and the previous targets are kept; in lock-step it still counts as the answer for its
+instant, so time goes on. Targets beyond a joint limit are clamped by the servo's control range.
+The coupled HipYawPitch pair takes either name; both must then agree. With ``actuation_delay``
+a command takes effect that much later (a FIFO of control periods; the kick stance fills it).
+
+``/sim/fallen`` latches: true from the first period in which the torso's up axis leans more than
+30 deg, or in which the physics diverged (a non-finite or huge state, or a MuJoCo warning), until
+the next ``/sim/reset``. A divergence is logged and the world put back into the kick stance at
+once, so the published state is always finite. ``/sim/reset`` (std_srvs/Trigger) puts the robot
+into the kick stance: ``KickIK('right')`` at the rest pelvis and foot positions, both soles flat,
+left support sole at y = 0.05, the ball parked aside; the simulation time continues. ``/sim/zmp``
+is not published in a period in which nothing of the robot loads the floor (no pressure, no
+centre of pressure). See msg_docs/sim.md.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+import sys
+from collections.abc import Mapping
+from typing import Any
+
+import mujoco
+import numpy as np
+import rclpy
+from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, Quaternion
+from rclpy.clock import Clock, ClockType
+from rclpy.constants import S_TO_NS
+from rclpy.executors import ExternalShutdownException
+from rclpy.impl.implementation_singleton import rclpy_implementation
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock as ClockMessage
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Bool, Header
+from std_srvs.srv import Trigger
+
+from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
+from dmp_kick.core.ik import KickIK
+from dmp_kick.model.mjcf import BALL_JOINT
+from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
+from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
+from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
+from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
+from dmp_kick.nodes.qos import RELIABLE_10
+from dmp_kick.sim.kick_run import stand_in_posture
+from dmp_kick.sim.world import NaoWorld
+
+FRAME = "base_footprint"
+# Divergence thresholds, far beyond anything the NAO does (its joints are limited to 25 rad/s,
+# a kicked ball leaves at a few m/s), far below the values of a blown-up integration.
+MAX_SPEED = 1.0e3  # rad/s or m/s, any degree of freedom
+MAX_ACCELERATION = 1.0e7  # rad/s² or m/s²
+
+_SIM = DEFAULT_SIM_PARAMETERS
+
+
+def _is_multiple(value: float, unit: float) -> bool:
+    steps = round(value / unit)
+    return math.isclose(steps * unit, value, rel_tol=1e-9, abs_tol=1e-12)
+
+
+# rclpy's error of a failed rcl call (not exported under a public name).
+RCLError = rclpy_implementation.RCLError
+
+PARAMETERS = ParameterTable(
+    node="sim",
+    specs=(
+        ParameterSpec(
+            "mode",
+            "lockstep",
+            "lockstep: advance one control period per command stamped with the current sim"
+            " time (reproducible); realtime: advance with the wall clock, latest command wins.",
+            choices=("lockstep", "realtime"),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "control_period",
+            0.01,
+            "Seconds of simulation per command and per published state.",
+            range=(0.001, 0.1),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "republish_period",
+            0.1,
+            "Lock-step: wall seconds without a command after which the current state and clock"
+            " are published again (same stamp).",
+            range=(0.01, 10.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "actuation_delay",
+            0.0,
+            "Seconds between a command's instant and the instant it takes effect (robustness"
+            " tests).",
+            range=(0.0, 1.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_timestep",
+            _SIM.timestep,
+            "MuJoCo physics step, s.",
+            range=(1.0e-4, 0.01),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_saturation_error",
+            _SIM.saturation_error,
+            "Servo position error at which a servo reaches its effort limit (kp = effort /"
+            " this), rad.",
+            range=(0.005, 1.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_derivative_time",
+            _SIM.derivative_time,
+            "Servo velocity gain over position gain (kv = kp * this), s.",
+            range=(0.0, 0.1),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_joint_damping",
+            _SIM.joint_damping,
+            "Viscous damping of every joint, N m s/rad.",
+            range=(0.0, 1.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_frictionloss",
+            _SIM.frictionloss,
+            "Dry friction of every joint, N m.",
+            range=(0.0, 1.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_floor_friction",
+            _SIM.floor_friction,
+            "Sliding friction coefficient between the floor and everything on it.",
+            range=(0.05, 5.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_ball_rolling_deceleration",
+            _SIM.ball_rolling_deceleration,
+            "Deceleration of a ball rolling on the floor, m/s².",
+            range=(0.0, 5.0),
+            read_only=True,
+        ),
+    ),
+    rules=(
+        Rule(
+            ("control_period", "params_timestep"),
+            _is_multiple,
+            "control_period must be a whole number of physics steps (params_timestep)",
+        ),
+        Rule(
+            ("actuation_delay", "control_period"),
+            _is_multiple,
+            "actuation_delay must be a whole number of control periods",
+        ),
+    ),
+)
+
+
+def kick_stance() -> dict[str, float]:
+    """All 26 joints of the right-kick rest stance: rest pelvis and foot, both soles flat."""
+    solution = KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), verify=False)
+    return {n: float(v) for n, v in zip(solution.joint_names, solution.positions[0], strict=True)}
+
+
+class CommandRejected(ValueError):
+    """A /joint_commands message that cannot be applied; the message says why."""
+
+
+def merged_targets(targets: Mapping[str, float], command: JointState) -> dict[str, float]:
+    """``targets`` (all 26 joints) updated by ``command``, the coupled pair kept equal."""
+    names = list(command.name)
+    if not names:
+        raise CommandRejected("it names no joints")
+    if len(command.position) != len(names):
+        raise CommandRejected(f"{len(command.position)} positions for {len(names)} joint names")
+    if unknown := [n for n in names if n not in targets]:
+        raise CommandRejected(f"unknown joint names {unknown}")
+    if duplicates := sorted({n for n in names if names.count(n) > 1}):
+        raise CommandRejected(f"joints listed twice: {duplicates}")
+    given = dict(zip(names, (float(p) for p in command.position), strict=True))
+    if bad := {n: p for n, p in given.items() if not math.isfinite(p)}:
+        raise CommandRejected(f"non-finite positions {bad}")
+    merged = dict(targets) | given
+    for follower, leader in COUPLED_JOINTS.items():
+        if follower in given and leader in given:
+            if abs(given[follower] - given[leader]) > 1e-6:
+                raise CommandRejected(
+                    f"{follower}={given[follower]} and {leader}={given[leader]} share one motor"
+                )
+        elif follower in given:
+            merged[leader] = given[follower]
+        else:
+            merged[follower] = merged[leader]
+    return merged
+
+
+class Sim(Node):
+    """The simulated robot; see the module docstring."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("sim", **kwargs)
+        self._params = PARAMETERS.declare(self)
+        p = self._params
+        physics = SimParameters(
+            timestep=p.get("params_timestep", float),
+            saturation_error=p.get("params_saturation_error", float),
+            derivative_time=p.get("params_derivative_time", float),
+            joint_damping=p.get("params_joint_damping", float),
+            frictionloss=p.get("params_frictionloss", float),
+            floor_friction=p.get("params_floor_friction", float),
+            ball_rolling_deceleration=p.get("params_ball_rolling_deceleration", float),
+        )
+        control_period = p.get("control_period", float)
+        self._world = NaoWorld(physics, control_period)
+        self._period_ns = round(control_period * S_TO_NS)
+        self._delay_periods = round(p.get("actuation_delay", float) / control_period)
+        self._lockstep = p.get("mode", str) == "lockstep"
+        model = self._world.model
+        self._ball_qpos = model.joint(BALL_JOINT).qposadr[0]
+        # Effort of each joint: the force of the servo that drives it (one for the coupled pair).
+        actuator = {model.actuator(i).name: i for i in range(model.nu)}
+        self._effort_index = [actuator[COUPLED_JOINTS.get(n, n)] for n in joint_names()]
+        self._stance = kick_stance()
+        self._time_ns = 0
+        self._targets: dict[str, float] = {}
+        self._pending: collections.deque[dict[str, float]] = collections.deque()
+        self._latest: dict[str, float] = {}
+        self._fallen = False
+        self._warnings = np.zeros(0, dtype=int)
+
+        self._pub_clock = self.create_publisher(ClockMessage, "/clock", RELIABLE_10)
+        self._pub_torso = self.create_publisher(PoseStamped, "/sim/torso_pose", RELIABLE_10)
+        self._pub_ball = self.create_publisher(PoseStamped, "/sim/ball_pose", RELIABLE_10)
+        self._pub_zmp = self.create_publisher(PointStamped, "/sim/zmp", RELIABLE_10)
+        self._pub_com = self.create_publisher(PointStamped, "/sim/com", RELIABLE_10)
+        self._pub_fallen = self.create_publisher(Bool, "/sim/fallen", RELIABLE_10)
+        self._pub_joints = self.create_publisher(JointState, "/joint_states", RELIABLE_10)
+        self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE_10)
+        self.create_subscription(PointStamped, "/sim/place_ball", self._on_place_ball, RELIABLE_10)
+        self.create_service(Trigger, "/sim/reset", self._on_reset)
+
+        self._reset_world()
+        # Wall-clock timers: the node is the clock source, its own ROS time is not sim time.
+        wall = Clock(clock_type=ClockType.STEADY_TIME)
+        if self._lockstep:
+            self._republish = self.create_timer(
+                p.get("republish_period", float), self._publish_state, clock=wall
+            )
+        else:
+            self.create_timer(control_period, self._on_realtime_tick, clock=wall)
+        self.get_logger().info(
+            f"{p['mode']} simulation, control period {control_period} s, actuation delay"
+            f" {self._delay_periods} period(s)"
+        )
+        self._publish_state()
+
+    @property
+    def world(self) -> NaoWorld:
+        return self._world
+
+    @property
+    def time_ns(self) -> int:
+        """Simulation time, ns: a whole number of control periods since start-up."""
+        return self._time_ns
+
+    # --- inputs ---------------------------------------------------------------------------
+
+    def _on_command(self, command: JointState) -> None:
+        when = time_to_ns(command.header.stamp)
+        if self._lockstep and when != self._time_ns:
+            if when > self._time_ns:
+                self.get_logger().warning(
+                    f"ignored /joint_commands stamped {when / S_TO_NS:.3f} s: the simulation is"
+                    f" at {self._time_ns / S_TO_NS:.3f} s",
+                    throttle_duration_sec=1.0,
+                )
+            # Earlier stamps are answers to a republished state, already applied.
+            return
+        try:
+            targets = merged_targets(self._targets, command)
+        except CommandRejected as err:
+            self.get_logger().error(
+                f"rejected /joint_commands stamped {when / S_TO_NS:.3f} s: {err};"
+                " keeping the previous targets"
+            )
+            targets = self._targets
+        if self._lockstep:
+            self._advance(targets)
+        else:
+            self._latest = targets
+
+    def _on_realtime_tick(self) -> None:
+        self._advance(self._latest)
+
+    def _on_place_ball(self, point: PointStamped) -> None:
+        x, y = point.point.x, point.point.y
+        if point.header.frame_id not in ("", FRAME):
+            self.get_logger().error(
+                f"ignored /sim/place_ball in frame '{point.header.frame_id}': expected {FRAME}"
+            )
+            return
+        if not (math.isfinite(x) and math.isfinite(y)):
+            self.get_logger().error(f"ignored /sim/place_ball at non-finite ({x}, {y})")
+            return
+        self._world.place_ball((x, y))
+        self.get_logger().info(f"ball placed at ({x:.3f}, {y:.3f})")
+
+    def _on_reset(self, _request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self._reset_world()
+        if self._lockstep:
+            self._publish_state()
+        response.success = True
+        response.message = f"kick stance at {self._time_ns / S_TO_NS:.3f} s"
+        self.get_logger().info(response.message)
+        return response
+
+    # --- physics --------------------------------------------------------------------------
+
+    def _reset_world(self) -> None:
+        stand_in_posture(self._world, self._stance, "left")
+        self._targets = dict(self._stance)
+        self._latest = self._targets
+        # Commands of the delay window were meant for the old posture: the stance replaces them.
+        self._pending = collections.deque([self._stance] * self._delay_periods)
+        self._fallen = False
+        self._warnings = self._warning_counts()
+
+    def _advance(self, targets: dict[str, float]) -> None:
+        """Apply the targets due now, simulate one control period, publish the new state."""
+        self._targets = targets
+        self._pending.append(targets)
+        due = self._pending.popleft()
+        self._world.set_targets({n: v for n, v in due.items() if n not in COUPLED_JOINTS})
+        self._world.step()
+        self._time_ns += self._period_ns
+        if (problem := self._divergence()) is not None:
+            self.get_logger().error(
+                f"physics diverged at {self._time_ns / S_TO_NS:.3f} s ({problem}): the robot is"
+                " put back into the kick stance and /sim/fallen stays true until /sim/reset"
+            )
+            self._reset_world()
+            self._fallen = True
+        elif not self._fallen and self._world.fallen():
+            self._fallen = True
+            self.get_logger().warning(f"the robot fell at {self._time_ns / S_TO_NS:.3f} s")
+        self._publish_state()
+
+    def _warning_counts(self) -> np.ndarray:
+        return np.array([w.number for w in self._world.data.warning], dtype=int)
+
+    def _divergence(self) -> str | None:
+        data = self._world.data
+        counts = self._warning_counts()
+        raised = np.flatnonzero(counts > self._warnings)
+        self._warnings = counts
+        if raised.size:
+            return "MuJoCo warning " + ", ".join(mujoco.mjtWarning(int(i)).name for i in raised)
+        for label, values, limit in (
+            ("qpos", data.qpos, math.inf),
+            ("qvel", data.qvel, MAX_SPEED),
+            ("qacc", data.qacc, MAX_ACCELERATION),
+        ):
+            if not np.all(np.isfinite(values)):
+                return f"non-finite {label}"
+            if (worst := float(np.max(np.abs(values)))) > limit:
+                return f"|{label}| reached {worst:.3g}"
+        return None
+
+    # --- outputs --------------------------------------------------------------------------
+
+    def _publish_state(self) -> None:
+        world = self._world
+        header = Header(stamp=ns_to_time(self._time_ns), frame_id=FRAME)
+        torso = world.torso_pose()  # also brings the derived quantities up to date
+        ball_quaternion = world.data.qpos[self._ball_qpos + 3 : self._ball_qpos + 7]
+        pressure = world.center_of_pressure()
+        self._pub_clock.publish(ClockMessage(clock=header.stamp))
+        self._pub_torso.publish(
+            PoseStamped(header=header, pose=_pose(torso.position, torso.quaternion))
+        )
+        self._pub_ball.publish(
+            PoseStamped(header=header, pose=_pose(world.ball_position(), ball_quaternion))
+        )
+        if pressure is not None:
+            self._pub_zmp.publish(PointStamped(header=header, point=_point(pressure.point)))
+        self._pub_com.publish(PointStamped(header=header, point=_point(world.com())))
+        self._pub_fallen.publish(Bool(data=self._fallen))
+        names = joint_names()
+        positions = world.joint_positions()
+        velocities = world.joint_velocities()
+        force = world.data.actuator_force
+        self._pub_joints.publish(
+            JointState(
+                header=Header(stamp=header.stamp),
+                name=list(names),
+                position=[positions[n] for n in names],
+                velocity=[velocities[n] for n in names],
+                effort=[float(force[i]) for i in self._effort_index],
+            )
+        )
+        if self._lockstep:
+            # The republish countdown starts again from every publication.
+            self._republish.reset()
+
+
+def _point(xyz: np.ndarray) -> Point:
+    return Point(x=float(xyz[0]), y=float(xyz[1]), z=float(xyz[2]))
+
+
+def _pose(position: np.ndarray, wxyz: np.ndarray) -> Pose:
+    w, x, y, z = (float(q) for q in wxyz)
+    return Pose(position=_point(position), orientation=Quaternion(x=x, y=y, z=z, w=w))
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    try:
+        sim = Sim()
+    except ParameterError as err:
+        rclpy.logging.get_logger("sim").fatal(str(err))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(sim)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
+        pass
+    except RCLError:
+        # A callback publishing while the signal handler shuts the context down fails with
+        # "context is invalid" (rclpy does not guard that race); that too is a clean stop.
+        if rclpy.ok():
+            raise
+    finally:
+        sim.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
