@@ -1,0 +1,587 @@
+"""Node `sim_bridge`: executes a joint trajectory on the robot, in the simulator's time.
+
+For every ``/joint_states`` message stamped t the node publishes one ``/joint_commands`` message
+stamped t with all 26 joints: that answer is what lets the lock-step simulation advance. A state
+stamped like the previous one (the simulator republishing while it waits) gets the same command
+again, unchanged.
+
+* Holding (no trajectory running): the last command, unchanged; before the first trajectory the
+  kick stance (``initial_hold`` = kick_stance) or the first measured posture (``measured``).
+* Executing a ``/kick/joint_trajectory``: the trajectory sampled at t - t_start on top of the held
+  posture (joints it does not list keep their command), plus the balance feedback of
+  :mod:`dmp_kick.core.balance` on the support ankle, clamped to the joint limits. t_start is the
+  stamp of the first state after the trajectory arrived, or its ``header.stamp`` if that is
+  later (a future stamp schedules the start; until then the posture holds). The support side is
+  ``header.frame_id``: ``l_sole`` or ``r_sole``, the support sole frame of the plan; an empty
+  frame means no support foot, no feedback. The feedback needs the torso pose of the same
+  instant, so while executing the command for t waits for ``/sim/torso_pose`` stamped t.
+  Feedback gains apply from the next trajectory on.
+* Validation (:mod:`dmp_kick.core.trajectory_follow`): NaN, unknown or repeated joint names, no
+  points, times that do not increase, velocities beyond ``velocity_limit_factor`` times the
+  limits, another frame_id -> refused, nothing executed, the posture keeps holding. Positions
+  beyond a joint limit -> clamped and reported. A trajectory arriving while one is executing (or
+  scheduled) is refused.
+* Once t - t_start reaches the last point the trajectory is done and its last command holds.
+* No ``/joint_states`` for ``state_timeout`` wall seconds while executing: the last command,
+  which was valid, holds (nothing is published without a state) and a WARN status says so. If
+  the next state is the very next control period (lock-step: the simulation waited too), the
+  trajectory goes on, so a stall under CPU load changes nothing in a lock-step run; if sim time
+  passed meanwhile (realtime), resuming would jump: the trajectory is aborted and the last
+  command holds.
+
+``/sim_bridge/status`` (diagnostic_msgs/DiagnosticStatus) reports every ``status_period`` of sim
+time and on every event: values ``state`` (idle, executing, done, refused, aborted),
+``trajectory_id`` (count of trajectories received), ``trajectory_stamp``, ``support_side``,
+``t_start``, ``duration``, ``sim_time``, ``tracking_error_max`` (max |commanded - measured| over
+the joints and the last trajectory, rad) and ``tracking_error_joint``,
+``tracking_error_period`` (the same over the last status period) and ``clamped_joints``. See
+msg_docs/sim_bridge.md.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped
+from numpy.typing import NDArray
+from rclpy.clock import Clock, ClockType
+from rclpy.constants import S_TO_NS
+from rclpy.executors import ExternalShutdownException
+from rclpy.impl.implementation_singleton import rclpy_implementation
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
+from trajectory_msgs.msg import JointTrajectory
+
+from dmp_kick.core.balance import BalanceFeedback, BalanceGains
+from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
+from dmp_kick.core.ik import KickIK
+from dmp_kick.core.trajectory_follow import (
+    FollowTrajectory,
+    JointBounds,
+    TrajectoryRefused,
+    nao_bounds,
+    prepare_trajectory,
+)
+from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
+from dmp_kick.nodes.conversions import SUPPORT_FRAMES, ns_to_time, pose_problem, time_to_ns
+from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_10
+
+Array = NDArray[np.float64]
+
+_GAINS = BalanceGains()
+# header.frame_id -> support side; an empty frame: no support foot, no feedback.
+SUPPORT_SIDES = {frame: side for side, frame in SUPPORT_FRAMES.items()} | {"": "none"}
+
+# rclpy's error of a failed rcl call (not exported under a public name).
+RCLError = rclpy_implementation.RCLError
+
+PARAMETERS = ParameterTable(
+    node="sim_bridge",
+    specs=(
+        ParameterSpec(
+            "control_period",
+            0.01,
+            "The simulator's control period, s: the feedback's rate, and the time over which a"
+            " trajectory's first point at 0 s is reached.",
+            range=(0.001, 0.1),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "state_timeout",
+            0.2,
+            "Wall seconds without /joint_states after which an executing trajectory is aborted.",
+            range=(0.01, 10.0),
+        ),
+        ParameterSpec(
+            "status_period",
+            0.1,
+            "Sim seconds between periodic /sim_bridge/status messages (events come at once).",
+            range=(0.01, 10.0),
+        ),
+        ParameterSpec(
+            "initial_hold",
+            "kick_stance",
+            "Posture held before the first trajectory: the kick stance, or the positions of the"
+            " first /joint_states.",
+            choices=("kick_stance", "measured"),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "velocity_limit_factor",
+            1.0,
+            "A trajectory may move a joint at up to this multiple of its velocity limit (the V6"
+            " datasheet no-load speed); faster trajectories are refused. Applies from the next"
+            " trajectory on.",
+            range=(0.1, 10.0),
+        ),
+        ParameterSpec(
+            "feedback_pitch_p",
+            _GAINS.pitch_p,
+            "Support ankle pitch per torso pitch, rad/rad.",
+            range=(0.0, 10.0),
+        ),
+        ParameterSpec(
+            "feedback_pitch_d",
+            _GAINS.pitch_d,
+            "Support ankle pitch per torso pitch rate, rad/(rad/s).",
+            range=(0.0, 1.0),
+        ),
+        ParameterSpec(
+            "feedback_roll_p",
+            _GAINS.roll_p,
+            "Support ankle roll per torso roll, rad/rad.",
+            range=(0.0, 10.0),
+        ),
+        ParameterSpec(
+            "feedback_roll_d",
+            _GAINS.roll_d,
+            "Support ankle roll per torso roll rate, rad/(rad/s).",
+            range=(0.0, 1.0),
+        ),
+        ParameterSpec(
+            "feedback_limit",
+            _GAINS.limit,
+            "Largest feedback correction of either ankle joint, rad (0 turns feedback off).",
+            range=(0.0, 0.5),
+        ),
+    ),
+)
+
+NAMES = joint_names()
+INDEX = {n: i for i, n in enumerate(NAMES)}
+BOUNDS = nao_bounds()
+LOWER = np.array([BOUNDS[n].lower for n in NAMES])
+UPPER = np.array([BOUNDS[n].upper for n in NAMES])
+COUPLED_INDEX = [(INDEX[f], INDEX[leader]) for f, leader in COUPLED_JOINTS.items()]
+
+
+def quaternion_matrix(x: float, y: float, z: float, w: float) -> Array:
+    """Rotation matrix of a quaternion (normalised first)."""
+    q = np.array([w, x, y, z]) / np.linalg.norm([w, x, y, z])
+    w, x, y, z = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+@dataclass
+class Execution:
+    """One accepted trajectory and what it has done so far."""
+
+    number: int
+    header_ns: int
+    trajectory: FollowTrajectory
+    columns: list[int]  # posture index of each trajectory joint
+    base: Array  # (26,) the posture the unlisted joints hold
+    support: str  # left, right or none
+    feedback: BalanceFeedback | None
+    clamped: str
+    start_ns: int | None = None  # set by the first state after acceptance
+    tracking: Array = field(default_factory=lambda: np.zeros(len(NAMES)))
+
+    @property
+    def end_ns(self) -> int:
+        assert self.start_ns is not None
+        return self.start_ns + round(self.trajectory.duration * S_TO_NS)
+
+
+@dataclass(frozen=True)
+class Refusal:
+    number: int
+    header_ns: int
+
+
+TRAJECTORY_KEYS = (
+    "trajectory_id",
+    "trajectory_stamp",
+    "support_side",
+    "t_start",
+    "duration",
+    "tracking_error_max",
+    "tracking_error_joint",
+    "clamped_joints",
+)
+
+
+class SimBridge(Node):
+    """Trajectory execution against the simulator; see the module docstring."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("sim_bridge", **kwargs)
+        self._params = PARAMETERS.declare(self)
+        self._period = self._params.get("control_period", float)
+        self._commands = self.create_publisher(JointState, "/joint_commands", RELIABLE_10)
+        self._status = self.create_publisher(DiagnosticStatus, "~/status", RELIABLE_10)
+        self.create_subscription(
+            JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED
+        )
+        self.create_subscription(JointState, "/joint_states", self._on_joint_states, RELIABLE_10)
+        self.create_subscription(PoseStamped, "/sim/torso_pose", self._on_torso, RELIABLE_10)
+
+        self._hold: Array | None = None  # the last command (26,), None before the first state
+        self._execution: Execution | None = None
+        self._about: Execution | Refusal | None = None  # the trajectory the status is about
+        self._unvalidated: tuple[int, JointTrajectory] | None = None  # came before any state
+        self._received = 0
+        self._state = "idle"
+        self._level = DiagnosticStatus.OK
+        self._message = "waiting for /joint_states"
+        self._last_ns: int | None = None
+        self._last_command: JointState | None = None
+        self._torso: tuple[int, Array] | None = None
+        self._waiting: tuple[int, dict[str, float]] | None = None  # a state waiting for its torso
+        self._period_error = np.zeros(len(NAMES))
+        self._next_status_ns = 0
+        self._last_state_wall: float | None = None
+        self._stalled = False  # executing, and no state for state_timeout
+        wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(0.02, self._watch_state, clock=wall)
+        self._report()
+
+    # --- inputs ---------------------------------------------------------------------------
+
+    def _on_trajectory(self, message: JointTrajectory) -> None:
+        self._received += 1
+        if self._hold is None:
+            # The motion from the current command is part of the validation: wait for a state.
+            self._unvalidated = (self._received, message)
+            text = f"trajectory {self._received} received, waits for the first /joint_states"
+            self.get_logger().info(text)
+            self._report_event(text)
+            return
+        self._accept(self._received, message)
+
+    def _on_torso(self, message: PoseStamped) -> None:
+        when = time_to_ns(message.header.stamp)
+        if (problem := pose_problem(message)) is not None:
+            # Feedback from a broken orientation could only command nonsense: stop executing.
+            self._torso = None
+            self._abort(f"/sim/torso_pose at {_s(when)} s is unusable: {problem}")
+        else:
+            q = message.pose.orientation
+            self._torso = (when, quaternion_matrix(q.x, q.y, q.z, q.w))
+        if self._waiting is not None and self._waiting[0] == when:
+            waiting, self._waiting = self._waiting, None
+            self._answer(*waiting)
+
+    def _on_joint_states(self, message: JointState) -> None:
+        when = time_to_ns(message.header.stamp)
+        self._last_state_wall = time.monotonic()
+        if self._last_ns is not None and when == self._last_ns:
+            if self._last_command is not None:
+                self._commands.publish(self._last_command)
+            return
+        if self._stalled and self._last_ns is not None and when > self._last_ns:
+            self._resume(when)
+        if self._last_ns is not None and when < self._last_ns:
+            self.get_logger().warning(
+                f"/joint_states went back in time from {self._last_ns / S_TO_NS:.3f} s to"
+                f" {when / S_TO_NS:.3f} s (simulator restarted?)"
+            )
+            self._abort("the simulation time went back")
+            self._next_status_ns = when
+        measured = {
+            n: float(p)
+            for n, p in zip(message.name, message.position, strict=False)
+            if n in INDEX and np.isfinite(p)
+        }
+        if self._hold is None:
+            self._hold = self._initial_hold(measured)
+            self._message = "holding"
+            if self._unvalidated is not None:
+                number, trajectory = self._unvalidated
+                self._unvalidated = None
+                self._accept(number, trajectory)
+        execution = self._execution
+        if execution is not None and execution.start_ns is None:
+            execution.start_ns = max(execution.header_ns, when)
+            self._report_event(f"trajectory {execution.number} starts at {_s(execution.start_ns)}")
+        needs_torso = (
+            execution is not None
+            and execution.feedback is not None
+            and execution.start_ns is not None
+            and when >= execution.start_ns
+        )
+        if needs_torso and (self._torso is None or self._torso[0] != when):
+            self._waiting = (when, measured)
+            return
+        self._waiting = None
+        self._answer(when, measured)
+
+    def _watch_state(self) -> None:
+        if self._execution is None or self._last_state_wall is None or self._stalled:
+            return
+        silence = time.monotonic() - self._last_state_wall
+        if silence > self._params.get("state_timeout", float):
+            # Nothing is published without a state, so the robot keeps the last command.
+            self._stalled = True
+            text = f"no /joint_states for {silence:.2f} s while executing: holding the last command"
+            self.get_logger().warning(text)
+            self._report(level=DiagnosticStatus.WARN, message=text)
+
+    def _resume(self, when: int) -> None:
+        """After a stall: go on if no sim time passed meanwhile (lock-step), else abort."""
+        self._stalled = False
+        assert self._last_ns is not None
+        gap = when - self._last_ns
+        if gap == round(self._period * S_TO_NS):
+            self._report_event(f"/joint_states back at {_s(when)} s, no period missed: resuming")
+        else:
+            self._abort(
+                f"/joint_states came back {gap / S_TO_NS:.3f} s of sim time after the last one"
+                " (the robot went on unobserved)"
+            )
+
+    # --- execution ------------------------------------------------------------------------
+
+    def _initial_hold(self, measured: dict[str, float]) -> Array:
+        solution = KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), verify=False)
+        stance = dict(zip(solution.joint_names, solution.positions[0].tolist(), strict=True))
+        if self._params.get("initial_hold", str) == "measured":
+            stance |= measured
+        posture = np.clip([stance[n] for n in NAMES], LOWER, UPPER)
+        for follower, leader in COUPLED_INDEX:
+            posture[follower] = posture[leader]
+        return posture
+
+    def _accept(self, number: int, message: JointTrajectory) -> None:
+        assert self._hold is not None
+        header_ns = time_to_ns(message.header.stamp)
+        if self._execution is not None:
+            self._refuse(
+                number,
+                header_ns,
+                f"trajectory {self._execution.number} is still executing; send the next one"
+                " after it is done",
+            )
+            return
+        support = SUPPORT_SIDES.get(message.header.frame_id)
+        if support is None:
+            self._refuse(
+                number,
+                header_ns,
+                f"header.frame_id '{message.header.frame_id}' is not a support sole frame"
+                " (l_sole, r_sole, or empty for no balance feedback)",
+            )
+            return
+        try:
+            trajectory = prepare_trajectory(
+                list(message.joint_names),
+                [
+                    (p.time_from_start.sec * S_TO_NS + p.time_from_start.nanosec) / S_TO_NS
+                    for p in message.points
+                ],
+                [list(p.positions) for p in message.points],
+                [list(p.velocities) for p in message.points],
+                dict(zip(NAMES, self._hold.tolist(), strict=True)),
+                self._bounds(),
+                self._period,
+            )
+        except TrajectoryRefused as err:
+            self._refuse(number, header_ns, str(err))
+            return
+        feedback = None
+        if support != "none":
+            p = self._params
+            gains = BalanceGains(
+                pitch_p=p.get("feedback_pitch_p", float),
+                pitch_d=p.get("feedback_pitch_d", float),
+                roll_p=p.get("feedback_roll_p", float),
+                roll_d=p.get("feedback_roll_d", float),
+                limit=p.get("feedback_limit", float),
+            )
+            feedback = BalanceFeedback(support, gains, self._period)
+        execution = Execution(
+            number=number,
+            header_ns=header_ns,
+            trajectory=trajectory,
+            columns=[INDEX[n] for n in trajectory.joint_names],
+            base=self._hold.copy(),
+            support=support,
+            feedback=feedback,
+            clamped="; ".join(c.describe() for c in trajectory.clamps),
+        )
+        self._execution = self._about = execution
+        self._state = "executing"
+        self._level = DiagnosticStatus.WARN if trajectory.clamps else DiagnosticStatus.OK
+        text = (
+            f"trajectory {number} accepted: {len(trajectory.joint_names)} joints,"
+            f" {trajectory.duration:.3f} s, support {support}"
+        )
+        if trajectory.clamps:
+            text += f"; clamped: {execution.clamped}"
+            self.get_logger().warning(text)
+        else:
+            self.get_logger().info(text)
+        self._report_event(text)
+
+    def _bounds(self) -> dict[str, JointBounds]:
+        factor = self._params.get("velocity_limit_factor", float)
+        return {n: JointBounds(b.lower, b.upper, b.velocity * factor) for n, b in BOUNDS.items()}
+
+    def _refuse(self, number: int, header_ns: int, reason: str) -> None:
+        text = f"trajectory {number} refused: {reason}"
+        self.get_logger().error(text)
+        refusal = Refusal(number, header_ns)
+        self._report(state="refused", level=DiagnosticStatus.ERROR, message=text, about=refusal)
+        if self._execution is None:
+            # Refusing leaves the bridge idle; a refusal during a run leaves the run's state.
+            self._state, self._level, self._message = "refused", DiagnosticStatus.ERROR, text
+            self._about = refusal
+
+    def _abort(self, reason: str) -> None:
+        execution = self._execution
+        self._stalled = False
+        if execution is None:
+            return
+        self._execution = None
+        text = f"trajectory {execution.number} aborted: {reason}; holding the last command"
+        self.get_logger().warning(text)
+        self._state, self._level, self._message = "aborted", DiagnosticStatus.WARN, text
+        self._report()
+
+    def _answer(self, when: int, measured: dict[str, float]) -> None:
+        """Publish the command for ``when`` and account for its tracking error."""
+        assert self._hold is not None
+        execution = self._execution
+        if execution is None or execution.start_ns is None or when < execution.start_ns:
+            command = self._hold
+        else:
+            elapsed = (when - execution.start_ns) / S_TO_NS
+            command = execution.base.copy()
+            command[execution.columns] = execution.trajectory.sample(elapsed)
+            if execution.feedback is not None:
+                assert self._torso is not None
+                corrected = execution.feedback.apply(
+                    dict(zip(NAMES, command.tolist(), strict=True)), self._torso[1]
+                )
+                command = np.array([corrected[n] for n in NAMES])
+            command = np.clip(command, LOWER, UPPER)
+            for follower, leader in COUPLED_INDEX:
+                command[follower] = command[leader]
+            self._hold = command
+        error = np.zeros(len(NAMES))
+        for name, position in measured.items():
+            error[INDEX[name]] = abs(command[INDEX[name]] - position)
+        self._period_error = np.maximum(self._period_error, error)
+        if execution is not None and execution.start_ns is not None:
+            if when >= execution.start_ns:
+                execution.tracking = np.maximum(execution.tracking, error)
+            if when >= execution.end_ns:
+                self._finish(execution)
+        self._last_command = JointState(
+            header=Header(stamp=ns_to_time(when)),
+            name=list(NAMES),
+            position=command.tolist(),
+        )
+        self._commands.publish(self._last_command)
+        self._last_ns = when
+        if when >= self._next_status_ns:
+            self._report()
+            self._period_error = np.zeros(len(NAMES))
+            period_ns = round(self._params.get("status_period", float) * S_TO_NS)
+            self._next_status_ns = when + period_ns
+
+    def _finish(self, execution: Execution) -> None:
+        self._execution = None
+        worst = int(np.argmax(execution.tracking))
+        text = (
+            f"trajectory {execution.number} done; largest tracking error"
+            f" {execution.tracking[worst]:.4f} rad ({NAMES[worst]})"
+        )
+        self.get_logger().info(text)
+        self._state, self._message = "done", text
+        self._report()
+
+    # --- status ---------------------------------------------------------------------------
+
+    def _report_event(self, message: str) -> None:
+        self._message = message
+        self._report()
+
+    def _report(
+        self,
+        state: str | None = None,
+        level: bytes | None = None,
+        message: str | None = None,
+        about: Execution | Refusal | None = None,
+    ) -> None:
+        values = {
+            "state": state or self._state,
+            "sim_time": _s(self._last_ns) if self._last_ns is not None else "",
+            "tracking_error_period": f"{np.max(self._period_error):.6g}",
+        } | _trajectory_values(about or self._about)
+        self._status.publish(
+            DiagnosticStatus(
+                level=self._level if level is None else level,
+                name=self.get_fully_qualified_name(),
+                message=self._message if message is None else message,
+                hardware_id="sim",
+                values=[KeyValue(key=k, value=v) for k, v in values.items()],
+            )
+        )
+
+
+def _trajectory_values(about: Execution | Refusal | None) -> dict[str, str]:
+    """The status values that describe one trajectory (empty strings: not known / none)."""
+    values = dict.fromkeys(TRAJECTORY_KEYS, "")
+    if about is None:
+        return values
+    values["trajectory_id"] = str(about.number)
+    values["trajectory_stamp"] = _s(about.header_ns)
+    if isinstance(about, Execution):
+        worst = int(np.argmax(about.tracking))
+        values |= {
+            "support_side": about.support,
+            "t_start": "" if about.start_ns is None else _s(about.start_ns),
+            "duration": f"{about.trajectory.duration:.6g}",
+            "tracking_error_max": f"{about.tracking[worst]:.6g}",
+            "tracking_error_joint": NAMES[worst],
+            "clamped_joints": about.clamped,
+        }
+    return values
+
+
+def _s(ns: int) -> str:
+    """A stamp in seconds, exact to the nanosecond."""
+    return f"{ns // S_TO_NS}.{ns % S_TO_NS:09d}"
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    try:
+        bridge = SimBridge()
+    except ParameterError as err:
+        rclpy.logging.get_logger("sim_bridge").fatal(str(err))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(bridge)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
+        pass
+    except RCLError:
+        # A callback publishing while the signal handler shuts the context down fails with
+        # "context is invalid" (rclpy does not guard that race); that too is a clean stop.
+        if rclpy.ok():
+            raise
+    finally:
+        bridge.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
