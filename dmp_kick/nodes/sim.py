@@ -62,7 +62,7 @@ from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
 from dmp_kick.nodes.qos import RELIABLE_10
 from dmp_kick.sim.kick_run import stand_in_posture
-from dmp_kick.sim.world import NaoWorld
+from dmp_kick.sim.world import COUPLING_TOLERANCE, NaoWorld
 
 FRAME = "base_footprint"
 # Divergence thresholds, far beyond anything the NAO does (its joints are limited to 25 rad/s,
@@ -208,7 +208,7 @@ def merged_targets(targets: Mapping[str, float], command: JointState) -> dict[st
     merged = dict(targets) | given
     for follower, leader in COUPLED_JOINTS.items():
         if follower in given and leader in given:
-            if abs(given[follower] - given[leader]) > 1e-6:
+            if abs(given[follower] - given[leader]) > COUPLING_TOLERANCE:
                 raise CommandRejected(
                     f"{follower}={given[follower]} and {leader}={given[leader]} share one motor"
                 )
