@@ -148,6 +148,21 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from dmp_kick.bench import BenchError, BenchOptions, run_benchmarks
+
+    command = "dmp-kick bench" + " --smoke" * args.smoke
+    command += f" --out {args.out}" if args.out != "docs/BENCHMARKS.md" else ""
+    try:
+        sections = run_benchmarks(BenchOptions(Path(args.out), args.smoke, command))
+    except BenchError as error:
+        raise CommandError(str(error)) from error
+    for check in (check for section in sections for check in section.checks):
+        print(f"{check.verdict:>12}  {check.item}: {check.measured} (target {check.target})")
+    print(f"{args.out} written")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dmp-kick",
@@ -202,6 +217,11 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--out", default="docs", metavar="DIR", help="output folder")
     evaluate.add_argument("--workers", type=int, default=2, help="worker processes")
     evaluate.set_defaults(handler=_eval)
+
+    bench = commands.add_parser("bench", help="run the benchmarks; write docs/BENCHMARKS.md")
+    bench.add_argument("--smoke", action="store_true", help="one tiny iteration each (for CI)")
+    bench.add_argument("--out", default="docs/BENCHMARKS.md", metavar="FILE", help="report file")
+    bench.set_defaults(handler=_bench)
     return parser
 
 

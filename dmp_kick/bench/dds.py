@@ -1,0 +1,243 @@
+"""End-to-end planning over DDS: ball pose published → joint trajectory received.
+
+The ``planner`` and ``ik`` nodes run as their own processes, started as ``dmp-kick kick``
+starts them (the planner on simulated time). The benchmark's own node owns ``/clock``: before
+each ball it advances the clock by 10 s, so the planner's "a kick is running" guard (kick
+duration + ``busy_margin``) never refuses the next ball and the benchmark needs no wall-clock
+pauses. The latency is from just before ``publish`` of the ball pose to the arrival of the
+``/kick/joint_trajectory`` carrying the planner's stamp (deserialised, in the callback).
+
+The profile comes from a replica in this process: the same ``Planner`` and ``IKNode`` classes
+on one executor with the benchmark's node, so that cProfile sees every Python call of the path
+(messages still travel through DDS, over loopback).
+"""
+
+from __future__ import annotations
+
+import cProfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from diagnostic_msgs.msg import DiagnosticStatus
+from geometry_msgs.msg import PoseStamped
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.logging import LoggingSeverity
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+from trajectory_msgs.msg import JointTrajectory
+
+from dmp_kick.bench.processes import (
+    BenchError,
+    NodeGroup,
+    bench_domain,
+    driver_node,
+    spin_for,
+    spin_until,
+    wait_for_nodes,
+)
+from dmp_kick.bench.report import Check, Section
+from dmp_kick.bench.timing import Stats, format_stats, profile_rows
+from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
+from dmp_kick.resources import default_primitive_file
+
+KICK_SECONDS = 1.5
+P99_TARGET = 0.020  # s
+BALL = (0.17, -0.06, 0.05)
+CLOCK_STEP_NS = 10_000_000_000
+#: Wall time between a clock tick and the ball, so that the planner has the new time first.
+CLOCK_SETTLE = 0.03  # s
+
+
+@dataclass
+class Samples:
+    latency: list[float] = field(default_factory=list)  # s, ball publish → trajectory callback
+    planning: list[float] = field(default_factory=list)  # s, plan_kick inside the planner
+    refusals: int = 0
+
+
+def run(workdir: Path, smoke: bool) -> Section:
+    repeats, warmup = (1, 0) if smoke else (200, 5)
+    scale = KICK_SECONDS / load_primitive(default_primitive_file()).duration
+    group = NodeGroup(workdir, bench_domain(1))
+    try:
+        group.start("planner", f"time_scale:={scale!r}", "busy_margin:=0.0")
+        group.start("ik")
+        with driver_node("bench_end_to_end", group.domain) as (node, executor):
+            wait_for_nodes(node, executor, ["planner", "ik"], group)
+            samples = BallLoop(node, executor, group).run(repeats, warmup)
+    finally:
+        group.stop()
+    profile_rows, replica = _profiled_replica(scale, 1 if smoke else 50)
+
+    total = Stats.of(samples.latency)
+    inside = Stats.of(samples.planning)
+    rest = Stats.of([a - b for a, b in zip(samples.latency, samples.planning, strict=True)])
+    section = Section("dds", "End-to-end planning over DDS")
+    section.add(
+        f"`planner` and `ik` as separate processes (their `config/*.yaml`, planner"
+        f" `time_scale:={scale:.4f}` for a {KICK_SECONDS} s kick, `busy_margin:=0`), one ball at"
+        f" {BALL[:2]} per sample, {repeats} samples after {warmup} warm-up balls. The path:"
+        " ball pose → planner (`plan_kick`, then `nav_msgs/Path` messages of the foot, pelvis"
+        " and ZMP, the bounds and a status) → ik (re-solves the legs from the two paths with the"
+        " pinocchio check, builds a 26-joint `JointTrajectory`) → this process.",
+        "",
+    )
+    section.table(
+        ["part", "wall ms"],
+        [
+            ["ball pose → joint trajectory received", format_stats(total)],
+            ["of which `plan_kick` inside the planner (its status)", format_stats(inside)],
+            ["the rest: messages, DDS, the ik node", format_stats(rest)],
+            ["the same path with both nodes in this process", format_stats(replica)],
+        ],
+    )
+    if samples.refusals:
+        section.add(f"The planner refused {samples.refusals} ball(s), which were sent again.", "")
+    section.add(
+        "Profile of the in-process replica (cProfile, per ball, functions with the most own"
+        " time; cProfile's overhead inflates the numbers, the ranking is what counts):",
+        "",
+    )
+    section.table(["function (own time)", "calls", "own ms", "cumulative ms"], profile_rows)
+    section.add(
+        "Reading: the planning itself is a minority of the path. The rest is rclpy building,"
+        " serialising and deserialising nested Python messages point by point: three"
+        " `nav_msgs/Path` of 151 `PoseStamped` each (`conversions.path_message`), their"
+        " conversion back in the ik node (`path_arrays`), 151 `JointTrajectoryPoint` objects"
+        " with 26 positions and velocities each, and the deserialisation of that trajectory at"
+        " the receiver. The IK the ik node runs again is the optimised one (see the planning"
+        " section). What would close the gap lies in the nodes and the message layout, which"
+        " this work does not own: build the paths and the trajectory without per-point Python"
+        " objects (or carry the samples in one `Float64MultiArray`), and let the planner send"
+        " the joint trajectory it already solved instead of the ik node solving it again."
+    )
+    section.checks.append(
+        Check(
+            f"end-to-end over DDS, {KICK_SECONDS} s kick (qp)",
+            f"median {1e3 * total.median:.1f} ms, p99 {1e3 * total.p99:.1f} ms",
+            "p99 ≤ 20 ms",
+            total.p99 <= P99_TARGET,
+        )
+    )
+    return section
+
+
+class BallLoop:
+    """Sends balls, each after a clock tick, and collects the trajectories that come back."""
+
+    def __init__(
+        self, node: Node, executor: SingleThreadedExecutor, group: NodeGroup | None
+    ) -> None:
+        self.executor = executor
+        self.group = group
+        self.tick = 0
+        self.received: dict[int, float] = {}
+        self.planned: dict[int, float] = {}
+        self.refused: list[str] = []
+        self.clock = node.create_publisher(Clock, "/clock", RELIABLE_10)
+        self.ball = node.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
+        node.create_subscription(
+            JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED
+        )
+        node.create_subscription(DiagnosticStatus, "/planner/status", self._on_status, LATCHED)
+        spin_until(
+            executor,
+            lambda: (
+                node.count_subscribers("/ball_pose") > 0
+                and node.count_subscribers("/clock") > 0
+                and node.count_subscribers("/planner/pelvis_path") > 0
+                and node.count_publishers("/kick/joint_trajectory") > 0
+            ),
+            60.0,
+            "the planner and ik topics to match",
+            group,
+        )
+
+    def _on_trajectory(self, msg: JointTrajectory) -> None:
+        self.received.setdefault(time_to_ns(msg.header.stamp), time.perf_counter())
+
+    def _on_status(self, msg: DiagnosticStatus) -> None:
+        values = {kv.key: kv.value for kv in msg.values}
+        if values.get("state") == "planned":
+            self.planned[int(values["stamp_ns"])] = float(values["planning_time"])
+        elif values.get("state") == "refused":
+            self.refused.append(msg.message)
+
+    def run(self, repeats: int, warmup: int) -> Samples:
+        samples = Samples()
+        kept = -warmup
+        while kept < repeats:
+            # Time only moves forward, so a stamp identifies one ball across runs.
+            self.tick += 1
+            stamp_ns = self.tick * CLOCK_STEP_NS
+            self.clock.publish(Clock(clock=ns_to_time(stamp_ns)))
+            spin_for(self.executor, CLOCK_SETTLE)
+            ball = PoseStamped()
+            ball.header.frame_id = "base_footprint"
+            ball.header.stamp = ns_to_time(stamp_ns)
+            ball.pose.position.x, ball.pose.position.y, ball.pose.position.z = BALL
+            ball.pose.orientation.w = 1.0
+            self.refused.clear()
+            sent = time.perf_counter()
+            self.ball.publish(ball)
+            spin_until(
+                self.executor,
+                lambda s=stamp_ns: s in self.received or bool(self.refused),
+                30.0,
+                "the joint trajectory (or a refusal)",
+                self.group,
+            )
+            if stamp_ns not in self.received:
+                samples.refusals += 1
+                if samples.refusals > 10:
+                    raise BenchError(f"the planner keeps refusing the ball: {self.refused[-1]}")
+                continue
+            spin_until(
+                self.executor,
+                lambda s=stamp_ns: s in self.planned,
+                5.0,
+                "the planner's status",
+                self.group,
+            )
+            kept += 1
+            if kept > 0:
+                samples.latency.append(self.received[stamp_ns] - sent)
+                samples.planning.append(self.planned[stamp_ns])
+        return samples
+
+
+def _profiled_replica(scale: float, balls: int) -> tuple[list[list[str]], Stats]:
+    """Planner and IKNode in this process: cProfile rows per ball, and the latencies."""
+    from dmp_kick.nodes.ik import IKNode
+    from dmp_kick.nodes.planner import Planner
+
+    with driver_node("bench_replica", bench_domain(2)) as (node, executor):
+        overrides = [
+            Parameter("use_sim_time", value=True),
+            Parameter("time_scale", value=scale),
+            Parameter("busy_margin", value=0.0),
+        ]
+        planner = Planner(context=node.context, parameter_overrides=overrides)
+        ik = IKNode(context=node.context)
+        executor.add_node(planner)
+        executor.add_node(ik)
+        for replica in (planner, ik):
+            # Their per-ball log lines would flood the benchmark's output.
+            replica.get_logger().set_level(LoggingSeverity.WARN)
+        try:
+            loop = BallLoop(node, executor, None)
+            loop.run(0, 2)  # warm-up: first messages of every topic
+            profiler = cProfile.Profile()
+            profiler.enable()
+            samples = loop.run(balls, 0)
+            profiler.disable()
+        finally:
+            planner.destroy_node()
+            ik.destroy_node()
+    # rclpy's wait is the executor idling (mostly the clock settling time), not work.
+    rows = profile_rows(profiler, balls, 14, skip=("_rclpy_pybind11.wait",))
+    return rows, Stats.of(samples.latency)

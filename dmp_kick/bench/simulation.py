@@ -1,0 +1,257 @@
+"""Simulator real-time factors: MuJoCo physics alone, and the lock-step ROS loop.
+
+Physics only: ``NaoWorld`` in the kick stance with the servo targets held, stepped in windows
+of simulated time; RTF = simulated seconds per wall second. ROS loop: the ``sim`` node
+(lock-step: it advances one control period per command stamped with the current time) and the
+``sim_bridge`` node (answers every ``/joint_states`` with a ``/joint_commands``, holding the
+kick stance) as separate processes, as ``dmp-kick kick`` starts them; RTF = advance of
+``/clock`` per wall second, read by this process.
+"""
+
+from __future__ import annotations
+
+import cProfile
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+
+from dmp_kick.bench.processes import (
+    NodeGroup,
+    bench_domain,
+    cpu_seconds,
+    driver_node,
+    spin_for,
+    spin_until,
+    wait_for_nodes,
+)
+from dmp_kick.bench.report import Check, Section
+from dmp_kick.bench.timing import Stats, profile_rows
+from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
+from dmp_kick.core.ik import KickIK
+from dmp_kick.nodes.conversions import time_to_ns
+from dmp_kick.nodes.qos import RELIABLE_10
+from dmp_kick.sim.kick_run import stand_in_posture
+from dmp_kick.sim.world import NaoWorld
+
+PHYSICS_TARGET = 50.0
+LOCKSTEP_TARGET = 10.0
+#: MuJoCo's own timers, in the order of its pipeline (mjData.timer).
+STAGES = (
+    ("mjTIMER_STEP", "mj_step (all)"),
+    ("mjTIMER_POS_KINEMATICS", "kinematics"),
+    ("mjTIMER_POS_INERTIA", "inertia"),
+    ("mjTIMER_COL_BROAD", "collision, broad phase"),
+    ("mjTIMER_COL_NARROW", "collision, narrow phase"),
+    ("mjTIMER_POS_MAKE", "making the constraints"),
+    ("mjTIMER_VELOCITY", "velocity-dependent forces"),
+    ("mjTIMER_CONSTRAINT", "constraint solver"),
+    ("mjTIMER_ADVANCE", "integration"),
+)
+
+
+def kick_stance() -> dict[str, float]:
+    """The 26 joint angles of the right-kick rest stance (the pose the sim node resets to)."""
+    solution = KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), verify=False)
+    return {n: float(v) for n, v in zip(solution.joint_names, solution.positions[0], strict=True)}
+
+
+def run(workdir: Path, smoke: bool) -> Section:
+    section = Section("sim", "Simulator real-time factor")
+    _physics(section, smoke)
+    _lockstep(section, workdir, smoke)
+    return section
+
+
+def _physics(section: Section, smoke: bool) -> None:
+    windows, window_seconds = (1, 0.1) if smoke else (20, 1.0)
+    world = NaoWorld()
+    stand_in_posture(world, kick_stance(), "left")
+    periods = round(window_seconds / world.control_period)
+    world.step(periods)  # settle on the floor before timing
+    data = world.data
+    for timer in data.timer:
+        timer.duration, timer.number = 0.0, 0
+    factors = []
+    for _ in range(windows):
+        start = time.perf_counter()
+        world.step(periods)
+        factors.append(window_seconds / (time.perf_counter() - start))
+    stats = Stats.of(factors)
+    section.add(
+        f"**Physics only.** `NaoWorld` (MuJoCo {mujoco.__version__}, timestep"
+        f" {world.model.opt.timestep * 1e3:g} ms, {world.physics_steps_per_period} steps per"
+        f" {world.control_period * 1e3:g} ms control period) standing in the kick stance with"
+        f" the targets held, {windows} windows of {window_seconds:g} s simulated time.",
+        "",
+    )
+    section.table(
+        ["", "min", "median", "p99"],
+        [["real-time factor"] + [f"{v:.1f}×" for v in (stats.minimum, stats.median, stats.p99)]],
+    )
+    steps = max(data.timer[mujoco.mjtTimer.mjTIMER_STEP].number, 1)
+    rows = []
+    for name, label in STAGES:
+        timer = data.timer[getattr(mujoco.mjtTimer, name)]
+        rows.append([label, f"{1e6 * timer.duration / steps:.1f}"])
+    section.add(
+        f"Where a physics step goes (MuJoCo's own timers, mean over {steps} steps; the robot"
+        f" touches the floor with {data.ncon} contacts, {data.nefc} constraint rows, solver"
+        f" {mujoco.mjtSolver(world.model.opt.solver).name}, cone"
+        f" {mujoco.mjtCone(world.model.opt.cone).name}, integrator"
+        f" {mujoco.mjtIntegrator(world.model.opt.integrator).name}):",
+        "",
+    )
+    section.table(["stage", "µs per step"], rows)
+    budget = 1e6 * world.model.opt.timestep / PHYSICS_TARGET
+    section.add(
+        f"{PHYSICS_TARGET:.0f}× real time leaves {budget:.0f} µs per"
+        f" {world.model.opt.timestep * 1e3:g} ms step. The time is spent inside MuJoCo, in"
+        " collision detection, in making the contact constraints and in solving them, not in"
+        " Python (`NaoWorld.step` is a bare loop over `mj_step`). What would speed it up"
+        " changes the physics of the model (fewer sole contact points, a longer timestep, a"
+        " pyramidal cone), which is the model's and the simulator's call (`model/mjcf.py`,"
+        " `sim.yaml`), not a benchmark's; nothing was changed here.",
+        "",
+    )
+    section.checks.append(
+        Check(
+            "simulator physics only",
+            f"{stats.median:.1f}× real time (median)",
+            f"≥ {PHYSICS_TARGET:.0f}×",
+            stats.median >= PHYSICS_TARGET,
+        )
+    )
+
+
+def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
+    windows, window_seconds = (1, 0.5) if smoke else (10, 1.0)
+    group = NodeGroup(workdir, bench_domain(3))
+    clock_ns: list[tuple[float, int]] = []
+    try:
+        group.start("sim")
+        group.start("sim_bridge")
+        with driver_node("bench_lockstep", group.domain) as (node, executor):
+            node.create_subscription(
+                Clock,
+                "/clock",
+                lambda msg: clock_ns.append((time.perf_counter(), time_to_ns(msg.clock))),
+                RELIABLE_10,
+            )
+            wait_for_nodes(node, executor, ["sim", "sim_bridge"], group)
+            # Running once the clock moves; then a second to leave the start-up behind.
+            spin_until(
+                executor,
+                lambda: len({ns for _, ns in clock_ns}) > 10,
+                60.0,
+                "the lock-step simulation to advance",
+                group,
+            )
+            spin_for(executor, 0.0 if smoke else 1.0)
+            cpu_start = {name: cpu_seconds(group.pid(name)) for name in ("sim", "sim_bridge")}
+            first = len(clock_ns)
+            spin_for(executor, windows * window_seconds)
+            cpu = {name: cpu_seconds(group.pid(name)) - cpu_start[name] for name in cpu_start}
+            group.check_alive()
+    finally:
+        group.stop()
+    samples = clock_ns[first:]
+    if len(samples) < 2:
+        raise RuntimeError("the simulation clock did not advance while measured")
+    wall = np.array([w for w, _ in samples])
+    sim = np.array([ns for _, ns in samples]) * 1e-9
+    factors = []
+    for k in range(windows):
+        inside = (wall >= wall[0] + k * window_seconds) & (
+            wall < wall[0] + (k + 1) * window_seconds
+        )
+        if np.count_nonzero(inside) >= 2:
+            factors.append(
+                (sim[inside][-1] - sim[inside][0]) / (wall[inside][-1] - wall[inside][0])
+            )
+    stats = Stats.of(factors)
+    measured_wall = wall[-1] - wall[0]
+    periods = round((sim[-1] - sim[0]) / 0.01)
+    section.add(
+        f"**ROS loop, lock-step.** `sim` and `sim_bridge` as separate processes (their"
+        f" `config/*.yaml`), the robot holding the kick stance; {windows} windows of"
+        f" {window_seconds:g} s wall time, {periods} control periods in all.",
+        "",
+    )
+    section.table(
+        ["", "min", "median", "p99"],
+        [["real-time factor"] + [f"{v:.1f}×" for v in (stats.minimum, stats.median, stats.p99)]],
+    )
+    if periods > 0:
+        per_period = 1e3 * measured_wall / periods
+        section.add(
+            f"Per 10 ms control period the loop takes {per_period:.2f} ms of wall time; the"
+            f" processes' CPU per period: `sim` {1e3 * cpu['sim'] / periods:.2f} ms (of which"
+            " MuJoCo: the physics-only step above times 5), `sim_bridge`"
+            f" {1e3 * cpu['sim_bridge'] / periods:.2f} ms (`/proc/<pid>/stat`). The rest is"
+            " the two DDS hops of each period (state out, command back) and the wake-ups.",
+            "",
+        )
+    replica, rows = _profiled_replica(0.5 if smoke else 5.0)
+    section.add(
+        f"The same loop with both nodes in this process on one executor runs at {replica:.1f}×"
+        " real time; its profile (cProfile, per control period, functions with the most own"
+        " time; the profiler's overhead inflates the numbers, the ranking is what counts):",
+        "",
+    )
+    section.table(["function (own time)", "calls", "own ms", "cumulative ms"], rows)
+    section.add(
+        "Reading: MuJoCo's five steps are a minor part of a period. The rest is Python around"
+        " them: rclpy's executor machinery for every callback (`_wait_for_ready_callbacks` and"
+        " the wait-set bookkeeping under it: about eight messages and a timer per period),"
+        " the centre of pressure computed from the contacts in Python (`floor_contacts`), and"
+        " building, publishing and taking the seven state messages and the command of each"
+        " period. The remedy is in the `sim` and `sim_bridge` nodes, which this work does not"
+        " own (fewer messages per period, contact and joint arrays with numpy instead of"
+        " per-contact and per-joint Python, several physics periods per exchange); nothing was"
+        " changed here.",
+        "",
+    )
+    section.checks.append(
+        Check(
+            "simulator, lock-step ROS loop",
+            f"{stats.median:.1f}× real time (median)",
+            f"≥ {LOCKSTEP_TARGET:.0f}×",
+            stats.median >= LOCKSTEP_TARGET,
+        )
+    )
+
+
+def _profiled_replica(seconds: float) -> tuple[float, list[list[str]]]:
+    """``Sim`` and ``SimBridge`` on this process's executor: RTF and cProfile rows per period."""
+    from dmp_kick.nodes.sim import Sim
+    from dmp_kick.nodes.sim_bridge import SimBridge
+
+    with driver_node("bench_lockstep_replica", bench_domain(4)) as (node, executor):
+        sim = Sim(context=node.context)
+        bridge = SimBridge(
+            context=node.context, parameter_overrides=[Parameter("use_sim_time", value=True)]
+        )
+        for replica in (sim, bridge):
+            executor.add_node(replica)
+        try:
+            spin_until(executor, lambda: sim.time_ns > 0.5e9, 60.0, "the replica to run")
+            start_ns, start = sim.time_ns, time.perf_counter()
+            spin_for(executor, seconds)
+            factor = (sim.time_ns - start_ns) * 1e-9 / (time.perf_counter() - start)
+            start_ns = sim.time_ns
+            profiler = cProfile.Profile()
+            profiler.enable()
+            spin_for(executor, seconds)
+            profiler.disable()
+            advanced = (sim.time_ns - start_ns) * 1e-9
+        finally:
+            sim.destroy_node()
+            bridge.destroy_node()
+    periods = max(round(advanced / 0.01), 1)
+    # rclpy's wait is the executor idling between messages, not work.
+    rows = profile_rows(profiler, periods, 14, skip=("_rclpy_pybind11.wait",))
+    return factor, rows

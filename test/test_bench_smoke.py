@@ -1,0 +1,65 @@
+"""``dmp-kick bench --smoke``: every benchmark still runs and the report has every section.
+
+Times are not checked: CI machines are shared and the smoke sizes are tiny; the real numbers
+come from ``make bench`` (docs/BENCHMARKS.md).
+"""
+
+import subprocess
+import sys
+
+import pytest
+
+SECTIONS = (
+    "## Machine and run",
+    "## Targets",
+    "## DMP: fit and 500-step rollout vs movement_primitives",
+    "## Full planning in-process: ball pose → joint trajectory",
+    "## IK cost per sample",
+    "## ZMP QP solve time vs kick length",
+    "## COM model evaluation",
+    "## End-to-end planning over DDS",
+    "## Simulator real-time factor",
+    "## Recorder: sustained rate and CPU",
+    "## Memory: peak RSS of each node during a kick",
+)
+
+#: One row per target check in the Targets table (the items the issue names).
+TARGET_ITEMS = (
+    "DMP rollout vs mp rk4-cython",
+    "DMP rollout vs mp euler-cython",
+    "plan_kick qp, 1.5 s kick",
+    "plan_kick paper, 1.5 s kick",
+    "plan_kick none, 1.5 s kick",
+    "IK per sample",
+    "ZMP QP solve",
+    "COM model",
+    "end-to-end over DDS",
+    "simulator physics only",
+    "simulator, lock-step ROS loop",
+    "recorder, zero loss",
+    "recorder CPU",
+    "peak RSS per node",
+)
+
+
+@pytest.mark.slow
+def test_smoke_run_writes_every_section(tmp_path) -> None:
+    report = tmp_path / "BENCHMARKS.md"
+    result = subprocess.run(
+        [sys.executable, "-m", "dmp_kick.cli", "bench", "--smoke", "--out", str(report)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    text = report.read_text(encoding="utf-8")
+    assert "**Smoke run**" in text
+    headings = [line for line in text.splitlines() if line.startswith("## ")]
+    assert headings == list(SECTIONS)
+    targets = text.split("## Targets", 1)[1].split("\n## ", 1)[0]
+    for item in TARGET_ITEMS:
+        assert f"| {item}" in targets, item
+    # Every section carries numbers: at least one table under each heading.
+    for body in text.split("\n## ")[1:]:
+        assert "\n|---" in body, body.splitlines()[0]
+    assert f"{report} written" in result.stdout
