@@ -26,7 +26,7 @@ from dmp_kick.bag.writer import BagWriter
 from dmp_kick.core.demonstration import STYLES, make_demonstration
 from dmp_kick.resources import demonstration_bag
 
-SAMPLES = {"instep": 401, "quick": 321}
+SAMPLES = {"instep": 481, "quick": 401}
 
 
 def raw_messages(bag: Path) -> list[tuple[str, str, int, int, bytes]]:

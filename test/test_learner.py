@@ -166,11 +166,11 @@ def test_learns_the_replayed_demonstration_and_a_late_subscriber_gets_it(ros):
         _, message, values = probe.statuses("learned")[-1]
         assert values["source"] == "topics"
         assert values["demonstrations"] == "1"
-        # All 401 foot/pelvis pairs, as a rule. The player catches up after a stall in a burst,
+        # All 481 foot/pelvis pairs, as a rule. The player catches up after a stall in a burst,
         # so a machine starved for CPU can lose a few to the depth-100 history; the gap check
         # of the learner bounds what such a loss may be.
         samples = int(values["samples"])
-        assert 390 <= samples <= 401
+        assert 470 <= samples <= 481
         assert f"from 1 demonstration(s) ({samples} samples" in message
 
         primitive = primitive_from_yaml(probe.primitives[0], "/learner/primitive")
@@ -184,7 +184,7 @@ def test_learns_the_replayed_demonstration_and_a_late_subscriber_gets_it(ros):
         # The replayed samples are the bag's, so the primitive is the one learned offline:
         # identical when every sample arrived, within 0.1 mm when a few were lost.
         offline = learn_primitive([read_demonstration_bag(INSTEP)])
-        if samples == 401:
+        if samples == 481:
             assert probe.primitives[0] == primitive_to_yaml(offline)
         for part in ("foot_strike", "foot_retract", "pelvis"):
             heard, reference = getattr(primitive, part), getattr(offline, part)
@@ -204,10 +204,10 @@ def test_learns_the_replayed_demonstration_and_a_late_subscriber_gets_it(ros):
         replay(player, learner, QUICK)
         wait_for(lambda: len(probe.primitives) == 2, 20, "the primitive of two demonstrations")
         counts = probe.statuses("learned")[-1][2]["samples_per_demonstration"].split(",")
-        assert counts[0] == str(samples) and 310 <= int(counts[1]) <= 321
+        assert counts[0] == str(samples) and 390 <= int(counts[1]) <= 401
         two = primitive_from_yaml(probe.primitives[1])
         assert two.demonstrations == 2
-        assert two.contact_time == pytest.approx((1.015 + 0.820) / 2)
+        assert two.contact_time == pytest.approx((1.175 + 0.960) / 2)
 
 
 def test_learns_from_both_shipped_bags_and_saves(ros, tmp_path):
@@ -222,9 +222,9 @@ def test_learns_from_both_shipped_bags_and_saves(ros, tmp_path):
         assert level == DiagnosticStatus.OK
         assert values["state"] == "learned"
         assert values["demonstrations"] == "2"
-        assert values["samples"] == "722"
-        assert values["samples_per_demonstration"] == "401,321"
-        assert message.startswith("learned a primitive from 2 demonstration(s) (722 samples;")
+        assert values["samples"] == "882"
+        assert values["samples_per_demonstration"] == "481,401"
+        assert message.startswith("learned a primitive from 2 demonstration(s) (882 samples;")
         assert message.endswith(f"saved to {output}")
         expected = primitive_to_yaml(
             learn_primitive([read_demonstration_bag(INSTEP), read_demonstration_bag(QUICK)])
@@ -237,7 +237,7 @@ def test_learns_from_both_shipped_bags_and_saves(ros, tmp_path):
         demo = make_demonstration("instep")
         demonstrator.publish(demo.times, demo.foot, demo.pelvis)
         wait_for(lambda: len(probe.primitives) == 2, 20, "the primitive with a heard demo")
-        assert probe.statuses("learned")[-1][2]["samples_per_demonstration"] == "321,401"
+        assert probe.statuses("learned")[-1][2]["samples_per_demonstration"] == "401,481"
         assert primitive_from_yaml(output.read_text()).demonstrations == 2
 
 
@@ -473,20 +473,20 @@ def segmenter() -> StreamSegmenter:
 def test_stream_cut_at_rest_keeps_the_whole_kick():
     demo = make_demonstration("instep")
     # The shipped kicks end 0.05 s after the motion; give this one 0.5 s of rest at the end.
-    times = np.arange(501) * 0.005
+    times = np.arange(len(demo.times) + 100) * 0.005
     foot = np.vstack([demo.foot, np.tile(demo.foot[-1], (100, 1))])
     pelvis = np.vstack([demo.pelvis, np.tile(demo.pelvis[-1], (100, 1))])
     cutter = segmenter()
     (cut,) = feed(cutter, times, foot, pelvis, pelvis_first=True)
     # The last sample that moved (faster than 5 mm/s since the one before) is the pelvis at
-    # 1.935 s; the one at 1.935 + 0.3 s ends the kick and starts its tail: 447 samples kept.
+    # 2.335 s; the one at 2.335 + 0.3 s ends the kick and starts its tail: 527 samples kept.
     # Motion started at 0.13 s, within rest_duration of the start: nothing leading is trimmed.
-    assert len(cut.times) == 447
-    np.testing.assert_allclose(cut.times, times[:447], atol=1e-12)
-    assert np.array_equal(cut.foot, foot[:447])
-    assert np.array_equal(cut.pelvis, pelvis[:447])
+    assert len(cut.times) == 527
+    np.testing.assert_allclose(cut.times, times[:527], atol=1e-12)
+    assert np.array_equal(cut.foot, foot[:527])
+    assert np.array_equal(cut.pelvis, pelvis[:527])
     # The rest after it is the cut's tail: dropped quietly at idle.
-    assert cutter.buffered == 501 - 447
+    assert cutter.buffered == len(times) - 527
     assert cutter.idle() is None
     assert cutter.buffered == 0
 
@@ -498,11 +498,11 @@ def test_stream_of_two_kicks_gives_two_demonstrations():
     assert feed(cutter, instep.times, instep.foot, instep.pelvis) == []
     # The quick kick 0.5 s after the instep kick ended: its first sample ends the instep one.
     (first,) = feed(
-        cutter, quick.times, quick.foot, quick.pelvis, start_ns=START_NS + 2_500_000_000
+        cutter, quick.times, quick.foot, quick.pelvis, start_ns=START_NS + 2_900_000_000
     )
-    assert len(first.times) == 401
+    assert len(first.times) == 481
     second = cutter.idle()
-    assert second is not None and len(second.times) == 321
+    assert second is not None and len(second.times) == 401
     assert np.array_equal(second.pelvis, quick.pelvis)
 
 
@@ -512,7 +512,7 @@ def test_stream_restart_ends_the_demonstration():
     assert feed(cutter, demo.times, demo.foot, demo.pelvis) == []
     # The player looping (or a new replay): the stamps start over and end the kick at once.
     again = feed(cutter, demo.times[:1], demo.foot[:1], demo.pelvis[:1])
-    assert len(again) == 1 and len(again[0].times) == 401
+    assert len(again) == 1 and len(again[0].times) == 481
 
 
 def test_stream_refusals():
@@ -524,7 +524,7 @@ def test_stream_refusals():
     assert feed(cutter, demo.times[1:], demo.foot[1:], demo.pelvis[1:]) == []
     assert cutter.idle() is None
     assert feed(cutter, demo.times, demo.foot, demo.pelvis) == []
-    assert len(cutter.idle().times) == 401
+    assert len(cutter.idle().times) == 481
 
     still = segmenter()
     feed(still, demo.times[:50], np.tile(demo.foot[0], (50, 1)), np.tile(demo.pelvis[0], (50, 1)))

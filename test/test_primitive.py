@@ -61,26 +61,26 @@ def test_instep_segments_at_the_designed_instants(instep):
     seg = segment_kick(times, foot, pelvis, OPTIONS)
     # The pelvis leaves rest at 0.10 s (quintic to 0.60 s over 39.6 mm); its speed passes
     # 5 mm/s at 0.123 s, the 0.125 s sample, minus 0.05 s of padding: 0.075 s. Contact is the
-    # middle of the 1.00–1.18 s forward swing; the pelvis is back at rest at 1.95 s, its last
-    # moving sample is 1.930 s, plus the padding: 1.980 s.
-    assert (seg.start, seg.contact, seg.end) == (15, 218, 396)
-    assert times[[seg.start, seg.contact, seg.end]] == pytest.approx([0.075, 1.090, 1.980])
+    # middle of the 1.05–1.45 s forward swing; the pelvis is back at rest at 2.35 s, its last
+    # moving sample is 2.330 s, plus the padding: 2.380 s.
+    assert (seg.start, seg.contact, seg.end) == (15, 250, 476)
+    assert times[[seg.start, seg.contact, seg.end]] == pytest.approx([0.075, 1.250, 2.380])
 
 
 def test_quick_segments_at_the_designed_instants(quick):
     times, foot, pelvis = quick
     seg = segment_kick(times, foot, pelvis, OPTIONS)
-    # Pelvis starts at 0.05 s; the forward swing is 0.77–0.92 s; the pelvis rests from 1.55 s.
-    assert (seg.start, seg.contact, seg.end) == (5, 169, 317)
-    assert times[[seg.start, seg.contact, seg.end]] == pytest.approx([0.025, 0.845, 1.585])
+    # Pelvis starts at 0.05 s; the forward swing is 0.82–1.15 s; the pelvis rests from 1.95 s.
+    assert (seg.start, seg.contact, seg.end) == (5, 197, 396)
+    assert times[[seg.start, seg.contact, seg.end]] == pytest.approx([0.025, 0.985, 1.980])
 
 
 def test_primitive_reproduces_its_demonstration(instep, primitive):
     times, foot, pelvis = instep
     seg = segment_kick(times, foot, pelvis, OPTIONS)
     assert primitive.demonstrations == 1
-    assert primitive.contact_time == pytest.approx(1.015)
-    assert primitive.duration == pytest.approx(1.905)
+    assert primitive.contact_time == pytest.approx(1.175)
+    assert primitive.duration == pytest.approx(2.305)
     np.testing.assert_allclose(primitive.contact_position, foot[seg.contact], atol=1e-15)
     span = times[seg.start : seg.end + 1] - times[seg.start]
     strike = times[seg.start : seg.contact + 1] - times[seg.start]
@@ -116,10 +116,10 @@ def test_two_kicks_average_timing_and_poses(instep, quick):
     averaged = learn_primitive([instep, quick])
     (ti, fi, pi), (tq, fq, pq) = instep, quick
     si, sq = segment_kick(ti, fi, pi, OPTIONS), segment_kick(tq, fq, pq, OPTIONS)
-    # Mean segment durations: strikes 1.015 s and 0.820 s, retractions 0.890 s and 0.740 s.
-    assert averaged.contact_time == pytest.approx((1.015 + 0.820) / 2)
-    assert averaged.foot_retract.duration == pytest.approx((0.890 + 0.740) / 2)
-    assert averaged.duration == pytest.approx(1.7325)
+    # Mean segment durations: strikes 1.175 s and 0.960 s, retractions 1.130 s and 0.995 s.
+    assert averaged.contact_time == pytest.approx((1.175 + 0.960) / 2)
+    assert averaged.foot_retract.duration == pytest.approx((1.130 + 0.995) / 2)
+    assert averaged.duration == pytest.approx(2.13)
     # The mean kick passes through the mean of the start, contact and end poses.
     np.testing.assert_allclose(
         averaged.foot_strike.start, (fi[si.start] + fq[sq.start]) / 2, atol=1e-12
@@ -169,26 +169,26 @@ def early_strike_demo():
             "demonstration has a gap of 0.255 s after 0.495 s (median step 0.0050 s)",
         ),
         (
-            lambda d: modified(d, times=np.where(np.arange(401) == 100, 0.495, d[0])),
+            lambda d: modified(d, times=np.where(np.arange(len(d[0])) == 100, 0.495, d[0])),
             "timestamps must increase strictly; sample 100 at 0.495000 s does not follow "
             "0.495000 s",
         ),
         (
-            lambda d: modified(d, times=d[0][np.r_[0:100, 101, 100, 102:401]]),
+            lambda d: modified(d, times=d[0][np.r_[0:100, 101, 100, 102:len(d[0])]]),
             "timestamps must increase strictly; sample 101 at 0.500000 s does not follow "
             "0.505000 s",
         ),
         (
-            lambda d: modified(d, foot=np.where(np.arange(401)[:, None] == 200, np.nan, d[1])),
+            lambda d: modified(d, foot=np.where(np.arange(len(d[0]))[:, None] == 200, np.nan, d[1])),
             "demonstration contains NaN or infinite values",
         ),
         (
-            lambda d: modified(d, pelvis=np.where(np.arange(401)[:, None] == 7, np.inf, d[2])),
+            lambda d: modified(d, pelvis=np.where(np.arange(len(d[0]))[:, None] == 7, np.inf, d[2])),
             "demonstration contains NaN or infinite values",
         ),
         (
             lambda d: modified(
-                d, foot=np.tile(d[1][0], (401, 1)), pelvis=np.tile(d[2][0], (401, 1))
+                d, foot=np.tile(d[1][0], (len(d[0]), 1)), pelvis=np.tile(d[2][0], (len(d[0]), 1))
             ),
             "demonstration never moves (no kick found)",
         ),
@@ -202,7 +202,7 @@ def early_strike_demo():
         ),
         (
             lambda d: (d[0], d[1][:, :2], d[2]),
-            "expected times (T,), foot (T,3), pelvis (T,3); got (401,), (401, 2), (401, 3)",
+            "expected times (T,), foot (T,3), pelvis (T,3); got (481,), (481, 2), (481, 3)",
         ),
     ],
     ids=[

@@ -27,7 +27,7 @@ from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.pelvis import InfeasiblePelvisPlan, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.support import zmp_bounds
-from dmp_kick.model.nao_table import sole_hull
+from dmp_kick.model.nao_table import joint, sole_hull
 
 Array = NDArray[np.float64]
 
@@ -219,6 +219,9 @@ def plan_kick(
         raise KickUnreachable(
             f"kick to ball {np.round(ball_position, 3).tolist()}: {solution.report.describe()}"
         )
+    joint_velocities = np.gradient(solution.positions, options.dt, axis=0)
+    if (too_fast := velocity_excess(solution.joint_names, joint_velocities)) is not None:
+        raise KickUnreachable(f"kick to ball {np.round(ball_position, 3).tolist()}: {too_fast}")
 
     side = target.kick_side
     joints = solution.positions
@@ -250,6 +253,20 @@ def plan_kick(
     )
     plan.planning_time = time.perf_counter() - started
     return plan
+
+
+def velocity_excess(names: tuple[str, ...], velocities: Array) -> str | None:
+    """Which joint a trajectory drives faster than its motor allows (the table's no-load
+    speed), by how much and when; None when every joint stays within its limit."""
+    limits = np.array([joint(name).velocity for name in names])
+    ratio = np.abs(velocities) / limits
+    sample, column = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+    if ratio[sample, column] <= 1.0:
+        return None
+    return (
+        f"{names[column]} needs {abs(velocities[sample, column]):.2f} rad/s at sample {sample}, "
+        f"above its {limits[column]:.2f} rad/s limit (slow the kick with time_scale)"
+    )
 
 
 def _mirror_bounds(lower: Array, upper: Array) -> tuple[Array, Array]:

@@ -3,15 +3,15 @@ rosbag2_bagfile_information:
   compression_mode: ''
   custom_data: null
   duration:
-    nanoseconds: 2000000000
+    nanoseconds: 2400000000
   files:
   - duration:
-      nanoseconds: 2000000000
-    message_count: 802
+      nanoseconds: 2400000000
+    message_count: 962
     path: instep.mcap
     starting_time:
       nanoseconds_since_epoch: 1700000000000000000
-  message_count: 802
+  message_count: 962
   relative_file_paths:
   - instep.mcap
   ros_distro: rosbags
@@ -19,7 +19,7 @@ rosbag2_bagfile_information:
     nanoseconds_since_epoch: 1700000000000000000
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 401
+  - message_count: 481
     topic_metadata:
       name: /demonstration/foot_pose
       offered_qos_profiles: []
@@ -27,7 +27,7 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/PoseStamped
       type_description_hash: 
         RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
-  - message_count: 401
+  - message_count: 481
     topic_metadata:
       name: /demonstration/pelvis_pose
       offered_qos_profiles: []
