@@ -174,16 +174,20 @@ def early_strike_demo():
             "0.495000 s",
         ),
         (
-            lambda d: modified(d, times=d[0][np.r_[0:100, 101, 100, 102:len(d[0])]]),
+            lambda d: modified(d, times=d[0][np.r_[0:100, 101, 100, 102 : len(d[0])]]),
             "timestamps must increase strictly; sample 101 at 0.500000 s does not follow "
             "0.505000 s",
         ),
         (
-            lambda d: modified(d, foot=np.where(np.arange(len(d[0]))[:, None] == 200, np.nan, d[1])),
+            lambda d: modified(
+                d, foot=np.where(np.arange(len(d[0]))[:, None] == 200, np.nan, d[1])
+            ),
             "demonstration contains NaN or infinite values",
         ),
         (
-            lambda d: modified(d, pelvis=np.where(np.arange(len(d[0]))[:, None] == 7, np.inf, d[2])),
+            lambda d: modified(
+                d, pelvis=np.where(np.arange(len(d[0]))[:, None] == 7, np.inf, d[2])
+            ),
             "demonstration contains NaN or infinite values",
         ),
         (

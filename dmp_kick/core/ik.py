@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from dmp_kick.model import load_pinocchio_model
 from dmp_kick.model.nao_table import (
@@ -176,12 +176,27 @@ class KickIK:
 
     def solve(self, pelvis: Array, foot: Array, verify: bool = True) -> IKSolution:
         """Joint angles (T,26) for pelvis P (T,3) and kicking foot E (T,3) in S."""
-        pelvis = np.atleast_2d(np.asarray(pelvis, dtype=float))
-        foot = np.atleast_2d(np.asarray(foot, dtype=float))
-        if pelvis.shape != foot.shape or pelvis.shape[1] != 3:
-            raise ValueError(f"pelvis {pelvis.shape} and foot {foot.shape} must both be (T, 3)")
-        if not (np.all(np.isfinite(pelvis)) and np.all(np.isfinite(foot))):
-            raise ValueError("pelvis and foot targets must be finite")
+        pelvis, foot = _targets(pelvis, foot)
+        positions, out_of_reach = self._angles(pelvis, foot)
+        report = IKReport(
+            out_of_reach=out_of_reach, limit_violations=self._limit_violations(positions)
+        )
+        if verify:
+            report.fk_position_error, report.fk_torso_tilt = self._fk_errors(
+                positions, pelvis, foot
+            )
+        return IKSolution(joint_names=self.joint_names, positions=positions, report=report)
+
+    def joint_angles(self, pelvis: Array, foot: Array) -> Array:
+        """The joint angles of ``solve`` without its report (no limit scan, no pinocchio check).
+
+        For loops that only need the posture, such as the COM correction: a diverged plan has
+        hundreds of limit violations per solve, and listing them dominated such a loop.
+        """
+        return self._angles(*_targets(pelvis, foot))[0]
+
+    def _angles(self, pelvis: Array, foot: Array) -> tuple[Array, Array]:
+        """Joint angles (T,26) and the distance beyond the legs' reach (T,) of valid targets."""
         ankle_above_sole = np.array([0.0, 0.0, FOOT_HEIGHT])
         positions = np.tile(self._posture, (len(pelvis), 1))
         out_of_reach = np.zeros(len(pelvis))
@@ -194,28 +209,24 @@ class KickIK:
             for column, name in enumerate(names[1:]):
                 positions[:, self._index[name]] = angles[:, column]
             out_of_reach = np.maximum(out_of_reach, beyond)
-        report = IKReport(
-            out_of_reach=out_of_reach, limit_violations=self._limit_violations(positions)
-        )
-        if verify:
-            report.fk_position_error, report.fk_torso_tilt = self._fk_errors(
-                positions, pelvis, foot
-            )
-        return IKSolution(joint_names=self.joint_names, positions=positions, report=report)
+        return positions, out_of_reach
 
     def _limit_violations(self, positions: Array) -> list[LimitViolation]:
         """Every (joint, sample) beyond a limit, ordered by joint column, then by sample."""
         # One comparison over the whole (T, J) array; Python only touches the violations.
         outside = (positions < self._lower) | (positions > self._upper)
         columns, samples = np.nonzero(outside.T)
+        # Gathered with numpy and turned into Python numbers in bulk (tolist), not per element.
         return [
-            LimitViolation(
-                self.joint_names[column],
-                int(sample),
-                float(positions[sample, column]),
-                *self._limits[self.joint_names[column]],
+            LimitViolation(self.joint_names[column], sample, value, lower, upper)
+            for column, sample, value, lower, upper in zip(
+                columns.tolist(),
+                samples.tolist(),
+                positions[samples, columns].tolist(),
+                self._lower[columns].tolist(),
+                self._upper[columns].tolist(),
+                strict=True,
             )
-            for column, sample in zip(columns, samples, strict=True)
         ]
 
     def to_configuration(self, joint_positions: Array) -> Array:
@@ -279,6 +290,17 @@ class KickIK:
             float(np.max(_rotation_angle(kick_in_s_rotation), initial=0.0)),
         )
         return position_error, tilt
+
+
+def _targets(pelvis: ArrayLike, foot: ArrayLike) -> tuple[Array, Array]:
+    """Pelvis and foot targets as (T,3) float arrays; ValueError for bad shapes or values."""
+    pelvis = np.atleast_2d(np.asarray(pelvis, dtype=float))
+    foot = np.atleast_2d(np.asarray(foot, dtype=float))
+    if pelvis.shape != foot.shape or pelvis.shape[1] != 3:
+        raise ValueError(f"pelvis {pelvis.shape} and foot {foot.shape} must both be (T, 3)")
+    if not (np.all(np.isfinite(pelvis)) and np.all(np.isfinite(foot))):
+        raise ValueError("pelvis and foot targets must be finite")
+    return pelvis, foot
 
 
 def _rotation_angle(rotation: Array) -> Array:

@@ -150,8 +150,8 @@ def correct_pelvis_for_com(
     corrected = pelvis.copy()
     gains = np.array([com_model.k1, com_model.k3])
     for _ in range(iterations):
-        solution = ik.solve(corrected, foot, verify=False)
-        actual = ik.com_in_support_frame(solution.positions, corrected)[:, :2]
+        positions = ik.joint_angles(corrected, foot)
+        actual = ik.com_in_support_frame(positions, corrected)[:, :2]
         corrected[:, :2] -= (actual - target) / gains
     return corrected
 

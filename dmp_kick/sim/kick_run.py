@@ -2,8 +2,13 @@
 
 The world frame is ``base_footprint``: the robot is put into the plan's first posture with both
 soles flat on the floor at y = ±0.05 m, the ball at the planned ball position, and the joint
-trajectory is streamed at the control rate with the support-ankle feedback of
-:mod:`dmp_kick.core.balance`. The run continues until the ball has stopped (or ``roll_time``).
+trajectory is streamed at the control rate with the balance feedback of
+:mod:`dmp_kick.core.balance` (fed the measured joint angles and the plan's single-support
+schedule). The run continues until the ball has stopped (or ``roll_time``).
+
+The CoP margin is measured against the support sole where it actually is (the swing yaws the
+support foot by up to ~1.6 deg and slides it by ~1 mm), and a single-support sample in which the
+support foot carries no load counts as outside: the robot is then off the ground.
 """
 
 from __future__ import annotations
@@ -15,9 +20,9 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from dmp_kick.core.balance import BalanceFeedback, BalanceGains
+from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedule
 from dmp_kick.core.kick_geometry import support_to_footprint
-from dmp_kick.core.plan import KickPlan
+from dmp_kick.core.plan import KickPlan, PlanOptions
 from dmp_kick.core.support import signed_distance
 from dmp_kick.model.mjcf import BALL_PARK_POSITION, ROOT_JOINT
 from dmp_kick.model.nao_table import COUPLED_JOINTS, HIP_OFFSET_Y, sole_frame, sole_hull
@@ -30,6 +35,7 @@ MIN_BALL_TRAVEL = 0.30  # m
 MAX_SOLE_TILT = np.radians(1.0)
 MIN_COP_MARGIN = 0.005  # m inside the support polygon edge
 MIN_COP_SHARE = 0.99  # of single-support samples
+MAX_FOOT_BALL_ERROR = 0.015  # m, closest approach of the kicking sole to its contact point
 BALL_STOPPED_SPEED = 0.01  # m/s
 
 
@@ -53,7 +59,8 @@ def stand_in_posture(world: NaoWorld, joints: Mapping[str, float], support_side:
 @dataclass
 class KickRecord:
     """Per control period: time, support CoP (world), kicking foot in contact, torso up-z,
-    support sole tilt, kicking sole position, ball position."""
+    support sole tilt, kicking sole position, ball position; optionally the support sole's
+    planar pose (x, y, yaw; world), which the CoP margin is then measured in."""
 
     times: list[float] = field(default_factory=list)
     cop: list[Array | None] = field(default_factory=list)
@@ -62,6 +69,7 @@ class KickRecord:
     sole_tilt: list[float] = field(default_factory=list)
     kick_sole: list[Array] = field(default_factory=list)
     ball: list[Array] = field(default_factory=list)
+    support_sole: list[Array] = field(default_factory=list)
     kick_end_index: int = 0
 
 
@@ -82,6 +90,7 @@ class KickOutcome:
     def success(self) -> bool:
         return (
             not self.fell
+            and self.foot_ball_error <= MAX_FOOT_BALL_ERROR
             and self.ball_travel >= MIN_BALL_TRAVEL
             and self.max_sole_tilt < MAX_SOLE_TILT
             and self.cop_share_inside >= MIN_COP_SHARE
@@ -100,7 +109,11 @@ def execute_plan(
     roll_time: float = 6.0,
 ) -> KickRecord:
     """Stream ``plan`` into ``world`` and record the run (see the module docstring)."""
+    dt = float(plan.times[1] - plan.times[0])
+    if not np.isclose(dt, world.control_period, rtol=1e-6):
+        raise ValueError(f"plan sampled every {dt} s, the world runs every {world.control_period} s")
     support_side = "left" if plan.kick_side == "right" else "right"
+    weights = support_schedule(plan.foot[:, 2], dt, PlanOptions().lift_height)
     first = dict(zip(plan.joint_names, plan.joint_positions[0], strict=True))
     stand_in_posture(world, first, support_side)
     world.step(round(settle_time / world.control_period))
@@ -111,10 +124,14 @@ def execute_plan(
     steps_after = round(after_time / world.control_period)
     steps_roll = round(roll_time / world.control_period)
     for k in range(steps_kick + max(steps_after, steps_roll)):
-        row = plan.joint_positions[min(k, steps_kick - 1)]
-        targets = dict(zip(plan.joint_names, row, strict=True))
-        torso = world.torso_pose()
-        targets = feedback.apply(targets, torso.rotation)
+        sample = min(k, steps_kick - 1)
+        targets = dict(zip(plan.joint_names, plan.joint_positions[sample], strict=True))
+        targets = feedback.apply(
+            targets,
+            world.torso_pose().rotation,
+            joint_positions=world.joint_positions(),
+            support_weight=float(weights[sample]),
+        )
         world.set_targets({n: v for n, v in targets.items() if n not in COUPLED_JOINTS})
         _log(world, record, plan.kick_side, support_side)
         world.step()
@@ -131,37 +148,50 @@ def _log(world: NaoWorld, record: KickRecord, kick_side: str, support_side: str)
     record.kick_foot_down.append(world.foot_in_contact(kick_side))
     torso = world.torso_pose()
     record.torso_up.append(float(torso.rotation[2, 2]))
-    record.sole_tilt.append(world.sole_pose(support_side).tilt)
+    sole = world.sole_pose(support_side)
+    record.sole_tilt.append(sole.tilt)
     record.kick_sole.append(world.sole_pose(kick_side).position.copy())
     record.ball.append(world.ball_position())
+    yaw = np.arctan2(sole.rotation[1, 0], sole.rotation[0, 0])
+    record.support_sole.append(np.array([sole.position[0], sole.position[1], yaw]))
 
 
 def kick_outcome(record: KickRecord, plan: KickPlan, fall_window: float = 2.0) -> KickOutcome:
     """Measured numbers and success of a recorded kick."""
     support_side = "left" if plan.kick_side == "right" else "right"
-    support_origin = support_to_footprint(np.zeros(3), plan.kick_side)[:2]
-    polygon = np.array(sole_hull(support_side)) + support_origin
+    hull = np.array(sole_hull(support_side))
+    nominal = np.append(support_to_footprint(np.zeros(3), plan.kick_side)[:2], 0.0)
     dt = record.times[1] - record.times[0]
     window = min(len(record.times), record.kick_end_index + round(fall_window / dt))
     fell = bool(np.min(record.torso_up[:window]) < np.cos(np.radians(30.0)))
-    kick = slice(0, record.kick_end_index)
-    single = [
-        c for c, down in zip(record.cop[kick], record.kick_foot_down[kick], strict=True)
-        if not down and c is not None
-    ]
-    margins = signed_distance(np.array(single), polygon) if single else np.array([np.inf])
+    kick = range(record.kick_end_index)
+    single = [k for k in kick if not record.kick_foot_down[k]]
+    margins = np.array([_cop_margin(record, k, hull, nominal) for k in single])
     ball_start = record.ball[0][:2]
     ball_end = record.ball[-1][:2]
     contact = support_to_footprint(plan.contact_point, plan.kick_side)
-    reach = np.linalg.norm(np.array(record.kick_sole[kick]) - contact, axis=1)
+    reach = np.linalg.norm(np.array(record.kick_sole[: record.kick_end_index]) - contact, axis=1)
     travel = ball_end - ball_start
     return KickOutcome(
         fell=fell,
         foot_ball_error=float(np.min(reach)),
         ball_travel=float(np.linalg.norm(travel)),
         ball_direction=float(np.arctan2(travel[1], travel[0])),
-        min_cop_margin=float(np.min(margins)),
+        min_cop_margin=float(np.min(margins, initial=np.inf)),
         cop_share_inside=float(np.mean(margins >= MIN_COP_MARGIN)) if single else 0.0,
-        max_sole_tilt=float(np.max(record.sole_tilt[kick])),
+        max_sole_tilt=float(np.max(record.sole_tilt[: record.kick_end_index])),
         single_support_samples=len(single),
     )
+
+
+def _cop_margin(record: KickRecord, k: int, hull: Array, nominal: Array) -> float:
+    """Signed distance (m, > 0 inside) of sample ``k``'s CoP to the support sole's edge, with
+    the sole where it was measured (nominal placement if the record has no sole poses); -inf
+    when the support foot carries no load."""
+    cop = record.cop[k]
+    if cop is None:
+        return -np.inf
+    x, y, yaw = record.support_sole[k] if record.support_sole else nominal
+    c, s = np.cos(yaw), np.sin(yaw)
+    local = np.array([[c, s], [-s, c]]) @ (np.asarray(cop, dtype=float)[:2] - (x, y))
+    return float(signed_distance(local[None], hull)[0])
