@@ -108,7 +108,11 @@ def _plan(args: argparse.Namespace) -> int:
 
 def _kick(args: argparse.Namespace) -> int:
     import json
+    import os
     import time
+
+    # Snapshots render offscreen; MuJoCo reads this once, at its first import.
+    os.environ.setdefault("MUJOCO_GL", "egl")
 
     from dmp_kick.kick_session import SessionError, SessionOptions, format_summary, run_session
 

@@ -14,14 +14,14 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
 import numpy as np
 
-from dmp_kick.resources import config_file, demonstration_bag
+from dmp_kick.resources import config_file
+from dmp_kick.sim.kick_run import KickRecord
 
 NODES = ("sim", "sim_bridge", "ik", "planner", "learner", "recorder")
 SIM_TIME_NODES = ("sim_bridge", "planner")
@@ -108,7 +108,9 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
         raise SessionError(f"{options.out / 'bag'} exists; choose another --out")
     options.out.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(options.domain_id if options.domain_id is not None else free_domain_id())
+    env["ROS_DOMAIN_ID"] = str(
+        options.domain_id if options.domain_id is not None else free_domain_id()
+    )
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     # The orchestrating node below lives in this process: same domain as the nodes.
     os.environ.update({k: env[k] for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")})
@@ -124,7 +126,9 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
         session.start("learner", f"output_file:={options.out / 'primitive.yaml'}")
         from dmp_kick.session_node import drive_kick
 
-        result = drive_kick(session, options, lambda step, text: _progress(options, step, total, text))
+        result = drive_kick(
+            session, options, lambda step, text: _progress(options, step, total, text)
+        )
     finally:
         session.stop("player")
         _progress(options, 6, total, "closing the bag (recorder SIGINT) and stopping the nodes")
@@ -165,13 +169,36 @@ def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]
     return summary
 
 
-def write_figures(options: SessionOptions, result: dict[str, Any], record: object) -> list[str]:
-    """Fig. 2/4-style plots and Fig. 3-style snapshots, when the report module is available."""
-    try:
-        from dmp_kick.report.session_figures import session_figures
-    except ImportError:
-        return []
-    return [str(p) for p in session_figures(options.out, result, record)]
+def write_figures(options: SessionOptions, result: dict[str, Any], record: KickRecord) -> list[str]:
+    """Fig. 2/4-style plots of the plan, the ZMP against the measured CoP, and Fig. 3-style
+    snapshots rendered offscreen from the recorded states of the bag."""
+    import mujoco
+
+    from dmp_kick.bag.kick_analysis import RecordedRun
+    from dmp_kick.model import load_mujoco_model
+    from dmp_kick.report.figures import plot_fig2, plot_fig4, plot_zmp
+    from dmp_kick.report.snapshots import render_snapshots, snapshot_times
+
+    plan, primitive = result["plan"], result["primitive"]
+    label = f"ball ({options.ball[0]:.3f}, {options.ball[1]:.3f})"
+    paths = [
+        plot_fig2([plan], primitive, options.out / "fig2.png", [label]),
+        plot_fig4([plan], options.out / "fig4.png", [label]),
+        plot_zmp(plan, record, options.out / "zmp.png"),
+    ]
+    run = RecordedRun.read(options.out / "bag", result["start_ns"])
+    model = load_mujoco_model()
+    data = mujoco.MjData(model)
+    frames, labels = [], []
+    for t in snapshot_times(plan):
+        index = min(
+            int(np.searchsorted(run.stamps, result["start_ns"] + t * 1e9)), len(run.stamps) - 1
+        )
+        run.set_qpos(model, data, run.stamps[index])
+        frames.append(data.qpos.copy())
+        labels.append(f"t = {t:.2f} s")
+    paths.append(render_snapshots(frames, model, options.out / "fig3.png", labels=labels))
+    return [str(p) for p in paths]
 
 
 def format_summary(summary: dict[str, Any]) -> str:

@@ -13,6 +13,7 @@ from geometry_msgs.msg import PointStamped, PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -30,14 +31,18 @@ class SessionNode(Node):
     """Listens to the statuses, the primitive and the ball; sends the ball and the reset."""
 
     def __init__(self) -> None:
-        super().__init__("kick_session", parameter_overrides=[Parameter("use_sim_time", value=True)])
+        super().__init__(
+            "kick_session", parameter_overrides=[Parameter("use_sim_time", value=True)]
+        )
         self.primitive_yaml: str | None = None
         self.status: dict[str, dict[str, str]] = {}
         self.ball_speed = np.inf
         self.create_subscription(String, "/learner/primitive", self._on_primitive, LATCHED)
         for topic in ("/planner/status", "/sim_bridge/status", "/learner/status", "/ik/status"):
             self.create_subscription(
-                DiagnosticStatus, topic, lambda m, t=topic: self._on_status(t, m),
+                DiagnosticStatus,
+                topic,
+                lambda m, t=topic: self._on_status(t, m),
                 LATCHED if topic != "/sim_bridge/status" else RELIABLE_10,
             )
         self.create_subscription(PoseStamped, "/sim/ball_pose", self._on_ball, RELIABLE_10)
@@ -51,7 +56,8 @@ class SessionNode(Node):
 
     def _on_status(self, topic: str, msg: DiagnosticStatus) -> None:
         self.status[topic] = {kv.key: kv.value for kv in msg.values} | {
-            "_message": msg.message, "_level": str(int.from_bytes(msg.level, "little"))
+            "_message": msg.message,
+            "_level": str(int.from_bytes(msg.level, "little")),
         }
 
     def _on_ball(self, msg: PoseStamped) -> None:
@@ -59,7 +65,8 @@ class SessionNode(Node):
         position = np.array([msg.pose.position.x, msg.pose.position.y])
         if self._last_ball is not None and stamp > self._last_ball[0]:
             self.ball_speed = float(
-                np.linalg.norm(position - self._last_ball[1]) / ((stamp - self._last_ball[0]) * 1e-9)
+                np.linalg.norm(position - self._last_ball[1])
+                / ((stamp - self._last_ball[0]) * 1e-9)
             )
         self._last_ball = (stamp, position)
 
@@ -68,8 +75,11 @@ class SessionNode(Node):
 
 
 def _wait(
-    executor: SingleThreadedExecutor, session: Session, condition: Callable[[], bool],
-    timeout: float, what: str,
+    executor: SingleThreadedExecutor,
+    session: Session,
+    condition: Callable[[], bool],
+    timeout: float,
+    what: str,
 ) -> None:
     from dmp_kick.kick_session import SessionError
 
@@ -92,17 +102,54 @@ def drive_kick(
     timeout = options.step_timeout
     try:
         progress(2, f"replaying the {options.demonstration} demonstration to the learner")
-        _wait(executor, session, lambda: node.count_subscribers("/demonstration/foot_pose") > 0
-              and "/learner/status" in node.status, timeout, "the learner")
-        session.start("player", f"bag_path:={demonstration_bag(options.demonstration)}")
-        _wait(executor, session, lambda: node.primitive_yaml is not None, timeout,
-              "the learned primitive on /learner/primitive")
-        _wait(executor, session,
-              lambda: "primitive received" in node.status.get("/planner/status", {}).get("_message", ""),
-              timeout, "the planner to take the primitive")
+        _wait(
+            executor,
+            session,
+            lambda: (
+                node.count_subscribers("/demonstration/foot_pose") > 0
+                and "/learner/status" in node.status
+            ),
+            timeout,
+            "the learner",
+        )
+        # Paused until its publishers are matched: a replay into undiscovered readers is lost.
+        session.start(
+            "player", f"bag_path:={demonstration_bag(options.demonstration)}", "paused:=true"
+        )
+        _wait(
+            executor,
+            session,
+            lambda: node.count_publishers("/demonstration/pelvis_pose") > 0,
+            timeout,
+            "the player's publishers",
+        )
+        matched_at = time.monotonic() + 1.0
+        _wait(executor, session, lambda: time.monotonic() > matched_at, timeout, "discovery")
+        player = AsyncParameterClient(node, "player")
+        _wait(executor, session, lambda: player.services_are_ready(), timeout, "the player")
+        resumed = player.set_parameters([Parameter("paused", value=False)])
+        _wait(executor, session, resumed.done, timeout, "the player to start")
+        _wait(
+            executor,
+            session,
+            lambda: node.primitive_yaml is not None,
+            timeout,
+            "the learned primitive on /learner/primitive",
+        )
+        _wait(
+            executor,
+            session,
+            lambda: (
+                "primitive received" in node.status.get("/planner/status", {}).get("_message", "")
+            ),
+            timeout,
+            "the planner to take the primitive",
+        )
 
         progress(3, f"resetting the simulation and placing the ball at {options.ball}")
-        _wait(executor, session, lambda: node.reset_client.service_is_ready(), timeout, "/sim/reset")
+        _wait(
+            executor, session, lambda: node.reset_client.service_is_ready(), timeout, "/sim/reset"
+        )
         future = node.reset_client.call_async(Trigger.Request())
         _wait(executor, session, future.done, timeout, "the simulation reset")
         place = PointStamped()
@@ -110,8 +157,13 @@ def drive_kick(
         place.point.x, place.point.y = options.ball
         node.place_pub.publish(place)
         settle_until = node.now_ns() + 300_000_000
-        _wait(executor, session, lambda: node.now_ns() > settle_until and node.ball_speed < 0.01,
-              timeout, "the ball to rest in the simulation")
+        _wait(
+            executor,
+            session,
+            lambda: node.now_ns() > settle_until and node.ball_speed < 0.01,
+            timeout,
+            "the ball to rest in the simulation",
+        )
 
         progress(4, "publishing the ball pose; planning and kicking")
         ball = PoseStamped()
@@ -120,25 +172,48 @@ def drive_kick(
         ball.pose.position.x, ball.pose.position.y, ball.pose.position.z = (*options.ball, 0.05)
         ball.pose.orientation.w = 1.0
         node.ball_pub.publish(ball)
-        _wait(executor, session,
-              lambda: node.status.get("/planner/status", {}).get("state") in ("planned", "refused"),
-              timeout, "the planner")
+        _wait(
+            executor,
+            session,
+            lambda: node.status.get("/planner/status", {}).get("state") in ("planned", "refused"),
+            timeout,
+            "the planner",
+        )
         planner = node.status["/planner/status"]
         if planner["state"] == "refused":
             from dmp_kick.kick_session import SessionError
 
             raise SessionError(f"the planner refused the ball: {planner['_message']}")
-        _wait(executor, session,
-              lambda: node.status.get("/sim_bridge/status", {}).get("state") == "done",
-              timeout * 3, "the kick to finish in the simulation")
+        _wait(
+            executor,
+            session,
+            lambda: (
+                node.status.get("/sim_bridge/status", {}).get("state")
+                in ("done", "refused", "aborted")
+            ),
+            timeout * 3,
+            "the kick to finish in the simulation",
+        )
+        bridge = node.status["/sim_bridge/status"]
+        if bridge["state"] != "done":
+            from dmp_kick.kick_session import SessionError
+
+            raise SessionError(f"sim_bridge {bridge['state']} the kick: {bridge['_message']}")
         kick_done_ns = node.now_ns()
         progress(5, "letting the ball roll")
-        _wait(executor, session,
-              lambda: node.ball_speed < 0.01 or node.now_ns() - kick_done_ns > options.roll_time * 1e9,
-              timeout * 3, "the ball to stop")
+        _wait(
+            executor,
+            session,
+            lambda: (
+                node.ball_speed < 0.01 or node.now_ns() - kick_done_ns > options.roll_time * 1e9
+            ),
+            timeout * 3,
+            "the ball to stop",
+        )
         primitive = primitive_from_yaml(node.primitive_yaml, "/learner/primitive")
         reference = plan_kick(
-            primitive, np.array([*options.ball, 0.05]),
+            primitive,
+            np.array([*options.ball, 0.05]),
             PlanOptions(method=options.method, kick_foot=options.kick_foot),
         )
         return {
@@ -148,6 +223,7 @@ def drive_kick(
             "duration": float(planner["duration"]),
             "planning_time": float(planner["planning_time"]),
             "plan": reference,
+            "primitive": primitive,
         }
     finally:
         executor.shutdown()

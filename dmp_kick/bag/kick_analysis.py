@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from dmp_kick.bag.reader import BagReader
 from dmp_kick.model import load_mujoco_model
-from dmp_kick.model.mjcf import ROOT_JOINT
+from dmp_kick.model.mjcf import BALL_JOINT, ROOT_JOINT
 from dmp_kick.model.nao_table import sole_frame
 from dmp_kick.sim.kick_run import KickRecord
 
@@ -50,30 +50,48 @@ def read_states(path: Path) -> dict[str, dict[int, object]]:
     return states
 
 
-def kick_record_from_bag(
-    path: Path, kick_side: str, start_ns: int, duration: float
-) -> KickRecord:
+@dataclass
+class RecordedRun:
+    """The simulation states of a bag: stamps (ns) with every state topic, and the messages."""
+
+    states: dict[str, dict[int, object]]
+    stamps: list[int]
+
+    @classmethod
+    def read(cls, path: Path, start_ns: int = 0) -> RecordedRun:
+        states = read_states(path)
+        stamps = sorted(set.intersection(*(set(s) for s in states.values())))
+        stamps = [s for s in stamps if s >= start_ns]
+        if not stamps:
+            raise ValueError(f"bag {path} holds no complete simulation state after {start_ns} ns")
+        return cls(states, stamps)
+
+    def set_qpos(self, model: mujoco.MjModel, data: mujoco.MjData, stamp: int) -> None:
+        """Put the recorded robot (joints, torso pose) and ball at ``stamp`` into ``data``."""
+        joints = self.states["/joint_states"][stamp]
+        for name, position in zip(joints.name, joints.position, strict=True):
+            data.qpos[model.joint(name).qposadr[0]] = position
+        for joint, topic in ((ROOT_JOINT, "/sim/torso_pose"), (BALL_JOINT, "/sim/ball_pose")):
+            pose = self.states[topic][stamp].pose
+            address = model.joint(joint).qposadr[0]
+            data.qpos[address : address + 3] = (pose.position.x, pose.position.y, pose.position.z)
+            q = pose.orientation
+            data.qpos[address + 3 : address + 7] = (q.w, q.x, q.y, q.z)
+
+
+def kick_record_from_bag(path: Path, kick_side: str, start_ns: int, duration: float) -> KickRecord:
     """The KickRecord of the kick that started at sim time ``start_ns`` and lasted ``duration``."""
-    states = read_states(path)
-    stamps = sorted(set.intersection(*(set(s) for s in states.values())))
-    stamps = [s for s in stamps if s >= start_ns]
-    if not stamps:
-        raise ValueError(f"bag {path} holds no complete simulation state after the kick start")
+    run = RecordedRun.read(path, start_ns)
+    states = run.states
     model = load_mujoco_model()
     data = mujoco.MjData(model)
-    root = model.joint(ROOT_JOINT).qposadr[0]
     support_side = "left" if kick_side == "right" else "right"
     support_site = model.site(sole_frame(support_side)).id
     kick_site = model.site(sole_frame(kick_side)).id
     record = KickRecord()
-    for stamp in stamps:
-        joints = states["/joint_states"][stamp]
-        for name, position in zip(joints.name, joints.position, strict=True):
-            data.qpos[model.joint(name).qposadr[0]] = position
-        torso = states["/sim/torso_pose"][stamp].pose
-        data.qpos[root : root + 3] = (torso.position.x, torso.position.y, torso.position.z)
-        q = torso.orientation
-        data.qpos[root + 3 : root + 7] = (q.w, q.x, q.y, q.z)
+    for stamp in run.stamps:
+        run.set_qpos(model, data, stamp)
+        q = states["/sim/torso_pose"][stamp].pose.orientation
         mujoco.mj_kinematics(model, data)
         rotation = data.site_xmat[support_site].reshape(3, 3)
         kick_sole = data.site_xpos[kick_site].copy()
