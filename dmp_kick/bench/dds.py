@@ -19,6 +19,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from rclpy.executors import SingleThreadedExecutor
@@ -39,6 +40,8 @@ from dmp_kick.bench.processes import (
 )
 from dmp_kick.bench.report import Check, Section
 from dmp_kick.bench.timing import Stats, format_stats, profile_rows
+from dmp_kick.core.kick_geometry import BallRefused
+from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
@@ -61,7 +64,7 @@ class Samples:
 
 def run(workdir: Path, smoke: bool) -> Section:
     repeats, warmup = (1, 0) if smoke else (200, 5)
-    scale = KICK_SECONDS / load_primitive(default_primitive_file()).duration
+    scale, kick, samples_per_kick, fallback = _kick_length()
     group = NodeGroup(workdir, bench_domain(1))
     try:
         group.start("planner", f"time_scale:={scale!r}", "busy_margin:=0.0")
@@ -79,7 +82,7 @@ def run(workdir: Path, smoke: bool) -> Section:
     section = Section("dds", "End-to-end planning over DDS")
     section.add(
         f"`planner` and `ik` as separate processes (their `config/*.yaml`, planner"
-        f" `time_scale:={scale:.4f}` for a {KICK_SECONDS} s kick, `busy_margin:=0`), one ball at"
+        f" `time_scale:={scale:.4f}` for a {kick} kick, `busy_margin:=0`), one ball at"
         f" {BALL[:2]} per sample, {repeats} samples after {warmup} warm-up balls. The path:"
         " ball pose → planner (`plan_kick`, then `nav_msgs/Path` messages of the foot, pelvis"
         " and ZMP, the bounds and a status) → ik (re-solves the legs from the two paths with the"
@@ -95,6 +98,12 @@ def run(workdir: Path, smoke: bool) -> Section:
             ["the same path with both nodes in this process", format_stats(replica)],
         ],
     )
+    if fallback:
+        section.add(
+            f"The {KICK_SECONDS} s kick is not used here because the planner refuses it (so no"
+            f' trajectory would come back): "{fallback[:240]}"',
+            "",
+        )
     if samples.refusals:
         section.add(f"The planner refused {samples.refusals} ball(s), which were sent again.", "")
     section.add(
@@ -106,18 +115,19 @@ def run(workdir: Path, smoke: bool) -> Section:
     section.add(
         "Reading: the planning itself is a minority of the path. The rest is rclpy building,"
         " serialising and deserialising nested Python messages point by point: three"
-        " `nav_msgs/Path` of 151 `PoseStamped` each (`conversions.path_message`), their"
-        " conversion back in the ik node (`path_arrays`), 151 `JointTrajectoryPoint` objects"
-        " with 26 positions and velocities each, and the deserialisation of that trajectory at"
-        " the receiver. The IK the ik node runs again is the optimised one (see the planning"
-        " section). What would close the gap lies in the nodes and the message layout, which"
+        f" `nav_msgs/Path` of {samples_per_kick} `PoseStamped` each"
+        " (`conversions.path_message`), their conversion back in the ik node (`path_arrays`),"
+        f" {samples_per_kick} `JointTrajectoryPoint` objects with 26 positions and velocities"
+        " each, and the deserialisation of that trajectory at the receiver. The IK that the ik"
+        " node runs again is the optimised one (see the planning section). What would close the"
+        " gap lies in the nodes and the message layout, which"
         " this work does not own: build the paths and the trajectory without per-point Python"
         " objects (or carry the samples in one `Float64MultiArray`), and let the planner send"
         " the joint trajectory it already solved instead of the ik node solving it again."
     )
     section.checks.append(
         Check(
-            f"end-to-end over DDS, {KICK_SECONDS} s kick (qp)",
+            f"end-to-end over DDS, {kick} kick (qp)",
             f"median {1e3 * total.median:.1f} ms, p99 {1e3 * total.p99:.1f} ms",
             "p99 ≤ 20 ms",
             total.p99 <= P99_TARGET,
@@ -208,6 +218,19 @@ class BallLoop:
                 samples.latency.append(self.received[stamp_ns] - sent)
                 samples.planning.append(self.planned[stamp_ns])
         return samples
+
+
+def _kick_length() -> tuple[float, str, int, str]:
+    """The planner's ``time_scale``, the kick length in words and its samples: the 1.5 s kick
+    if ``plan_kick`` plans it for the ball, else the shipped one (and the refusal of 1.5 s)."""
+    primitive = load_primitive(default_primitive_file())
+    scale = KICK_SECONDS / primitive.duration
+    try:
+        plan = plan_kick(primitive, np.array(BALL), PlanOptions(time_scale=scale))
+    except BallRefused as error:
+        plan = plan_kick(primitive, np.array(BALL), PlanOptions())
+        return 1.0, f"{primitive.duration:g} s (shipped)", len(plan.times), str(error)
+    return scale, f"{KICK_SECONDS:g} s", len(plan.times), ""
 
 
 def _profiled_replica(scale: float, balls: int) -> tuple[list[list[str]], Stats]:
