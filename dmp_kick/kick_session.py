@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import signal
 import subprocess
 import sys
@@ -92,9 +93,12 @@ class Session:
                 node.process.wait()
 
 
-def free_domain_id() -> int:
-    """A domain of our own: derived from the pid so parallel sessions differ."""
-    return 1 + (os.getpid() * 7919) % 100
+def session_domain_id() -> int:
+    """The caller's ROS_DOMAIN_ID if it set one (a test run's own domain), else a random one
+    of 1..100 so that sessions started side by side do not see each other."""
+    if (chosen := os.environ.get("ROS_DOMAIN_ID", "")).isdigit():
+        return int(chosen)
+    return random.SystemRandom().randint(1, 100)
 
 
 def _progress(options: SessionOptions, step: int, total: int, text: str) -> None:
@@ -109,7 +113,7 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
     options.out.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ)
     env["ROS_DOMAIN_ID"] = str(
-        options.domain_id if options.domain_id is not None else free_domain_id()
+        options.domain_id if options.domain_id is not None else session_domain_id()
     )
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     # The orchestrating node below lives in this process: same domain as the nodes.
