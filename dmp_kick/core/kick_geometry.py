@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y
+from dmp_kick.core.support import signed_distance
+from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y, sole_hull
 
 Array = NDArray[np.float64]
 
@@ -76,6 +77,22 @@ def kick_target(ball_in_footprint: Array, kick_foot: str, workspace: Workspace) 
     side = choose_kick_side(float(ball[1]), kick_foot)
     mirrored = ball * np.array([1.0, -1.0, 1.0]) if side == "left" else ball.copy()
     workspace.check(mirrored[:2])
+    # The workspace parameters may be widened up to the feet: a ball the support foot stands
+    # on (or touches) is refused by this rule, whatever the box says.
+    clearance = -float(
+        signed_distance(mirrored[:2] - np.array([0.0, HIP_OFFSET_Y]), sole_hull("left"))[0]
+    )
+    if clearance < BALL_RADIUS:
+        support = "left" if side == "right" else "right"
+        where = (
+            "inside the sole"
+            if clearance <= 0.0
+            else f"{1000 * clearance:.1f} mm from the sole outline, less than the ball radius"
+        )
+        raise BallRefused(
+            f"ball at x={ball[0]:.3f} y={ball[1]:.3f} m overlaps the support foot ({support}"
+            f" sole): its centre is {where}"
+        )
     # Support sole (left for a right kick) sits at +HIP_OFFSET_Y in base_footprint; the ball
     # rests on the floor whatever z the message carried.
     in_support = mirrored - np.array([0.0, HIP_OFFSET_Y, 0.0])
