@@ -4,6 +4,7 @@ planner:
   ros__parameters:
     # Kick primitive YAML loaded at start-up; empty: the one learned from the shipped demonstration.
     #   A primitive on /learner/primitive replaces it.
+    # read-only
     primitive_file: ""
     # Pelvis method (paper section 2.2).
     # one of: qp, paper, none
@@ -12,6 +13,7 @@ planner:
     # one of: auto, left, right
     kick_foot: "auto"
     # The frame ball poses must be given in.
+    # a frame name, not empty
     frame_id: "base_footprint"
     # Plan sample period, s (NAO motion cycle).
     # range [0.002, 0.05]

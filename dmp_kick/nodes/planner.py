@@ -33,7 +33,13 @@ from dmp_kick.nodes.conversions import (
     status_message,
     time_to_ns,
 )
-from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
+from dmp_kick.nodes.parameters import (
+    ParameterError,
+    ParameterSpec,
+    ParameterTable,
+    Rule,
+    Validator,
+)
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
 from dmp_kick.resources import default_primitive_file
 
@@ -48,6 +54,7 @@ PARAMETERS = ParameterTable(
             "",
             "Kick primitive YAML loaded at start-up; empty: the one learned from the shipped"
             " demonstration. A primitive on /learner/primitive replaces it.",
+            read_only=True,
         ),
         ParameterSpec(
             "method", _DEFAULTS.method, "Pelvis method (paper section 2.2).", choices=PELVIS_METHODS
@@ -58,7 +65,12 @@ PARAMETERS = ParameterTable(
             "Kicking foot; auto kicks with the foot on the ball's side.",
             choices=KICK_FOOT_CHOICES,
         ),
-        ParameterSpec("frame_id", "base_footprint", "The frame ball poses must be given in."),
+        ParameterSpec(
+            "frame_id",
+            "base_footprint",
+            "The frame ball poses must be given in.",
+            validator=Validator(bool, "a frame name, not empty"),
+        ),
         ParameterSpec(
             "dt", _DEFAULTS.dt, "Plan sample period, s (NAO motion cycle).", range=(0.002, 0.05)
         ),
@@ -147,11 +159,6 @@ class Planner(Node):
         self.com_model = calibrated_com_model()[0]
         self.ik = KickIK("right")
         file = self.params.get("primitive_file", str)
-        try:
-            self.primitive = load_primitive(Path(file) if file else default_primitive_file())
-            self.get_logger().info(f"loaded primitive {file or default_primitive_file()}")
-        except ValueError as error:
-            self.get_logger().warning(f"no primitive yet: {error}")
         self.foot_pub = self.create_publisher(PathMsg, "/planner/foot_path", LATCHED)
         self.pelvis_pub = self.create_publisher(PathMsg, "/planner/pelvis_path", LATCHED)
         self.zmp_pub = self.create_publisher(PathMsg, "/planner/zmp", LATCHED)
@@ -159,6 +166,17 @@ class Planner(Node):
         self.status_pub = self.create_publisher(DiagnosticStatus, "/planner/status", LATCHED)
         self.create_subscription(String, "/learner/primitive", self.on_primitive, LATCHED)
         self.create_subscription(PoseStamped, "/ball_pose", self.on_ball, RELIABLE_LATEST)
+        try:
+            self.primitive = load_primitive(Path(file) if file else default_primitive_file())
+            self.get_logger().info(f"loaded primitive {file or default_primitive_file()}")
+        except ValueError as error:
+            # Like a bad bag of the learner or player, a bad file is reported, not fatal: the
+            # node waits for /learner/primitive and refuses balls until one arrives.
+            self.report(
+                DiagnosticStatus.ERROR,
+                f"primitive_file refused: {error}; no primitive yet",
+                state="refused",
+            )
 
     def options(self) -> PlanOptions:
         p = self.params
@@ -210,23 +228,36 @@ class Planner(Node):
         if (problem := pose_problem(msg)) is not None:
             return f"ball pose {problem}"
         age = (now_ns - time_to_ns(msg.header.stamp)) * 1e-9
-        if abs(age) > self.params.get("max_ball_age", float):
-            limit = self.params["max_ball_age"]
-            return f"ball pose stamp is {age:+.3f} s from now (stale; limit ±{limit} s)"
+        if abs(age) > (limit := self.params.get("max_ball_age", float)):
+            if age > 0:
+                return f"ball pose stamp is {age:.3f} s old (stale; limit {limit} s)"
+            return f"ball pose stamp is {-age:.3f} s in the future (limit {limit} s)"
         if now_ns < self._busy_until_ns:
             return f"a kick is running for another {(self._busy_until_ns - now_ns) * 1e-9:.2f} s"
         return None
 
     def on_ball(self, msg: PoseStamped) -> None:
         now_ns = self.get_clock().now().nanoseconds
+        # Every answer names the pose it is about, so that a sender can pair them up.
+        ball_stamp_ns = time_to_ns(msg.header.stamp)
         if (reason := self.refusal(msg, now_ns)) is not None:
-            self.report(DiagnosticStatus.WARN, f"ball refused: {reason}", state="refused")
+            self.report(
+                DiagnosticStatus.WARN,
+                f"ball refused: {reason}",
+                state="refused",
+                ball_stamp_ns=ball_stamp_ns,
+            )
             return
         ball = np.array([msg.pose.position.x, msg.pose.position.y, msg.pose.position.z])
         try:
             plan = plan_kick(self.primitive, ball, self.options(), self.com_model, self.ik)
         except (BallRefused, ValueError) as error:
-            self.report(DiagnosticStatus.WARN, f"ball refused: {error}", state="refused")
+            self.report(
+                DiagnosticStatus.WARN,
+                f"ball refused: {error}",
+                state="refused",
+                ball_stamp_ns=ball_stamp_ns,
+            )
             return
         self.publish_plan(plan, now_ns)
         self._busy_until_ns = now_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
@@ -240,6 +271,7 @@ class Planner(Node):
             planning_time=f"{plan.planning_time:.6f}",
             duration=f"{plan.times[-1]:.3f}",
             stamp_ns=now_ns,
+            ball_stamp_ns=ball_stamp_ns,
         )
 
     def publish_plan(self, plan: KickPlan, start_ns: int) -> None:
