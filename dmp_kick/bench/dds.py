@@ -253,10 +253,12 @@ def _profiled_replica(scale: float, balls: int) -> tuple[list[list[str]], Stats]
             replica.get_logger().set_level(LoggingSeverity.WARN)
         try:
             loop = BallLoop(node, executor, None)
-            loop.run(0, 2)  # warm-up: first messages of every topic
+            # Timed first without the profiler (whose overhead would be in the latency), after
+            # two warm-up balls for the first messages of every topic; then profiled.
+            samples = loop.run(balls, 2)
             profiler = cProfile.Profile()
             profiler.enable()
-            samples = loop.run(balls, 0)
+            loop.run(balls, 0)
             profiler.disable()
         finally:
             planner.destroy_node()

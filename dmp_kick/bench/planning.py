@@ -192,6 +192,7 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
     )
     rows = []
     refusals: dict[tuple[str, str], str] = {}
+    missed: list[tuple[str, float | None]] = []
     for method, seconds in itertools.product(METHODS, (KICK_SECONDS, None)):
         long = method == "qp" and seconds == KICK_SECONDS
         repeats = 1 if smoke else (500 if long else 200)
@@ -204,29 +205,36 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
         what = "planned" if not refused else f"refused: {_refusal_kind(reason)}"
         if planned and refused:
             what = f"{planned} planned, {refused} refused"
+        met = timing.wall.median <= MEDIAN_TARGET and timing.wall.p99 <= P99_TARGET
+        if not met:
+            missed.append((method, seconds))
         section.checks.append(
             Check(
                 f"plan_kick {method}, {label} kick ({what})",
                 f"median {1e3 * timing.wall.median:.2f} ms, p99 {1e3 * timing.wall.p99:.2f} ms",
                 "median ≤ 5 ms, p99 ≤ 10 ms",
-                timing.wall.median <= MEDIAN_TARGET and timing.wall.p99 <= P99_TARGET,
+                met,
             )
         )
     section.table(["method", "kick", "wall ms", "CPU ms", "outcome"], rows)
     for (method, label), reason in refusals.items():
         section.add(f'`{method}`, {label}: "{reason[:240]}"', "")
 
-    options = planning.options("qp", KICK_SECONDS)
-    section.add(
-        f"Profile of `plan_kick` (qp, {KICK_SECONDS} s), cProfile over"
-        f" {1 if smoke else 200} plans, per plan; cProfile's own overhead inflates every"
-        " number, the ranking is what counts:",
-        "",
-    )
-    section.table(
-        ["function (own time)", "calls", "own ms", "cumulative ms"],
-        _profile(planning, options, 1 if smoke else 200),
-    )
+    # The qp profile always; the profile of every other method and length that missed.
+    profiled = [("qp", KICK_SECONDS)] + [
+        (method, seconds) for method, seconds in missed if (method, seconds) != ("qp", KICK_SECONDS)
+    ]
+    for method, seconds in profiled:
+        section.add(
+            f"Profile of `plan_kick` ({method}, {planning.seconds(seconds)}), cProfile over"
+            f" {1 if smoke else 200} plans, per plan; cProfile's own overhead inflates every"
+            " number, the ranking is what counts:",
+            "",
+        )
+        section.table(
+            ["function (own time)", "calls", "own ms", "cumulative ms"],
+            _profile(planning, planning.options(method, seconds), 1 if smoke else 200),
+        )
     section.add(
         "What was optimised, in `dmp_kick/core/ik.py` and `correct_pelvis_for_com`"
         " (`plan.py`), with results unchanged (joint angles, the COM-corrected pelvis, the FK"

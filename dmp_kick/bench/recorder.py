@@ -139,7 +139,8 @@ def run(workdir: Path, smoke: bool) -> Section:
     section.add(
         f"`sensor_msgs/JointState` with 25 joints (names, positions, velocities, efforts) on"
         f" `{TOPIC}`, {duration:g} s per rate, published by a separate process (reliable,"
-        " keep-last 20000, so the writer side drops nothing); the recorder as shipped"
+        " keep-last 20000: the writer keeps that many for re-sending to a reader that falls"
+        " behind); the recorder as shipped"
         " (`config/recorder.yaml`: mcap, keep-last 30000 per subscription) with"
         f" `topics:=['{TOPIC}']`. CPU is user + system time from `/proc/<pid>/stat` over the"
         " publishing window, as a share of one core.",
@@ -168,7 +169,11 @@ def run(workdir: Path, smoke: bool) -> Section:
     passed = [r for r in results if not r.lost and r.publisher_kept_up]
     last = results[-1]
     if passed and last.lost:
-        sustained = f"{passed[-1].rate:g} Hz (loses messages at {last.rate:g} Hz)"
+        reached = "" if last.publisher_kept_up else f", the publisher reaching {last.achieved:.0f}"
+        sustained = (
+            f"{passed[-1].rate:g} Hz (at {last.rate:g} Hz{reached},"
+            f" {100 * last.lost / last.sent:.0f} % were lost)"
+        )
     elif passed and not last.publisher_kept_up:
         sustained = (
             f"≥ {passed[-1].rate:g} Hz (one publisher process reached only"
@@ -183,8 +188,9 @@ def run(workdir: Path, smoke: bool) -> Section:
         section.add(
             "Why it loses messages at that rate: the recorder's one executor thread takes each"
             " message from DDS in Python and hands it to the bag writer thread; when that costs"
-            " more than the publishing period, its subscription queue fills and keep-last drops"
-            " the oldest. The recorder CPU column shows it saturating one core.",
+            " more than the publishing period, the backlog outgrows the subscription's 30000"
+            " (and the writer's 20000) and keep-last drops the oldest. Its CPU column shows it"
+            " near one core, while the publisher and the rest of the machine share the other.",
             "",
         )
     section.checks.append(
