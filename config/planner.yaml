@@ -41,6 +41,10 @@ planner:
     # A ball pose older (or further in the future) than this is stale, s.
     # range [0.01, 60.0]
     max_ball_age: 1.0
+    # The kick starts this long after the ball pose's stamp (the plan's header stamp), s; time to
+    #   plan, solve and deliver it.
+    # range [0.0, 5.0]
+    start_delay: 0.5
     # After a plan, new balls are refused for the kick's duration plus this, s.
     # range [0.0, 30.0]
     busy_margin: 1.0

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
@@ -25,6 +26,18 @@ from dmp_kick.resources import demonstration_bag
 
 if TYPE_CHECKING:
     from dmp_kick.kick_session import Session, SessionOptions
+
+
+#: Sim time from the reset to the ball pose's stamp: the robot and the placed ball settle.
+BALL_AFTER_RESET_NS = 500_000_000
+
+
+def reset_time_ns(message: str) -> int:
+    """The sim time of a reset, from the sim's /sim/reset answer ("kick stance at 12.340 s")."""
+    found = re.search(r"at (\d+(?:\.\d+)?) s", message)
+    if found is None:
+        raise ValueError(f"cannot read the reset time from the sim's answer {message!r}")
+    return round(float(found.group(1)) * 1e9)
 
 
 class SessionNode(Node):
@@ -152,15 +165,18 @@ def drive_kick(
         )
         future = node.reset_client.call_async(Trigger.Request())
         _wait(executor, session, future.done, timeout, "the simulation reset")
+        reset_ns = reset_time_ns(future.result().message)
         place = PointStamped()
         place.header.frame_id = "base_footprint"
         place.point.x, place.point.y = options.ball
         node.place_pub.publish(place)
-        settle_until = node.now_ns() + 300_000_000
+        # The ball pose is stamped a fixed time after the reset, so the kick (which starts a
+        # fixed delay after that stamp) meets the same simulated world in every run.
+        ball_ns = reset_ns + BALL_AFTER_RESET_NS
         _wait(
             executor,
             session,
-            lambda: node.now_ns() > settle_until and node.ball_speed < 0.01,
+            lambda: node.now_ns() >= ball_ns and node.ball_speed < 0.01,
             timeout,
             "the ball to rest in the simulation",
         )
@@ -168,7 +184,7 @@ def drive_kick(
         progress(4, "publishing the ball pose; planning and kicking")
         ball = PoseStamped()
         ball.header.frame_id = "base_footprint"
-        ball.header.stamp = ns_to_time(node.now_ns())
+        ball.header.stamp = ns_to_time(ball_ns)
         ball.pose.position.x, ball.pose.position.y, ball.pose.position.z = (*options.ball, 0.05)
         ball.pose.orientation.w = 1.0
         node.ball_pub.publish(ball)

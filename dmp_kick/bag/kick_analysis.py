@@ -19,7 +19,7 @@ from dmp_kick.bag.reader import BagReader
 from dmp_kick.model import load_mujoco_model
 from dmp_kick.model.mjcf import BALL_JOINT, ROOT_JOINT
 from dmp_kick.model.nao_table import sole_frame
-from dmp_kick.sim.kick_run import KickRecord
+from dmp_kick.sim.kick_run import BALL_STOPPED_SPEED, KickRecord
 
 Array = NDArray[np.float64]
 
@@ -79,7 +79,9 @@ class RecordedRun:
             data.qpos[address + 3 : address + 7] = (q.w, q.x, q.y, q.z)
 
 
-def kick_record_from_bag(path: Path, kick_side: str, start_ns: int, duration: float) -> KickRecord:
+def kick_record_from_bag(
+    path: Path, kick_side: str, start_ns: int, duration: float, after_time: float = 2.0
+) -> KickRecord:
     """The KickRecord of the kick that started at sim time ``start_ns`` and lasted ``duration``."""
     run = RecordedRun.read(path, start_ns)
     states = run.states
@@ -106,4 +108,27 @@ def kick_record_from_bag(path: Path, kick_side: str, start_ns: int, duration: fl
         record.kick_sole.append(kick_sole)
         record.ball.append(np.array([ball.x, ball.y, ball.z]))
     record.kick_end_index = int(np.searchsorted(record.times, duration))
+    return _until_ball_stopped(record, after_time)
+
+
+def _until_ball_stopped(record: KickRecord, after_time: float) -> KickRecord:
+    """The record cut where ``execute_plan`` stops: the first sample ``after_time`` past the
+    kick with the ball slower than BALL_STOPPED_SPEED. The recorder runs on for a wall-clock
+    while longer; cutting by the same rule makes the measured travel independent of that."""
+    ball = np.array(record.ball)[:, :2]
+    speed = np.linalg.norm(np.gradient(ball, np.array(record.times), axis=0), axis=1)
+    first = int(np.searchsorted(record.times, record.times[record.kick_end_index - 1] + after_time))
+    stopped = np.flatnonzero(speed[first:] < BALL_STOPPED_SPEED)
+    if stopped.size:
+        end = first + int(stopped[0]) + 1
+        for name in (
+            "times",
+            "cop",
+            "kick_foot_down",
+            "torso_up",
+            "sole_tilt",
+            "kick_sole",
+            "ball",
+        ):
+            setattr(record, name, getattr(record, name)[:end])
     return record

@@ -122,6 +122,13 @@ PARAMETERS = ParameterTable(
             range=(0.01, 60.0),
         ),
         ParameterSpec(
+            "start_delay",
+            0.5,
+            "The kick starts this long after the ball pose's stamp (the plan's header stamp), s;"
+            " time to plan, solve and deliver it.",
+            range=(0.0, 5.0),
+        ),
+        ParameterSpec(
             "busy_margin",
             1.0,
             "After a plan, new balls are refused for the kick's duration plus this, s.",
@@ -259,8 +266,11 @@ class Planner(Node):
                 ball_stamp_ns=ball_stamp_ns,
             )
             return
-        self.publish_plan(plan, now_ns)
-        self._busy_until_ns = now_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
+        # The kick starts a fixed delay after the ball was seen, not when planning ended: the
+        # same ball stamp gives the same kick start, so lock-step runs are reproducible.
+        start_ns = ball_stamp_ns + round(self.params.get("start_delay", float) * 1e9)
+        self.publish_plan(plan, start_ns)
+        self._busy_until_ns = start_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
         self.report(
             DiagnosticStatus.OK,
             f"planned a {plan.kick_side} kick ({plan.method}) to ball "
@@ -270,7 +280,7 @@ class Planner(Node):
             method=plan.method,
             planning_time=f"{plan.planning_time:.6f}",
             duration=f"{plan.times[-1]:.3f}",
-            stamp_ns=now_ns,
+            stamp_ns=start_ns,
             ball_stamp_ns=ball_stamp_ns,
         )
 
