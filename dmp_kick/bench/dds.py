@@ -145,8 +145,8 @@ class BallLoop:
         self.executor = executor
         self.group = group
         self.tick = 0
-        self.received: dict[int, float] = {}
-        self.planned: dict[int, float] = {}
+        self.received: dict[int, float] = {}  # trajectory stamp → arrival (perf_counter)
+        self.planned: dict[int, tuple[int, float]] = {}  # ball stamp → (plan stamp, planning s)
         self.refused: list[str] = []
         self.clock = node.create_publisher(Clock, "/clock", RELIABLE_10)
         self.ball = node.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
@@ -173,9 +173,18 @@ class BallLoop:
     def _on_status(self, msg: DiagnosticStatus) -> None:
         values = {kv.key: kv.value for kv in msg.values}
         if values.get("state") == "planned":
-            self.planned[int(values["stamp_ns"])] = float(values["planning_time"])
+            # The plan (and so the trajectory) is stamped with the kick's start; the status
+            # names the ball pose it answers (a planner without ball_stamp_ns starts the kick
+            # at the ball's stamp).
+            plan_ns = int(values["stamp_ns"])
+            ball_ns = int(values.get("ball_stamp_ns", plan_ns))
+            self.planned[ball_ns] = (plan_ns, float(values["planning_time"]))
         elif values.get("state") == "refused":
             self.refused.append(msg.message)
+
+    def _arrived(self, ball_ns: int) -> bool:
+        """The planner answered the ball ``ball_ns`` and its joint trajectory came back."""
+        return ball_ns in self.planned and self.planned[ball_ns][0] in self.received
 
     def run(self, repeats: int, warmup: int) -> Samples:
         samples = Samples()
@@ -196,27 +205,21 @@ class BallLoop:
             self.ball.publish(ball)
             spin_until(
                 self.executor,
-                lambda s=stamp_ns: s in self.received or bool(self.refused),
+                lambda s=stamp_ns: self._arrived(s) or bool(self.refused),
                 30.0,
-                "the joint trajectory (or a refusal)",
+                "the planner's status and the joint trajectory (or a refusal)",
                 self.group,
             )
-            if stamp_ns not in self.received:
+            if not self._arrived(stamp_ns):
                 samples.refusals += 1
                 if samples.refusals > 10:
                     raise BenchError(f"the planner keeps refusing the ball: {self.refused[-1]}")
                 continue
-            spin_until(
-                self.executor,
-                lambda s=stamp_ns: s in self.planned,
-                5.0,
-                "the planner's status",
-                self.group,
-            )
             kept += 1
             if kept > 0:
-                samples.latency.append(self.received[stamp_ns] - sent)
-                samples.planning.append(self.planned[stamp_ns])
+                plan_ns, planning = self.planned[stamp_ns]
+                samples.latency.append(self.received[plan_ns] - sent)
+                samples.planning.append(planning)
         return samples
 
 
