@@ -44,6 +44,8 @@ from dmp_kick.core.kick_geometry import BallRefused
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
+from dmp_kick.nodes.ik import IKNode
+from dmp_kick.nodes.planner import Planner
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
 from dmp_kick.resources import default_primitive_file
 
@@ -238,9 +240,6 @@ def _kick_length() -> tuple[float, str, int, str]:
 
 def _profiled_replica(scale: float, balls: int) -> tuple[list[list[str]], Stats]:
     """Planner and IKNode in this process: cProfile rows per ball, and the latencies."""
-    from dmp_kick.nodes.ik import IKNode
-    from dmp_kick.nodes.planner import Planner
-
     with driver_node("bench_replica", bench_domain(2)) as (node, executor):
         overrides = [
             Parameter("use_sim_time", value=True),

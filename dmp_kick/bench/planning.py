@@ -60,9 +60,10 @@ class Planning:
     def load(cls) -> Planning:
         return cls(load_primitive(default_primitive_file()), calibrated_com_model()[0], KickIK())
 
-    def options(self, method: str, seconds: float | None, **kwargs: object) -> PlanOptions:
+    def options(self, method: str, seconds: float | None) -> PlanOptions:
+        """Default options but the method, and the time scale for ``seconds`` (None: shipped)."""
         scale = 1.0 if seconds is None else seconds / self.primitive.duration
-        return PlanOptions(method=method, time_scale=scale, **kwargs)
+        return PlanOptions(method=method, time_scale=scale)
 
     def plan(self, ball: tuple[float, float, float], options: PlanOptions) -> KickPlan:
         return plan_kick(self.primitive, np.array(ball), options, self.model, self.ik)

@@ -30,10 +30,10 @@ from dmp_kick.bench.processes import (
 )
 from dmp_kick.bench.report import Check, Section
 from dmp_kick.bench.timing import Stats, profile_rows
-from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
-from dmp_kick.core.ik import KickIK
 from dmp_kick.nodes.conversions import time_to_ns
 from dmp_kick.nodes.qos import RELIABLE_10
+from dmp_kick.nodes.sim import Sim, kick_stance
+from dmp_kick.nodes.sim_bridge import SimBridge
 from dmp_kick.sim.kick_run import stand_in_posture
 from dmp_kick.sim.world import NaoWorld
 
@@ -51,12 +51,6 @@ STAGES = (
     ("mjTIMER_CONSTRAINT", "constraint solver"),
     ("mjTIMER_ADVANCE", "integration"),
 )
-
-
-def kick_stance() -> dict[str, float]:
-    """The 26 joint angles of the right-kick rest stance (the pose the sim node resets to)."""
-    solution = KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), verify=False)
-    return {n: float(v) for n, v in zip(solution.joint_names, solution.positions[0], strict=True)}
 
 
 def run(workdir: Path, smoke: bool) -> Section:
@@ -227,9 +221,6 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
 
 def _profiled_replica(seconds: float) -> tuple[float, list[list[str]]]:
     """``Sim`` and ``SimBridge`` on this process's executor: RTF and cProfile rows per period."""
-    from dmp_kick.nodes.sim import Sim
-    from dmp_kick.nodes.sim_bridge import SimBridge
-
     with driver_node("bench_lockstep_replica", bench_domain(4)) as (node, executor):
         sim = Sim(context=node.context)
         bridge = SimBridge(
