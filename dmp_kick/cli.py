@@ -59,6 +59,18 @@ def _learn(args: argparse.Namespace) -> int:
     return 0
 
 
+def _recover_bag(args: argparse.Namespace) -> int:
+    from dmp_kick.bag.io import BagError
+    from dmp_kick.bag.recover import recover_bag
+
+    try:
+        recovery = recover_bag(Path(args.source), Path(args.target))
+    except BagError as error:
+        raise CommandError(str(error)) from error
+    print(recovery.describe())
+    return 0
+
+
 def _plan(args: argparse.Namespace) -> int:
     import json
 
@@ -193,6 +205,14 @@ def build_parser() -> argparse.ArgumentParser:
     learn.add_argument("--out", default="data/primitives/kick.yaml", metavar="FILE")
     learn.add_argument("--bases", type=int, default=50, help="basis functions per dimension")
     learn.set_defaults(handler=_learn)
+
+    recover = commands.add_parser(
+        "recover-bag",
+        help="copy the complete chunks of a killed mcap recording into a new, closed bag",
+    )
+    recover.add_argument("source", metavar="IN", help="bag directory or .mcap file")
+    recover.add_argument("target", metavar="OUT", help="new bag directory (must not exist)")
+    recover.set_defaults(handler=_recover_bag)
 
     plan = commands.add_parser("plan", help="plan a kick for a ball (base_footprint, m)")
     plan.add_argument("--ball", nargs=2, type=float, required=True, metavar=("X", "Y"))
