@@ -142,7 +142,8 @@ def _kick(args: argparse.Namespace) -> int:
     except SessionError as error:
         raise CommandError(f"{error} (node logs in {out / 'logs'})") from error
     print(json.dumps(summary, indent=2) if args.json else format_summary(summary))
-    return 0 if summary["success"] else 1
+    # A completed run exits 0 whatever the kick did: the summary says whether it succeeded.
+    return 0
 
 
 def _eval(args: argparse.Namespace) -> int:
