@@ -275,6 +275,10 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
         "The pinocchio check still runs on every sample (forward kinematics of the whole model"
         " per sample). What remains is spread over the DMP rollouts, the ZMP bounds, the QP and"
         " the three COM-correction passes (each an IK solve and a pinocchio COM per sample)."
+        " A diverged `paper` plan of the longer shipped kick also pays for its refusal"
+        " message: ~900 `LimitViolation` objects and the search for the worst one"
+        " (`IKReport.describe`); making that cheaper would change the report's data layout that"
+        " the nodes and tests read, so it was left as it is."
     )
     return section
 
