@@ -12,6 +12,14 @@ RELIABLE_10 = QoSProfile(
 RELIABLE_100 = QoSProfile(
     depth=100, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
 )
+#: The publishers of per-period streams (the simulator's state, the bridge's commands): a
+#: reliable keep-last writer drops its oldest sample once its history is full, acknowledged or
+#: not, so a subscriber that falls behind for a moment (the recorder on a loaded machine, while
+#: the lock-step loop runs at several times real time) would lose messages with depth 10.
+#: 1000 samples are seconds of the stream; subscribers still use RELIABLE_10.
+RELIABLE_1000 = QoSProfile(
+    depth=1000, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST
+)
 #: A late subscriber still gets the last message (a primitive, a plan).
 LATCHED = QoSProfile(
     depth=1,
