@@ -17,7 +17,6 @@ from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from dmp_kick.bench.processes import (
-    BenchError,
     NodeGroup,
     bench_domain,
     driver_node,
@@ -32,7 +31,8 @@ from dmp_kick.nodes.conversions import ns_to_time
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
 from dmp_kick.resources import demonstration_bag
 
-BALL = (0.165, -0.05)
+#: Balls tried in turn until the planner plans one (base_footprint, m).
+BALLS = ((0.165, -0.05), (0.18, -0.05), (0.17, -0.06))
 TIMEOUT = 120.0  # wall s for each step
 BRIDGE_END_STATES = ("done", "refused", "aborted")
 
@@ -64,35 +64,42 @@ def _kick(group: NodeGroup) -> str:
         spin_for(executor, 2.0)
 
         spin_until(executor, reset.service_is_ready, TIMEOUT, "/sim/reset", group)
-        future = reset.call_async(Trigger.Request())
-        spin_until(executor, future.done, TIMEOUT, "the simulation reset", group)
-        place = PointStamped()
-        place.header.frame_id = "base_footprint"
-        place.point.x, place.point.y = BALL
-        place_pub.publish(place)
-        settle_ns = node.get_clock().now().nanoseconds + 300_000_000
-        spin_until(
-            executor,
-            lambda: node.get_clock().now().nanoseconds > settle_ns,
-            TIMEOUT,
-            "the ball to settle",
-            group,
-        )
-        ball = PoseStamped()
-        ball.header.frame_id = "base_footprint"
-        ball.header.stamp = ns_to_time(node.get_clock().now().nanoseconds)
-        ball.pose.position.x, ball.pose.position.y, ball.pose.position.z = (*BALL, 0.05)
-        ball.pose.orientation.w = 1.0
-        ball_pub.publish(ball)
-        spin_until(
-            executor,
-            lambda: status.get("/planner/status", {}).get("state") in ("planned", "refused"),
-            TIMEOUT,
-            "the plan",
-            group,
-        )
-        if status["/planner/status"]["state"] == "refused":
-            raise BenchError(f"the planner refused the ball: {status['/planner/status']}")
+        refusals = []
+        for ball_xy in BALLS:
+            future = reset.call_async(Trigger.Request())
+            spin_until(executor, future.done, TIMEOUT, "the simulation reset", group)
+            place = PointStamped()
+            place.header.frame_id = "base_footprint"
+            place.point.x, place.point.y = ball_xy
+            place_pub.publish(place)
+            settle_ns = node.get_clock().now().nanoseconds + 300_000_000
+            spin_until(
+                executor,
+                lambda s=settle_ns: node.get_clock().now().nanoseconds > s,
+                TIMEOUT,
+                "the ball to settle",
+                group,
+            )
+            ball = PoseStamped()
+            ball.header.frame_id = "base_footprint"
+            ball.header.stamp = ns_to_time(node.get_clock().now().nanoseconds)
+            ball.pose.position.x, ball.pose.position.y, ball.pose.position.z = (*ball_xy, 0.05)
+            ball.pose.orientation.w = 1.0
+            status.pop("/planner/status", None)
+            ball_pub.publish(ball)
+            spin_until(
+                executor,
+                lambda: status.get("/planner/status", {}).get("state") in ("planned", "refused"),
+                TIMEOUT,
+                "the plan",
+                group,
+            )
+            if status["/planner/status"]["state"] == "planned":
+                break
+            refusals.append(f"{ball_xy}: {status['/planner/status']['_message']}")
+        else:
+            # The nodes still learned, planned and simulated; the memory they took is reported.
+            return "the planner refused every ball: " + "; ".join(refusals)
         # The memory is what counts here: a trajectory that sim_bridge refuses (or aborts)
         # ends the session as well, and the report says so.
         spin_until(
@@ -104,7 +111,11 @@ def _kick(group: NodeGroup) -> str:
         )
     bridge = status["/sim_bridge/status"]
     learner = status.get("/learner/status", {}).get("_message", "no status")
-    return f'sim_bridge {bridge["state"]} ("{bridge["_message"]}"); the learner: "{learner}"'
+    refused = f" (refused first: {'; '.join(refusals)})" if refusals else ""
+    return (
+        f'ball {ball_xy}{refused}; sim_bridge {bridge["state"]} ("{bridge["_message"]}");'
+        f' the learner: "{learner}"'
+    )
 
 
 def run(workdir: Path, smoke: bool) -> Section:
@@ -122,10 +133,10 @@ def run(workdir: Path, smoke: bool) -> Section:
     section.add(
         "A `dmp-kick kick`-like session: every node as its own process with its"
         " `config/*.yaml` (the recorder recording every topic), the instep demonstration"
-        " replayed by the player, the simulation reset, the ball placed at"
-        f" {BALL} and its pose published, the kick run in lock-step until sim_bridge reports"
-        f" its end; how it went: {outcome}. Read from `/proc/<pid>/status` before any node"
-        " stopped.",
+        " replayed by the player, the simulation reset, a ball placed and its pose published"
+        " (the next of a few if the planner refuses one), the kick run in lock-step until"
+        f" sim_bridge reports its end; how it went: {outcome}. Read from `/proc/<pid>/status`"
+        " before any node stopped.",
         "",
     )
     rows = [
