@@ -59,9 +59,11 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
 
-from dmp_kick.core.balance import BalanceFeedback, BalanceGains
+from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedule
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
+from dmp_kick.core.feedback_inputs import LegKinematics
 from dmp_kick.core.ik import KickIK
+from dmp_kick.core.plan import PlanOptions
 from dmp_kick.core.trajectory_follow import (
     FollowTrajectory,
     JointBounds,
@@ -187,6 +189,7 @@ class Execution:
     base: Array  # (26,) the posture the unlisted joints hold
     support: str  # left, right or none
     feedback: BalanceFeedback | None
+    support_weights: Array | None  # per trajectory point, for the feedback's schedule
     clamped: str
     start_ns: int | None = None  # set by the first state after acceptance
     tracking: Array = field(default_factory=lambda: np.zeros(len(NAMES)))
@@ -241,6 +244,7 @@ class SimBridge(Node):
         self._last_ns: int | None = None
         self._last_command: JointState | None = None
         self._torso: tuple[int, Array] | None = None
+        self._legs = LegKinematics()
         self._waiting: tuple[int, dict[str, float]] | None = None  # a state waiting for its torso
         self._period_error = np.zeros(len(NAMES))
         self._next_status_ns = 0
@@ -393,6 +397,7 @@ class SimBridge(Node):
             self._refuse(number, header_ns, str(err))
             return
         feedback = None
+        weights = None
         if support != "none":
             p = self._params
             gains = BalanceGains(
@@ -403,6 +408,14 @@ class SimBridge(Node):
                 limit=p.get("feedback_limit", float),
             )
             feedback = BalanceFeedback(support, gains, self._period)
+            # The single-support weight schedules the feedback terms; it follows from the
+            # kicking foot's planned height, which forward kinematics recovers from the joints.
+            kick_side = "right" if support == "left" else "left"
+            heights = self._legs.kick_foot_heights(
+                trajectory.joint_names, trajectory.positions, kick_side
+            )
+            spacing = float(np.median(np.diff(trajectory.times)))
+            weights = support_schedule(heights, spacing, PlanOptions().lift_height)
         execution = Execution(
             number=number,
             header_ns=header_ns,
@@ -411,6 +424,7 @@ class SimBridge(Node):
             base=self._hold.copy(),
             support=support,
             feedback=feedback,
+            support_weights=weights,
             clamped="; ".join(c.describe() for c in trajectory.clamps),
         )
         self._execution = self._about = execution
@@ -464,8 +478,16 @@ class SimBridge(Node):
             command[execution.columns] = execution.trajectory.sample(elapsed)
             if execution.feedback is not None:
                 assert self._torso is not None
+                torso = self._torso[1]
+                weight = float(
+                    np.interp(elapsed, execution.trajectory.times, execution.support_weights)
+                )
                 corrected = execution.feedback.apply(
-                    dict(zip(NAMES, command.tolist(), strict=True)), self._torso[1]
+                    dict(zip(NAMES, command.tolist(), strict=True)),
+                    torso,
+                    joint_positions=measured,
+                    support_weight=weight,
+                    sole_rotation=self._legs.sole_rotation(measured, torso, execution.support),
                 )
                 command = np.array([corrected[n] for n in NAMES])
             command = np.clip(command, LOWER, UPPER)
