@@ -39,7 +39,7 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
-from ros_helpers import ros_context, set_remote, spinning, wait_for
+from ros_helpers import get_remote, ros_context, set_remote, spinning, wait_for
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64MultiArray, String
@@ -487,6 +487,8 @@ class TestPlannerNode:
         client = AsyncParameterClient(probe.node, "planner")
         before = len(probe.trajectories)
         widened = [("workspace_x_min", 0.0), ("workspace_y_max", 0.0), ("kick_foot", "right")]
+        assert client.wait_for_services(timeout_sec=10)
+        configured = {name: get_remote(client, name) for name, _ in widened}
         try:
             for name, value in widened:
                 assert set_remote(client, name, value).successful, name
@@ -497,9 +499,9 @@ class TestPlannerNode:
             state, message, _ = probe.answer(probe.send(0.03, 0.05))
             assert state == "refused" and "outside the reachable workspace" in message
         finally:
-            for name, value in (("workspace_x_min", 0.15), ("workspace_y_max", -0.02)):
-                set_remote(client, name, value)
-            set_remote(client, "kick_foot", "auto")
+            # Back to the configured values for the tests that follow.
+            for name, value in configured.items():
+                assert set_remote(client, name, value).successful, name
         assert len(probe.trajectories) == before
         group.check_alive()
 
