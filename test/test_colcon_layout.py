@@ -39,4 +39,5 @@ def test_colcon_build_installs_nodes_index_marker_and_share_files(tmp_path: Path
     for folder in ("config", "models", "msg_docs"):
         shipped = {p.name for p in (PACKAGE_ROOT / folder).iterdir() if p.is_file()}
         installed = {p.name for p in (share / "dmp_kick" / folder).iterdir()}
-        assert shipped and shipped <= installed, f"share/dmp_kick/{folder} lacks {shipped - installed}"
+        missing = shipped - installed
+        assert shipped and not missing, f"share/dmp_kick/{folder} lacks {missing}"

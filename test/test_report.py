@@ -86,7 +86,8 @@ def test_demonstrated_pelvis_leaves_its_eq8_band_and_its_zmp_the_bounds(plans):
     pelvis = plan.pelvis[:, :2]
     outside = (pelvis < lower - 1e-9) | (pelvis > upper + 1e-9)
     assert outside.any()
-    assert plan.zmp_violation > 0.002  # the shipped human demonstration shifts the weight too little
+    # The shipped human demonstration shifts the weight too little.
+    assert plan.zmp_violation > 0.002
 
 
 def test_demonstration_foot_follows_the_primitive_on_the_plan_grid(primitive, plans):
