@@ -26,18 +26,18 @@ planner:
     zmp_margin: 0.015
     # Reachable ball x, lower bound, m.
     # range [0.0, 0.5]
-    workspace_x_min: 0.15
+    workspace_x_min: 0.16
     # Reachable ball x, upper bound, m.
     # range [0.0, 0.5]
     workspace_x_max: 0.2
     # Reachable ball y (right kick), lower bound, m.
     # range [-0.3, 0.0]
-    workspace_y_min: -0.09
+    workspace_y_min: -0.06
     # Reachable ball y (right kick), upper bound, m.
     # range [-0.3, 0.0]
-    workspace_y_max: -0.02
+    workspace_y_max: -0.025
     # Kicking-foot point E relative to the ball centre at contact (x, y, z), m.
-    contact_offset: [-0.15, 0.0, -0.015]
+    contact_offset: [-0.15, 0.0, -0.025]
     # A ball pose older (or further in the future) than this is stale, s.
     # range [0.01, 60.0]
     max_ball_age: 1.0

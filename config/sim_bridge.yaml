@@ -25,13 +25,13 @@ sim_bridge:
     feedback_pitch_p: 0.6
     # Support ankle pitch per torso pitch rate, rad/(rad/s).
     # range [0.0, 1.0]
-    feedback_pitch_d: 0.02
+    feedback_pitch_d: 0.0275
     # Support ankle roll per torso roll, rad/rad.
     # range [0.0, 10.0]
-    feedback_roll_p: 0.6
+    feedback_roll_p: 0.1
     # Support ankle roll per torso roll rate, rad/(rad/s).
     # range [0.0, 1.0]
-    feedback_roll_d: 0.02
+    feedback_roll_d: 0.045
     # Largest feedback correction of either ankle joint, rad (0 turns feedback off).
     # range [0.0, 0.5]
     feedback_limit: 0.15

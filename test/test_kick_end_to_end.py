@@ -44,7 +44,7 @@ def test_a_published_ball_pose_produces_a_kick_in_which_the_ball_moves(first_run
 
 def test_two_lockstep_runs_give_the_same_ball_travel(first_run: dict, tmp_path: Path) -> None:
     second = session(tmp_path / "again")
-    assert second["kick_distance_m"] == pytest.approx(
-        first_run["kick_distance_m"], abs=0.001
-    ), f"first {first_run}, second {second}"
+    assert second["kick_distance_m"] == pytest.approx(first_run["kick_distance_m"], abs=0.001), (
+        f"first {first_run}, second {second}"
+    )
     assert second["min_zmp_margin_mm"] == pytest.approx(first_run["min_zmp_margin_mm"], abs=0.1)

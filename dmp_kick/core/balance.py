@@ -1,29 +1,38 @@
 """Feedback and counterbalance on top of the feed-forward joint trajectory (paper section 2.3).
 
-The plan assumes a rigid robot with the arms held and the torso upright. Three measured effects
-break that on one leg (MuJoCo NAO, kp = effort / 0.04 rad position servos; numbers from the
-default ball, ``docs`` of this module's tests):
+The plan assumes a rigid robot with the torso upright and the arms held. On one leg the MuJoCo
+NAO (position servos, kp = effort / 0.04 rad) breaks that in four measured ways; each term below
+answers one of them (numbers: default ball, pinocchio inverse dynamics of the plan and MuJoCo runs
+of :mod:`dmp_kick.sim.kick_run`).
 
-* **Servo sag of the support hip roll.** In single support the support HipRoll carries the
-  upper body and the kicking leg, whose centre of mass hangs ~57 mm to the kicking side of the
-  hip: 0.85-0.90 of its 3.35 N m effort limit (pinocchio inverse dynamics of the plan). A
-  proportional servo then sits 2.0-2.3 deg short of its target; the upper body rolls towards the
-  kicking side and, held on one leg without compensation, the robot tips over the inner sole edge
-  within 0.2 s. The sag is removed by integrating the hip's own tracking error (encoder) while
-  the kicking foot is off the floor; the integral is clipped to the servo's saturation error
-  (effort / kp = 0.04 rad), beyond which a servo produces no more torque, so it cannot wind up.
-* **Arm counterbalance.** Even without sag the hip roll keeps only ~10 % torque reserve, which
-  the lift-off and the swing use up (the servo saturates, the torso rolls by 3-4 deg and the
-  centre of pressure pins the inner sole edge). Swinging both arms towards the support side by
-  0.6 rad of shoulder roll moves the upper-body COM over the support hip: the hip load drops to
-  ~0.74 and the whole-body COM moves 9 mm outwards, away from the inner bound the ZMP plan rides
-  on. Like a human's arms it is scheduled with the weight shift (:func:`support_schedule`).
-* **Sway on the ankle.** The body sways on the stiff support ankle at ~2.2 Hz with little
-  damping (servo kv only, damping ratio ~0.1), and the CoP (the ankle torque over the weight)
-  rings by +-10-20 mm after every disturbance. As in B-Human's gyro feedback, the support ankle's
-  pitch and roll are corrected in proportion to the torso tilt (a lean of the whole body) and its
-  rate; the rate term damps the sway (in a push test roll_d 0.03-0.05 decays it ~3x per 0.25 s,
-  0.08 and more destabilise it through the 10 ms control delay).
+* **Support hip-roll sag.** In single support the support HipRoll carries the upper body and the
+  kicking leg, whose centre of mass hangs ~57 mm to the kicking side of the hip: 0.86-0.89 of its
+  3.35 N m effort limit. A proportional servo then sits 2.0-2.3 deg short of its target, the upper
+  body rolls towards the kicking side and, held on one leg without compensation, the robot tips
+  over the inner sole edge within 0.2 s. The hip target is therefore raised by ``hip_roll_ff``
+  in proportion to the single-support weight (the static sag of ~0.03 rad plus a small lean of
+  the upper body over the stance leg, which lowers the hip load further), and the remaining
+  tracking error is integrated while the kicking foot is off the floor. The integral is clipped
+  to the saturation error effort / kp, beyond which a servo produces no more torque, so it
+  cannot wind up.
+* **Arm counterbalance.** Even without sag the hip roll keeps ~10 % torque reserve, which the
+  lift-off and the swing use up (the servo saturates, the torso rolls by 3-4 deg and the CoP pins
+  the inner sole edge). Both arms swing towards the support side by ``arm_roll`` of shoulder roll
+  with the weight shift: the hip load drops to 0.72-0.75 and the whole-body COM moves ~9 mm
+  outwards, away from the inner bound the ZMP plan rides on.
+* **Sway on the ankle.** The body sways on the stiff support ankle at ~2.2 Hz with the servo's
+  damping only (damping ratio ~0.1); the CoP, the ankle torque over the weight, rings by
+  +-10-20 mm after each disturbance. As in B-Human's gyro feedback the support ankle's pitch and
+  roll are corrected by the torso tilt and its rate; the rate term damps the sway (in a push test
+  a roll rate gain of 0.03-0.05 decays it ~3x per 0.25 s; 0.08 and more destabilise it through
+  the 10 ms control delay). The correction is scaled by the square root of the single-support
+  weight: with the kicking foot carrying the body, a support-ankle torque only tips the lightly
+  loaded support foot (and, in the closed chain of double support, fights the other leg).
+* **Levelling the unloaded sole.** Around touch-down the weight moves onto the kicking foot and the
+  support foot carries as little as 2-10 N; its sole then follows the leg rather than the floor
+  and tilts by 1.3-1.9 deg. In double support the support ankle therefore integrates the measured
+  sole tilt away, in proportion to the share of the weight the schedule gives the kicking foot;
+  the integral fades (0.1 s) once the support foot carries the body again.
 
 Corrections are bounded, so feedback can never command a large jump.
 """
@@ -32,24 +41,34 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 Array = NDArray[np.float64]
 
+#: s: time constant with which the sole-levelling integral fades in single support.
+_LEVEL_FADE = 0.1
+
 
 @dataclass(frozen=True)
 class BalanceGains:
     pitch_p: float = 0.6  # rad of support ankle pitch per rad of torso pitch
-    pitch_d: float = 0.02  # rad per rad/s
-    roll_p: float = 0.6  # rad of support ankle roll per rad of torso roll
-    roll_d: float = 0.03  # rad per rad/s: damps the ~2.2 Hz sway on the ankle (see above)
+    #: rad per rad/s. 0.0275 from the 7x7 grid of both feet: 0.02 lets the support leg rock in
+    #: pitch during the swing (ball travel down to 0.34 m), 0.035 costs CoP share (0.987).
+    pitch_d: float = 0.0275
+    #: rad of support ankle roll per rad of torso roll. Small: at lift-off the torso rolls with
+    #: the hip sag, and a stiff whole-body roll answer (0.6) throws the CoP onto the inner edge.
+    roll_p: float = 0.1
+    roll_d: float = 0.045  # rad per rad/s: damps the ~2.2 Hz sway on the ankle (see above)
     limit: float = 0.15  # rad, largest ankle correction
-    #: 1/s: rate at which the support hip roll's tracking error is integrated in single support.
-    #: 10/s settles the lift-off sag in ~0.1 s; 20/s and more oscillate with the ankle sway.
-    hip_roll_i: float = 10.0
+    #: rad added to the support hip roll at full single-support weight: the static sag (~0.03 rad
+    #: at 0.72-0.75 of the effort) plus ~0.9 deg of upper-body lean over the stance leg.
+    hip_roll_ff: float = 0.045
+    #: 1/s: rate at which the support hip roll's remaining tracking error is integrated (a slow
+    #: trim of the feed-forward; 3/s and more start to excite the ankle sway).
+    hip_roll_i: float = 1.0
     #: rad: bound of that integral, the servo's saturation error effort / kp (docs/MODEL.md).
     hip_roll_i_limit: float = 0.04
     #: s: time constant with which the integral fades once the kicking foot is down again.
@@ -57,28 +76,27 @@ class BalanceGains:
     #: rad of shoulder roll towards the support side at full single-support weight (both arms;
     #: 0.6 rad is what the inner arm has from StandInit to its joint limit).
     arm_roll: float = 0.6
+    #: 1/s: rate at which the support sole's measured tilt is integrated away in double support
+    #: (60/s leaves 0.8-0.9 deg of tilt at the end of the kick, 150/s 0.4 deg).
+    sole_level_i: float = 150.0
 
     def __post_init__(self) -> None:
-        for name in (
-            "pitch_p",
-            "pitch_d",
-            "roll_p",
-            "roll_d",
-            "limit",
-            "hip_roll_i",
-            "hip_roll_i_limit",
-            "hip_roll_decay",
-            "arm_roll",
-        ):
-            value = getattr(self, name)
+        for item in fields(self):
+            value = getattr(self, item.name)
             if not (math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"balance gain {name} must be finite and ≥ 0, got {value}")
+                raise ValueError(f"balance gain {item.name} must be finite and ≥ 0, got {value}")
 
 
 def torso_pitch_roll(rotation: NDArray[np.float64]) -> tuple[float, float]:
     """Forward pitch (about y) and roll (about x) of the torso's up axis, rad."""
     up = rotation[:, 2]
     return math.atan2(up[0], up[2]), math.atan2(-up[1], up[2])
+
+
+def sole_pitch_roll(rotation: NDArray[np.float64]) -> tuple[float, float]:
+    """Pitch (about y) and roll (about x) of a sole frame against the floor, rad; a support ankle
+    pitch or roll of +δ with the shank held turns the sole by +δ about the same axis."""
+    return math.atan2(-rotation[2, 0], rotation[2, 2]), math.atan2(rotation[2, 1], rotation[2, 2])
 
 
 def support_schedule(
@@ -99,27 +117,31 @@ def support_schedule(
     lift_off, touch_down = times[lifted[0]], times[lifted[-1]]
     fall = min(ramp, times[-1] - touch_down)
     rising = np.clip((times - (lift_off - ramp)) / ramp, 0.0, 1.0)
-    falling = np.clip(1.0 - (times - touch_down) / fall, 0.0, 1.0) if fall > 0.0 else times <= touch_down
+    falling = (
+        np.clip(1.0 - (times - touch_down) / fall, 0.0, 1.0) if fall > 0.0 else times <= touch_down
+    )
     weight = 0.5 - 0.5 * np.cos(np.pi * np.minimum(rising, falling))
     weight[lifted[0] : lifted[-1] + 1] = 1.0
     return weight
 
 
 class BalanceFeedback:
-    """Support-ankle PD on the torso tilt, support hip-roll sag integral and arm counterbalance,
-    one control period at a time."""
+    """The terms of the module docstring for one support foot, one control period at a time."""
 
     def __init__(self, support_side: str, gains: BalanceGains, period: float) -> None:
         prefix = "L" if support_side == "left" else "R"
         self.pitch_joint = f"{prefix}AnklePitch"
         self.roll_joint = f"{prefix}AnkleRoll"
         self.hip_roll_joint = f"{prefix}HipRoll"
-        # +1: "towards the support side" is +y (left support); shoulder roll > 0 moves an arm +y.
-        self._outwards = 1.0 if support_side == "left" else -1.0
+        # Roll joints turn about +x in both legs and arms: > 0 moves an arm towards +y (the
+        # support side of a left support foot) and lifts the pelvis's +y side on a left hip,
+        # which is what the support hip's sag (towards the kicking side) takes back.
+        self._towards_support = 1.0 if support_side == "left" else -1.0
         self.gains = gains
         self.period = period
         self._previous: tuple[float, float] | None = None
         self._hip_roll_integral = 0.0
+        self._level = np.zeros(2)  # (pitch, roll) sole-levelling integral, rad
 
     def correction(self, torso_rotation: NDArray[np.float64]) -> tuple[float, float]:
         """Support ankle (pitch, roll) corrections from the torso tilt and its rate, rad."""
@@ -135,9 +157,12 @@ class BalanceFeedback:
         )
 
     def hip_roll_correction(
-        self, targets: Mapping[str, float], joint_positions: Mapping[str, float] | None, single: bool
+        self,
+        targets: Mapping[str, float],
+        joint_positions: Mapping[str, float] | None,
+        single: bool,
     ) -> float:
-        """Support hip-roll sag compensation, rad: the clipped integral of its tracking error."""
+        """Support hip-roll sag integral, rad: the clipped integral of its tracking error."""
         g = self.gains
         if joint_positions is not None and single:
             error = targets[self.hip_roll_joint] - joint_positions[self.hip_roll_joint]
@@ -150,6 +175,16 @@ class BalanceFeedback:
         self._hip_roll_integral = float(np.clip(self._hip_roll_integral, -limit, limit))
         return self._hip_roll_integral
 
+    def level_correction(self, sole_rotation: NDArray[np.float64], weight: float) -> Array:
+        """Support ankle (pitch, roll) that levels the sole while the kicking foot carries the
+        share ``1 - weight`` of the body, rad; it fades while the support foot carries it."""
+        kick_share = 1.0 - weight
+        tilt = np.array(sole_pitch_roll(sole_rotation))
+        self._level -= self.gains.sole_level_i * kick_share * tilt * self.period
+        self._level *= math.exp(-self.period * weight / _LEVEL_FADE)
+        self._level = np.clip(self._level, -self.gains.limit, self.gains.limit)
+        return self._level
+
     def apply(
         self,
         targets: Mapping[str, float],
@@ -157,23 +192,35 @@ class BalanceFeedback:
         *,
         joint_positions: Mapping[str, float] | None = None,
         support_weight: float | None = None,
+        sole_rotation: NDArray[np.float64] | None = None,
     ) -> dict[str, float]:
         """Corrected joint targets for this period.
 
-        ``joint_positions`` (measured, rad) enable the hip-roll sag integral; ``support_weight``
-        (:func:`support_schedule` at this period) schedules the arm counterbalance and marks
-        single support (weight 1) for the integral. Without a weight the integral runs in every
-        phase and the arms stay as planned; without both, only the ankle PD acts.
+        ``support_weight`` (:func:`support_schedule` at this period) schedules the hip feed-forward,
+        the arms and the ankle PD, and marks single support (weight 1) for the hip integral;
+        ``joint_positions`` (measured, rad) enable that integral and ``sole_rotation`` (the
+        support sole's measured rotation, world) the sole levelling. Without a weight the
+        robot is taken to be in single support: the ankle PD acts in full, the hip integral runs
+        when joint positions are given, and the feed-forward, arms and levelling stay off.
         """
+        single = support_weight is None or support_weight >= 1.0
         d_pitch, d_roll = self.correction(torso_rotation)
         corrected = dict(targets)
-        corrected[self.pitch_joint] = corrected[self.pitch_joint] + d_pitch
-        corrected[self.roll_joint] = corrected[self.roll_joint] + d_roll
-        single = support_weight is None or support_weight >= 1.0
-        corrected[self.hip_roll_joint] += self.hip_roll_correction(targets, joint_positions, single)
+        hip = self.hip_roll_correction(targets, joint_positions, single)
         if support_weight is not None:
-            arm = self._outwards * self.gains.arm_roll * float(np.clip(support_weight, 0.0, 1.0))
+            weight = float(np.clip(support_weight, 0.0, 1.0))
+            d_pitch *= math.sqrt(weight)
+            d_roll *= math.sqrt(weight)
+            hip += self._towards_support * self.gains.hip_roll_ff * weight
+            arm = self._towards_support * self.gains.arm_roll * weight
             for shoulder in ("LShoulderRoll", "RShoulderRoll"):
                 if shoulder in corrected:
                     corrected[shoulder] += arm
+            if sole_rotation is not None:
+                level_pitch, level_roll = self.level_correction(sole_rotation, weight)
+                d_pitch += float(level_pitch)
+                d_roll += float(level_roll)
+        corrected[self.pitch_joint] += d_pitch
+        corrected[self.roll_joint] += d_roll
+        corrected[self.hip_roll_joint] += hip
         return corrected

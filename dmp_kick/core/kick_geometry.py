@@ -32,10 +32,10 @@ class Workspace:
     successfully; outside it a ball is refused rather than kicked badly.
     """
 
-    x_min: float = 0.15
+    x_min: float = 0.16
     x_max: float = 0.20
-    y_min: float = -0.09
-    y_max: float = -0.02
+    y_min: float = -0.06
+    y_max: float = -0.025
 
     def __post_init__(self) -> None:
         if not (self.x_min < self.x_max and self.y_min < self.y_max):

@@ -47,7 +47,11 @@ class PlanOptions:
     zmp_margin: float = 0.015  # m kept between the model ZMP and the support polygon edge
     lift_height: float = 0.002  # m above which the kicking foot counts as lifted
     #: Kicking-foot point E relative to the ball centre at contact (toe front meets the ball).
-    contact_offset: tuple[float, float, float] = (-0.150, 0.0, -0.015)
+    #: The sole 25 mm below the ball centre (15 mm before): the kicking leg is less folded at
+    #: contact, so its AnklePitch stays within the limit for the near balls (10 of 50 balls on
+    #: a 5x5 grid of the Workspace box, both feet, were unreachable), and the foot face leaves the
+    #: rolling ball sooner instead of braking it (least MuJoCo ball travel there 0.34 -> 0.61 m).
+    contact_offset: tuple[float, float, float] = (-0.150, 0.0, -0.025)
     com_correction: bool = True
     com_correction_iterations: int = 3
     verify_ik: bool = True

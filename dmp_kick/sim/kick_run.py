@@ -38,6 +38,8 @@ MIN_COP_SHARE = 0.99  # of single-support samples
 MAX_FOOT_BALL_ERROR = 0.015  # m, closest approach of the kicking sole to its contact point
 BALL_STOPPED_SPEED = 0.01  # m/s
 
+DEFAULT_GAINS = BalanceGains()
+
 
 def stand_in_posture(world: NaoWorld, joints: Mapping[str, float], support_side: str) -> None:
     """Place the robot with ``joints``, torso upright, the support sole flat at y = ±0.05."""
@@ -103,7 +105,7 @@ class KickOutcome:
 def execute_plan(
     world: NaoWorld,
     plan: KickPlan,
-    gains: BalanceGains = BalanceGains(),
+    gains: BalanceGains = DEFAULT_GAINS,
     settle_time: float = 0.3,
     after_time: float = 2.0,
     roll_time: float = 6.0,
@@ -111,7 +113,9 @@ def execute_plan(
     """Stream ``plan`` into ``world`` and record the run (see the module docstring)."""
     dt = float(plan.times[1] - plan.times[0])
     if not np.isclose(dt, world.control_period, rtol=1e-6):
-        raise ValueError(f"plan sampled every {dt} s, the world runs every {world.control_period} s")
+        raise ValueError(
+            f"plan sampled every {dt} s, the world runs every {world.control_period} s"
+        )
     support_side = "left" if plan.kick_side == "right" else "right"
     weights = support_schedule(plan.foot[:, 2], dt, PlanOptions().lift_height)
     first = dict(zip(plan.joint_names, plan.joint_positions[0], strict=True))
@@ -131,11 +135,15 @@ def execute_plan(
             world.torso_pose().rotation,
             joint_positions=world.joint_positions(),
             support_weight=float(weights[sample]),
+            sole_rotation=world.sole_pose(support_side).rotation,
         )
         world.set_targets({n: v for n, v in targets.items() if n not in COUPLED_JOINTS})
         _log(world, record, plan.kick_side, support_side)
         world.step()
-        if k >= steps_kick + steps_after and np.linalg.norm(world.ball_velocity()[:2]) < BALL_STOPPED_SPEED:
+        if (
+            k >= steps_kick + steps_after
+            and np.linalg.norm(world.ball_velocity()[:2]) < BALL_STOPPED_SPEED
+        ):
             break
     record.kick_end_index = steps_kick
     return record

@@ -1,0 +1,66 @@
+"""The qp kick in MuJoCo meets the acceptance criteria, and a run is reproducible without ROS.
+
+Each kick is planned with the default options, streamed into NaoWorld by ``execute_plan`` with
+the default balance feedback, and measured by ``kick_outcome``; the numbers are printed (run with
+``-s``) so a failure shows by how much. Three balls: the default one and one per foot.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
+from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.resources import default_primitive_file
+from dmp_kick.sim.kick_run import (
+    MAX_FOOT_BALL_ERROR,
+    MAX_SOLE_TILT,
+    MIN_BALL_TRAVEL,
+    MIN_COP_MARGIN,
+    MIN_COP_SHARE,
+    execute_plan,
+    kick_outcome,
+)
+from dmp_kick.sim.world import NaoWorld
+
+PRIMITIVE = load_primitive(default_primitive_file())
+#: The default ball, a ball towards the outer edge of the right foot's workspace, its left mirror.
+BALLS = [(0.165, -0.05), (0.19, -0.06), (0.18, 0.04)]
+
+
+def _plan(ball: tuple[float, float]) -> KickPlan:
+    return plan_kick(PRIMITIVE, np.array([*ball, 0.05]), PlanOptions(method="qp"))
+
+
+@pytest.mark.parametrize("ball", BALLS)
+def test_qp_kick_meets_the_acceptance_criteria(ball) -> None:
+    plan = _plan(ball)
+    outcome = kick_outcome(execute_plan(NaoWorld(), plan), plan)
+    print(
+        f"\nball {ball} ({plan.kick_side} foot): fell {outcome.fell}, "
+        f"foot-ball error {outcome.foot_ball_error * 1000:.1f} mm, "
+        f"travel {outcome.ball_travel:.2f} m, max sole tilt "
+        f"{np.degrees(outcome.max_sole_tilt):.2f} deg, CoP >= {MIN_COP_MARGIN * 1000:.0f} mm "
+        f"inside for {outcome.cop_share_inside:.1%} of {outcome.single_support_samples} "
+        f"single-support samples (min margin {outcome.min_cop_margin * 1000:.1f} mm)"
+    )
+    assert plan.kick_side == ("right" if ball[1] < 0 else "left")
+    assert not outcome.fell
+    assert outcome.foot_ball_error <= MAX_FOOT_BALL_ERROR
+    assert outcome.ball_travel >= MIN_BALL_TRAVEL
+    assert outcome.max_sole_tilt < MAX_SOLE_TILT
+    assert outcome.single_support_samples > 100  # about 1.4 s on one foot at 100 Hz
+    assert outcome.cop_share_inside >= MIN_COP_SHARE
+    assert outcome.success
+
+
+def test_a_run_is_reproducible_without_lock_step() -> None:
+    """The same plan, twice in one world and once in a fresh one: the same ball travel to 1 mm
+    (MuJoCo is deterministic and execute_plan resets the whole state, feedback included)."""
+    plan = _plan(BALLS[0])
+    world = NaoWorld()
+    travels = [kick_outcome(execute_plan(world, plan), plan).ball_travel for _ in range(2)]
+    travels.append(kick_outcome(execute_plan(NaoWorld(), plan), plan).ball_travel)
+    print(f"\nball travel of three runs: {[round(t, 6) for t in travels]} m")
+    assert max(travels) - min(travels) < 1e-3
