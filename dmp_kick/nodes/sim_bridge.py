@@ -63,7 +63,6 @@ from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedul
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
 from dmp_kick.core.feedback_inputs import LegKinematics
 from dmp_kick.core.ik import KickIK
-from dmp_kick.core.plan import PlanOptions
 from dmp_kick.core.trajectory_follow import (
     FollowTrajectory,
     JointBounds,
@@ -415,7 +414,7 @@ class SimBridge(Node):
                 trajectory.joint_names, trajectory.positions, kick_side
             )
             spacing = float(np.median(np.diff(trajectory.times)))
-            weights = support_schedule(heights, spacing, PlanOptions().lift_height)
+            weights = support_schedule(heights, spacing)
         execution = Execution(
             number=number,
             header_ns=header_ns,
