@@ -20,6 +20,7 @@ player:
     # Hold playback (its clock stops) while true. Starting paused and unpausing once the subscribers
     #   are matched loses no message to discovery.
     paused: false
-    # History depth (KEEP_LAST) of the replay publishers.
+    # History depth (KEEP_LAST) of the replay publishers; deep enough that a reader which stalls for
+    #   a moment (a loaded machine) catches up instead of losing poses.
     # range [1, 100000]; read-only
-    queue_depth: 100
+    queue_depth: 1000

@@ -61,7 +61,7 @@ from dmp_kick.nodes.parameters import (
     Validator,
     Value,
 )
-from dmp_kick.nodes.qos import LATCHED, RELIABLE_100
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_1000
 
 Array = NDArray[np.float64]
 
@@ -358,7 +358,10 @@ class Learner(Node):
         self._status_pub = self.create_publisher(DiagnosticStatus, STATUS_TOPIC, LATCHED)
         for topic in (FOOT_TOPIC, PELVIS_TOPIC):
             self.create_subscription(
-                PoseStamped, topic, lambda msg, topic=topic: self._on_pose(topic, msg), RELIABLE_100
+                PoseStamped,
+                topic,
+                lambda msg, topic=topic: self._on_pose(topic, msg),
+                RELIABLE_1000,
             )
         self.create_timer(
             IDLE_CHECK_PERIOD, self._check_idle, clock=Clock(clock_type=ClockType.STEADY_TIME)

@@ -85,8 +85,9 @@ PARAMETERS = ParameterTable(
         ),
         ParameterSpec(
             "queue_depth",
-            100,
-            "History depth (KEEP_LAST) of the replay publishers.",
+            1000,
+            "History depth (KEEP_LAST) of the replay publishers; deep enough that a reader which"
+            " stalls for a moment (a loaded machine) catches up instead of losing poses.",
             range=(1, 100000),
             read_only=True,
         ),
