@@ -593,9 +593,10 @@ def main(args: list[str] | None = None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
         pass
-    except RCLError:
+    except (RCLError, RuntimeError):
         # A callback publishing while the signal handler shuts the context down fails with
-        # "context is invalid" (rclpy does not guard that race); that too is a clean stop.
+        # "context is invalid", and a message taken in that instant fails to convert
+        # (RuntimeError from pybind11): rclpy guards neither race; both are a clean stop.
         if rclpy.ok():
             raise
     finally:
