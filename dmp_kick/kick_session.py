@@ -59,9 +59,13 @@ class Session:
     env: dict[str, str]
     processes: list[NodeProcess] = field(default_factory=list)
 
-    def start(self, name: str, *parameters: str) -> NodeProcess:
+    def start(self, name: str, *parameters: str, node_name: str | None = None) -> NodeProcess:
+        """Start node module ``name`` with its config file, ``parameters`` (``key:=value``)
+        and, if given, another node name (parameters given here apply whatever the name)."""
         args = [sys.executable, "-m", f"dmp_kick.nodes.{name}", "--ros-args"]
         args += ["--params-file", str(config_file(name))]
+        if node_name is not None:
+            args += ["-r", f"__node:={node_name}"]
         for parameter in (*parameters, *(["use_sim_time:=true"] if name in SIM_TIME_NODES else [])):
             args += ["-p", parameter]
         log = self.options.out / "logs" / f"{name}.log"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 import time
 from collections.abc import Callable
@@ -126,19 +127,28 @@ def drive_kick(
             "the learner",
         )
         # Paused until its publishers are matched: a replay into undiscovered readers is lost.
+        # An earlier session's player may linger in the graph for a while, so this one gets a
+        # name of its own and the session waits for that node's publisher.
+        player_name = f"player_{os.getpid()}_{time.monotonic_ns()}"
         session.start(
-            "player", f"bag_path:={demonstration_bag(options.demonstration)}", "paused:=true"
+            "player",
+            f"bag_path:={demonstration_bag(options.demonstration)}",
+            "paused:=true",
+            node_name=player_name,
         )
         _wait(
             executor,
             session,
-            lambda: node.count_publishers("/demonstration/pelvis_pose") > 0,
+            lambda: all(
+                any(info.node_name == player_name for info in node.get_publishers_info_by_topic(t))
+                for t in ("/demonstration/foot_pose", "/demonstration/pelvis_pose")
+            ),
             timeout,
             "the player's publishers",
         )
         matched_at = time.monotonic() + 1.0
         _wait(executor, session, lambda: time.monotonic() > matched_at, timeout, "discovery")
-        player = AsyncParameterClient(node, "player")
+        player = AsyncParameterClient(node, player_name)
         _wait(executor, session, lambda: player.services_are_ready(), timeout, "the player")
         resumed = player.set_parameters([Parameter("paused", value=False)])
         _wait(executor, session, resumed.done, timeout, "the player to start")
