@@ -61,6 +61,7 @@ from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
 from dmp_kick.nodes.qos import RELIABLE_10, RELIABLE_1000
+from dmp_kick.nodes.spin import spin_resilient
 from dmp_kick.sim.kick_run import stand_in_posture
 from dmp_kick.sim.world import COUPLING_TOLERANCE, NaoWorld
 
@@ -446,7 +447,7 @@ def main(args: list[str] | None = None) -> int:
         rclpy.try_shutdown()
         return 1
     try:
-        rclpy.spin(sim)
+        spin_resilient(sim)
     except (KeyboardInterrupt, ExternalShutdownException):
         # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
         pass

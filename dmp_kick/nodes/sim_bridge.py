@@ -74,6 +74,7 @@ from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, ns_to_time, pose_problem, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_1000
+from dmp_kick.nodes.spin import spin_resilient
 
 Array = NDArray[np.float64]
 
@@ -589,7 +590,7 @@ def main(args: list[str] | None = None) -> int:
         rclpy.try_shutdown()
         return 1
     try:
-        rclpy.spin(bridge)
+        spin_resilient(bridge)
     except (KeyboardInterrupt, ExternalShutdownException):
         # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
         pass
