@@ -13,10 +13,8 @@ import sys
 from typing import Any
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import Path as PathMsg
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
@@ -30,6 +28,7 @@ from dmp_kick.nodes.conversions import (
 )
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED
+from dmp_kick.nodes.spin import run_node
 
 PARAMETERS = ParameterTable(
     node="ik",
@@ -151,21 +150,7 @@ class IKNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = IKNode()
-    except ParameterError as error:
-        rclpy.logging.get_logger("ik").fatal(str(error))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("ik", IKNode, (ParameterError,), args)
 
 
 if __name__ == "__main__":

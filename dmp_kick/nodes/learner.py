@@ -28,12 +28,10 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from numpy.typing import NDArray
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from std_msgs.msg import String
 
@@ -62,6 +60,7 @@ from dmp_kick.nodes.parameters import (
     Value,
 )
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_1000
+from dmp_kick.nodes.spin import run_node
 
 Array = NDArray[np.float64]
 
@@ -512,22 +511,7 @@ class Learner(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = Learner()
-    except ParameterError as error:
-        rclpy.logging.get_logger("learner").fatal(str(error))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("learner", Learner, (ParameterError,), args)
 
 
 if __name__ == "__main__":

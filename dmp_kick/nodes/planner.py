@@ -11,11 +11,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
 
@@ -41,6 +39,7 @@ from dmp_kick.nodes.parameters import (
     Validator,
 )
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
+from dmp_kick.nodes.spin import run_node
 from dmp_kick.resources import default_primitive_file
 
 # The core's defaults are the node's defaults: one source of truth.
@@ -304,21 +303,7 @@ class Planner(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = Planner()
-    except ParameterError as error:
-        rclpy.logging.get_logger("planner").fatal(str(error))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("planner", Planner, (ParameterError,), args)
 
 
 if __name__ == "__main__":

@@ -26,9 +26,7 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.subscription import Subscription
@@ -44,6 +42,7 @@ from dmp_kick.nodes.parameters import (
     ParameterTable,
     Rule,
 )
+from dmp_kick.nodes.spin import run_node
 
 PARAMETERS = ParameterTable(
     node="recorder",
@@ -272,22 +271,7 @@ class Recorder(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        recorder = Recorder()
-    except (ParameterError, BagError) as err:
-        rclpy.logging.get_logger("recorder").fatal(str(err))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(recorder)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
-        pass
-    finally:
-        recorder.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("recorder", Recorder, (ParameterError, BagError), args)
 
 
 if __name__ == "__main__":

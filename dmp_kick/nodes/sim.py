@@ -41,12 +41,9 @@ from typing import Any
 
 import mujoco
 import numpy as np
-import rclpy
 from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, Quaternion
 from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
-from rclpy.executors import ExternalShutdownException
-from rclpy.impl.implementation_singleton import rclpy_implementation
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMessage
 from sensor_msgs.msg import JointState
@@ -61,7 +58,7 @@ from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
 from dmp_kick.nodes.qos import RELIABLE_10, RELIABLE_1000
-from dmp_kick.nodes.spin import spin_resilient
+from dmp_kick.nodes.spin import run_node
 from dmp_kick.sim.kick_run import stand_in_posture
 from dmp_kick.sim.world import COUPLING_TOLERANCE, NaoWorld
 
@@ -78,9 +75,6 @@ def _is_multiple(value: float, unit: float) -> bool:
     steps = round(value / unit)
     return math.isclose(steps * unit, value, rel_tol=1e-9, abs_tol=1e-12)
 
-
-# rclpy's error of a failed rcl call (not exported under a public name).
-RCLError = rclpy_implementation.RCLError
 
 PARAMETERS = ParameterTable(
     node="sim",
@@ -439,28 +433,7 @@ def _pose(position: np.ndarray, wxyz: np.ndarray) -> Pose:
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        sim = Sim()
-    except ParameterError as err:
-        rclpy.logging.get_logger("sim").fatal(str(err))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        spin_resilient(sim)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
-        pass
-    except (RCLError, RuntimeError):
-        # A callback publishing while the signal handler shuts the context down fails with
-        # "context is invalid", and a message taken in that instant fails to convert
-        # (RuntimeError from pybind11): rclpy guards neither race; both are a clean stop.
-        if rclpy.ok():
-            raise
-    finally:
-        sim.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("sim", Sim, (ParameterError,), args)
 
 
 if __name__ == "__main__":

@@ -46,14 +46,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from numpy.typing import NDArray
 from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
-from rclpy.executors import ExternalShutdownException
-from rclpy.impl.implementation_singleton import rclpy_implementation
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
@@ -74,16 +71,13 @@ from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, ns_to_time, pose_problem, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_1000
-from dmp_kick.nodes.spin import spin_resilient
+from dmp_kick.nodes.spin import run_node
 
 Array = NDArray[np.float64]
 
 _GAINS = BalanceGains()
 # header.frame_id -> support side; an empty frame: no support foot, no feedback.
 SUPPORT_SIDES = {frame: side for side, frame in SUPPORT_FRAMES.items()} | {"": "none"}
-
-# rclpy's error of a failed rcl call (not exported under a public name).
-RCLError = rclpy_implementation.RCLError
 
 PARAMETERS = ParameterTable(
     node="sim_bridge",
@@ -582,28 +576,7 @@ def _s(ns: int) -> str:
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        bridge = SimBridge()
-    except ParameterError as err:
-        rclpy.logging.get_logger("sim_bridge").fatal(str(err))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        spin_resilient(bridge)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
-        pass
-    except (RCLError, RuntimeError):
-        # A callback publishing while the signal handler shuts the context down fails with
-        # "context is invalid", and a message taken in that instant fails to convert
-        # (RuntimeError from pybind11): rclpy guards neither race; both are a clean stop.
-        if rclpy.ok():
-            raise
-    finally:
-        bridge.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("sim_bridge", SimBridge, (ParameterError,), args)
 
 
 if __name__ == "__main__":

@@ -1,10 +1,20 @@
-"""Spinning that survives rclpy's message-conversion glitch."""
+"""Running a node process: construction errors, spinning that survives rclpy's conversion glitch,
+and a clean stop on SIGINT/SIGTERM."""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+
 import rclpy
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation
 from rclpy.node import Node
+
+# rclpy's error of a failed rcl call (not exported under a public name).
+RCLError = rclpy_implementation.RCLError
+
+# What pybind11 says when the PyPI rclpy wheels fail to convert a taken message under load.
+CONVERSION_GLITCH = "Unable to convert call argument"
 
 
 def spin_resilient(node: Node) -> None:
@@ -12,8 +22,9 @@ def spin_resilient(node: Node) -> None:
 
     Under load the PyPI rclpy wheels occasionally fail inside ``take_message`` with pybind11's
     "Unable to convert call argument '0' to Python object". One lost message must not take a
-    node (the simulator, the executor of a running kick) down with it: the error is logged and
-    spinning goes on. KeyboardInterrupt and ExternalShutdownException end it as usual.
+    node (the simulator, the planner of a running kick) down with it: the error is logged and
+    spinning goes on. Any other exception, KeyboardInterrupt and ExternalShutdownException end
+    it as usual.
     """
     executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
@@ -24,6 +35,43 @@ def spin_resilient(node: Node) -> None:
             except RuntimeError as error:
                 if not rclpy.ok(context=node.context):
                     return
+                if CONVERSION_GLITCH not in str(error):
+                    raise
                 node.get_logger().error(f"dropped a message rclpy could not convert: {error}")
     finally:
         executor.remove_node(node)
+
+
+def run_node(
+    name: str,
+    make_node: Callable[[], Node],
+    startup_errors: tuple[type[Exception], ...],
+    args: Sequence[str] | None = None,
+) -> int:
+    """The ``main`` of every dmp_kick node process; returns the process exit code.
+
+    A node that cannot be built (bad parameter, unreadable file: one of ``startup_errors``) logs
+    the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0.
+    """
+    rclpy.init(args=list(args) if args is not None else None)
+    try:
+        node = make_node()
+    except startup_errors as error:
+        rclpy.logging.get_logger(name).fatal(str(error))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        spin_resilient(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spinning here.
+        pass
+    except (RCLError, RuntimeError):
+        # A callback publishing while the signal handler shuts the context down fails with
+        # "context is invalid", and a message taken in that instant fails to convert
+        # (RuntimeError from pybind11): rclpy guards neither race; both are a clean stop.
+        if rclpy.ok():
+            raise
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
