@@ -20,6 +20,11 @@ player:
     # Hold playback (its clock stops) while true. Starting paused and unpausing once the subscribers
     #   are matched loses no message to discovery.
     paused: false
+    # Playback starts once every replayed publisher has at least this many matched subscriptions
+    #   (like `ros2 topic pub --wait-matching-subscriptions`), so that no reader still in discovery
+    #   misses the first messages; 0 starts at once.
+    # range [0, 1000]
+    wait_for_subscribers: 0
     # History depth (KEEP_LAST) of the replay publishers; deep enough that a reader which stalls for
     #   a moment (a loaded machine) catches up instead of losing poses.
     # range [1, 100000]; read-only

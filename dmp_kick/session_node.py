@@ -15,7 +15,6 @@ from geometry_msgs.msg import PointStamped, PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.parameter_client import AsyncParameterClient
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -31,6 +30,8 @@ if TYPE_CHECKING:
 
 #: Sim time from the reset to the ball pose's stamp: the robot and the placed ball settle.
 BALL_AFTER_RESET_NS = 500_000_000
+#: Readers of the replayed demonstration that must get all of it: the learner and the recorder.
+DEMONSTRATION_READERS = 2
 
 
 def reset_time_ns(message: str) -> int:
@@ -126,32 +127,17 @@ def drive_kick(
             timeout,
             "the learner",
         )
-        # Paused until its publishers are matched: a replay into undiscovered readers is lost.
-        # An earlier session's player may linger in the graph for a while, so this one gets a
-        # name of its own and the session waits for that node's publisher.
+        # The replay starts only once the learner and the recorder (which records every topic)
+        # are matched to the player's publishers: a reader already in the graph may still be in
+        # discovery, and a reliable volatile writer does not resend what it published before
+        # the match. The player's own name keeps an earlier session's lingering one apart.
         player_name = f"player_{os.getpid()}_{time.monotonic_ns()}"
         session.start(
             "player",
             f"bag_path:={demonstration_bag(options.demonstration)}",
-            "paused:=true",
+            f"wait_for_subscribers:={DEMONSTRATION_READERS}",
             node_name=player_name,
         )
-        _wait(
-            executor,
-            session,
-            lambda: all(
-                any(info.node_name == player_name for info in node.get_publishers_info_by_topic(t))
-                for t in ("/demonstration/foot_pose", "/demonstration/pelvis_pose")
-            ),
-            timeout,
-            "the player's publishers",
-        )
-        matched_at = time.monotonic() + 1.0
-        _wait(executor, session, lambda: time.monotonic() > matched_at, timeout, "discovery")
-        player = AsyncParameterClient(node, player_name)
-        _wait(executor, session, lambda: player.services_are_ready(), timeout, "the player")
-        resumed = player.set_parameters([Parameter("paused", value=False)])
-        _wait(executor, session, resumed.done, timeout, "the player to start")
         _wait(
             executor,
             session,

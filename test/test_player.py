@@ -217,6 +217,36 @@ def test_rate_start_offset_pause_and_rate_change(tmp_path):
         probe.node.destroy_node()
 
 
+def test_wait_for_subscribers_holds_the_first_message_until_every_reader_is_matched(tmp_path):
+    content = write_poses(tmp_path / "bag", 50)
+    with ros_context() as context:
+        player = make_player(context, tmp_path / "bag", topics=TOPICS, wait_for_subscribers=2)
+        probe = Probe(context, TOPICS)
+        with spinning(context, player, probe.node) as executor:
+            wait_for(probe.matched, 10, "the probe to match the player's publishers")
+            wait_for(lambda: probe.status.values.get("state") == "waiting", 10, "state waiting")
+            time.sleep(0.5)
+            assert probe.count() == 0, "played before the second reader was matched"
+            late = Node("late_reader", context=context)
+            late_received: dict[str, list[bytes]] = {t: [] for t in TOPICS}
+            for topic in TOPICS:
+                late.create_subscription(
+                    PoseStamped, topic, late_received[topic].append, RELIABLE, raw=True
+                )
+            executor.add_node(late)
+            wait_for(lambda: probe.done[-1:] == [True], 10, "~/done to turn true")
+            wait_for(lambda: probe.count() == 100, 5, "all 100 messages at the probe")
+            wait_for(lambda: sum(map(len, late_received.values())) == 100, 5, "the late reader")
+            assert probe.status.values["state"] == "done"
+        player.destroy_node()
+        probe.node.destroy_node()
+        late.destroy_node()
+    for topic in TOPICS:
+        recorded = [d for _, d in content[topic]]
+        assert [d for _, d in probe.received[topic]] == recorded
+        assert late_received[topic] == recorded
+
+
 def test_loop_repeats_until_switched_off(tmp_path):
     content = write_poses(tmp_path / "bag", 5)
     with ros_context() as context:

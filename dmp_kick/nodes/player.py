@@ -10,7 +10,8 @@ subscriber gets the latest state):
 * ``~/done`` (std_msgs/msg/Bool): false when a playback starts, true once its last message is
   out. A looping playback never gets there.
 * ``~/status`` (diagnostic_msgs/msg/DiagnosticStatus): level OK / ERROR, a message in words and
-  values ``state`` (idle, playing, paused, done, error), ``bag_path``, ``messages_published``.
+  values ``state`` (idle, waiting, playing, paused, done, error), ``bag_path``,
+  ``messages_published``.
 
 A bad bag (missing, empty, corrupt, lacking a requested topic) is logged and reported on
 ``~/status`` with level ERROR; the node stays up and plays whatever ``bag_path`` is set to next.
@@ -24,9 +25,7 @@ import threading
 import time
 from typing import Any
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -42,6 +41,7 @@ from dmp_kick.nodes.parameters import (
     ParameterTable,
     Value,
 )
+from dmp_kick.nodes.spin import run_node
 
 PARAMETERS = ParameterTable(
     node="player",
@@ -84,6 +84,14 @@ PARAMETERS = ParameterTable(
             " the subscribers are matched loses no message to discovery.",
         ),
         ParameterSpec(
+            "wait_for_subscribers",
+            0,
+            "Playback starts once every replayed publisher has at least this many matched"
+            " subscriptions (like `ros2 topic pub --wait-matching-subscriptions`), so that no"
+            " reader still in discovery misses the first messages; 0 starts at once.",
+            range=(0, 1000),
+        ),
+        ParameterSpec(
             "queue_depth",
             1000,
             "History depth (KEEP_LAST) of the replay publishers; deep enough that a reader which"
@@ -96,6 +104,9 @@ PARAMETERS = ParameterTable(
 
 # A change of one of these starts the playback anew; rate and paused apply to the running one.
 RESTART_PARAMETERS = frozenset({"bag_path", "topics", "start_offset", "loop"})
+
+#: Seconds between looks at the matched-subscription counts while waiting for subscribers.
+SUBSCRIBER_POLL_PERIOD = 0.01
 
 # ~/done and ~/status: reliable and transient-local, so a late subscriber gets the latest state.
 STATUS_QOS = QoSProfile(
@@ -155,7 +166,7 @@ class Playback:
         self._player = player
         self._bag = bag
         self.path = bag.path
-        self._topics = topics
+        self.topics = topics
         self._start_ns = start_ns
         self._loop = loop
         self.clock = clock
@@ -181,9 +192,11 @@ class Playback:
 
     def _run(self) -> None:
         try:
+            if not self._player.wait_for_subscribers(self):
+                return
             while True:
                 first = True
-                for message in self._bag.messages(self._topics, start_ns=self._start_ns):
+                for message in self._bag.messages(self.topics, start_ns=self._start_ns):
                     if first:
                         with self.condition:
                             self.clock.start(message.timestamp_ns, time.monotonic())
@@ -203,6 +216,13 @@ class Playback:
             self._player.failed(err)
         finally:
             self._bag.close()
+
+    def wait(self, seconds: float) -> bool:
+        """Sleep up to ``seconds``; False if stopped meanwhile."""
+        with self.condition:
+            if not self._stopping:
+                self.condition.wait(seconds)
+            return not self._stopping
 
     def _wait_until_due(self, bag_ns: int) -> bool:
         """Block until ``bag_ns`` is due; False if stopped meanwhile."""
@@ -303,6 +323,27 @@ class Player(Node):
         publisher = self.create_publisher(message_class(info.msgtype), info.name, qos)
         self._outputs[info.name] = (info.msgtype, latched, publisher)
 
+    def wait_for_subscribers(self, playback: Playback) -> bool:
+        """Called by the playback thread before its first message: block until every replayed
+        publisher has ``wait_for_subscribers`` matched subscriptions; False if stopped."""
+        wanted = self._params.get("wait_for_subscribers", int)
+        publishers = [self._outputs[topic][2] for topic in playback.topics]
+        reported = False
+        while any(p.get_subscription_count() < wanted for p in publishers):
+            if not reported:
+                self._report(
+                    "waiting",
+                    f"waiting for {wanted} matched subscriptions on each replayed topic",
+                    DiagnosticStatus.OK,
+                )
+                reported = True
+            if not playback.wait(SUBSCRIBER_POLL_PERIOD):
+                return False
+        if reported:
+            state = "paused" if playback.clock.paused else "playing"
+            self._report(state, f"{state} {playback.path}", DiagnosticStatus.OK)
+        return True
+
     def publish_raw(self, topic: str, data: bytes) -> None:
         self._outputs[topic][2].publish(data)
 
@@ -361,22 +402,7 @@ class Player(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    try:
-        player = Player()
-    except ParameterError as err:
-        rclpy.logging.get_logger("player").fatal(str(err))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(player)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spin() here.
-        pass
-    finally:
-        player.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node("player", Player, (ParameterError,), args)
 
 
 if __name__ == "__main__":
