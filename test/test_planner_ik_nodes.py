@@ -10,14 +10,15 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from rclpy.parameter import Parameter
-from ros_helpers import StatusProbe, ros_context, spinning, wait_for
+from ros_helpers import StatusProbe, path_arrays, ros_context, spinning, wait_for
 from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive, primitive_to_yaml
 from dmp_kick.model.nao_table import joint_limits
-from dmp_kick.nodes.conversions import duration_to_seconds, path_arrays, time_to_ns
+from dmp_kick.nodes.cdr import encode_path
+from dmp_kick.nodes.conversions import duration_to_seconds, time_to_ns
 from dmp_kick.nodes.ik import IKNode
 from dmp_kick.nodes.planner import Planner
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
@@ -193,3 +194,86 @@ def test_invalid_parameter_change_is_rejected_and_old_value_kept(pipeline) -> No
     result = planner.set_parameters([Parameter("method", value="magic")])[0]
     assert not result.successful
     assert planner.params["method"] == "qp"
+
+
+@pytest.fixture
+def ik_alone():
+    """The ik node with a probe that publishes plans to it (raw bytes or messages)."""
+    with ros_context() as context:
+        ik = IKNode(context=context)
+        probe = rclpy_node(context)
+        paths = {
+            kind: probe.create_publisher(PathMsg, f"/planner/{kind}_path", LATCHED)
+            for kind in ("foot", "pelvis")
+        }
+        trajectories: list[JointTrajectory] = []
+        probe.create_subscription(
+            JointTrajectory, "/kick/joint_trajectory", trajectories.append, LATCHED
+        )
+        status = StatusProbe(probe, "/ik/status")
+        try:
+            with spinning(context, ik, probe):
+                wait_for(
+                    lambda: all(p.get_subscription_count() > 0 for p in paths.values()),
+                    10,
+                    "the ik node",
+                )
+                yield paths, trajectories, status
+        finally:
+            ik.destroy_node()
+            probe.destroy_node()
+
+
+def _plan_bytes(stamp_ns: int, frame: str = "l_sole", pelvis_shift: float = 0.0):
+    """The default ball's foot and pelvis paths as the planner publishes them."""
+    plan = plan_kick(load_primitive(default_primitive_file()), np.array([*DEFAULT_BALL, 0.05]))
+    stamps = stamp_ns + np.round(plan.times * 1e9).astype(np.int64)
+    pelvis = plan.pelvis + np.array([0.0, 0.0, pelvis_shift])
+    return (
+        encode_path(frame, stamp_ns, stamps, plan.foot),
+        encode_path(frame, stamp_ns, stamps, pelvis),
+        plan,
+    )
+
+
+@pytest.mark.parametrize(
+    ("case", "reason"),
+    [
+        ("garbage", "/planner/foot_path is not a nav_msgs/Path: not little-endian CDR"),
+        ("truncated", "/planner/foot_path is not a nav_msgs/Path: truncated"),
+        ("frame", "plan frames 'map'/'map' are not one support sole frame"),
+        ("one_pose", "must share ≥ 2 strictly increasing stamps"),
+        ("unreachable", "plan not executable"),
+    ],
+)
+def test_a_bad_plan_is_refused_with_a_reason_and_the_next_good_one_is_solved(
+    ik_alone, case, reason
+):
+    paths, trajectories, status = ik_alone
+    foot, pelvis, plan = _plan_bytes(
+        1_000_000_000, pelvis_shift=0.5 if case == "unreachable" else 0.0
+    )
+    if case == "garbage":
+        foot = b"\x00\x00\x00\x00garbage"
+    elif case == "truncated":
+        foot = foot[: len(foot) // 2]
+    elif case == "frame":
+        foot, pelvis, _ = _plan_bytes(1_000_000_000, frame="map")
+    elif case == "one_pose":
+        stamps = np.array([1_000_000_000])
+        foot = encode_path("l_sole", 1_000_000_000, stamps, plan.foot[:1])
+        pelvis = encode_path("l_sole", 1_000_000_000, stamps, plan.pelvis[:1])
+    paths["foot"].publish(foot)
+    paths["pelvis"].publish(pelvis)
+    wait_for(lambda: reason in status.message, 10, f"the ik node's refusal ({reason})")
+    assert status.level == DiagnosticStatus.ERROR
+    assert trajectories == []
+    good_foot, good_pelvis, _ = _plan_bytes(2_000_000_000)
+    paths["foot"].publish(good_foot)
+    paths["pelvis"].publish(good_pelvis)
+    wait_for(lambda: trajectories, 10, "the trajectory of the next good plan")
+    assert time_to_ns(trajectories[-1].header.stamp) == 2_000_000_000
+    positions = np.array([p.positions for p in trajectories[-1].points])
+    names = list(trajectories[-1].joint_names)
+    columns = [list(plan.joint_names).index(n) for n in names]
+    np.testing.assert_allclose(positions, plan.joint_positions[:, columns], atol=1e-9)

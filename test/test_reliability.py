@@ -39,7 +39,7 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
-from ros_helpers import get_remote, ros_context, set_remote, spinning, wait_for
+from ros_helpers import get_remote, path_arrays, ros_context, set_remote, spinning, wait_for
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64MultiArray, String
@@ -59,7 +59,6 @@ from dmp_kick.model.nao_table import joint, joint_limits, joint_names
 from dmp_kick.nodes.conversions import (
     duration_to_seconds,
     ns_to_time,
-    path_arrays,
     time_to_ns,
 )
 from dmp_kick.nodes.parameters import (

@@ -9,9 +9,7 @@ import numpy as np
 from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Path
 from numpy.typing import NDArray
-from std_msgs.msg import Header
 
 Array = NDArray[np.float64]
 
@@ -50,29 +48,6 @@ def pose_problem(msg: PoseStamped) -> str | None:
     if abs(norm - 1.0) > QUATERNION_TOLERANCE:
         return f"orientation quaternion is not normalised (|q| = {norm:.6g})"
     return None
-
-
-def path_message(frame_id: str, start_ns: int, times: Array, points: Array) -> Path:
-    """A Path of identity-orientation poses at ``points`` (T,3), stamped start + times."""
-    path = Path(header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns)))
-    for t, point in zip(times, points, strict=True):
-        pose = PoseStamped(
-            header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns + round(t * 1e9)))
-        )
-        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = (float(v) for v in point)
-        pose.pose.orientation.w = 1.0
-        path.poses.append(pose)
-    return path
-
-
-def path_arrays(path: Path) -> tuple[Array, Array]:
-    """(times from the path's header stamp in s (T,), positions (T,3)) of a Path."""
-    start = time_to_ns(path.header.stamp)
-    times = np.array([(time_to_ns(p.header.stamp) - start) * 1e-9 for p in path.poses])
-    points = np.array(
-        [[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in path.poses]
-    ).reshape(-1, 3)
-    return times, points
 
 
 def status_message(

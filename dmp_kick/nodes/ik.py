@@ -16,16 +16,11 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import Path as PathMsg
 from rclpy.node import Node
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.core.ik import KickIK
-from dmp_kick.nodes.conversions import (
-    SUPPORT_FRAMES,
-    path_arrays,
-    seconds_to_duration,
-    status_message,
-    time_to_ns,
-)
+from dmp_kick.nodes.cdr import CdrError, PathArrays, decode_path, encode_joint_trajectory
+from dmp_kick.nodes.conversions import SUPPORT_FRAMES, status_message
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED
 from dmp_kick.nodes.spin import run_node
@@ -53,17 +48,21 @@ class IKNode(Node):
         super().__init__("ik", **node_options)
         self.params = PARAMETERS.declare(self)
         self.solvers = {side: KickIK(side) for side in ("left", "right")}
-        self.pending: dict[str, PathMsg] = {}
+        self.pending: dict[str, PathArrays] = {}
         self.trajectory_pub = self.create_publisher(
             JointTrajectory, "/kick/joint_trajectory", LATCHED
         )
         self.status_pub = self.create_publisher(DiagnosticStatus, "/ik/status", LATCHED)
-        self.create_subscription(
-            PathMsg, "/planner/foot_path", lambda m: self.on_path("foot", m), LATCHED
-        )
-        self.create_subscription(
-            PathMsg, "/planner/pelvis_path", lambda m: self.on_path("pelvis", m), LATCHED
-        )
+        # Taken as CDR bytes and decoded by numpy (see cdr.py): a 231-pose Path costs rclpy
+        # ~3 ms to deserialise into Python objects.
+        for kind in ("foot", "pelvis"):
+            self.create_subscription(
+                PathMsg,
+                f"/planner/{kind}_path",
+                lambda data, kind=kind: self.on_path(kind, data),
+                LATCHED,
+                raw=True,
+            )
 
     def report(self, level: bytes, message: str, **values: object) -> None:
         # rclpy ties a severity to the calling line, so each severity gets its own call.
@@ -73,28 +72,38 @@ class IKNode(Node):
             self.get_logger().error(message)
         self.status_pub.publish(status_message("ik", level, message, values))
 
-    def on_path(self, kind: str, msg: PathMsg) -> None:
-        self.pending[kind] = msg
+    def on_path(self, kind: str, data: bytes) -> None:
+        try:
+            path = decode_path(data)
+        except CdrError as error:
+            self.report(
+                DiagnosticStatus.ERROR,
+                f"/planner/{kind}_path is not a nav_msgs/Path: {error}; nothing published",
+                state="refused",
+            )
+            return
+        self.pending[kind] = path
         foot, pelvis = self.pending.get("foot"), self.pending.get("pelvis")
-        if foot is None or pelvis is None or foot.header.stamp != pelvis.header.stamp:
+        if foot is None or pelvis is None or foot.stamp_ns != pelvis.stamp_ns:
             return
         self.pending.clear()
         self.solve(foot, pelvis)
 
-    def solve(self, foot_msg: PathMsg, pelvis_msg: PathMsg) -> None:
-        frame = foot_msg.header.frame_id
-        stamp = time_to_ns(foot_msg.header.stamp)
-        if frame not in KICK_SIDE_OF_FRAME or pelvis_msg.header.frame_id != frame:
+    def solve(self, foot_path: PathArrays, pelvis_path: PathArrays) -> None:
+        frame = foot_path.frame_id
+        stamp = foot_path.stamp_ns
+        if frame not in KICK_SIDE_OF_FRAME or pelvis_path.frame_id != frame:
             self.report(
                 DiagnosticStatus.ERROR,
-                f"plan frames '{frame}'/'{pelvis_msg.header.frame_id}' are not one support sole "
+                f"plan frames '{frame}'/'{pelvis_path.frame_id}' are not one support sole "
                 f"frame of {sorted(KICK_SIDE_OF_FRAME)}; nothing published",
                 state="refused",
                 stamp_ns=stamp,
             )
             return
-        times, foot = path_arrays(foot_msg)
-        pelvis_times, pelvis = path_arrays(pelvis_msg)
+        times = (foot_path.pose_stamps_ns - stamp) * 1e-9
+        pelvis_times = (pelvis_path.pose_stamps_ns - stamp) * 1e-9
+        foot, pelvis = foot_path.positions, pelvis_path.positions
         if len(times) < 2 or not np.array_equal(times, pelvis_times) or np.any(np.diff(times) <= 0):
             self.report(
                 DiagnosticStatus.ERROR,
@@ -128,16 +137,11 @@ class IKNode(Node):
             )
             return
         velocities = np.gradient(solution.positions, times, axis=0)
-        trajectory = JointTrajectory(header=foot_msg.header, joint_names=list(solution.joint_names))
-        for t, q, qd in zip(times, solution.positions, velocities, strict=True):
-            trajectory.points.append(
-                JointTrajectoryPoint(
-                    positions=q.tolist(),
-                    velocities=qd.tolist(),
-                    time_from_start=seconds_to_duration(t),
-                )
+        self.trajectory_pub.publish(
+            encode_joint_trajectory(
+                frame, stamp, solution.joint_names, times, solution.positions, velocities
             )
-        self.trajectory_pub.publish(trajectory)
+        )
         self.report(
             DiagnosticStatus.OK,
             f"{side} kick: {len(times)} points over {times[-1]:.2f} s",

@@ -24,9 +24,9 @@ from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
+from dmp_kick.nodes.cdr import encode_path
 from dmp_kick.nodes.conversions import (
     SUPPORT_FRAMES,
-    path_message,
     pose_problem,
     status_message,
     time_to_ns,
@@ -286,10 +286,13 @@ class Planner(Node):
     def publish_plan(self, plan: KickPlan, start_ns: int) -> None:
         support = "left" if plan.kick_side == "right" else "right"
         frame = SUPPORT_FRAMES[support]
-        self.foot_pub.publish(path_message(frame, start_ns, plan.times, plan.foot))
-        self.pelvis_pub.publish(path_message(frame, start_ns, plan.times, plan.pelvis))
+        stamps = start_ns + np.round(plan.times * 1e9).astype(np.int64)
+        # Serialised by numpy (see cdr.py): rclpy message objects would cost most of the
+        # ball → trajectory latency.
+        self.foot_pub.publish(encode_path(frame, start_ns, stamps, plan.foot))
+        self.pelvis_pub.publish(encode_path(frame, start_ns, stamps, plan.pelvis))
         zmp = np.column_stack([plan.zmp, np.zeros(len(plan.zmp))])
-        self.zmp_pub.publish(path_message(frame, start_ns, plan.times, zmp))
+        self.zmp_pub.publish(encode_path(frame, start_ns, stamps, zmp))
         bounds = np.column_stack(
             [plan.zmp_lower[:, 0], plan.zmp_upper[:, 0], plan.zmp_lower[:, 1], plan.zmp_upper[:, 1]]
         )

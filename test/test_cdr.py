@@ -1,0 +1,161 @@
+"""CDR from numpy: what the planner and the ik node put on the wire is what rclpy reads."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from builtin_interfaces.msg import Duration
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+from rclpy.serialization import deserialize_message, serialize_message
+from std_msgs.msg import Header
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from dmp_kick.nodes.cdr import CdrError, decode_path, encode_joint_trajectory, encode_path
+from dmp_kick.nodes.conversions import ns_to_time, seconds_to_duration
+
+START_NS = 12_345_678_901_234
+# Frame ids of every length modulo 8: each shifts the alignment of what follows differently.
+FRAMES = ["", "a", "ab", "l_sole", "r_sole_x", "base_footprint", "abcdefg", "abcdefgh"]
+
+
+def _plan_samples(count: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    times = np.round(np.arange(count) * 0.01 + rng.uniform(0, 1e-3, count), 9)
+    return times, rng.normal(size=(count, 3))
+
+
+def path_message(frame_id: str, start_ns: int, times: np.ndarray, points: np.ndarray) -> Path:
+    """The Path as rclpy message objects (how the planner built it before cdr.py)."""
+    path = Path(header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns)))
+    for t, point in zip(times, points, strict=True):
+        pose = PoseStamped(
+            header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns + round(t * 1e9)))
+        )
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = (float(v) for v in point)
+        pose.pose.orientation.w = 1.0
+        path.poses.append(pose)
+    return path
+
+
+@pytest.mark.parametrize("frame", FRAMES)
+@pytest.mark.parametrize("count", [0, 1, 2, 231])
+def test_encoded_path_is_the_message_rclpy_builds(frame, count):
+    times, points = _plan_samples(count, seed=count)
+    stamps = START_NS + np.round(times * 1e9).astype(np.int64)
+    encoded = encode_path(frame, START_NS, stamps, points)
+    assert deserialize_message(encoded, Path) == path_message(frame, START_NS, times, points)
+
+
+def _path_with_orientations(frames: list[str], seed: int) -> Path:
+    rng = np.random.default_rng(seed)
+    path = Path()
+    path.header.frame_id = "l_sole"
+    path.header.stamp = ns_to_time(START_NS)
+    for i, frame in enumerate(frames):
+        pose = PoseStamped()
+        pose.header.frame_id = frame
+        pose.header.stamp = ns_to_time(START_NS + 10_000_000 * i + i)
+        p, q = rng.normal(size=3), rng.normal(size=4)
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, p)
+        o = pose.pose.orientation
+        o.x, o.y, o.z, o.w = map(float, q / np.linalg.norm(q))
+        path.poses.append(pose)
+    return path
+
+
+@pytest.mark.parametrize(
+    "frames",
+    [
+        ["l_sole"] * 231,
+        [""] * 5,
+        ["a", "abc", "abc", "", "abcdefghij", "ab"],  # another layout at almost every pose
+        ["abc"] * 3 + ["abcdefgh"] * 4 + ["x"],
+    ],
+    ids=["planner", "empty_frames", "mixed", "runs"],
+)
+def test_decoded_path_is_what_rclpy_serialised(frames):
+    message = _path_with_orientations(frames, seed=len(frames))
+    decoded = decode_path(serialize_message(message))
+    assert decoded.frame_id == "l_sole"
+    assert decoded.stamp_ns == START_NS
+    want_stamps = [p.header.stamp.sec * 10**9 + p.header.stamp.nanosec for p in message.poses]
+    assert decoded.pose_stamps_ns.tolist() == want_stamps
+    positions = [[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in message.poses]
+    q = [
+        [p.pose.orientation.x, p.pose.orientation.y, p.pose.orientation.z, p.pose.orientation.w]
+        for p in message.poses
+    ]
+    assert decoded.positions.tolist() == positions
+    assert decoded.orientations.tolist() == q
+
+
+def test_decode_inverts_encode_with_orientations():
+    times, points = _plan_samples(40, seed=3)
+    stamps = START_NS + np.round(times * 1e9).astype(np.int64)
+    quaternions = np.random.default_rng(4).normal(size=(40, 4))
+    decoded = decode_path(encode_path("r_sole", START_NS, stamps, points, quaternions))
+    assert np.array_equal(decoded.pose_stamps_ns, stamps)
+    assert np.array_equal(decoded.positions, points)
+    assert np.array_equal(decoded.orientations, quaternions)
+
+
+@pytest.mark.parametrize(
+    ("bad", "words"),
+    [
+        (b"", "not little-endian CDR"),
+        (b"\x00\x00\x00\x00" + bytes(40), "not little-endian CDR"),
+        ("cut", "truncated"),
+        ("huge_count", "truncated: 1000000 poses"),
+        ("unterminated", "not NUL-terminated"),
+    ],
+)
+def test_malformed_path_bytes_raise_a_cdr_error_naming_the_problem(bad, words):
+    good = encode_path("l_sole", START_NS, np.array([START_NS, START_NS + 1]), np.ones((2, 3)))
+    frame_end = 4 + 12 + len("l_sole\0")  # encapsulation, stamp, length, the frame id
+    data = {
+        "cut": good[:-10],
+        "huge_count": good[: frame_end + 1] + (1_000_000).to_bytes(4, "little") + good[28:],
+        "unterminated": good[: frame_end - 1] + b"x" + good[frame_end:],
+    }.get(bad, bad)
+    with pytest.raises(CdrError, match=words):
+        decode_path(data)
+
+
+def _trajectory(frame, names, times, positions, velocities) -> JointTrajectory:
+    message = JointTrajectory(joint_names=list(names))
+    message.header.frame_id = frame
+    message.header.stamp = ns_to_time(START_NS)
+    for t, q, qd in zip(times, positions, velocities, strict=True):
+        message.points.append(
+            JointTrajectoryPoint(
+                positions=q.tolist(), velocities=qd.tolist(), time_from_start=seconds_to_duration(t)
+            )
+        )
+    return message
+
+
+@pytest.mark.parametrize("frame", FRAMES[:4])
+@pytest.mark.parametrize("joints", [0, 1, 3, 26])
+@pytest.mark.parametrize("count", [0, 1, 2, 231])
+def test_encoded_joint_trajectory_is_the_message_rclpy_builds(frame, joints, count):
+    rng = np.random.default_rng(joints * 1000 + count)
+    names = [f"J{'x' * k}" for k in range(joints)]  # names of every length modulo 4
+    times, _ = _plan_samples(count, seed=joints)
+    positions, velocities = rng.normal(size=(2, count, joints))
+    encoded = encode_joint_trajectory(frame, START_NS, names, times, positions, velocities)
+    decoded = deserialize_message(encoded, JointTrajectory)
+    assert decoded == _trajectory(frame, names, times, positions, velocities)
+
+
+def test_time_from_start_rounds_to_the_nanosecond_like_seconds_to_duration():
+    times = np.array([0.0, 0.1, 1.0000000005, 2.3, 1e-10, 0.9999999996])
+    encoded = encode_joint_trajectory("", 0, ["a"], times, np.zeros((6, 1)), np.zeros((6, 1)))
+    decoded = deserialize_message(encoded, JointTrajectory)
+    assert [p.time_from_start for p in decoded.points] == [seconds_to_duration(t) for t in times]
+    assert decoded.points[2].time_from_start == Duration(sec=1, nanosec=0)
+
+
+def test_mismatched_trajectory_arrays_are_refused():
+    with pytest.raises(ValueError, match="2 joint names, positions \\(3, 1\\)"):
+        encode_joint_trajectory("", 0, ["a", "b"], np.zeros(3), np.zeros((3, 1)), np.zeros((3, 1)))
