@@ -7,10 +7,8 @@ import threading
 import time
 from collections.abc import Callable, Iterator
 
-import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
-from nav_msgs.msg import Path
 from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
@@ -18,8 +16,6 @@ from rclpy.parameter import Parameter, parameter_value_to_python
 from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
-
-from dmp_kick.nodes.conversions import time_to_ns
 
 
 @contextlib.contextmanager
@@ -96,13 +92,3 @@ def get_remote(client: AsyncParameterClient, name: str, timeout: float = 5.0) ->
     future = client.get_parameters([name])
     wait_for(future.done, timeout, f"get_parameters({name})")
     return parameter_value_to_python(future.result().values[0])
-
-
-def path_arrays(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """(times from the path's header stamp in s (T,), positions (T,3)) of a received Path."""
-    start = time_to_ns(path.header.stamp)
-    times = np.array([(time_to_ns(p.header.stamp) - start) * 1e-9 for p in path.poses])
-    points = np.array(
-        [[p.pose.position.x, p.pose.position.y, p.pose.position.z] for p in path.poses]
-    ).reshape(-1, 3)
-    return times, points

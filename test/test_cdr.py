@@ -8,9 +8,9 @@ from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from rclpy.serialization import deserialize_message, serialize_message
-from std_msgs.msg import Header
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+from trajectory_msgs.msg import JointTrajectory
 
+from dmp_kick.bench.message_objects import path_message, trajectory_message
 from dmp_kick.nodes.cdr import CdrError, decode_path, encode_joint_trajectory, encode_path
 from dmp_kick.nodes.conversions import ns_to_time, seconds_to_duration
 
@@ -23,19 +23,6 @@ def _plan_samples(count: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     rng = np.random.default_rng(seed)
     times = np.round(np.arange(count) * 0.01 + rng.uniform(0, 1e-3, count), 9)
     return times, rng.normal(size=(count, 3))
-
-
-def path_message(frame_id: str, start_ns: int, times: np.ndarray, points: np.ndarray) -> Path:
-    """The Path as rclpy message objects (how the planner built it before cdr.py)."""
-    path = Path(header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns)))
-    for t, point in zip(times, points, strict=True):
-        pose = PoseStamped(
-            header=Header(frame_id=frame_id, stamp=ns_to_time(start_ns + round(t * 1e9)))
-        )
-        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = (float(v) for v in point)
-        pose.pose.orientation.w = 1.0
-        path.poses.append(pose)
-    return path
 
 
 @pytest.mark.parametrize("frame", FRAMES)
@@ -122,19 +109,6 @@ def test_malformed_path_bytes_raise_a_cdr_error_naming_the_problem(bad, words):
         decode_path(data)
 
 
-def _trajectory(frame, names, times, positions, velocities) -> JointTrajectory:
-    message = JointTrajectory(joint_names=list(names))
-    message.header.frame_id = frame
-    message.header.stamp = ns_to_time(START_NS)
-    for t, q, qd in zip(times, positions, velocities, strict=True):
-        message.points.append(
-            JointTrajectoryPoint(
-                positions=q.tolist(), velocities=qd.tolist(), time_from_start=seconds_to_duration(t)
-            )
-        )
-    return message
-
-
 @pytest.mark.parametrize("frame", FRAMES[:4])
 @pytest.mark.parametrize("joints", [0, 1, 3, 26])
 @pytest.mark.parametrize("count", [0, 1, 2, 231])
@@ -145,7 +119,7 @@ def test_encoded_joint_trajectory_is_the_message_rclpy_builds(frame, joints, cou
     positions, velocities = rng.normal(size=(2, count, joints))
     encoded = encode_joint_trajectory(frame, START_NS, names, times, positions, velocities)
     decoded = deserialize_message(encoded, JointTrajectory)
-    assert decoded == _trajectory(frame, names, times, positions, velocities)
+    assert decoded == trajectory_message(frame, START_NS, names, times, positions, velocities)
 
 
 def test_time_from_start_rounds_to_the_nanosecond_like_seconds_to_duration():

@@ -10,10 +10,11 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from rclpy.parameter import Parameter
-from ros_helpers import StatusProbe, path_arrays, ros_context, spinning, wait_for
+from ros_helpers import StatusProbe, ros_context, spinning, wait_for
 from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
+from dmp_kick.bench.message_objects import path_arrays
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive, primitive_to_yaml
 from dmp_kick.model.nao_table import joint_limits

@@ -39,7 +39,7 @@ from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
-from ros_helpers import get_remote, path_arrays, ros_context, set_remote, spinning, wait_for
+from ros_helpers import get_remote, ros_context, set_remote, spinning, wait_for
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64MultiArray, String
@@ -51,6 +51,7 @@ from dmp_kick.bag.io import BagError, serialize, typestore
 from dmp_kick.bag.reader import BagReader
 from dmp_kick.bag.recover import recover_bag
 from dmp_kick.bag.writer import BagWriter
+from dmp_kick.bench.message_objects import path_arrays
 from dmp_kick.core.kick_geometry import Workspace
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive, learn_primitive

@@ -22,13 +22,16 @@ from pathlib import Path
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path as PathMessage
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.logging import LoggingSeverity
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message, serialize_message
 from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
+from dmp_kick.bench.message_objects import path_arrays, path_message, trajectory_message
 from dmp_kick.bench.processes import (
     BenchError,
     NodeGroup,
@@ -39,10 +42,11 @@ from dmp_kick.bench.processes import (
     wait_for_nodes,
 )
 from dmp_kick.bench.report import Check, Section
-from dmp_kick.bench.timing import Stats, format_stats, profile_rows
+from dmp_kick.bench.timing import Stats, format_stats, profile_rows, repeat
 from dmp_kick.core.kick_geometry import BallRefused
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.nodes.cdr import decode_path, encode_joint_trajectory, encode_path
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.ik import IKNode
 from dmp_kick.nodes.planner import Planner
@@ -77,6 +81,7 @@ def run(workdir: Path, smoke: bool) -> Section:
     finally:
         group.stop()
     profile_rows, replica = _profiled_replica(scale, 1 if smoke else 50)
+    conversions = _conversion_rows(samples_per_kick, 1 if smoke else 200)
 
     total = Stats.of(samples.latency)
     inside = Stats.of(samples.planning)
@@ -100,6 +105,15 @@ def run(workdir: Path, smoke: bool) -> Section:
             ["the same path with both nodes in this process", format_stats(replica)],
         ],
     )
+    section.add(
+        f"What one message of the plan costs, {samples_per_kick} samples (in-process, wall ms,"
+        " min / median / p99): the planner and the ik node write and read the CDR bytes with"
+        " numpy (`dmp_kick/nodes/cdr.py`), where rclpy would build, serialise and deserialise one"
+        " Python object per sample (`dmp_kick/bench/message_objects.py`, how the nodes did it"
+        " before; the CDR bytes are tested to be the same messages):",
+        "",
+    )
+    section.table(["step", "rclpy message objects", "numpy CDR"], conversions)
     if fallback:
         section.add(
             f"The {KICK_SECONDS} s kick is not used here because the planner refuses it (so no"
@@ -115,17 +129,12 @@ def run(workdir: Path, smoke: bool) -> Section:
     )
     section.table(["function (own time)", "calls", "own ms", "cumulative ms"], profile_rows)
     section.add(
-        "Reading: the planning itself is a minority of the path. The rest is rclpy building,"
-        " serialising and deserialising nested Python messages point by point: three"
-        f" `nav_msgs/Path` of {samples_per_kick} `PoseStamped` each"
-        " (`conversions.path_message`), their conversion back in the ik node (`path_arrays`),"
-        f" {samples_per_kick} `JointTrajectoryPoint` objects with 26 positions and velocities"
-        " each, and the deserialisation of that trajectory at the receiver. The IK that the ik"
-        " node runs again is the optimised one (see the planning section). What would close the"
-        " gap lies in the nodes and the message layout, which"
-        " this work does not own: build the paths and the trajectory without per-point Python"
-        " objects (or carry the samples in one `Float64MultiArray`), and let the planner send"
-        " the joint trajectory it already solved instead of the ik node solving it again."
+        "Reading: the planning (`plan_kick`) is about half of the path; the rest is the ik"
+        " node solving the legs again with the pinocchio check, rclpy's executor (taking,"
+        " waking, dispatching) in three processes, and this process deserialising the"
+        f" trajectory into {samples_per_kick} `JointTrajectoryPoint` objects, as any rclpy"
+        " subscriber does. The message table above is what the numpy CDR took off the path:"
+        " the planner builds three paths, the ik node reads two and builds one trajectory."
     )
     section.checks.append(
         Check(
@@ -223,6 +232,50 @@ class BallLoop:
                 samples.latency.append(self.received[plan_ns] - sent)
                 samples.planning.append(planning)
         return samples
+
+
+def _conversion_rows(samples: int, repeats: int) -> list[list[str]]:
+    """Build/serialise and deserialise a plan's Path and JointTrajectory both ways."""
+    rng = np.random.default_rng(0)
+    times = np.arange(samples) * 0.01
+    points = rng.normal(size=(samples, 3))
+    stamps = np.round(times * 1e9).astype(np.int64)
+    names = [f"joint_{i}" for i in range(26)]
+    positions, velocities = rng.normal(size=(2, samples, 26))
+    path_bytes = encode_path("l_sole", 0, stamps, points)
+
+    def objects_path() -> bytes:
+        return serialize_message(path_message("l_sole", 0, times, points))
+
+    def objects_trajectory() -> bytes:
+        message = trajectory_message("l_sole", 0, names, times, positions, velocities)
+        return serialize_message(message)
+
+    pairs = [
+        (
+            "nav_msgs/Path: build and serialise (planner)",
+            objects_path,
+            lambda: encode_path("l_sole", 0, stamps, points),
+        ),
+        (
+            "nav_msgs/Path: deserialise to arrays (ik)",
+            lambda: path_arrays(deserialize_message(path_bytes, PathMessage)),
+            lambda: decode_path(path_bytes),
+        ),
+        (
+            "JointTrajectory, 26 joints: build and serialise (ik)",
+            objects_trajectory,
+            lambda: encode_joint_trajectory("l_sole", 0, names, times, positions, velocities),
+        ),
+    ]
+    return [
+        [
+            step,
+            format_stats(repeat(objects, repeats).wall),
+            format_stats(repeat(numpy_cdr, repeats).wall, digits=3),
+        ]
+        for step, objects, numpy_cdr in pairs
+    ]
 
 
 def _kick_length() -> tuple[float, str, int, str]:
