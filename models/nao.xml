@@ -87,20 +87,15 @@
                   <joint name="LAnkleRoll" type="hinge" pos="0 0 0" axis="1.0 0.0 0.0" range="-0.397761 0.768992" armature="0.004052169" damping="0.01" frictionloss="0.03" />
                   <geom name="l_foot" type="mesh" mesh="l_foot_shell" pos="0.0 0.0 -0.04519" material="nao_shell" contype="2" conaffinity="4" condim="3" friction="1.0 0.005 0.0" group="0" />
                   <geom name="l_sole_0" type="sphere" size="0.002" pos="-0.05072 -0.02138 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_1" type="sphere" size="0.002" pos="-0.04262 -0.030600000000000002 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_2" type="sphere" size="0.002" pos="-0.03297 -0.03435 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_3" type="sphere" size="0.002" pos="0.0577 -0.038770000000000006 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_4" type="sphere" size="0.002" pos="0.07395 -0.03729 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_5" type="sphere" size="0.002" pos="0.08765 -0.03148 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_6" type="sphere" size="0.002" pos="0.09687 -0.0188 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_7" type="sphere" size="0.002" pos="0.09942000000000001 -0.010150000000000001 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_8" type="sphere" size="0.002" pos="0.09899 0.00869 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_9" type="sphere" size="0.002" pos="0.094 0.02418 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_10" type="sphere" size="0.002" pos="0.08454 0.0361 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_11" type="sphere" size="0.002" pos="0.06568 0.04615 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_12" type="sphere" size="0.002" pos="0.049909999999999996 0.04818 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_13" type="sphere" size="0.002" pos="-0.03125 0.05002 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="l_sole_14" type="sphere" size="0.002" pos="-0.049049999999999996 0.0376 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_1" type="sphere" size="0.002" pos="-0.03297 -0.03435 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_2" type="sphere" size="0.002" pos="0.07395 -0.03729 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_3" type="sphere" size="0.002" pos="0.08765 -0.03148 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_4" type="sphere" size="0.002" pos="0.09687 -0.0188 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_5" type="sphere" size="0.002" pos="0.09899 0.00869 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_6" type="sphere" size="0.002" pos="0.08454 0.0361 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_7" type="sphere" size="0.002" pos="0.06568 0.04615 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_8" type="sphere" size="0.002" pos="-0.03125 0.05002 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="l_sole_9" type="sphere" size="0.002" pos="-0.049049999999999996 0.0376 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
                   <site name="l_sole" pos="0.0 0.0 -0.04519" size="0.005" />
                 </body>
               </body>
@@ -131,19 +126,14 @@
                   <geom name="r_foot" type="mesh" mesh="r_foot_shell" pos="0.0 0.0 -0.04519" material="nao_shell" contype="4" conaffinity="2" condim="3" friction="1.0 0.005 0.0" group="0" />
                   <geom name="r_sole_0" type="sphere" size="0.002" pos="-0.049049999999999996 -0.0376 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
                   <geom name="r_sole_1" type="sphere" size="0.002" pos="-0.03125 -0.05002 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_2" type="sphere" size="0.002" pos="0.049909999999999996 -0.04818 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_3" type="sphere" size="0.002" pos="0.06568 -0.04615 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_4" type="sphere" size="0.002" pos="0.08454 -0.0361 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_5" type="sphere" size="0.002" pos="0.094 -0.02418 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_6" type="sphere" size="0.002" pos="0.09899 -0.00869 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_7" type="sphere" size="0.002" pos="0.09942000000000001 0.010150000000000001 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_8" type="sphere" size="0.002" pos="0.09687 0.0188 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_9" type="sphere" size="0.002" pos="0.08765 0.03148 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_10" type="sphere" size="0.002" pos="0.07395 0.03729 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_11" type="sphere" size="0.002" pos="0.0577 0.038770000000000006 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_12" type="sphere" size="0.002" pos="-0.03297 0.03435 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_13" type="sphere" size="0.002" pos="-0.04262 0.030600000000000002 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
-                  <geom name="r_sole_14" type="sphere" size="0.002" pos="-0.05072 0.02138 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_2" type="sphere" size="0.002" pos="0.06568 -0.04615 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_3" type="sphere" size="0.002" pos="0.08454 -0.0361 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_4" type="sphere" size="0.002" pos="0.09899 -0.00869 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_5" type="sphere" size="0.002" pos="0.09687 0.0188 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_6" type="sphere" size="0.002" pos="0.08765 0.03148 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_7" type="sphere" size="0.002" pos="0.07395 0.03729 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_8" type="sphere" size="0.002" pos="-0.03297 0.03435 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
+                  <geom name="r_sole_9" type="sphere" size="0.002" pos="-0.05072 0.02138 -0.04319" material="nao_sole" contype="8" conaffinity="0" condim="3" friction="1.0 0.005 0.0" group="3" />
                   <site name="r_sole" pos="0.0 0.0 -0.04519" size="0.005" />
                 </body>
               </body>

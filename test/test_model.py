@@ -21,8 +21,10 @@ from dmp_kick.model.mjcf import (
     BALL_JOINT,
     FOOT_SHELL_HEIGHT,
     ROOT_JOINT,
+    SOLE_CONTACT_INSET,
     SOLE_CONTACT_RADIUS,
     build_mjcf,
+    sole_contact_points,
 )
 from dmp_kick.model.nao_table import (
     BALL_MASS,
@@ -260,11 +262,37 @@ def test_sole_geometry_sits_on_the_sole_plane(mujoco_model: mujoco.MjModel) -> N
         assert local[:, 2].min() == pytest.approx(0.0, abs=1e-7)
         assert local[:, 2].max() == pytest.approx(FOOT_SHELL_HEIGHT, abs=1e-7)
         assert local[:, 0].max() == pytest.approx(0.09942, abs=1e-7)
-        for index, vertex in enumerate(sole_hull(side)):
+        for index, vertex in enumerate(sole_contact_points(side)):
             sphere = data.geom(f"{prefix}_sole_{index}")
             lowest = (sphere.xpos - sole.xpos) @ rotation - [0.0, 0.0, SOLE_CONTACT_RADIUS]
             np.testing.assert_allclose(lowest, [*vertex, 0.0], atol=1e-12)
     assert FOOT_HEIGHT == 0.04519
+
+
+def _largest_inset(points: np.ndarray, outline: np.ndarray) -> float:
+    """How far the outline's vertices lie outside the convex polygon ``points``, at most."""
+    edges = np.roll(points, -1, axis=0) - points
+    insets = []
+    for vertex in outline:
+        along = np.clip(np.sum((vertex - points) * edges, axis=1) / np.sum(edges**2, axis=1), 0, 1)
+        insets.append(np.min(np.linalg.norm(points + along[:, None] * edges - vertex, axis=1)))
+    return float(max(insets))
+
+
+def test_sole_contact_points_are_hull_vertices_within_the_inset_none_spare() -> None:
+    for side in ("left", "right"):
+        hull = np.array(sole_hull(side))
+        points = np.array(sole_contact_points(side))
+        assert len(points) == 10
+        # A subset of the hull's vertices, in the hull's (counter-clockwise) order.
+        indices = [sole_hull(side).index(tuple(p)) for p in points]
+        assert indices == sorted(indices)
+        assert _largest_inset(points, hull) == pytest.approx(0.00281, abs=1e-5)
+        # Not one of them can go without leaving a vertex of the outline beyond the inset.
+        for drop in range(len(points)):
+            assert _largest_inset(np.delete(points, drop, axis=0), hull) > SOLE_CONTACT_INSET
+    mirrored = [(x, -y) for x, y in sole_contact_points("left")]
+    assert sorted(mirrored) == sorted(sole_contact_points("right"))
 
 
 def test_ball_and_scene_options(mujoco_model: mujoco.MjModel) -> None:

@@ -10,9 +10,9 @@ have the same kinematics and masses. Names:
 * sites: ``torso``, ``l_sole``, ``r_sole``, ``l_gripper``, ``r_gripper``;
 * collision geoms: ``floor``; ``ball``; ``l_foot``/``r_foot``, the convex sole outline extruded
   ``FOOT_SHELL_HEIGHT`` up from the sole plane, whose front is what hits the ball;
-  ``l_sole_<i>``/``r_sole_<i>``, one small sphere per sole-hull vertex touching the sole plane,
-  which carry the floor contact; capsules ``l_thigh``, ``r_thigh``, ``l_shin``, ``r_shin``; the
-  rest of the body is visual only;
+  ``l_sole_<i>``/``r_sole_<i>``, small spheres touching the sole plane at the sole-hull vertices
+  of ``sole_contact_points``, which carry the floor contact; capsules ``l_thigh``, ``r_thigh``,
+  ``l_shin``, ``r_shin``; the rest of the body is visual only;
 * equality ``torso_hold`` (inactive): welds the torso site to the site of the same name on the
   mocap body ``torso_hold_anchor``, to hold the robot in the air or in place;
 * keyframe ``stand_init``: StandInit with both soles flat on the floor, midway between the soles
@@ -89,11 +89,46 @@ CONTACT_RIGHT_LEG = 4
 CONTACT_SOLE = 8
 # Radius of the sole contact points; their lowest points lie on the sole plane.
 SOLE_CONTACT_RADIUS = 0.002
+# The sole contact points are sole-hull vertices, none of which can be dropped, whose polygon
+# keeps every vertex of the hull within this distance: 10 of the 15, the polygon at most 2.8 mm
+# inside the outline at the rounded toe and heel corners, 2.3 % less area. Each contact is three
+# constraint rows that the solver pays at every step, so a third fewer makes the physics step
+# that much cheaper (docs/BENCHMARKS.md), while the planner's 15 mm ZMP margin keeps far from
+# the corners.
+SOLE_CONTACT_INSET = 0.004
 
 KICK_CAMERA_POSITION = np.array([0.95, -1.00, 0.45])
 KICK_CAMERA_TARGET = np.array([0.15, -0.02, 0.20])
 
 _LEG_GEOM_PREFIX = {"L": "l", "R": "r"}
+
+
+def _outside_distance(point: np.ndarray, polygon: np.ndarray) -> float:
+    """Distance from ``point`` (on or outside the convex ``polygon``) to the polygon."""
+    starts, ends = polygon, np.roll(polygon, -1, axis=0)
+    edges = ends - starts
+    along = np.clip(np.einsum("ij,ij->i", point - starts, edges) / np.sum(edges**2, axis=1), 0, 1)
+    return float(np.min(np.linalg.norm(starts + along[:, None] * edges - point, axis=1)))
+
+
+def sole_contact_points(side: str) -> tuple[tuple[float, float], ...]:
+    """The sole-hull vertices that carry the floor contact (see ``SOLE_CONTACT_INSET``).
+
+    Greedy: drop the vertex whose removal moves the polygon least, while every hull vertex stays
+    within ``SOLE_CONTACT_INSET`` of what is left. Counter-clockwise, in the sole frame, m.
+    """
+    hull = np.array(sole_hull(side))
+    kept = list(range(len(hull)))
+    while len(kept) > 3:
+        insets = []
+        for drop in kept:
+            rest = hull[[i for i in kept if i != drop]]
+            insets.append(max(_outside_distance(vertex, rest) for vertex in hull))
+        best = int(np.argmin(insets))
+        if insets[best] > SOLE_CONTACT_INSET:
+            break
+        kept.pop(best)
+    return tuple((float(hull[i, 0]), float(hull[i, 1])) for i in kept)
 
 
 def _numbers(values: object) -> str:
@@ -188,8 +223,8 @@ def _add_link_geoms(body: ET.Element, link_name: str, params: SimParameters) -> 
             **_leg_collision(side, params, with_floor=False),
         )
         # MuJoCo's plane-mesh collision keeps only 4 of the shell's corners, which would shrink
-        # the support polygon; one small sphere per hull vertex makes it the full sole hull.
-        for index, (x, y) in enumerate(sole_hull("left" if side == "L" else "right")):
+        # the support polygon; small spheres at the sole hull's vertices make it the sole hull.
+        for index, (x, y) in enumerate(sole_contact_points("left" if side == "L" else "right")):
             ET.SubElement(
                 body,
                 "geom",
