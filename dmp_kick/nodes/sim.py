@@ -366,7 +366,7 @@ class Sim(Node):
         self._publish_state()
 
     def _warning_counts(self) -> np.ndarray:
-        return np.array([w.number for w in self._world.data.warning], dtype=int)
+        return self._world.data.warning.number.copy()
 
     def _divergence(self) -> str | None:
         data = self._world.data

@@ -10,44 +10,47 @@ from numpy.typing import ArrayLike
 
 
 @dataclass(frozen=True)
-class FloorContact:
-    """One active contact with the floor: the other geom, where, and the force the floor applies."""
+class FloorContacts:
+    """The active contacts with the floor: the other geom of each, where, and the force the
+    floor applies (world frame), one row per contact."""
 
-    geom: int
-    position: np.ndarray
-    force: np.ndarray
+    geoms: np.ndarray  # (K,) int
+    positions: np.ndarray  # (K, 3)
+    forces: np.ndarray  # (K, 3)
+
+    def where(self, selected: np.ndarray) -> FloorContacts:
+        return FloorContacts(self.geoms[selected], self.positions[selected], self.forces[selected])
 
 
-def floor_contacts(
-    model: mujoco.MjModel, data: mujoco.MjData, floor_geom: int
-) -> list[FloorContact]:
-    """Active floor contacts of the current ``data`` (call after ``mj_forward``), world frame."""
-    contacts = []
+def floor_contacts(model: mujoco.MjModel, data: mujoco.MjData, floor_geom: int) -> FloorContacts:
+    """Active floor contacts of the current ``data`` (call after ``mj_forward``)."""
+    contact = data.contact
+    geoms = contact.geom.reshape(-1, 2)
+    active = np.flatnonzero(
+        (contact.exclude == 0) & (contact.efc_address >= 0) & np.any(geoms == floor_geom, axis=1)
+    )
+    local = np.empty((len(active), 3))
     wrench = np.zeros(6)
-    for index in range(data.ncon):
-        contact = data.contact[index]
-        if contact.exclude != 0 or contact.efc_address < 0:
-            continue
-        if floor_geom not in (contact.geom[0], contact.geom[1]):
-            continue
-        mujoco.mj_contactForce(model, data, index, wrench)
-        # frame rows are the contact axes; the force acts on geom[1] along +normal.
-        force_on_second = contact.frame.reshape(3, 3).T @ wrench[:3]
-        if contact.geom[1] == floor_geom:
-            other, force = contact.geom[0], -force_on_second
-        else:
-            other, force = contact.geom[1], force_on_second
-        contacts.append(FloorContact(int(other), contact.pos.copy(), force))
-    return contacts
+    for row, index in enumerate(active):
+        mujoco.mj_contactForce(model, data, int(index), wrench)
+        local[row] = wrench[:3]
+    # The frame's rows are the contact axes; the force acts on geom[1] along +normal.
+    on_second = np.einsum("kji,kj->ki", contact.frame.reshape(-1, 3, 3)[active], local)
+    floor_is_second = geoms[active, 1] == floor_geom
+    return FloorContacts(
+        geoms=np.where(floor_is_second, geoms[active, 0], geoms[active, 1]),
+        positions=contact.pos.reshape(-1, 3)[active],
+        forces=np.where(floor_is_second[:, None], -on_second, on_second),
+    )
 
 
-def center_of_pressure(contacts: list[FloorContact]) -> tuple[np.ndarray, float] | None:
+def center_of_pressure(contacts: FloorContacts) -> tuple[np.ndarray, float] | None:
     """CoP on a floor at z = 0 and the total normal force, or None without load."""
-    normal = sum(c.force[2] for c in contacts)
-    if not contacts or normal <= 0.0:
+    normal = float(np.sum(contacts.forces[:, 2]))
+    if len(contacts.geoms) == 0 or normal <= 0.0:
         return None
-    xy = sum(c.position[:2] * c.force[2] for c in contacts) / normal
-    return np.array([xy[0], xy[1], 0.0]), float(normal)
+    xy = contacts.forces[:, 2] @ contacts.positions[:, :2] / normal
+    return np.array([xy[0], xy[1], 0.0]), normal
 
 
 def _cross2(a: np.ndarray, b: np.ndarray) -> float:

@@ -107,6 +107,7 @@ class NaoWorld:
             for g in range(model.ngeom)
             if model.body_rootid[model.geom_bodyid[g]] == self._torso_body
         )
+        self._is_robot_geom = np.isin(np.arange(model.ngeom), sorted(self._robot_geoms))
         self._joint_qpos = {name: model.joint(name).qposadr[0] for name in joint_names()}
         self._joint_dof = {name: model.joint(name).dofadr[0] for name in joint_names()}
         self._actuator = {model.actuator(i).name: i for i in range(model.nu)}
@@ -210,11 +211,10 @@ class NaoWorld:
         self._sync()
         contacts = floor_contacts(self.model, self.data, self._floor_geom)
         if foot is None:
-            selected = [c for c in contacts if c.geom in self._robot_geoms]
+            selected = self._is_robot_geom[contacts.geoms]
         else:
-            body = self._foot_bodies[foot]
-            selected = [c for c in contacts if self.model.geom_bodyid[c.geom] == body]
-        result = center_of_pressure(selected)
+            selected = self.model.geom_bodyid[contacts.geoms] == self._foot_bodies[foot]
+        result = center_of_pressure(contacts.where(selected))
         return None if result is None else PressureCenter(*result)
 
     def foot_in_contact(self, foot: str) -> bool:
