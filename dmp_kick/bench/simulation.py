@@ -103,12 +103,15 @@ def _physics(section: Section, smoke: bool) -> None:
     budget = 1e6 * world.model.opt.timestep / PHYSICS_TARGET
     section.add(
         f"{PHYSICS_TARGET:.0f}× real time leaves {budget:.0f} µs per"
-        f" {world.model.opt.timestep * 1e3:g} ms step. The time is spent inside MuJoCo, in"
-        " collision detection, in making the contact constraints and in solving them, not in"
-        " Python (`NaoWorld.step` is a bare loop over `mj_step`). What would speed it up"
-        " changes the physics of the model (fewer sole contact points, a longer timestep, a"
-        " pyramidal cone), which is the model's and the simulator's call (`model/mjcf.py`,"
-        " `sim.yaml`), not a benchmark's; nothing was changed here.",
+        f" {world.model.opt.timestep * 1e3:g} ms step. The time is spent inside MuJoCo"
+        " (`NaoWorld.step` is a bare loop over `mj_step`), most of it in the constraint solver"
+        " and in making the constraints, both growing with the constraint rows. What was done:"
+        " the sole contact spheres sit at 10 of the 15 sole-hull vertices"
+        " (`mjcf.sole_contact_points`; the contact polygon lies at most 2.8 mm inside the sole"
+        " outline, docs/MODEL.md), a third fewer contact rows. Kept as they are, because they"
+        " would change the physics more: the 2 ms timestep (the reference notes: 1-2 ms for"
+        " stiff servos), the elliptic friction cone (a pyramidal one has more rows and was"
+        " slower) and the joint-friction rows (one `frictionloss` row per joint).",
         "",
     )
     section.checks.append(
@@ -198,15 +201,18 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     )
     section.table(["function (own time)", "calls", "own ms", "cumulative ms"], rows)
     section.add(
-        "Reading: MuJoCo's five steps are a minor part of a period. The rest is Python around"
-        " them: rclpy's executor machinery for every callback (`_wait_for_ready_callbacks` and"
-        " the wait-set bookkeeping under it: about eight messages and a timer per period),"
-        " the centre of pressure computed from the contacts in Python (`floor_contacts`), and"
+        "Reading: MuJoCo's five steps are a minor part of a period. The rest is rclpy around"
+        " them: the executor machinery for every callback (`_wait_for_ready_callbacks` and the"
+        " wait-set bookkeeping under it: about eight messages and a timer per period) and"
         " building, publishing and taking the seven state messages and the command of each"
-        " period. The remedy is in the `sim` and `sim_bridge` nodes, which this work does not"
-        " own (fewer messages per period, contact and joint arrays with numpy instead of"
-        " per-contact and per-joint Python, several physics periods per exchange); nothing was"
-        " changed here.",
+        " period. What was done: the sim's contact forces and centre of pressure are numpy"
+        " arrays (`sim/contact.py`) and MuJoCo's warning counters are read as one array, which"
+        " took its own Python per period to well under the rclpy part. What is left: 10× real"
+        " time is 1 ms per period for both processes and two DDS hops, and rclpy's executor"
+        " alone takes a large share of that in each process. Closing it needs fewer messages per"
+        " period (the state in one message) or several control periods per exchange: changes"
+        " of the nodes' interfaces (msg_docs/) that the per-topic recording and the kick"
+        " analysis read, not made here.",
         "",
     )
     section.checks.append(
