@@ -8,7 +8,7 @@ import pytest
 
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
 from dmp_kick.core.ik import KickIK
-from dmp_kick.model import load_pinocchio_model
+from dmp_kick.model import center_of_mass, load_pinocchio_model
 from dmp_kick.model.nao_table import HIP_OFFSET_Z, joint_limits
 
 
@@ -84,3 +84,31 @@ def test_a_joint_beyond_its_limit_is_reported_not_clipped() -> None:
 def test_non_finite_targets_are_refused() -> None:
     with pytest.raises(ValueError, match="finite"):
         KickIK("right").solve(np.array([[0.0, np.nan, 0.2]]), np.array([FOOT_REST]))
+
+
+@pytest.mark.parametrize("kick_side", ["right", "left"])
+def test_leg_model_com_is_the_26_joint_model_com(kick_side) -> None:
+    # KickIK computes COMs and FK on a model with only the legs free (arms and head fused into
+    # the torso at StandInit); the whole-body COM must be the full model's.
+    ik = KickIK(kick_side)
+    sign = 1.0 if kick_side == "right" else -1.0
+    rng = np.random.default_rng(7)
+    pelvis = np.array(PELVIS_REST) * [1, sign, 1] + rng.uniform(-0.01, 0.01, (20, 3))
+    foot = np.array(FOOT_REST) * [1, sign, 1] + rng.uniform(-0.02, 0.02, (20, 3))
+    positions = ik.solve(pelvis, foot).positions
+    model = load_pinocchio_model()
+    data = model.createData()
+    support = "l_sole" if kick_side == "right" else "r_sole"
+    expected = []
+    for row in positions:
+        q = ik.to_configuration(row)
+        pin.framesForwardKinematics(model, data, q)
+        # The full model's COM, by its own FK, from the torso frame into S.
+        com = center_of_mass(model, data, q)
+        sole = data.oMf[model.getFrameId(support)]
+        expected.append(sole.rotation.T @ (com - sole.translation))
+    np.testing.assert_allclose(ik.com_in_support_frame(positions, pelvis), expected, atol=1e-12)
+    bent = positions.copy()
+    bent[:, ik.joint_names.index("LShoulderPitch")] += 0.1
+    with pytest.raises(ValueError, match="arms and head in StandInit"):
+        ik.com_in_support_frame(bent, pelvis)

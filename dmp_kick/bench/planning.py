@@ -255,6 +255,10 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
         " joint-limit violations one Python object at a time, which led its profile. The COM"
         " correction now takes the joint angles alone (`KickIK.joint_angles`: no limit scan, no"
         " report), and the violations are gathered with numpy and converted in bulk.",
+        "3. After the table below: the COM and the FK check run on a pinocchio model with only"
+        " the twelve leg joints free, arms and head fused into the torso at StandInit (the"
+        " upper body stays erect), half the joints per sample; its COM is the 26-joint model's"
+        " to 1e-12 m (test_ik.py) and the plans equal the earlier ones to 1e-15 rad.",
         "",
         "Measured with the rest of the code as it is now and the files of each step swapped"
         f" in (the {KICK_SECONDS} s kick, 151 samples; CPU medians of 200 runs, the lower of two"
@@ -272,7 +276,7 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
         ],
     )
     section.add(
-        "The pinocchio check still runs on every sample (forward kinematics of the whole model"
+        "The pinocchio check still runs on every sample (forward kinematics of the leg model"
         " per sample). What remains is spread over the DMP rollouts, the ZMP bounds, the QP and"
         " the three COM-correction passes (each an IK solve and a pinocchio COM per sample)."
         " A diverged `paper` plan of the longer shipped kick also pays for its refusal"

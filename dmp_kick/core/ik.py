@@ -29,6 +29,7 @@ from dmp_kick.model.nao_table import (
     TIBIA_LENGTH,
     joint_limits,
     joint_names,
+    leg_joints,
 )
 
 Array = NDArray[np.float64]
@@ -148,17 +149,32 @@ class KickIK:
         self._upper = np.array([self._limits[name][1] for name in self.joint_names])
         self._index = {name: i for i, name in enumerate(self.joint_names)}
         self._posture = np.array([STAND_INIT.get(name, 0.0) for name in self.joint_names])
-        self._model = load_pinocchio_model()
+        full = load_pinocchio_model()
+        full_q_index = {full.names[j]: full.joints[j].idx_q for j in range(1, full.njoints)}
+        self._full_q_columns = np.array([full_q_index[name] for name in self.joint_names])
+        self._full_neutral = pin.neutral(full)
+        posture_q = self._full_neutral.copy()
+        posture_q[self._full_q_columns] = self._posture
+        # The upper body stays in StandInit (section 2.3: upper body erect), so a model with
+        # only the twelve leg joints free, arms and head fused into the torso, has the same sole
+        # frames and the same whole-body COM as the 26-joint one at half the joints per sample.
+        legs = {name for side in SIDES for name in leg_joints(side)}
+        self._upper_columns = np.array([i for i, n in enumerate(self.joint_names) if n not in legs])
+        self._model = pin.buildReducedModel(
+            full, [full.getJointId(n) for n in self.joint_names if n not in legs], posture_q
+        )
         self._data = self._model.createData()
         q_index = {
             self._model.names[j]: self._model.joints[j].idx_q for j in range(1, self._model.njoints)
         }
-        # Column i of a joint-angle row goes to q[self._q_columns[i]]: one fancy-indexed
+        # Leg column i of a joint-angle row goes to q[self._q_columns[i]]: one fancy-indexed
         # assignment instead of a per-joint Python loop (that loop was half of the IK check).
-        self._q_columns = np.array([q_index[name] for name in self.joint_names])
+        self._leg_columns = np.array([i for i, n in enumerate(self.joint_names) if n in legs])
+        self._q_columns = np.array([q_index[self.joint_names[i]] for i in self._leg_columns])
         self._neutral = pin.neutral(self._model)
-        # The fixed-base torso's inertia sits on the universe joint, which pinocchio's COM leaves
-        # out (see dmp_kick.model.center_of_mass); its share is constant, so it is read once.
+        # The fixed-base torso's inertia (with the fused arms and head) sits on the universe
+        # joint, which pinocchio's COM leaves out (see dmp_kick.model.center_of_mass); its share
+        # is constant, so it is read once.
         root = self._model.inertias[0]
         self._root_mass = float(root.mass)
         self._root_lever = np.array(root.lever)
@@ -166,7 +182,6 @@ class KickIK:
         # (computeTotalMass sums in another order and differs in the last bit).
         pin.centerOfMass(self._model, self._data, self._neutral)
         self._moving_mass = float(self._data.mass[0])
-        self._torso_frame = self._model.getFrameId("torso")
         self._sole_frame = {
             side: self._model.getFrameId("l_sole" if side == "left" else "r_sole") for side in SIDES
         }
@@ -230,20 +245,30 @@ class KickIK:
         ]
 
     def to_configuration(self, joint_positions: Array) -> Array:
-        """pinocchio configuration vector for one row of joint angles."""
+        """Configuration of the 26-joint model (``load_pinocchio_model``) for one row of angles."""
         row = np.asarray(joint_positions, dtype=float)
         if row.shape != (len(self.joint_names),):
             raise ValueError(f"expected {len(self.joint_names)} joint angles, got {row.shape}")
-        return self._configurations(row[np.newaxis])[0]
+        q = self._full_neutral.copy()
+        q[self._full_q_columns] = row
+        return q
 
     def _configurations(self, joint_positions: Array) -> Array:
-        """pinocchio configurations (T, nq) for rows of joint angles (T, J), all at once."""
+        """Leg-model configurations (T, nq) for rows of joint angles (T, 26), all at once."""
         q = np.tile(self._neutral, (len(joint_positions), 1))
-        q[:, self._q_columns] = joint_positions
+        q[:, self._q_columns] = joint_positions[:, self._leg_columns]
         return q
 
     def com_in_support_frame(self, joint_positions: Array, pelvis: Array) -> Array:
-        """Whole-body COM (T,3) in S with pinocchio, the torso upright above ``pelvis``."""
+        """Whole-body COM (T,3) in S with pinocchio, the torso upright above ``pelvis``.
+
+        The rows must hold the upper body in StandInit, as every solution of this solver does.
+        """
+        upper = joint_positions[:, self._upper_columns]
+        if not np.array_equal(
+            upper, np.broadcast_to(self._posture[self._upper_columns], upper.shape)
+        ):
+            raise ValueError("com_in_support_frame needs the arms and head in StandInit")
         moving = np.empty((len(joint_positions), 3))
         for i, q in enumerate(self._configurations(joint_positions)):
             moving[i] = pin.centerOfMass(self._model, self._data, q, False)
