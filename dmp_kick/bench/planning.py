@@ -258,7 +258,7 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
         "3. After the table below: the COM and the FK check run on a pinocchio model with only"
         " the twelve leg joints free, arms and head fused into the torso at StandInit (the"
         " upper body stays erect), half the joints per sample; its COM is the 26-joint model's"
-        " to 1e-12 m (test_ik.py) and the plans equal the earlier ones to 1e-15 rad.",
+        " to 1e-12 m (test_ik.py), so the plans are the earlier ones to rounding.",
         "",
         "Measured with the rest of the code as it is now and the files of each step swapped"
         f" in (the {KICK_SECONDS} s kick, 151 samples; CPU medians of 200 runs, the lower of two"
