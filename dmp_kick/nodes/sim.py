@@ -392,23 +392,12 @@ class Sim(Node):
         world = self._world
         header = Header(stamp=ns_to_time(self._time_ns), frame_id=FRAME)
         torso = world.torso_pose()  # also brings the derived quantities up to date
-        ball_quaternion = world.data.qpos[self._ball_qpos + 3 : self._ball_qpos + 7]
-        pressure = world.center_of_pressure()
-        self._pub_clock.publish(ClockMessage(clock=header.stamp))
-        self._pub_torso.publish(
-            PoseStamped(header=header, pose=_pose(torso.position, torso.quaternion))
-        )
-        self._pub_ball.publish(
-            PoseStamped(header=header, pose=_pose(world.ball_position(), ball_quaternion))
-        )
-        if pressure is not None:
-            self._pub_zmp.publish(PointStamped(header=header, point=_point(pressure.point)))
-        self._pub_com.publish(PointStamped(header=header, point=_point(world.com())))
-        self._pub_fallen.publish(Bool(data=self._fallen))
         names = joint_names()
         positions = world.joint_positions()
         velocities = world.joint_velocities()
         force = world.data.actuator_force
+        # What sim_bridge answers goes out first: in lock-step it computes the next command
+        # while this process publishes the rest of the state.
         self._pub_joints.publish(
             JointState(
                 header=Header(stamp=header.stamp),
@@ -418,6 +407,19 @@ class Sim(Node):
                 effort=[float(force[i]) for i in self._effort_index],
             )
         )
+        self._pub_torso.publish(
+            PoseStamped(header=header, pose=_pose(torso.position, torso.quaternion))
+        )
+        self._pub_clock.publish(ClockMessage(clock=header.stamp))
+        ball_quaternion = world.data.qpos[self._ball_qpos + 3 : self._ball_qpos + 7]
+        self._pub_ball.publish(
+            PoseStamped(header=header, pose=_pose(world.ball_position(), ball_quaternion))
+        )
+        pressure = world.center_of_pressure()
+        if pressure is not None:
+            self._pub_zmp.publish(PointStamped(header=header, point=_point(pressure.point)))
+        self._pub_com.publish(PointStamped(header=header, point=_point(world.com())))
+        self._pub_fallen.publish(Bool(data=self._fallen))
         if self._lockstep:
             # The republish countdown starts again from every publication.
             self._republish.reset()
