@@ -42,7 +42,7 @@ from dmp_kick.bench.processes import (
     wait_for_nodes,
 )
 from dmp_kick.bench.report import Check, Section
-from dmp_kick.bench.timing import Stats, format_stats, profile_rows, repeat
+from dmp_kick.bench.timing import Stats, format_stats, full_collections, profile_rows, repeat
 from dmp_kick.core.kick_geometry import BallRefused
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
@@ -77,7 +77,12 @@ def run(workdir: Path, smoke: bool) -> Section:
         group.start("ik")
         with driver_node("bench_end_to_end", group.domain) as (node, executor):
             wait_for_nodes(node, executor, ["planner", "ik"], group)
-            samples = BallLoop(node, executor, group).run(repeats, warmup)
+            loop = BallLoop(node, executor, group)
+            with full_collections(freeze=True) as pauses:
+                samples = loop.run(repeats, warmup)
+            # The same once more with this process's heap as it is, for the difference.
+            with full_collections(freeze=False) as unfrozen_pauses:
+                unfrozen = loop.run(repeats, 0)
     finally:
         group.stop()
     profile_rows, replica = _profiled_replica(scale, 1 if smoke else 50)
@@ -103,6 +108,23 @@ def run(workdir: Path, smoke: bool) -> Section:
             ["of which `plan_kick` inside the planner (its status)", format_stats(inside)],
             ["the rest: messages, DDS, the ik node", format_stats(rest)],
             ["the same path with both nodes in this process", format_stats(replica)],
+        ],
+    )
+    section.add(
+        "Every process of the path has its start-up heap frozen (`gc.freeze`: `run_node` in the"
+        " nodes, the same around the timed balls here), so that Python's full collections do"
+        " not traverse the modules and models. The same balls once more with this process's"
+        " heap unfrozen:",
+        "",
+    )
+    section.table(
+        ["this process's heap", "ball pose → joint trajectory (wall ms)", "full collections"],
+        [
+            [label, format_stats(Stats.of(run.latency)), _pauses(found)]
+            for label, run, found in (
+                ("frozen (the measurement)", samples, pauses),
+                ("unfrozen", unfrozen, unfrozen_pauses),
+            )
         ],
     )
     section.add(
@@ -232,6 +254,12 @@ class BallLoop:
                 samples.latency.append(self.received[plan_ns] - sent)
                 samples.planning.append(planning)
         return samples
+
+
+def _pauses(pauses: list[float]) -> str:
+    if not pauses:
+        return "none"
+    return f"{len(pauses)}, the longest {1e3 * max(pauses):.1f} ms"
 
 
 def _conversion_rows(samples: int, repeats: int) -> list[list[str]]:

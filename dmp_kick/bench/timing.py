@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import cProfile
+import gc
 import pstats
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -97,3 +99,30 @@ def profile_rows(
         if len(rows) == limit:
             break
     return rows
+
+
+@contextlib.contextmanager
+def full_collections(freeze: bool) -> Iterator[list[float]]:
+    """The durations (s) of the full (generation 2) collections of this process within the
+    block; with ``freeze``, the heap is frozen first (``gc.freeze``, as ``run_node`` does)."""
+    pauses: list[float] = []
+    started: list[float] = []
+
+    def on_collection(phase: str, info: dict) -> None:
+        if info["generation"] != 2:
+            return
+        if phase == "start":
+            started.append(time.perf_counter())
+        elif started:
+            pauses.append(time.perf_counter() - started.pop())
+
+    if freeze:
+        gc.collect()
+        gc.freeze()
+    gc.callbacks.append(on_collection)
+    try:
+        yield pauses
+    finally:
+        gc.callbacks.remove(on_collection)
+        if freeze:
+            gc.unfreeze()

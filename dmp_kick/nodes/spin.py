@@ -3,6 +3,7 @@ and a clean stop on SIGINT/SIGTERM."""
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Callable, Sequence
 
 import rclpy
@@ -60,6 +61,11 @@ def run_node(
         rclpy.logging.get_logger(name).fatal(str(error))
         rclpy.try_shutdown()
         return 1
+    # What start-up built (modules, models, the node) lives as long as the process. Frozen, a
+    # full collection no longer traverses it: unfrozen, such a pass stalls a callback for tens
+    # of milliseconds in processes of this size (docs/BENCHMARKS.md, end-to-end section).
+    gc.collect()
+    gc.freeze()
     try:
         spin_resilient(node)
     except (KeyboardInterrupt, ExternalShutdownException):
