@@ -15,12 +15,12 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Header
 from std_srvs.srv import Trigger
 
+from dmp_kick.core.support import convex_hull, signed_distance
 from dmp_kick.model.nao_table import BALL_RADIUS, joint_names, sole_hull
 from dmp_kick.nodes.conversions import ns_to_time as stamp
 from dmp_kick.nodes.conversions import time_to_ns as stamp_ns
 from dmp_kick.nodes.qos import RELIABLE_10
 from dmp_kick.nodes.sim import Sim, kick_stance
-from dmp_kick.sim.contact import convex_hull, polygon_margin
 
 PERIOD_NS = 10_000_000
 STANCE = kick_stance()
@@ -158,7 +158,7 @@ def test_lockstep_holds_the_stance_for_exactly_one_second(loop):
     polygon = double_support_polygon()
     zmp = [z for z in driver.zmp if stamp_ns(z.header.stamp) > start]
     assert len(zmp) == 100
-    margins = [polygon_margin((z.point.x, z.point.y), polygon) for z in zmp]
+    margins = [signed_distance((z.point.x, z.point.y), polygon)[0] for z in zmp]
     assert min(margins) > 0.02
     assert all(z.header.frame_id == "base_footprint" and z.point.z == 0.0 for z in zmp)
 

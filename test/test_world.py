@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
+from dmp_kick.core.support import signed_distance
 from dmp_kick.model.mjcf import FOOT_SHELL_HEIGHT
 from dmp_kick.model.nao_table import BALL_RADIUS, STAND_INIT, sole_hull
 from dmp_kick.model.servo import SimParameters
-from dmp_kick.sim.contact import convex_hull, polygon_margin
 from dmp_kick.sim.world import NaoWorld
 
 GRAVITY = 9.81
@@ -80,7 +80,7 @@ def test_stands_ten_seconds_with_cop_on_the_com_projection() -> None:
         world.step()
         cop = world.center_of_pressure()
         assert cop is not None
-        assert polygon_margin(cop.point, world.support_polygon()) > 0.03
+        assert signed_distance(cop.point[:2], world.support_polygon())[0] > 0.03
         if world.time >= 2.0:
             cop_offsets.append(np.linalg.norm(cop.point[:2] - world.com()[:2]))
             assert cop.normal_force == pytest.approx(weight, rel=1e-3)
@@ -232,19 +232,6 @@ def test_measurements_follow_new_targets_before_stepping() -> None:
     assert before is not None and after is not None
     # The new ankle torque moves the pressure at once, before anything has moved.
     assert abs(after.point[0] - before.point[0]) > 0.002
-
-
-def test_polygon_helpers() -> None:
-    square = convex_hull([(0, 0), (1, 0), (1, 1), (0, 1), (0.5, 0.5), (1, 0.5)])
-    assert len(square) == 4
-    area = 0.5 * np.sum(
-        square[:, 0] * np.roll(square[:, 1], -1) - np.roll(square[:, 0], -1) * square[:, 1]
-    )
-    assert area == pytest.approx(1.0)
-    assert polygon_margin((0.5, 0.5), square) == pytest.approx(0.5)
-    assert polygon_margin((0.9, 0.5), square) == pytest.approx(0.1)
-    assert polygon_margin((2.0, 0.5), square) == pytest.approx(-1.0)
-    assert polygon_margin((2.0, 2.0), square) == pytest.approx(-math.sqrt(2.0))
 
 
 def test_support_polygon_covers_both_soles() -> None:

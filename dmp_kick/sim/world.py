@@ -17,6 +17,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike
 
+from dmp_kick.core.support import convex_hull
 from dmp_kick.model import load_mujoco_model
 from dmp_kick.model.mjcf import (
     BALL_BODY,
@@ -37,7 +38,7 @@ from dmp_kick.model.nao_table import (
     sole_hull,
 )
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
-from dmp_kick.sim.contact import center_of_pressure, convex_hull, floor_contacts
+from dmp_kick.sim.contact import center_of_pressure, floor_contacts
 
 # The robot counts as fallen once its torso's up axis leans more than 30 deg from vertical.
 FALLEN_TILT = math.radians(30.0)
