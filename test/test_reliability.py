@@ -832,13 +832,22 @@ def test_simulator_divergence_forced_from_outside_is_detected_reported_and_reset
         node.create_subscription(
             Bool, "/sim/fallen", lambda m: fallen.append((clock[-1] if clock else -1, m.data)), DEEP
         )
-        node.create_subscription(JointState, "/joint_states", states.append, DEEP)
-        node.create_subscription(JointState, "/joint_commands", commands.append, DEEP)
+        watched = [
+            node.create_subscription(JointState, "/joint_states", states.append, DEEP),
+            node.create_subscription(JointState, "/joint_commands", commands.append, DEEP),
+        ]
         place = node.create_publisher(PointStamped, "/sim/place_ball", RELIABLE_10)
         reset = node.create_client(Trigger, "/sim/reset")
         with spinning(context, node):
             wait_for(lambda: clock and clock[-1] >= 500 * MS, 90, "the lock-step loop")
             wait_for(lambda: place.get_subscription_count() >= 1, 10, "the sim's place_ball")
+            # The loop runs several times faster than real time: this probe may match the
+            # bridge's commands only after the first periods. Every period is watched from a
+            # tick after both readers are matched.
+            wait_for(lambda: all(s.get_publisher_count() >= 1 for s in watched), 10, "the probe")
+            matched = clock[-1]
+            wait_for(lambda: clock[-1] >= matched + 50 * MS, 20, "periods after the match")
+            watched_from = clock[-1]
             assert not any(flag for _, flag in fallen)
             # A ball 1e11 m away: MuJoCo finds the state unstable (bad qpos) and resets it.
             ball = PointStamped()
@@ -867,7 +876,9 @@ def test_simulator_divergence_forced_from_outside_is_detected_reported_and_reset
     after = next(s for s in states if time_to_ns(s.header.stamp) >= diverged)
     error = max(abs(p - STANCE[n]) for n, p in zip(after.name, after.position, strict=True))
     assert error < 0.015
-    assert len(commands) >= len(ticks) - 1
+    # A command for every period watched (the last one may still have been on its way).
+    command_stamps = {time_to_ns(c.header.stamp) for c in commands}
+    assert {t for t in ticks[:-1] if t >= watched_from} <= command_stamps
     for command in commands:
         assert_safe_command(command)
     print(
