@@ -76,11 +76,13 @@ def test_stands_ten_seconds_with_cop_on_the_com_projection() -> None:
     start = world.torso_pose()
     weight = world.robot_mass * GRAVITY
     cop_offsets = []
+    cop_margins = []
     while world.time < 10.0 - 1e-9:
         world.step()
         cop = world.center_of_pressure()
         assert cop is not None
-        assert signed_distance(cop.point[:2], world.support_polygon())[0] > 0.03
+        cop_margins.append(signed_distance(cop.point[:2], world.support_polygon())[0])
+        assert cop_margins[-1] > 0.03
         if world.time >= 2.0:
             cop_offsets.append(np.linalg.norm(cop.point[:2] - world.com()[:2]))
             assert cop.normal_force == pytest.approx(weight, rel=1e-3)
@@ -97,6 +99,12 @@ def test_stands_ten_seconds_with_cop_on_the_com_projection() -> None:
     )
     np.testing.assert_allclose(world.center_of_pressure().point, total, atol=1e-12)
     assert not world.fallen()
+    print(
+        f"10 s stand: torso drift {1000 * np.linalg.norm(end.position - start.position):.1f} mm,"
+        f" tilt change {math.degrees(abs(end.tilt - start.tilt)):.2f} deg, CoP at least"
+        f" {1000 * min(cop_margins):.0f} mm inside the support polygon, CoP - COM"
+        f" {1000 * max(cop_offsets):.3f} mm after 2 s"
+    )
 
 
 def test_leg_tracks_a_1hz_motion_within_20ms() -> None:
