@@ -17,6 +17,8 @@ from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
+from dmp_kick.nodes.spin import CONVERSION_GLITCH
+
 
 @contextlib.contextmanager
 def ros_context() -> Iterator[Context]:
@@ -36,15 +38,25 @@ def spinning(context: Context, *nodes: Node) -> Iterator[SingleThreadedExecutor]
     for node in nodes:
         executor.add_node(node)
 
+    stop = threading.Event()
+
     def spin() -> None:
+        # As the nodes' spin_resilient: the wheels' conversion glitch costs one message, not
+        # the test's whole executor.
         with contextlib.suppress(ExternalShutdownException):
-            executor.spin()
+            while not stop.is_set() and context.ok():
+                try:
+                    executor.spin_once(timeout_sec=0.05)
+                except RuntimeError as error:
+                    if CONVERSION_GLITCH not in str(error) or not context.ok():
+                        raise
 
     thread = threading.Thread(target=spin, daemon=True)
     thread.start()
     try:
         yield executor
     finally:
+        stop.set()
         executor.shutdown()
         thread.join(timeout=10)
 

@@ -3,6 +3,7 @@ and a clean stop on SIGINT/SIGTERM."""
 
 from __future__ import annotations
 
+import faulthandler
 import gc
 from collections.abc import Callable, Sequence
 
@@ -54,6 +55,9 @@ def run_node(
     A node that cannot be built (bad parameter, unreadable file: one of ``startup_errors``) logs
     the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0.
     """
+    # A crash in native code (rcl, DDS, MuJoCo, pinocchio) then leaves the Python stack of
+    # every thread in the node's log instead of a bare exit code.
+    faulthandler.enable()
     rclpy.init(args=list(args) if args is not None else None)
     try:
         node = make_node()
@@ -78,6 +82,9 @@ def run_node(
         if rclpy.ok():
             raise
     finally:
+        # Back to the normal generations, so that tearing the process down frees the frozen
+        # objects in the usual order.
+        gc.unfreeze()
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
