@@ -1165,9 +1165,32 @@ def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(proce
                 30,
                 "the recorder to take the last messages",
             )
+
+            def taken() -> int:
+                return sum(int(v) for k, v in driver.recorder.items() if k.startswith("count "))
+
+            # The writer has caught up with what was taken by now (the sim still runs, so a
+            # second of messages may be in flight): closing then has no backlog to write.
+            taken_now = taken()
+            wait_for(
+                lambda: int(driver.recorder.get("messages_written", 0)) >= taken_now,
+                60,
+                "the recorder's writer to catch up",
+            )
         recorder = processes.running.pop("recorder")
         recorder.send_signal(signal.SIGINT)
-        assert recorder.wait(timeout=60) == 0
+        try:
+            code = recorder.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            # Its threads' stacks into its log (run_node's faulthandler), then the failure.
+            recorder.send_signal(signal.SIGUSR1)
+            time.sleep(1.0)
+            recorder.kill()
+            recorder.wait()
+            raise AssertionError(
+                "the recorder did not stop within 60 s of SIGINT:\n" + processes.text("recorder")
+            ) from None
+        assert code == 0
         node.destroy_node()
     codes = processes.stop()
     assert set(codes.values()) == {0}, codes

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import faulthandler
 import gc
+import signal
 from collections.abc import Callable, Sequence
 
 import rclpy
@@ -55,9 +56,11 @@ def run_node(
     A node that cannot be built (bad parameter, unreadable file: one of ``startup_errors``) logs
     the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0.
     """
-    # A crash in native code (rcl, DDS, MuJoCo, pinocchio) then leaves the Python stack of
-    # every thread in the node's log instead of a bare exit code.
+    # A crash in native code (rcl, DDS, MuJoCo, pinocchio) leaves the Python stack of every
+    # thread in the node's log instead of a bare exit code.
     faulthandler.enable()
+    # `kill -USR1 <pid>` writes the Python stack of every thread to the log: for a node that hangs.
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     rclpy.init(args=list(args) if args is not None else None)
     try:
         node = make_node()
