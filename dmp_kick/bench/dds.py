@@ -111,10 +111,11 @@ def run(workdir: Path, smoke: bool) -> Section:
         ],
     )
     section.add(
-        "Every process of the path has its start-up heap frozen (`gc.freeze`: `run_node` in the"
-        " nodes, the same around the timed balls here), so that Python's full collections do"
-        " not traverse the modules and models. The same balls once more with this process's"
-        " heap unfrozen:",
+        "This process holds the objects of every benchmark before this one: around the timed"
+        " balls its heap is frozen (`gc.freeze`), so that a full collection of it, which is"
+        " this benchmark's own cost and no part of the path, does not land in the latency."
+        " The nodes run as they are. The same balls once more with this process's heap"
+        " unfrozen:",
         "",
     )
     section.table(

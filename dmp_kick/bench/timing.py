@@ -104,7 +104,7 @@ def profile_rows(
 @contextlib.contextmanager
 def full_collections(freeze: bool) -> Iterator[list[float]]:
     """The durations (s) of the full (generation 2) collections of this process within the
-    block; with ``freeze``, the heap is frozen first (``gc.freeze``, as ``run_node`` does)."""
+    block; with ``freeze``, the heap is frozen first (``gc.freeze``)."""
     pauses: list[float] = []
     started: list[float] = []
 

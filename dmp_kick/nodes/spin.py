@@ -4,7 +4,6 @@ and a clean stop on SIGINT/SIGTERM."""
 from __future__ import annotations
 
 import faulthandler
-import gc
 import signal
 from collections.abc import Callable, Sequence
 
@@ -68,11 +67,6 @@ def run_node(
         rclpy.logging.get_logger(name).fatal(str(error))
         rclpy.try_shutdown()
         return 1
-    # What start-up built (modules, models, the node) lives as long as the process. Frozen, a
-    # full collection no longer traverses it: unfrozen, such a pass stalls a callback for tens
-    # of milliseconds in processes of this size (docs/BENCHMARKS.md, end-to-end section).
-    gc.collect()
-    gc.freeze()
     try:
         spin_resilient(node)
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -85,9 +79,6 @@ def run_node(
         if rclpy.ok():
             raise
     finally:
-        # Back to the normal generations, so that tearing the process down frees the frozen
-        # objects in the usual order.
-        gc.unfreeze()
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
