@@ -13,6 +13,10 @@ sim:
     #   published again (same stamp).
     # range [0.01, 10.0]; read-only
     republish_period: 0.1
+    # Lock-step: at most this many simulated seconds per wall second (the node waits before
+    #   advancing); 0: as fast as the controller answers.
+    # range [0.0, 1000.0]; read-only
+    max_real_time_factor: 0.0
     # Seconds between a command's instant and the instant it takes effect (robustness tests).
     # range [0.0, 1.0]; read-only
     actuation_delay: 0.0

@@ -1021,6 +1021,8 @@ def test_recover_bag_keeps_complete_chunks_and_refuses_what_it_cannot_read(tmp_p
 #: Simulated seconds of the load test. The issue's 5 minutes (300) take 2-3 minutes of wall
 #: time on 2 cores; the default run, within the CI budget, does one minute.
 LOAD_SIM_SECONDS = float(os.environ.get("DMP_KICK_LOAD_SIM_SECONDS", "60"))
+#: Lock-step pace of the load run (sim seconds per wall second).
+LOAD_MAX_RTF = 3.0
 LOAD_NODES = ("recorder", "sim", "sim_bridge", "ik", "planner", "learner")
 
 
@@ -1104,7 +1106,10 @@ class LoadDriver:
 def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(processes, tmp_path):
     bag = tmp_path / "load"
     processes.start("recorder", f"bag_path:={bag}", "discovery_period:=0.2")
-    processes.start("sim")
+    # Paced to what two cores sustain for every node and the 1 kHz stream together: unpaced,
+    # the lock-step loop sends ~6500 messages a second on top of the stream and the recorder
+    # (one Python thread taking them) falls behind by more than its receive-delay budget.
+    processes.start("sim", f"max_real_time_factor:={LOAD_MAX_RTF}")
     for name in ("sim_bridge", "planner"):
         processes.start(name, "use_sim_time:=true")
     processes.start("ik")

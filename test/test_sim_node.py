@@ -280,6 +280,20 @@ def test_actuation_delay_applies_commands_later(context):
     sim.destroy_node()
 
 
+def test_max_real_time_factor_caps_the_lockstep_rate(context):
+    sim = Sim(context=context, parameter_overrides=[Parameter("max_real_time_factor", value=2.0)])
+    driver = Driver(context)
+    with spinning(context, sim, driver.node):
+        wait_for(lambda: driver.matched(sim) and driver.states, 10, "discovery")
+        start_ns, start = driver.now_ns, time.monotonic()
+        end_ns = driver.run(0.6)
+        wall = time.monotonic() - start
+    # 0.6 s of sim time at most twice as fast as real time: at least 0.3 s of wall time.
+    assert (end_ns - start_ns) / S_TO_NS / wall <= 2.0 + 0.05
+    driver.node.destroy_node()
+    sim.destroy_node()
+
+
 def test_realtime_mode_follows_the_wall_clock(context):
     sim = Sim(context=context, parameter_overrides=[Parameter("mode", value="realtime")])
     with spinning(context, sim) as executor:

@@ -1,8 +1,9 @@
 """Node `sim`: the MuJoCo NAO on a floor with a ball (``NaoWorld``), driven over ROS.
 
-Every control period the node publishes, all stamped with the simulation time: ``/clock``, the
-torso, ball, centre of pressure, centre of mass and fall flag on ``/sim/...``, and last
-``/joint_states`` (26 joints: position, velocity, effort), the message a controller answers.
+Every control period the node publishes, all stamped with the simulation time: first
+``/joint_states`` (26 joints: position, velocity, effort), the message a controller answers, and
+``/sim/torso_pose``, then ``/clock`` and the ball, centre of pressure, centre of mass and fall flag
+on ``/sim/...``.
 Position targets arrive on ``/joint_commands``.
 
 Modes (parameter ``mode``):
@@ -12,6 +13,7 @@ Modes (parameter ``mode``):
   earlier are stale and ignored; later ones are out of turn and ignored with a warning. While no
   command comes, the state is published again every ``republish_period`` wall seconds (same
   stamp), so a controller that starts late, or missed a message to discovery, picks up.
+  ``max_real_time_factor`` caps how fast it may run (0: as fast as the controller answers).
 * ``realtime``: physics advances on a wall-clock timer with the latest valid command.
 
 Commands: every name must be a NAO joint, listed once, with a finite position (a subset of the
@@ -36,6 +38,7 @@ from __future__ import annotations
 import collections
 import math
 import sys
+import time
 from collections.abc import Mapping
 from typing import Any
 
@@ -100,6 +103,14 @@ PARAMETERS = ParameterTable(
             "Lock-step: wall seconds without a command after which the current state and clock"
             " are published again (same stamp).",
             range=(0.01, 10.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "max_real_time_factor",
+            0.0,
+            "Lock-step: at most this many simulated seconds per wall second (the node waits"
+            " before advancing); 0: as fast as the controller answers.",
+            range=(0.0, 1000.0),
             read_only=True,
         ),
         ParameterSpec(
@@ -235,6 +246,9 @@ class Sim(Node):
         self._period_ns = round(control_period * S_TO_NS)
         self._delay_periods = round(p.get("actuation_delay", float) / control_period)
         self._lockstep = p.get("mode", str) == "lockstep"
+        factor = p.get("max_real_time_factor", float)
+        self._min_wall_period = control_period / factor if factor > 0.0 else 0.0
+        self._next_advance = 0.0
         model = self._world.model
         self._ball_qpos = model.joint(BALL_JOINT).qposadr[0]
         # Effort of each joint: the force of the servo that drives it (one for the coupled pair).
@@ -305,9 +319,20 @@ class Sim(Node):
             )
             targets = self._targets
         if self._lockstep:
+            self._pace()
             self._advance(targets)
         else:
             self._latest = targets
+
+    def _pace(self) -> None:
+        """Lock-step under ``max_real_time_factor``: wait until the next period is due."""
+        if self._min_wall_period == 0.0:
+            return
+        now = time.monotonic()
+        if now < self._next_advance:
+            time.sleep(self._next_advance - now)
+            now = self._next_advance
+        self._next_advance = now + self._min_wall_period
 
     def _on_realtime_tick(self) -> None:
         self._advance(self._latest)
