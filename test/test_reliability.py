@@ -1021,8 +1021,8 @@ def test_recover_bag_keeps_complete_chunks_and_refuses_what_it_cannot_read(tmp_p
 #: Simulated seconds of the load test. The issue's 5 minutes (300) take 2-3 minutes of wall
 #: time on 2 cores; the default run, within the CI budget, does one minute.
 LOAD_SIM_SECONDS = float(os.environ.get("DMP_KICK_LOAD_SIM_SECONDS", "60"))
-#: Lock-step pace of the load run (sim seconds per wall second).
-LOAD_MAX_RTF = 2.0
+#: Topics the recorder leaves out (its defaults and its own status).
+UNRECORDED = {"/rosout", "/parameter_events", "/recorder/status"}
 LOAD_NODES = ("recorder", "sim", "sim_bridge", "ik", "planner", "learner")
 
 
@@ -1106,10 +1106,7 @@ class LoadDriver:
 def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(processes, tmp_path):
     bag = tmp_path / "load"
     processes.start("recorder", f"bag_path:={bag}", "discovery_period:=0.2")
-    # Paced to what two cores sustain for every node and the 1 kHz stream together: unpaced,
-    # the lock-step loop sends ~6500 messages a second on top of the stream and the recorder
-    # (one Python thread taking them) falls behind by more than its receive-delay budget.
-    processes.start("sim", f"max_real_time_factor:={LOAD_MAX_RTF}")
+    processes.start("sim")
     for name in ("sim_bridge", "planner"):
         processes.start(name, "use_sim_time:=true")
     processes.start("ik")
@@ -1131,6 +1128,23 @@ def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(proce
             wanted = {"/clock", "/joint_states", "/joint_commands", "/load/joint_states"}
             stream = threading.Thread(target=driver.publish_stream, daemon=True)
             wait_for(lambda: driver.stream.get_subscription_count() >= 1, 30, "the recorder")
+
+            def published() -> set[str]:
+                return {
+                    topic
+                    for topic, _ in node.get_topic_names_and_types()
+                    if topic not in UNRECORDED and node.count_publishers(topic) > 0
+                }
+
+            # The recorder subscribes topic by topic as it finds them, and each new topic holds
+            # up its executor for a moment (a stall of 0.3-0.5 s when the learner's came up
+            # after the stream had started): the stream starts once it records every topic, so
+            # that the delays measured are those of steady recording.
+            wait_for(
+                lambda: published() <= set(driver.recorder.get("topics", "").split(",")),
+                30,
+                "the recorder on every published topic",
+            )
             stream.start()
             wait_for(
                 lambda: wanted <= set(driver.recorder.get("topics", "").split(",")),
@@ -1276,10 +1290,6 @@ def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(proce
         + ", ".join(f"({t:.0f}, {kib / 1024:.1f})" for t, kib in recorder_rss)
     )
     assert medians[-1] < medians[0] + 0.005
-    # The tail: no message waits a second. Runs on this machine show one recorder stall of
-    # about 0.33 s in some runs (cause not found: docs/RELIABILITY.md, Not covered), which alone
-    # puts ~1 % of the 1 kHz stream above 100 ms; the drift check is the medians' above.
-    assert np.percentile(delay, 99) < 0.5
-    assert delay.max() < 1.0
+    assert np.percentile(delay, 99) < 0.1
     assert min(rates[1:]) > 0.5 * rates[1]
     assert max(growth.values()) < 0.1, growth
