@@ -17,7 +17,7 @@ from rclpy.parameter_client import AsyncParameterClient
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 
-from dmp_kick.nodes.spin import CONVERSION_GLITCH
+from dmp_kick.nodes.spin import spin_until_stopped
 
 
 @contextlib.contextmanager
@@ -39,17 +39,13 @@ def spinning(context: Context, *nodes: Node) -> Iterator[SingleThreadedExecutor]
         executor.add_node(node)
 
     stop = threading.Event()
+    logger = rclpy.logging.get_logger("test_spinning")
 
     def spin() -> None:
-        # As the nodes' spin_resilient: the wheels' conversion glitch costs one message, not
-        # the test's whole executor.
+        # As the nodes spin: the wheels' conversion glitch costs one message, not the test's
+        # whole executor.
         with contextlib.suppress(ExternalShutdownException):
-            while not stop.is_set() and context.ok():
-                try:
-                    executor.spin_once(timeout_sec=0.05)
-                except RuntimeError as error:
-                    if CONVERSION_GLITCH not in str(error) or not context.ok():
-                        raise
+            spin_until_stopped(executor, context, logger, stop)
 
     thread = threading.Thread(target=spin, daemon=True)
     thread.start()

@@ -44,6 +44,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64MultiArray, String
 from std_srvs.srv import Trigger
+from test_primitive import two_dimensional
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.bag.demonstration import read_demonstration_bag
@@ -338,13 +339,6 @@ def bad_primitives(primitive: KickPrimitive) -> list[tuple[str, str]]:
         data = primitive.to_dict()
         change(data)
         return yaml.safe_dump(data, sort_keys=False)
-
-    def two_dimensional(data: dict) -> None:
-        part = data["foot_retract"]
-        part["n_dims"] = 2
-        for key in ("start", "goal", "initial_velocity", "final_velocity"):
-            part[key] = part[key][:2]
-        part["weights"] = part["weights"][:2]
 
     return [
         ("foot_strike: [unclosed", "not valid YAML"),

@@ -5,11 +5,14 @@ from __future__ import annotations
 
 import faulthandler
 import signal
+import threading
 from collections.abc import Callable, Sequence
 
 import rclpy
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.context import Context
+from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation
+from rclpy.impl.rcutils_logger import RcutilsLogger
 from rclpy.node import Node
 
 # rclpy's error of a failed rcl call (not exported under a public name).
@@ -31,17 +34,28 @@ def spin_resilient(node: Node) -> None:
     executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
     try:
-        while rclpy.ok(context=node.context):
-            try:
-                executor.spin_once(timeout_sec=0.1)
-            except RuntimeError as error:
-                if not rclpy.ok(context=node.context):
-                    return
-                if CONVERSION_GLITCH not in str(error):
-                    raise
-                node.get_logger().error(f"dropped a message rclpy could not convert: {error}")
+        spin_until_stopped(executor, node.context, node.get_logger())
     finally:
         executor.remove_node(node)
+
+
+def spin_until_stopped(
+    executor: Executor,
+    context: Context,
+    logger: RcutilsLogger,
+    stop: threading.Event | None = None,
+) -> None:
+    """Spin ``executor`` until ``context`` shuts down or ``stop`` is set, dropping and logging
+    a message rclpy fails to convert (see :func:`spin_resilient`)."""
+    while context.ok() and not (stop is not None and stop.is_set()):
+        try:
+            executor.spin_once(timeout_sec=0.1)
+        except RuntimeError as error:
+            if not context.ok():
+                return
+            if CONVERSION_GLITCH not in str(error):
+                raise
+            logger.error(f"dropped a message rclpy could not convert: {error}")
 
 
 def run_node(
