@@ -10,7 +10,7 @@ from collections.abc import Callable, Iterator
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter, parameter_value_to_python
 from rclpy.parameter_client import AsyncParameterClient
@@ -44,8 +44,7 @@ def spinning(context: Context, *nodes: Node) -> Iterator[SingleThreadedExecutor]
     def spin() -> None:
         # As the nodes spin: the wheels' conversion glitch costs one message, not the test's
         # whole executor.
-        with contextlib.suppress(ExternalShutdownException):
-            spin_until_stopped(executor, context, logger, stop)
+        spin_until_stopped(executor, context, logger, stop)
 
     thread = threading.Thread(target=spin, daemon=True)
     thread.start()

@@ -10,8 +10,8 @@ reliable with a deep KEEP_LAST history, adapted to what the topic's publishers o
   recorder started is still recorded.
 
 The offered QoS profiles go into the bag's metadata, so that the player can replay latched
-topics latched. SIGINT and SIGTERM end the spin through rclpy's signal handlers; the bag is then
-closed in the main thread (never inside a handler, where a write could be half done), which
+topics latched. SIGINT and SIGTERM end the spin between two callbacks (``run_node``); the bag is
+then closed in the main thread (never inside a handler, where a write could be half done), which
 writes metadata.yaml. ``~/status`` (diagnostic_msgs/msg/DiagnosticStatus, reliable,
 transient-local, depth 1) reports the bag and the count written, every ``status_period``.
 See msg_docs/recorder.md.

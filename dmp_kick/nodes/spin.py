@@ -11,32 +11,12 @@ from collections.abc import Callable, Sequence
 import rclpy
 from rclpy.context import Context
 from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
-from rclpy.impl.implementation_singleton import rclpy_implementation
 from rclpy.impl.rcutils_logger import RcutilsLogger
 from rclpy.node import Node
-
-# rclpy's error of a failed rcl call (not exported under a public name).
-RCLError = rclpy_implementation.RCLError
+from rclpy.signals import SignalHandlerOptions
 
 # What pybind11 says when the PyPI rclpy wheels fail to convert a taken message under load.
 CONVERSION_GLITCH = "Unable to convert call argument"
-
-
-def spin_resilient(node: Node) -> None:
-    """``rclpy.spin(node)``, except that a message rclpy fails to convert is dropped and logged.
-
-    Under load the PyPI rclpy wheels occasionally fail inside ``take_message`` with pybind11's
-    "Unable to convert call argument '0' to Python object". One lost message must not take a
-    node (the simulator, the planner of a running kick) down with it: the error is logged and
-    spinning goes on. Any other exception, KeyboardInterrupt and ExternalShutdownException end
-    it as usual.
-    """
-    executor = SingleThreadedExecutor(context=node.context)
-    executor.add_node(node)
-    try:
-        spin_until_stopped(executor, node.context, node.get_logger())
-    finally:
-        executor.remove_node(node)
 
 
 def spin_until_stopped(
@@ -45,11 +25,18 @@ def spin_until_stopped(
     logger: RcutilsLogger,
     stop: threading.Event | None = None,
 ) -> None:
-    """Spin ``executor`` until ``context`` shuts down or ``stop`` is set, dropping and logging
-    a message rclpy fails to convert (see :func:`spin_resilient`)."""
+    """Spin ``executor`` until ``context`` shuts down or ``stop`` is set.
+
+    Under load the PyPI rclpy wheels occasionally fail inside ``take_message`` with pybind11's
+    "Unable to convert call argument '0' to Python object". One lost message must not take a
+    node (the simulator, the planner of a running kick) down with it: the error is logged and
+    spinning goes on. Any other exception ends it.
+    """
     while context.ok() and not (stop is not None and stop.is_set()):
         try:
             executor.spin_once(timeout_sec=0.1)
+        except ExternalShutdownException:
+            return
         except RuntimeError as error:
             if not context.ok():
                 return
@@ -68,31 +55,38 @@ def run_node(
 
     A node that cannot be built (bad parameter, unreadable file: one of ``startup_errors``) logs
     the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0.
+
+    SIGINT and SIGTERM only ask the spin loop to stop. rclpy's own handlers would also raise
+    KeyboardInterrupt wherever the main thread happens to be: inside a callback (a simulation
+    step or a bag write cut in half) or inside rclpy's executor (a half-built Task whose
+    ``__del__`` then fails), and they shut the context down under callbacks still publishing.
+    Here the callback in progress runs to its end, then the node is destroyed and the context
+    shut down, in that order.
     """
     # A crash in native code (rcl, DDS, MuJoCo, pinocchio) leaves the Python stack of every
     # thread in the node's log instead of a bare exit code.
     faulthandler.enable()
     # `kill -USR1 <pid>` writes the Python stack of every thread to the log: for a node that hangs.
     faulthandler.register(signal.SIGUSR1, all_threads=True)
-    rclpy.init(args=list(args) if args is not None else None)
+    stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: stop.set())
+    rclpy.init(
+        args=list(args) if args is not None else None,
+        signal_handler_options=SignalHandlerOptions.NO,
+    )
     try:
         node = make_node()
     except startup_errors as error:
         rclpy.logging.get_logger(name).fatal(str(error))
         rclpy.try_shutdown()
         return 1
+    executor = SingleThreadedExecutor(context=node.context)
+    executor.add_node(node)
     try:
-        spin_resilient(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        # rclpy's SIGINT/SIGTERM handlers shut the context down, which ends spinning here.
-        pass
-    except (RCLError, RuntimeError):
-        # A callback publishing while the signal handler shuts the context down fails with
-        # "context is invalid", and a message taken in that instant fails to convert
-        # (RuntimeError from pybind11): rclpy guards neither race; both are a clean stop.
-        if rclpy.ok():
-            raise
+        spin_until_stopped(executor, node.context, node.get_logger(), stop)
     finally:
+        executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
