@@ -34,6 +34,7 @@ from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.support import zmp_bounds
 from dmp_kick.model.nao_table import sole_hull
+from dmp_kick.nodes.collection import collection_paused
 from dmp_kick.resources import default_primitive_file
 
 Array = NDArray[np.float64]
@@ -142,9 +143,10 @@ def _refusal_kind(reason: str) -> str:
 
 
 def _method_row(
-    planning: Planning, method: str, seconds: float | None, repeats: int
+    planning: Planning, method: str, seconds: float | None, repeats: int, paused: bool
 ) -> tuple[Timing, int, int, str]:
-    """Timing over the ball grid, the planned and refused counts and one refusal reason."""
+    """Timing over the ball grid, the planned and refused counts and one refusal reason; with
+    ``paused``, each plan runs with the garbage collector paused, as the planner node runs it."""
     options = planning.options(method, seconds)
     balls = itertools.cycle(BALL_GRID)
     outcome = {"planned": 0, "refused": 0}
@@ -153,7 +155,8 @@ def _method_row(
     def call() -> None:
         nonlocal reason
         try:
-            planning.plan(next(balls), options)
+            with collection_paused() if paused else contextlib.nullcontext():
+                planning.plan(next(balls), options)
             outcome["planned"] += 1
         except BallRefused as error:  # KickUnreachable: a diverged or unreachable plan
             outcome["refused"] += 1
@@ -188,7 +191,10 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
         " `KickUnreachable` only at its end, after the IK (limits and reach) and the joint-speed"
         " check, so a refusal costs the whole planning. `paper` (eq. 8-9 as printed) runs the"
         " inverted pendulum in its unstable direction: its pelvis diverges and the IK finds it"
-        " out of reach, always.",
+        " out of reach, always. The planner node plans and publishes with Python's garbage"
+        " collector paused (`dmp_kick/nodes/collection.py`), and so are the timed plans, the"
+        " targets' columns; the next column is the same plans with the collector running: a"
+        " collection that starts inside a plan lands in the tail.",
         "",
     )
     rows = []
@@ -197,10 +203,20 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
     for method, seconds in itertools.product(METHODS, (KICK_SECONDS, None)):
         long = method == "qp" and seconds == KICK_SECONDS
         repeats = 1 if smoke else (500 if long else 200)
-        timing, planned, refused, reason = _method_row(planning, method, seconds, repeats)
+        timing, planned, refused, reason = _method_row(planning, method, seconds, repeats, True)
+        collecting = _method_row(planning, method, seconds, repeats, False)[0]
         label = planning.seconds(seconds)
         result = f"{planned} planned" if not refused else f"{planned} planned, {refused} refused"
-        rows.append([method, label, format_stats(timing.wall), format_stats(timing.cpu), result])
+        rows.append(
+            [
+                method,
+                label,
+                format_stats(timing.wall),
+                format_stats(timing.cpu),
+                format_stats(collecting.wall),
+                result,
+            ]
+        )
         if refused:
             refusals.setdefault((method, label), reason)
         what = "planned" if not refused else f"refused: {_refusal_kind(reason)}"
@@ -217,7 +233,9 @@ def _planning_section(planning: Planning, smoke: bool) -> Section:
                 met,
             )
         )
-    section.table(["method", "kick", "wall ms", "CPU ms", "outcome"], rows)
+    section.table(
+        ["method", "kick", "wall ms", "CPU ms", "wall ms, collector running", "outcome"], rows
+    )
     for (method, label), reason in refusals.items():
         section.add(f'`{method}`, {label}: "{reason[:240]}"', "")
 

@@ -20,6 +20,7 @@ from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.core.ik import KickIK
 from dmp_kick.nodes.cdr import CdrError, PathArrays, decode_path, encode_joint_trajectory
+from dmp_kick.nodes.collection import collection_paused
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, status_message
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED
@@ -87,7 +88,9 @@ class IKNode(Node):
         if foot is None or pelvis is None or foot.stamp_ns != pelvis.stamp_ns:
             return
         self.pending.clear()
-        self.solve(foot, pelvis)
+        # The plan in, the trajectory out: no garbage collection may start in between.
+        with collection_paused():
+            self.solve(foot, pelvis)
 
     def solve(self, foot_path: PathArrays, pelvis_path: PathArrays) -> None:
         frame = foot_path.frame_id

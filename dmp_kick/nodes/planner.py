@@ -25,6 +25,7 @@ from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
 from dmp_kick.nodes.cdr import encode_path
+from dmp_kick.nodes.collection import collection_paused
 from dmp_kick.nodes.conversions import (
     SUPPORT_FRAMES,
     pose_problem,
@@ -255,20 +256,22 @@ class Planner(Node):
             )
             return
         ball = np.array([msg.pose.position.x, msg.pose.position.y, msg.pose.position.z])
-        try:
-            plan = plan_kick(self.primitive, ball, self.options(), self.com_model, self.ik)
-        except (BallRefused, ValueError) as error:
-            self.report(
-                DiagnosticStatus.WARN,
-                f"ball refused: {error}",
-                state="refused",
-                ball_stamp_ns=ball_stamp_ns,
-            )
-            return
-        # The kick starts a fixed delay after the ball was seen, not when planning ended: the
-        # same ball stamp gives the same kick start, so lock-step runs are reproducible.
-        start_ns = ball_stamp_ns + round(self.params.get("start_delay", float) * 1e9)
-        self.publish_plan(plan, start_ns)
+        # From the ball pose to the published plan no garbage collection may start.
+        with collection_paused():
+            try:
+                plan = plan_kick(self.primitive, ball, self.options(), self.com_model, self.ik)
+            except (BallRefused, ValueError) as error:
+                self.report(
+                    DiagnosticStatus.WARN,
+                    f"ball refused: {error}",
+                    state="refused",
+                    ball_stamp_ns=ball_stamp_ns,
+                )
+                return
+            # The kick starts a fixed delay after the ball was seen, not when planning ended:
+            # the same ball stamp gives the same kick start, so lock-step runs are reproducible.
+            start_ns = ball_stamp_ns + round(self.params.get("start_delay", float) * 1e9)
+            self.publish_plan(plan, start_ns)
         self._busy_until_ns = start_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
         self.report(
             DiagnosticStatus.OK,
