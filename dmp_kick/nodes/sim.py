@@ -44,13 +44,13 @@ from typing import Any
 
 import mujoco
 import numpy as np
-from geometry_msgs.msg import Point, PointStamped, Pose, PoseStamped, Quaternion
+from geometry_msgs.msg import PointStamped, PoseStamped
 from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMessage
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Bool, Header
+from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
@@ -58,7 +58,14 @@ from dmp_kick.core.ik import KickIK
 from dmp_kick.model.mjcf import BALL_JOINT
 from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
-from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
+from dmp_kick.nodes.conversions import time_to_ns
+from dmp_kick.nodes.fixed_cdr import (
+    BOOL_LAYOUT,
+    CLOCK_LAYOUT,
+    joint_state_layout,
+    point_stamped_layout,
+    pose_stamped_layout,
+)
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
 from dmp_kick.nodes.qos import RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.spin import run_node
@@ -253,7 +260,10 @@ class Sim(Node):
         self._ball_qpos = model.joint(BALL_JOINT).qposadr[0]
         # Effort of each joint: the force of the servo that drives it (one for the coupled pair).
         actuator = {model.actuator(i).name: i for i in range(model.nu)}
-        self._effort_index = [actuator[COUPLED_JOINTS.get(n, n)] for n in joint_names()]
+        self._effort_index = np.array([actuator[COUPLED_JOINTS.get(n, n)] for n in joint_names()])
+        self._joint_state = joint_state_layout(joint_names())
+        self._pose = pose_stamped_layout(FRAME)
+        self._point = point_stamped_layout(FRAME)
         self._stance = kick_stance()
         self._time_ns = 0
         self._targets: dict[str, float] = {}
@@ -415,48 +425,35 @@ class Sim(Node):
 
     def _publish_state(self) -> None:
         world = self._world
-        header = Header(stamp=ns_to_time(self._time_ns), frame_id=FRAME)
+        stamp = self._time_ns
         torso = world.torso_pose()  # also brings the derived quantities up to date
-        names = joint_names()
-        positions = world.joint_positions()
-        velocities = world.joint_velocities()
-        force = world.data.actuator_force
-        # What sim_bridge answers goes out first: in lock-step it computes the next command
-        # while this process publishes the rest of the state.
+        positions, velocities = world.joint_arrays()
+        effort = world.data.actuator_force[self._effort_index]
+        # The bytes come from fixed templates (fixed_cdr.py): rclpy message objects cost a
+        # third of a lock-step period. What sim_bridge answers goes out first: in lock-step it
+        # computes the next command while this process publishes the rest of the state.
         self._pub_joints.publish(
-            JointState(
-                header=Header(stamp=header.stamp),
-                name=list(names),
-                position=[positions[n] for n in names],
-                velocity=[velocities[n] for n in names],
-                effort=[float(force[i]) for i in self._effort_index],
-            )
+            self._joint_state.encode(positions, velocities, effort, stamp_ns=stamp)
         )
         self._pub_torso.publish(
-            PoseStamped(header=header, pose=_pose(torso.position, torso.quaternion))
+            self._pose.encode(_pose_values(torso.position, torso.quaternion), stamp_ns=stamp)
         )
-        self._pub_clock.publish(ClockMessage(clock=header.stamp))
-        ball_quaternion = world.data.qpos[self._ball_qpos + 3 : self._ball_qpos + 7]
-        self._pub_ball.publish(
-            PoseStamped(header=header, pose=_pose(world.ball_position(), ball_quaternion))
-        )
+        self._pub_clock.publish(CLOCK_LAYOUT.encode(stamp_ns=stamp))
+        ball = world.data.qpos[self._ball_qpos : self._ball_qpos + 7]  # x y z, then w x y z
+        self._pub_ball.publish(self._pose.encode(_pose_values(ball[:3], ball[3:]), stamp_ns=stamp))
         pressure = world.center_of_pressure()
         if pressure is not None:
-            self._pub_zmp.publish(PointStamped(header=header, point=_point(pressure.point)))
-        self._pub_com.publish(PointStamped(header=header, point=_point(world.com())))
-        self._pub_fallen.publish(Bool(data=self._fallen))
+            self._pub_zmp.publish(self._point.encode(pressure.point, stamp_ns=stamp))
+        self._pub_com.publish(self._point.encode(world.com(), stamp_ns=stamp))
+        self._pub_fallen.publish(BOOL_LAYOUT.encode([self._fallen]))
         if self._lockstep:
             # The republish countdown starts again from every publication.
             self._republish.reset()
 
 
-def _point(xyz: np.ndarray) -> Point:
-    return Point(x=float(xyz[0]), y=float(xyz[1]), z=float(xyz[2]))
-
-
-def _pose(position: np.ndarray, wxyz: np.ndarray) -> Pose:
-    w, x, y, z = (float(q) for q in wxyz)
-    return Pose(position=_point(position), orientation=Quaternion(x=x, y=y, z=z, w=w))
+def _pose_values(position: np.ndarray, wxyz: np.ndarray) -> np.ndarray:
+    """The seven numbers of a ``geometry_msgs/Pose``: x y z, then the quaternion x y z w."""
+    return np.concatenate([position, wxyz[1:], wxyz[:1]])
 
 
 def main(args: list[str] | None = None) -> int:

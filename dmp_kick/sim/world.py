@@ -42,6 +42,7 @@ from dmp_kick.sim.contact import center_of_pressure, floor_contacts
 
 # The robot counts as fallen once its torso's up axis leans more than 30 deg from vertical.
 FALLEN_TILT = math.radians(30.0)
+COS_FALLEN_TILT = math.cos(FALLEN_TILT)
 # Coupled joint targets must agree to this (rad); IK that respects the coupling gives equality.
 COUPLING_TOLERANCE = 1e-6
 
@@ -111,6 +112,8 @@ class NaoWorld:
         self._is_robot_geom = np.isin(np.arange(model.ngeom), sorted(self._robot_geoms))
         self._joint_qpos = {name: model.joint(name).qposadr[0] for name in joint_names()}
         self._joint_dof = {name: model.joint(name).dofadr[0] for name in joint_names()}
+        self._qpos_columns = np.array([self._joint_qpos[name] for name in joint_names()])
+        self._dof_columns = np.array([self._joint_dof[name] for name in joint_names()])
         self._actuator = {model.actuator(i).name: i for i in range(model.nu)}
         self._stale = True
         self.reset()
@@ -246,7 +249,9 @@ class NaoWorld:
         return self._site_pose(self._sole_sites[side])
 
     def fallen(self) -> bool:
-        return self.torso_pose().tilt > FALLEN_TILT
+        # Pose.tilt > FALLEN_TILT without building the pose: checked every control period.
+        self._sync()
+        return bool(self.data.site_xmat[self._torso_site, 8] < COS_FALLEN_TILT)
 
     def ball_position(self) -> np.ndarray:
         return self.data.qpos[self._ball_qpos : self._ball_qpos + 3].copy()
@@ -273,3 +278,7 @@ class NaoWorld:
 
     def joint_velocities(self, names: Sequence[str] | None = None) -> dict[str, float]:
         return {n: float(self.data.qvel[self._joint_dof[n]]) for n in names or joint_names()}
+
+    def joint_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and velocities of all 26 joints, in ``joint_names()`` order."""
+        return self.data.qpos[self._qpos_columns], self.data.qvel[self._dof_columns]
