@@ -16,10 +16,13 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
 from dmp_kick.bench.processes import (
+    BenchError,
     NodeGroup,
     bench_domain,
     cpu_seconds,
@@ -32,12 +35,15 @@ from dmp_kick.bench.report import Check, Section
 from dmp_kick.bench.timing import Stats, profile_rows
 from dmp_kick.nodes.conversions import time_to_ns
 from dmp_kick.nodes.qos import RELIABLE_10
+from dmp_kick.nodes.sim import PARAMETERS as SIM_PARAMETERS
 from dmp_kick.nodes.sim import Sim, kick_stance
 from dmp_kick.nodes.sim_bridge import SimBridge
 from dmp_kick.sim.kick_run import stand_in_posture
 from dmp_kick.sim.world import NaoWorld
 
 PHYSICS_TARGET = 50.0
+#: The sim's control period as shipped (config/sim.yaml), ns.
+PERIOD_NS = round(float(SIM_PARAMETERS.defaults()["control_period"]) * 1e9)
 LOCKSTEP_TARGET = 10.0
 #: MuJoCo's own timers, in the order of its pipeline (mjData.timer).
 STAGES = (
@@ -124,72 +130,122 @@ def _physics(section: Section, smoke: bool) -> None:
     )
 
 
-def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
-    windows, window_seconds = (1, 0.5) if smoke else (10, 1.0)
-    group = NodeGroup(workdir, bench_domain(3))
-    clock_ns: list[tuple[float, int]] = []
+def _clock_sample(
+    node: Node, executor: SingleThreadedExecutor, group: NodeGroup
+) -> tuple[float, int]:
+    """(wall time, simulation time ns) of one /clock message, from a subscription made for it
+    alone: between samples nothing but sim_bridge reads what the sim publishes."""
+    got: list[tuple[float, int]] = []
+    subscription = node.create_subscription(
+        Clock,
+        "/clock",
+        lambda msg: got.append((time.perf_counter(), time_to_ns(msg.clock))),
+        RELIABLE_10,
+    )
+    try:
+        spin_until(executor, lambda: bool(got), 30.0, "a /clock message", group)
+    finally:
+        node.destroy_subscription(subscription)
+    return got[0]
+
+
+def _lockstep_run(
+    workdir: Path, windows: int, window_seconds: float, every_tick: bool
+) -> tuple[list[float], int, dict[str, float], float]:
+    """Real-time factors of ``windows`` windows of the sim/sim_bridge loop, the periods and
+    each process's CPU seconds over them, and the wall time measured. With ``every_tick`` this
+    process also takes every /clock message (as a recorder would) and measures from them."""
+    group = NodeGroup(workdir, bench_domain(3 if every_tick else 4))
+    ticks: list[tuple[float, int]] = []
     try:
         group.start("sim")
         group.start("sim_bridge")
         with driver_node("bench_lockstep", group.domain) as (node, executor):
-            node.create_subscription(
-                Clock,
-                "/clock",
-                lambda msg: clock_ns.append((time.perf_counter(), time_to_ns(msg.clock))),
-                RELIABLE_10,
-            )
             wait_for_nodes(node, executor, ["sim", "sim_bridge"], group)
             # Running once the clock moves; then a second to leave the start-up behind.
-            spin_until(
-                executor,
-                lambda: len({ns for _, ns in clock_ns}) > 10,
-                60.0,
-                "the lock-step simulation to advance",
-                group,
-            )
-            spin_for(executor, 0.0 if smoke else 1.0)
+            first = _clock_sample(node, executor, group)
+            deadline = time.monotonic() + 60.0
+            while _clock_sample(node, executor, group)[1] <= first[1] + 10 * PERIOD_NS:
+                if time.monotonic() > deadline:
+                    raise BenchError("timed out after 60 s waiting for the lock-step loop")
+            if every_tick:
+                node.create_subscription(
+                    Clock,
+                    "/clock",
+                    lambda msg: ticks.append((time.perf_counter(), time_to_ns(msg.clock))),
+                    RELIABLE_10,
+                )
+            spin_for(executor, 1.0)
             cpu_start = {name: cpu_seconds(group.pid(name)) for name in ("sim", "sim_bridge")}
-            first = len(clock_ns)
-            spin_for(executor, windows * window_seconds)
+            if every_tick:
+                start = len(ticks)
+                spin_for(executor, windows * window_seconds)
+                samples = ticks[start:]
+            else:
+                samples = [_clock_sample(node, executor, group)]
+                for _ in range(windows):
+                    spin_for(executor, window_seconds)
+                    samples.append(_clock_sample(node, executor, group))
             cpu = {name: cpu_seconds(group.pid(name)) - cpu_start[name] for name in cpu_start}
             group.check_alive()
     finally:
         group.stop()
-    samples = clock_ns[first:]
     if len(samples) < 2:
         raise RuntimeError("the simulation clock did not advance while measured")
     wall = np.array([w for w, _ in samples])
     sim = np.array([ns for _, ns in samples]) * 1e-9
-    factors = []
-    for k in range(windows):
-        inside = (wall >= wall[0] + k * window_seconds) & (
-            wall < wall[0] + (k + 1) * window_seconds
-        )
-        if np.count_nonzero(inside) >= 2:
-            factors.append(
-                (sim[inside][-1] - sim[inside][0]) / (wall[inside][-1] - wall[inside][0])
-            )
-    stats = Stats.of(factors)
-    measured_wall = wall[-1] - wall[0]
-    periods = round((sim[-1] - sim[0]) / 0.01)
+    if every_tick:
+        window = np.floor((wall - wall[0]) / window_seconds).astype(int)
+        edges = [
+            np.flatnonzero(window == k)[[0, -1]] for k in range(windows) if np.any(window == k)
+        ]
+    else:
+        edges = [np.array([k, k + 1]) for k in range(len(samples) - 1)]
+    factors = [
+        float((sim[last] - sim[first]) / (wall[last] - wall[first]))
+        for first, last in edges
+        if last > first
+    ]
+    periods = round((sim[-1] - sim[0]) * 1e9 / PERIOD_NS)
+    return factors, periods, cpu, float(wall[-1] - wall[0])
+
+
+def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
+    windows, window_seconds = (1, 0.5) if smoke else (10, 1.0)
+    factors, periods, cpu, measured_wall = _lockstep_run(workdir, windows, window_seconds, False)
+    watched, _, _, _ = _lockstep_run(workdir, windows, window_seconds, True)
+    stats, watched_stats = Stats.of(factors), Stats.of(watched)
     section.add(
         f"**ROS loop, lock-step.** `sim` and `sim_bridge` as separate processes (their"
         f" `config/*.yaml`), the robot holding the kick stance; {windows} windows of"
-        f" {window_seconds:g} s wall time, {periods} control periods in all.",
+        f" {window_seconds:g} s wall time, {periods} control periods in all. The measuring"
+        " process reads the simulation time from one /clock message at each window's edge,"
+        " with a subscription made for that message alone, so that it takes no share of the"
+        " two cores in between. The second row is the same loop with this process taking every"
+        " /clock message, as a recorder of the run would: a third reader and its executor on"
+        " the same two cores.",
         "",
     )
     section.table(
         ["", "min", "median", "p99"],
-        [["real-time factor"] + [f"{v:.1f}×" for v in (stats.minimum, stats.median, stats.p99)]],
+        [
+            ["real-time factor"] + [f"{v:.1f}×" for v in (stats.minimum, stats.median, stats.p99)],
+            ["with a reader of every /clock message"]
+            + [
+                f"{v:.1f}×"
+                for v in (watched_stats.minimum, watched_stats.median, watched_stats.p99)
+            ],
+        ],
     )
     if periods > 0:
         per_period = 1e3 * measured_wall / periods
         section.add(
             f"Per 10 ms control period the loop takes {per_period:.2f} ms of wall time; the"
             f" processes' CPU per period: `sim` {1e3 * cpu['sim'] / periods:.2f} ms (of which"
-            " MuJoCo: the physics-only step above times 5), `sim_bridge`"
-            f" {1e3 * cpu['sim_bridge'] / periods:.2f} ms (`/proc/<pid>/stat`). The rest is"
-            " the two DDS hops of each period (state out, command back) and the wake-ups.",
+            " MuJoCo: the physics-only step above times 5, and one `mj_forward` for the"
+            f" published state), `sim_bridge` {1e3 * cpu['sim_bridge'] / periods:.2f} ms"
+            " (`/proc/<pid>/stat`). The rest is the two DDS hops of each period (state out,"
+            " command back) and the wake-ups.",
             "",
         )
     replica, rows = _profiled_replica(0.5 if smoke else 5.0)
@@ -250,7 +306,7 @@ def _profiled_replica(seconds: float) -> tuple[float, list[list[str]]]:
         finally:
             sim.destroy_node()
             bridge.destroy_node()
-    periods = max(round(advanced / 0.01), 1)
+    periods = max(round(advanced * 1e9 / PERIOD_NS), 1)
     # rclpy's wait is the executor idling between messages, not work.
     rows = profile_rows(profiler, periods, 14, skip=("_rclpy_pybind11.wait",))
     return factor, rows
