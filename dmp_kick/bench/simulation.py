@@ -259,18 +259,23 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     section.add(
         "Reading: MuJoCo's five steps are a minor part of a period. The rest is rclpy around"
         " them: the executor machinery for every callback (`_wait_for_ready_callbacks` and the"
-        " wait-set bookkeeping under it: about eight messages and a timer per period) and"
-        " building, publishing and taking the seven state messages and the command of each"
-        " period. What was done: the sim publishes `/joint_states` and `/sim/torso_pose`"
-        " first, so that `sim_bridge` computes the next command while the sim publishes the"
-        " rest of the state (the two processes overlap on the two cores); the sim's contact"
-        " forces and centre of pressure are numpy arrays (`sim/contact.py`) and MuJoCo's"
-        " warning counters are read as one array. What is left: 10× real"
-        " time is 1 ms per period for both processes and two DDS hops, and rclpy's executor"
-        " alone takes a large share of that in each process. Closing it needs fewer messages per"
-        " period (the state in one message) or several control periods per exchange: changes"
-        " of the nodes' interfaces (msg_docs/) that the per-topic recording and the kick"
-        " analysis read, not made here.",
+        " wait-set bookkeeping under it) and publishing and taking the seven state messages and"
+        " the command of each period. What was done: the sim publishes `/joint_states` and"
+        " `/sim/torso_pose` first, so that `sim_bridge` computes the next command while the sim"
+        " publishes the rest of the state (the two processes overlap on the two cores); the"
+        " seven state messages are written into fixed CDR templates (`nodes/fixed_cdr.py`)"
+        " instead of being built as rclpy objects; the floor contact forces are read for all"
+        " contacts at once (`sim/contact.py`) and MuJoCo's warning counters as one array; the"
+        " fall check reads one matrix entry. What is left: 10× real time is 1 ms per period for"
+        " both processes and two DDS hops, and rclpy's executor alone takes a large share of"
+        " that in each process. Tried and not kept: fewer wait-set entries (no QoS-event"
+        " handlers on the sim's publishers: no change measured) and rclpy's experimental C++"
+        " `EventsExecutor` for both nodes (faster, but once a callback raises, every later"
+        " message of that subscription is delivered one message late, which would stall a"
+        " lock-step loop to one period per `republish_period`). Closing the rest needs fewer"
+        " messages per period (the state in one message) or several control periods per"
+        " exchange: changes of the nodes' interfaces (msg_docs/) that the per-topic recording"
+        " and the kick analysis read, not made here.",
         "",
     )
     section.checks.append(
