@@ -11,9 +11,9 @@ from collections.abc import Iterator
 def collection_paused() -> Iterator[None]:
     """Run the block with the cyclic collector off; it resumes (if it was on) afterwards.
 
-    A planner process holds numpy, scipy, pinocchio and rclpy: a full collection of that heap
-    takes 10-35 ms (docs/BENCHMARKS.md), three planning cycles. Paused, no collection can start
-    between the ball pose and the published plan; the garbage made inside is collected at the
+    A planner process holds numpy, scipy, pinocchio and rclpy: a full collection of such a heap
+    takes tens of milliseconds (docs/BENCHMARKS.md), several planning cycles. Paused, no
+    collection can start between the ball pose and the published plan; the garbage made inside is collected at the
     first allocation after the block, while the node waits for the next ball. Reference
     counting still frees everything without cycles at once, so memory does not pile up.
     """
