@@ -7,8 +7,10 @@ import numpy as np
 import pytest
 from geometry_msgs.msg import Point, PointStamped, PoseStamped
 from rclpy.constants import S_TO_NS
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, qos_policy_name_from_kind
 from ros_helpers import ros_context, spinning, wait_for
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
@@ -311,3 +313,26 @@ def test_realtime_mode_follows_the_wall_clock(context):
 
 def _point(x: float, y: float, z: float) -> Point:
     return Point(x=float(x), y=float(y), z=float(z))
+
+
+def test_a_reader_with_incompatible_qos_is_told_although_the_writer_has_no_event_handlers(context):
+    # The sim's per-period publishers carry no QoS-event handlers (NO_WRITER_EVENTS): the
+    # reader's side must still hear of the mismatch. A transient-local reader cannot match a
+    # volatile writer.
+    sim = Sim(context=context)
+    reader = Node("latched_reader", context=context)
+    told: list[str] = []
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    events = SubscriptionEventCallbacks(
+        incompatible_qos=lambda event: told.append(
+            qos_policy_name_from_kind(event.last_policy_kind)
+        )
+    )
+    reader.create_subscription(
+        JointState, "/joint_states", lambda _: None, latched, event_callbacks=events
+    )
+    with spinning(context, sim, reader):
+        wait_for(lambda: told, 10, "the incompatible-QoS event on the reader")
+    assert told[0] == "DURABILITY"
+    reader.destroy_node()
+    sim.destroy_node()

@@ -20,6 +20,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Int32
 
 from dmp_kick.bench.processes import (
     BenchError,
@@ -32,9 +33,9 @@ from dmp_kick.bench.processes import (
     wait_for_nodes,
 )
 from dmp_kick.bench.report import Check, Section
-from dmp_kick.bench.timing import Stats, profile_rows
+from dmp_kick.bench.timing import Stats, format_stats, profile_rows
 from dmp_kick.nodes.conversions import time_to_ns
-from dmp_kick.nodes.qos import RELIABLE_10
+from dmp_kick.nodes.qos import NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.sim import PARAMETERS as SIM_PARAMETERS
 from dmp_kick.nodes.sim import Sim, kick_stance
 from dmp_kick.nodes.sim_bridge import SimBridge
@@ -155,7 +156,7 @@ def _lockstep_run(
     """Real-time factors of ``windows`` windows of the sim/sim_bridge loop, the periods and
     each process's CPU seconds over them, and the wall time measured. With ``every_tick`` this
     process also takes every /clock message (as a recorder would) and measures from them."""
-    group = NodeGroup(workdir, bench_domain(3 if every_tick else 4))
+    group = NodeGroup(workdir, bench_domain(3 if every_tick else 7))
     ticks: list[tuple[float, int]] = []
     try:
         group.start("sim")
@@ -210,6 +211,28 @@ def _lockstep_run(
     return factors, periods, cpu, float(wall[-1] - wall[0])
 
 
+def _wake_cost(with_writer_events: bool, wakes: int) -> Stats:
+    """Wall time (s) of one executor wake that takes one message, for a node with the sim's
+    seven per-period publishers, with or without their default QoS-event handlers."""
+    with driver_node("bench_wake", bench_domain(6)) as (node, executor):
+        events = {} if with_writer_events else {"event_callbacks": NO_WRITER_EVENTS}
+        for topic in range(7):
+            node.create_publisher(Int32, f"/bench/state_{topic}", RELIABLE_1000, **events)
+        taken: list[int] = []
+        node.create_subscription(Int32, "/bench/command", lambda m: taken.append(m.data), 10)
+        command = node.create_publisher(Int32, "/bench/command", 10)
+        spin_for(executor, 0.2)
+        times = []
+        for number in range(wakes):
+            command.publish(Int32(data=number))
+            start = time.perf_counter()
+            executor.spin_once(timeout_sec=1.0)
+            times.append(time.perf_counter() - start)
+        if len(taken) < wakes // 2:
+            raise BenchError(f"the wake benchmark took {len(taken)} of {wakes} messages")
+    return Stats.of(times)
+
+
 def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     windows, window_seconds = (1, 0.5) if smoke else (10, 1.0)
     factors, periods, cpu, measured_wall = _lockstep_run(workdir, windows, window_seconds, False)
@@ -235,6 +258,23 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
                 f"{v:.1f}×"
                 for v in (watched_stats.minimum, watched_stats.median, watched_stats.p99)
             ],
+        ],
+    )
+    wakes = 20 if smoke else 3000
+    with_events, without_events = _wake_cost(True, wakes), _wake_cost(False, wakes)
+    section.add(
+        "One executor wake that takes one message, in a node with the sim's seven per-period"
+        f" publishers (this process, {wakes} wakes, wall µs): rclpy's executor rebuilds its wait"
+        " set at every wake, with two QoS-event handlers per publisher by default. The sim's"
+        " and the bridge's per-period publishers have none (`NO_WRITER_EVENTS` in"
+        " `nodes/qos.py`); the readers' handlers still log an incompatible QoS.",
+        "",
+    )
+    section.table(
+        ["publishers", "min / median / p99 µs"],
+        [
+            ["with the default event handlers", format_stats(with_events, "µs", 0)],
+            ["without (as the sim and the bridge publish)", format_stats(without_events, "µs", 0)],
         ],
     )
     if periods > 0:
@@ -266,11 +306,12 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
         " seven state messages are written into fixed CDR templates (`nodes/fixed_cdr.py`)"
         " instead of being built as rclpy objects; the floor contact forces are read for all"
         " contacts at once (`sim/contact.py`) and MuJoCo's warning counters as one array; the"
-        " fall check reads one matrix entry. What is left: 10× real time is 1 ms per period for"
+        " fall check reads one matrix entry; the per-period publishers have no QoS-event"
+        " handlers (the wake table above). What is left: 10× real time is 1 ms per period for"
         " both processes and two DDS hops, and rclpy's executor alone takes a large share of"
-        " that in each process. Tried and not kept: fewer wait-set entries (no QoS-event"
-        " handlers on the sim's publishers: no change measured) and rclpy's experimental C++"
-        " `EventsExecutor` for both nodes (faster, but once a callback raises, every later"
+        " that in each process. Tried and not kept: rclpy's"
+        " experimental C++ `EventsExecutor` for both nodes (faster, but once a callback raises,"
+        " every later"
         " message of that subscription is delivered one message late, which would stall a"
         " lock-step loop to one period per `republish_period`). Closing the rest needs fewer"
         " messages per period (the state in one message) or several control periods per"

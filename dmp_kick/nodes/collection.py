@@ -13,9 +13,10 @@ def collection_paused() -> Iterator[None]:
 
     A planner process holds numpy, scipy, pinocchio and rclpy: a full collection of such a heap
     takes tens of milliseconds (docs/BENCHMARKS.md), several planning cycles. Paused, no
-    collection can start between the ball pose and the published plan; the garbage made inside is collected at the
-    first allocation after the block, while the node waits for the next ball. Reference
-    counting still frees everything without cycles at once, so memory does not pile up.
+    collection can start between the ball pose and the published plan; the garbage made inside
+    is collected at the first allocation after the block, while the node waits for the next
+    ball. Reference counting still frees everything without cycles at once, so memory does not
+    pile up.
     """
     enabled = gc.isenabled()
     gc.disable()

@@ -1,5 +1,6 @@
 """The QoS profiles of msg_docs/README.md, by the names used there."""
 
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 #: Latest wins: a burst of messages never queues up behind the one being handled.
@@ -27,3 +28,9 @@ LATCHED = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
+
+#: For the lock-step loop's per-period publishers: no QoS-event handlers on the writer side.
+#: rclpy's executor rebuilds its wait set with every handler at every wake, two default handlers
+#: per publisher: with the sim's seven publishers they make a wake half again as long
+#: (docs/BENCHMARKS.md). An incompatible QoS is still logged, by the reading node's handlers.
+NO_WRITER_EVENTS = PublisherEventCallbacks(use_default_callbacks=False)

@@ -67,7 +67,7 @@ from dmp_kick.nodes.fixed_cdr import (
     pose_stamped_layout,
 )
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
-from dmp_kick.nodes.qos import RELIABLE_10, RELIABLE_1000
+from dmp_kick.nodes.qos import NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.spin import run_node
 from dmp_kick.sim.kick_run import stand_in_posture
 from dmp_kick.sim.world import COUPLING_TOLERANCE, NaoWorld
@@ -272,13 +272,27 @@ class Sim(Node):
         self._fallen = False
         self._warnings = np.zeros(0, dtype=int)
 
-        self._pub_clock = self.create_publisher(ClockMessage, "/clock", RELIABLE_1000)
-        self._pub_torso = self.create_publisher(PoseStamped, "/sim/torso_pose", RELIABLE_1000)
-        self._pub_ball = self.create_publisher(PoseStamped, "/sim/ball_pose", RELIABLE_1000)
-        self._pub_zmp = self.create_publisher(PointStamped, "/sim/zmp", RELIABLE_1000)
-        self._pub_com = self.create_publisher(PointStamped, "/sim/com", RELIABLE_1000)
-        self._pub_fallen = self.create_publisher(Bool, "/sim/fallen", RELIABLE_1000)
-        self._pub_joints = self.create_publisher(JointState, "/joint_states", RELIABLE_1000)
+        self._pub_clock = self.create_publisher(
+            ClockMessage, "/clock", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
+        self._pub_torso = self.create_publisher(
+            PoseStamped, "/sim/torso_pose", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
+        self._pub_ball = self.create_publisher(
+            PoseStamped, "/sim/ball_pose", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
+        self._pub_zmp = self.create_publisher(
+            PointStamped, "/sim/zmp", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
+        self._pub_com = self.create_publisher(
+            PointStamped, "/sim/com", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
+        self._pub_fallen = self.create_publisher(
+            Bool, "/sim/fallen", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
+        self._pub_joints = self.create_publisher(
+            JointState, "/joint_states", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
         self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE_10)
         self.create_subscription(PointStamped, "/sim/place_ball", self._on_place_ball, RELIABLE_10)
         self.create_service(Trigger, "/sim/reset", self._on_reset)

@@ -70,7 +70,7 @@ from dmp_kick.core.trajectory_follow import (
 from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, ns_to_time, pose_problem, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
-from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_1000
+from dmp_kick.nodes.qos import LATCHED, NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.spin import run_node
 
 Array = NDArray[np.float64]
@@ -219,7 +219,9 @@ class SimBridge(Node):
         super().__init__("sim_bridge", **kwargs)
         self._params = PARAMETERS.declare(self)
         self._period = self._params.get("control_period", float)
-        self._commands = self.create_publisher(JointState, "/joint_commands", RELIABLE_1000)
+        self._commands = self.create_publisher(
+            JointState, "/joint_commands", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
         self._status = self.create_publisher(DiagnosticStatus, "~/status", RELIABLE_1000)
         self.create_subscription(
             JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED
