@@ -8,10 +8,16 @@ from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from rclpy.serialization import deserialize_message, serialize_message
-from trajectory_msgs.msg import JointTrajectory
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from dmp_kick.bench.message_objects import path_message, trajectory_message
-from dmp_kick.nodes.cdr import CdrError, decode_path, encode_joint_trajectory, encode_path
+from dmp_kick.nodes.cdr import (
+    CdrError,
+    decode_joint_trajectory,
+    decode_path,
+    encode_joint_trajectory,
+    encode_path,
+)
 from dmp_kick.nodes.conversions import ns_to_time, seconds_to_duration
 
 START_NS = 12_345_678_901_234
@@ -133,3 +139,77 @@ def test_time_from_start_rounds_to_the_nanosecond_like_seconds_to_duration():
 def test_mismatched_trajectory_arrays_are_refused():
     with pytest.raises(ValueError, match="2 joint names, positions \\(3, 1\\)"):
         encode_joint_trajectory("", 0, ["a", "b"], np.zeros(3), np.zeros((3, 1)), np.zeros((3, 1)))
+
+
+def _points(lengths: list[tuple[int, int, int, int]], seed: int) -> list[JointTrajectoryPoint]:
+    rng = np.random.default_rng(seed)
+    points = []
+    for i, (p, v, a, e) in enumerate(lengths):
+        point = JointTrajectoryPoint()
+        point.positions, point.velocities, point.accelerations, point.effort = (
+            rng.normal(size=n).tolist() for n in (p, v, a, e)
+        )
+        point.time_from_start = Duration(sec=i, nanosec=7 * i)
+        points.append(point)
+    return points
+
+
+@pytest.mark.parametrize("frame", FRAMES[:4])
+@pytest.mark.parametrize(
+    "lengths",
+    [
+        [(26, 26, 0, 0)] * 231,  # what the ik node sends
+        [(3, 3, 3, 3)] * 5,
+        [(1, 0, 0, 0)] * 4,  # odd record sizes: each point starts at another alignment
+        [(2, 2, 0, 0), (2, 0, 0, 0), (2, 0, 0, 0), (0, 0, 1, 0), (2, 2, 0, 0)],  # ragged
+        [],
+    ],
+    ids=["ik", "all_fields", "odd", "ragged", "empty"],
+)
+def test_decoded_joint_trajectory_is_what_rclpy_serialised(frame, lengths):
+    message = JointTrajectory()
+    message.header.frame_id = frame
+    message.header.stamp = ns_to_time(START_NS)
+    message.joint_names = [f"J{'x' * k}" for k in range(3)]
+    message.points = _points(lengths, seed=len(lengths))
+    decoded = decode_joint_trajectory(serialize_message(message))
+    assert (decoded.frame_id, decoded.stamp_ns) == (frame, START_NS)
+    assert decoded.joint_names == tuple(message.joint_names)
+    expected_times = [
+        p.time_from_start.sec * 10**9 + p.time_from_start.nanosec for p in message.points
+    ]
+    np.testing.assert_array_equal(decoded.times_ns, expected_times)
+    assert len(decoded.positions) == len(decoded.velocities) == len(lengths)
+    for point, positions, velocities in zip(
+        message.points, decoded.positions, decoded.velocities, strict=True
+    ):
+        np.testing.assert_array_equal(positions, point.positions)
+        np.testing.assert_array_equal(velocities, point.velocities)
+
+
+def test_decode_inverts_encode_for_a_trajectory():
+    times, positions = _plan_samples(231, seed=3)
+    velocities = np.gradient(positions, times, axis=0)
+    names = ["a", "bb", "ccc"]
+    data = encode_joint_trajectory("l_sole", START_NS, names, times, positions, velocities)
+    decoded = decode_joint_trajectory(data)
+    np.testing.assert_array_equal(decoded.times_ns, np.round(times * 1e9).astype(np.int64))
+    np.testing.assert_array_equal(np.array(decoded.positions), positions)
+    np.testing.assert_array_equal(np.array(decoded.velocities), velocities)
+
+
+@pytest.mark.parametrize(
+    ("cut", "words"),
+    [
+        (3, "not little-endian"),
+        (10, "header stamp"),
+        (33, "joint name"),
+        (60, "point"),
+        (-5, "truncated"),
+    ],
+)
+def test_malformed_trajectory_bytes_raise_a_cdr_error_naming_the_problem(cut, words):
+    times, positions = _plan_samples(4, seed=1)
+    data = encode_joint_trajectory("l_sole", START_NS, ["a", "b", "c"], times, positions, positions)
+    with pytest.raises(CdrError, match=words):
+        decode_joint_trajectory(data[:cut])

@@ -244,6 +244,8 @@ NAN_POINTS = [(0.0, [0.0]), (0.5, [math.nan])]
             "beyond its limit 7.460 rad/s",
         ),
         (trajectory(["HeadYaw"], [(0.5, [0.1])], frame="torso"), "not a support sole frame"),
+        # Bytes on the topic that are no JointTrajectory (five bytes: a header and a scrap).
+        (b"\x00\x01\x00\x00\x05", "not a trajectory_msgs/JointTrajectory: truncated"),
     ],
     ids=[
         "nan",
@@ -254,6 +256,7 @@ NAN_POINTS = [(0.0, [0.0]), (0.5, [math.nan])]
         "speed",
         "velocity",
         "frame",
+        "garbage",
     ],
 )
 def test_refused_trajectories_execute_nothing(robot, message, reason):

@@ -5,7 +5,8 @@ starts them (the planner on simulated time). The benchmark's own node owns ``/cl
 each ball it advances the clock by 10 s, so the planner's "a kick is running" guard (kick
 duration + ``busy_margin``) never refuses the next ball and the benchmark needs no wall-clock
 pauses. The latency is from just before ``publish`` of the ball pose to the arrival of the
-``/kick/joint_trajectory`` carrying the planner's stamp (deserialised, in the callback).
+``/kick/joint_trajectory`` carrying the planner's stamp, decoded to arrays in the callback as
+sim_bridge decodes it.
 
 The profile comes from a replica in this process: the same ``Planner`` and ``IKNode`` classes
 on one executor with the benchmark's node, so that cProfile sees every Python call of the path
@@ -46,8 +47,13 @@ from dmp_kick.bench.timing import Stats, format_stats, full_collections, profile
 from dmp_kick.core.kick_geometry import BallRefused
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
-from dmp_kick.nodes.cdr import decode_path, encode_joint_trajectory, encode_path
-from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
+from dmp_kick.nodes.cdr import (
+    decode_joint_trajectory,
+    decode_path,
+    encode_joint_trajectory,
+    encode_path,
+)
+from dmp_kick.nodes.conversions import ns_to_time
 from dmp_kick.nodes.ik import IKNode
 from dmp_kick.nodes.planner import Planner
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
@@ -130,8 +136,9 @@ def run(workdir: Path, smoke: bool) -> Section:
     )
     section.add(
         f"What one message of the plan costs, {samples_per_kick} samples (in-process, wall ms,"
-        " min / median / p99): the planner and the ik node write and read the CDR bytes with"
-        " numpy (`dmp_kick/nodes/cdr.py`), where rclpy would build, serialise and deserialise one"
+        " min / median / p99): the planner, the ik node and sim_bridge write and read the CDR"
+        " bytes with numpy (`dmp_kick/nodes/cdr.py`), where rclpy would build, serialise and"
+        " deserialise one"
         " Python object per sample (`dmp_kick/bench/message_objects.py`, how the nodes did it"
         " before; the CDR bytes are tested to be the same messages):",
         "",
@@ -154,10 +161,11 @@ def run(workdir: Path, smoke: bool) -> Section:
     section.add(
         "Reading: the planning (`plan_kick`) is about half of the path; the rest is the ik"
         " node solving the legs again with the pinocchio check, rclpy's executor (taking,"
-        " waking, dispatching) in three processes, and this process deserialising the"
-        f" trajectory into {samples_per_kick} `JointTrajectoryPoint` objects, as any rclpy"
-        " subscriber does. The message table above is what the numpy CDR took off the path:"
-        " the planner builds three paths, the ik node reads two and builds one trajectory."
+        " waking, dispatching) in three processes. The message table above is what the numpy"
+        " CDR took off the path: the planner builds three paths, the ik node reads two and"
+        f" builds one trajectory, and its reader (sim_bridge, here this process) decodes its"
+        f" {samples_per_kick} points to arrays instead of as many `JointTrajectoryPoint`"
+        " objects."
     )
     section.checks.append(
         Check(
@@ -184,8 +192,9 @@ class BallLoop:
         self.refused: list[str] = []
         self.clock = node.create_publisher(Clock, "/clock", RELIABLE_10)
         self.ball = node.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
+        # Taken and decoded as sim_bridge, the trajectory's consumer, takes it.
         node.create_subscription(
-            JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED
+            JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED, raw=True
         )
         node.create_subscription(DiagnosticStatus, "/planner/status", self._on_status, LATCHED)
         spin_until(
@@ -201,8 +210,9 @@ class BallLoop:
             group,
         )
 
-    def _on_trajectory(self, msg: JointTrajectory) -> None:
-        self.received.setdefault(time_to_ns(msg.header.stamp), time.perf_counter())
+    def _on_trajectory(self, data: bytes) -> None:
+        trajectory = decode_joint_trajectory(data)
+        self.received.setdefault(trajectory.stamp_ns, time.perf_counter())
 
     def _on_status(self, msg: DiagnosticStatus) -> None:
         values = {kv.key: kv.value for kv in msg.values}
@@ -272,6 +282,7 @@ def _conversion_rows(samples: int, repeats: int) -> list[list[str]]:
     names = [f"joint_{i}" for i in range(26)]
     positions, velocities = rng.normal(size=(2, samples, 26))
     path_bytes = encode_path("l_sole", 0, stamps, points)
+    trajectory_bytes = encode_joint_trajectory("l_sole", 0, names, times, positions, velocities)
 
     def objects_path() -> bytes:
         return serialize_message(path_message("l_sole", 0, times, points))
@@ -295,6 +306,11 @@ def _conversion_rows(samples: int, repeats: int) -> list[list[str]]:
             "JointTrajectory, 26 joints: build and serialise (ik)",
             objects_trajectory,
             lambda: encode_joint_trajectory("l_sole", 0, names, times, positions, velocities),
+        ),
+        (
+            "JointTrajectory: deserialise to arrays (sim_bridge, this process)",
+            lambda: deserialize_message(trajectory_bytes, JointTrajectory),
+            lambda: decode_joint_trajectory(trajectory_bytes),
         ),
     ]
     return [

@@ -147,7 +147,7 @@ def prepare_trajectory(
     if any(given) and not all(given):
         raise TrajectoryRefused("velocities are given at some points but not at others")
     for k, row in enumerate(velocities):
-        if row and len(row) != len(names):
+        if len(row) and len(row) != len(names):
             raise TrajectoryRefused(
                 f"point {k} has {len(row)} velocities for {len(names)} joint names"
             )

@@ -172,14 +172,19 @@ def _read_string(body: memoryview, offset: int, what: str) -> tuple[str, int]:
         raise CdrError(f"{what} is not UTF-8: {error}") from None
 
 
-def decode_path(data: bytes) -> PathArrays:
-    """The arrays of a ``nav_msgs/Path`` from its CDR; CdrError names what is wrong."""
+def _payload(data: bytes) -> memoryview:
+    """The bytes after the encapsulation header; CdrError unless little-endian CDR."""
     if len(data) < 4 or bytes(data[:2]) != ENCAPSULATION[:2]:
         raise CdrError(
             f"not little-endian CDR: encapsulation {bytes(data[:4]).hex()}, expected "
             f"{ENCAPSULATION.hex()}"
         )
-    body = memoryview(data)[4:]
+    return memoryview(data)[4:]
+
+
+def decode_path(data: bytes) -> PathArrays:
+    """The arrays of a ``nav_msgs/Path`` from its CDR; CdrError names what is wrong."""
+    body = _payload(data)
     sec, nanosec = _read("<iI", body, 0, "header stamp")
     frame_id, offset = _read_string(body, 8, "header frame_id")
     offset += -offset % 4
@@ -249,17 +254,7 @@ def encode_joint_trajectory(
         payload += _string(name)
     _pad4(payload)
     payload += struct.pack("<I", count)
-    fields: list[Field] = [
-        ("positions_count", 4, 4, "<u4"),
-        ("positions", 8, 8 * joints, f"({joints},)<f8"),
-        ("velocities_count", 4, 4, "<u4"),
-        ("velocities", 8, 8 * joints, f"({joints},)<f8"),
-        ("accelerations_count", 4, 4, "<u4"),
-        ("effort_count", 4, 4, "<u4"),
-        ("sec", 4, 4, "<i4"),
-        ("nanosec", 4, 4, "<u4"),
-    ]
-    runs, end = _records(len(payload), count, fields)
+    runs, end = _records(len(payload), count, _point_fields((joints, joints, 0, 0)))
     payload.extend(b"\0" * (end - len(payload)))
     sec, nanosec = _split_ns(np.round(np.asarray(times, dtype=np.float64) * 1e9).astype(np.int64))
     taken = 0
@@ -272,3 +267,98 @@ def encode_joint_trajectory(
         view["sec"], view["nanosec"] = sec[chunk], nanosec[chunk]
         taken += n
     return ENCAPSULATION + bytes(payload)
+
+
+@dataclass(frozen=True)
+class TrajectoryArrays:
+    """A decoded ``trajectory_msgs/JointTrajectory``: header, joint names, and per point its
+    time from start and its positions and velocities (accelerations and efforts are skipped:
+    nothing here reads them). Points may differ in length, as the message allows."""
+
+    frame_id: str
+    stamp_ns: int
+    joint_names: tuple[str, ...]
+    times_ns: NDArray[np.int64]  # (T,) time_from_start
+    positions: list[Array]  # T arrays
+    velocities: list[Array]  # T arrays
+
+
+#: The float64 sequences of a ``trajectory_msgs/JointTrajectoryPoint``, in wire order.
+POINT_SEQUENCES = ("positions", "velocities", "accelerations", "effort")
+
+
+def _point_fields(counts: Sequence[int]) -> list[Field]:
+    fields: list[Field] = []
+    for name, count in zip(POINT_SEQUENCES, counts, strict=True):
+        fields += [(f"{name}_count", 4, 4, "<u4"), (name, 8, 8 * count, f"({count},)<f8")]
+    return [*fields, ("sec", 4, 4, "<i4"), ("nanosec", 4, 4, "<u4")]
+
+
+def _point_counts(body: memoryview, offset: int, index: int) -> tuple[int, ...]:
+    """The four sequence lengths of the point at ``offset``."""
+    counts = []
+    for name in POINT_SEQUENCES:
+        offset += -offset % 4
+        (count,) = _read("<I", body, offset, f"point {index} {name} count")
+        offset += 4 + (-(offset + 4) % 8 if count else 0) + 8 * count
+        counts.append(count)
+    return tuple(counts)
+
+
+def decode_joint_trajectory(data: bytes) -> TrajectoryArrays:
+    """The arrays of a ``trajectory_msgs/JointTrajectory`` from its CDR; CdrError names what is
+    wrong. Points of one layout (the same four lengths) are read as one numpy record array."""
+    body = _payload(data)
+    sec, nanosec = _read("<iI", body, 0, "header stamp")
+    frame_id, offset = _read_string(body, 8, "header frame_id")
+    offset += -offset % 4
+    (name_count,) = _read("<I", body, offset, "joint name count")
+    offset += 4
+    if name_count * 5 > len(body) - offset:
+        raise CdrError(f"truncated: {name_count} joint names do not fit the message")
+    names = []
+    for index in range(name_count):
+        name, offset = _read_string(body, offset, f"joint name {index}")
+        names.append(name)
+    offset += -offset % 4
+    (count,) = _read("<I", body, offset, "point count")
+    offset += 4
+    if count * 24 > len(body) - offset:
+        raise CdrError(f"truncated: {count} points do not fit the message ({len(body)} bytes)")
+    times = np.empty(count, dtype=np.int64)
+    positions: list[Array] = []
+    velocities: list[Array] = []
+    taken = 0
+    while taken < count:
+        counts = _point_counts(body, offset, taken)
+        dtype = _record_dtype(offset, _point_fields(counts))
+        # The next record has this layout too only if it starts at the same offset modulo 8.
+        repeat = count - taken if dtype.itemsize % 8 == 0 else 1
+        available = (len(body) - offset) // dtype.itemsize
+        if available < 1:
+            raise CdrError(
+                f"truncated: point {taken} of {count} needs {dtype.itemsize} bytes at byte"
+                f" {offset}, the message has {len(body)}"
+            )
+        view = np.frombuffer(body, dtype=dtype, count=min(repeat, available), offset=offset)
+        same = np.ones(len(view), dtype=bool)
+        for name, expected in zip(POINT_SEQUENCES, counts, strict=True):
+            same &= view[f"{name}_count"] == expected
+        n = len(view) if same.all() else int(np.argmin(same))
+        times[taken : taken + n] = view["sec"][:n].astype(np.int64) * NS_PER_S + view["nanosec"][:n]
+        for field, rows, width in (
+            ("positions", positions, counts[0]),
+            ("velocities", velocities, counts[1]),
+        ):
+            block = view[field][:n].copy() if width else np.zeros((n, 0))
+            rows.extend(block)
+        taken += n
+        offset += n * dtype.itemsize
+    return TrajectoryArrays(
+        frame_id=frame_id,
+        stamp_ns=sec * NS_PER_S + nanosec,
+        joint_names=tuple(names),
+        times_ns=times,
+        positions=positions,
+        velocities=velocities,
+    )

@@ -1,8 +1,8 @@
 """CDR of messages whose layout never changes, written into a template: the sim's state.
 
 Every control period the simulator publishes the same seven messages with new numbers: the
-joint names and frame ids, and so every byte offset, stay the same. Built as rclpy message
-objects they cost about a third of a lock-step period (docs/BENCHMARKS.md). A
+joint names and frame ids, and so every byte offset, stay the same. Building them as rclpy
+message objects took a large share of a lock-step period (a py-spy profile of the sim). A
 :class:`FixedLayout` is serialised once by the CDR rules (XCDR1, little endian, as
 rmw_fastrtps writes; see :mod:`dmp_kick.nodes.cdr`), and each period writes the stamp and the
 numbers at their offsets into a copy and publishes the bytes. Readers see ordinary messages.

@@ -443,9 +443,9 @@ class Sim(Node):
         torso = world.torso_pose()  # also brings the derived quantities up to date
         positions, velocities = world.joint_arrays()
         effort = world.data.actuator_force[self._effort_index]
-        # The bytes come from fixed templates (fixed_cdr.py): rclpy message objects cost a
-        # third of a lock-step period. What sim_bridge answers goes out first: in lock-step it
-        # computes the next command while this process publishes the rest of the state.
+        # The bytes come from fixed templates (fixed_cdr.py): building rclpy message objects
+        # took a large share of a lock-step period. What sim_bridge answers goes out first: in
+        # lock-step it computes the next command while this process publishes the rest.
         self._pub_joints.publish(
             self._joint_state.encode(positions, velocities, effort, stamp_ns=stamp)
         )

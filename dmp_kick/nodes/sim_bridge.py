@@ -68,6 +68,7 @@ from dmp_kick.core.trajectory_follow import (
     prepare_trajectory,
 )
 from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
+from dmp_kick.nodes.cdr import CdrError, TrajectoryArrays, decode_joint_trajectory
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, ns_to_time, pose_problem, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED, NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
@@ -223,8 +224,10 @@ class SimBridge(Node):
             JointState, "/joint_commands", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
         )
         self._status = self.create_publisher(DiagnosticStatus, "~/status", RELIABLE_1000)
+        # Taken as bytes and decoded with numpy (cdr.py): rclpy builds a Python object per
+        # point, ~1.5 ms for a kick, all of it between the ball and the kick's start.
         self.create_subscription(
-            JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED
+            JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED, raw=True
         )
         self.create_subscription(JointState, "/joint_states", self._on_joint_states, RELIABLE_10)
         self.create_subscription(PoseStamped, "/sim/torso_pose", self._on_torso, RELIABLE_10)
@@ -232,7 +235,7 @@ class SimBridge(Node):
         self._hold: Array | None = None  # the last command (26,), None before the first state
         self._execution: Execution | None = None
         self._about: Execution | Refusal | None = None  # the trajectory the status is about
-        self._unvalidated: tuple[int, JointTrajectory] | None = None  # came before any state
+        self._unvalidated: tuple[int, TrajectoryArrays] | None = None  # came before any state
         self._received = 0
         self._state = "idle"
         self._level = DiagnosticStatus.OK
@@ -252,8 +255,13 @@ class SimBridge(Node):
 
     # --- inputs ---------------------------------------------------------------------------
 
-    def _on_trajectory(self, message: JointTrajectory) -> None:
+    def _on_trajectory(self, data: bytes) -> None:
         self._received += 1
+        try:
+            message = decode_joint_trajectory(data)
+        except CdrError as error:
+            self._refuse(self._received, 0, f"not a trajectory_msgs/JointTrajectory: {error}")
+            return
         if self._hold is None:
             # The motion from the current command is part of the validation: wait for a state.
             self._unvalidated = (self._received, message)
@@ -356,9 +364,9 @@ class SimBridge(Node):
             posture[follower] = posture[leader]
         return posture
 
-    def _accept(self, number: int, message: JointTrajectory) -> None:
+    def _accept(self, number: int, message: TrajectoryArrays) -> None:
         assert self._hold is not None
-        header_ns = time_to_ns(message.header.stamp)
+        header_ns = message.stamp_ns
         if self._execution is not None:
             self._refuse(
                 number,
@@ -367,24 +375,21 @@ class SimBridge(Node):
                 " after it is done",
             )
             return
-        support = SUPPORT_SIDES.get(message.header.frame_id)
+        support = SUPPORT_SIDES.get(message.frame_id)
         if support is None:
             self._refuse(
                 number,
                 header_ns,
-                f"header.frame_id '{message.header.frame_id}' is not a support sole frame"
+                f"header.frame_id '{message.frame_id}' is not a support sole frame"
                 " (l_sole, r_sole, or empty for no balance feedback)",
             )
             return
         try:
             trajectory = prepare_trajectory(
                 list(message.joint_names),
-                [
-                    (p.time_from_start.sec * S_TO_NS + p.time_from_start.nanosec) / S_TO_NS
-                    for p in message.points
-                ],
-                [list(p.positions) for p in message.points],
-                [list(p.velocities) for p in message.points],
+                (message.times_ns / S_TO_NS).tolist(),
+                message.positions,
+                message.velocities,
                 dict(zip(NAMES, self._hold.tolist(), strict=True)),
                 self._bounds(),
                 self._period,
