@@ -225,7 +225,7 @@ class SimBridge(Node):
         )
         self._status = self.create_publisher(DiagnosticStatus, "~/status", RELIABLE_1000)
         # Taken as bytes and decoded with numpy (cdr.py): rclpy builds a Python object per
-        # point, ~1.5 ms for a kick, all of it between the ball and the kick's start.
+        # point, 1.3 ms for the shipped kick (docs/BENCHMARKS.md), all before the kick starts.
         self.create_subscription(
             JointTrajectory, "/kick/joint_trajectory", self._on_trajectory, LATCHED, raw=True
         )
