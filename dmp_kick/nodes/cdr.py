@@ -15,7 +15,7 @@ the bytes; a sequence is a uint32 count and the elements, an empty one without p
 from __future__ import annotations
 
 import struct
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -182,12 +182,58 @@ def _payload(data: bytes) -> memoryview:
     return memoryview(data)[4:]
 
 
+def _read_header(body: memoryview) -> tuple[int, str, int]:
+    """A ``std_msgs/Header`` at the payload's start: stamp (ns), frame id, the next 4-aligned
+    offset."""
+    sec, nanosec = _read("<iI", body, 0, "header stamp")
+    frame_id, offset = _read_string(body, 8, "header frame_id")
+    return sec * NS_PER_S + nanosec, frame_id, offset + (-offset % 4)
+
+
+#: The record at an offset (and its index): its fields, and the values of the length fields
+#: that fix its layout.
+Layout = Callable[[int, int], tuple[list[Field], dict[str, int]]]
+
+
+def _record_runs(
+    body: memoryview, offset: int, count: int, what: str, layout_at: Layout
+) -> Iterator[tuple[int, np.ndarray]]:
+    """``count`` variable-layout records from ``offset`` as numpy record views, run by run.
+
+    A run is consecutive records of one layout (the same length fields), read as one array;
+    it ends at the first record whose lengths differ. Yields (index of the run's first record,
+    its view).
+    """
+    taken = 0
+    while taken < count:
+        fields, lengths = layout_at(offset, taken)
+        dtype = _record_dtype(offset, fields)
+        # The next record has this layout too only if it starts at the same offset modulo 8.
+        repeat = count - taken if dtype.itemsize % 8 == 0 else 1
+        available = (len(body) - offset) // dtype.itemsize
+        if available < 1:
+            raise CdrError(
+                f"truncated: {what} {taken} of {count} needs {dtype.itemsize} bytes at byte"
+                f" {offset}, the message has {len(body)}"
+            )
+        view = np.frombuffer(body, dtype=dtype, count=min(repeat, available), offset=offset)
+        same = np.ones(len(view), dtype=bool)
+        for name, expected in lengths.items():
+            same &= view[name] == expected
+        n = len(view) if same.all() else int(np.argmin(same))
+        yield taken, view[:n]
+        taken += n
+        offset += n * dtype.itemsize
+
+
+def _stamps_ns(view: np.ndarray) -> NDArray[np.int64]:
+    return view["sec"].astype(np.int64) * NS_PER_S + view["nanosec"]
+
+
 def decode_path(data: bytes) -> PathArrays:
     """The arrays of a ``nav_msgs/Path`` from its CDR; CdrError names what is wrong."""
     body = _payload(data)
-    sec, nanosec = _read("<iI", body, 0, "header stamp")
-    frame_id, offset = _read_string(body, 8, "header frame_id")
-    offset += -offset % 4
+    stamp_ns, frame_id, offset = _read_header(body)
     (count,) = _read("<I", body, offset, "pose count")
     offset += 4
     if count * MIN_POSE_BYTES > len(body) - offset:
@@ -197,31 +243,20 @@ def decode_path(data: bytes) -> PathArrays:
         )
     stamps = np.empty(count, dtype=np.int64)
     poses = np.empty((count, 7))
-    taken = 0
-    while taken < count:
+
+    def pose_layout(at: int, index: int) -> tuple[list[Field], dict[str, int]]:
         # Poses whose frame ids have one length share one layout (every pose of a planner's
-        # path carries the path's frame); a run ends at the first pose with another length.
-        (frame_length,) = _read("<I", body, offset + (-offset % 4) + 8, f"pose {taken} frame_id")
-        dtype = _record_dtype(offset, _pose_fields(frame_length))
-        # The next record has this layout too only if it starts at the same offset modulo 8.
-        repeat = count - taken if dtype.itemsize % 8 == 0 else 1
-        available = (len(body) - offset) // dtype.itemsize
-        if available < 1:
-            raise CdrError(
-                f"truncated: pose {taken} of {count} needs {dtype.itemsize} bytes at byte"
-                f" {offset}, the message has {len(body)}"
-            )
-        view = np.frombuffer(body, dtype=dtype, count=min(repeat, available), offset=offset)
-        same = view["frame_length"] == frame_length
-        n = len(view) if same.all() else int(np.argmin(same))
-        chunk = slice(taken, taken + n)
-        stamps[chunk] = view["sec"][:n].astype(np.int64) * NS_PER_S + view["nanosec"][:n]
-        poses[chunk] = view["pose"][:n]
-        taken += n
-        offset += n * dtype.itemsize
+        # path carries the path's frame).
+        (frame_length,) = _read("<I", body, at + (-at % 4) + 8, f"pose {index} frame_id")
+        return _pose_fields(frame_length), {"frame_length": frame_length}
+
+    for first, view in _record_runs(body, offset, count, "pose", pose_layout):
+        chunk = slice(first, first + len(view))
+        stamps[chunk] = _stamps_ns(view)
+        poses[chunk] = view["pose"]
     return PathArrays(
         frame_id=frame_id,
-        stamp_ns=sec * NS_PER_S + nanosec,
+        stamp_ns=stamp_ns,
         pose_stamps_ns=stamps,
         positions=poses[:, :3].copy(),
         orientations=poses[:, 3:].copy(),
@@ -309,9 +344,7 @@ def decode_joint_trajectory(data: bytes) -> TrajectoryArrays:
     """The arrays of a ``trajectory_msgs/JointTrajectory`` from its CDR; CdrError names what is
     wrong. Points of one layout (the same four lengths) are read as one numpy record array."""
     body = _payload(data)
-    sec, nanosec = _read("<iI", body, 0, "header stamp")
-    frame_id, offset = _read_string(body, 8, "header frame_id")
-    offset += -offset % 4
+    stamp_ns, frame_id, offset = _read_header(body)
     (name_count,) = _read("<I", body, offset, "joint name count")
     offset += 4
     if name_count * 5 > len(body) - offset:
@@ -328,35 +361,21 @@ def decode_joint_trajectory(data: bytes) -> TrajectoryArrays:
     times = np.empty(count, dtype=np.int64)
     positions: list[Array] = []
     velocities: list[Array] = []
-    taken = 0
-    while taken < count:
-        counts = _point_counts(body, offset, taken)
-        dtype = _record_dtype(offset, _point_fields(counts))
-        # The next record has this layout too only if it starts at the same offset modulo 8.
-        repeat = count - taken if dtype.itemsize % 8 == 0 else 1
-        available = (len(body) - offset) // dtype.itemsize
-        if available < 1:
-            raise CdrError(
-                f"truncated: point {taken} of {count} needs {dtype.itemsize} bytes at byte"
-                f" {offset}, the message has {len(body)}"
-            )
-        view = np.frombuffer(body, dtype=dtype, count=min(repeat, available), offset=offset)
-        same = np.ones(len(view), dtype=bool)
-        for name, expected in zip(POINT_SEQUENCES, counts, strict=True):
-            same &= view[f"{name}_count"] == expected
-        n = len(view) if same.all() else int(np.argmin(same))
-        times[taken : taken + n] = view["sec"][:n].astype(np.int64) * NS_PER_S + view["nanosec"][:n]
-        for field, rows, width in (
-            ("positions", positions, counts[0]),
-            ("velocities", velocities, counts[1]),
-        ):
-            block = view[field][:n].copy() if width else np.zeros((n, 0))
-            rows.extend(block)
-        taken += n
-        offset += n * dtype.itemsize
+
+    def point_layout(at: int, index: int) -> tuple[list[Field], dict[str, int]]:
+        counts = _point_counts(body, at, index)
+        lengths = {f"{name}_count": n for name, n in zip(POINT_SEQUENCES, counts, strict=True)}
+        return _point_fields(counts), lengths
+
+    for first, view in _record_runs(body, offset, count, "point", point_layout):
+        times[first : first + len(view)] = _stamps_ns(view)
+        for field, rows in (("positions", positions), ("velocities", velocities)):
+            # An empty sequence has no field in the record (no bytes).
+            empty = view[f"{field}_count"][0] == 0
+            rows.extend(np.zeros((len(view), 0)) if empty else view[field].copy())
     return TrajectoryArrays(
         frame_id=frame_id,
-        stamp_ns=sec * NS_PER_S + nanosec,
+        stamp_ns=stamp_ns,
         joint_names=tuple(names),
         times_ns=times,
         positions=positions,

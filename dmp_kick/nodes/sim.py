@@ -48,6 +48,7 @@ from geometry_msgs.msg import PointStamped, PoseStamped
 from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock as ClockMessage
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool
@@ -272,27 +273,13 @@ class Sim(Node):
         self._fallen = False
         self._warnings = np.zeros(0, dtype=int)
 
-        self._pub_clock = self.create_publisher(
-            ClockMessage, "/clock", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
-        self._pub_torso = self.create_publisher(
-            PoseStamped, "/sim/torso_pose", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
-        self._pub_ball = self.create_publisher(
-            PoseStamped, "/sim/ball_pose", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
-        self._pub_zmp = self.create_publisher(
-            PointStamped, "/sim/zmp", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
-        self._pub_com = self.create_publisher(
-            PointStamped, "/sim/com", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
-        self._pub_fallen = self.create_publisher(
-            Bool, "/sim/fallen", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
-        self._pub_joints = self.create_publisher(
-            JointState, "/joint_states", RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
-        )
+        self._pub_clock = self._state_publisher(ClockMessage, "/clock")
+        self._pub_torso = self._state_publisher(PoseStamped, "/sim/torso_pose")
+        self._pub_ball = self._state_publisher(PoseStamped, "/sim/ball_pose")
+        self._pub_zmp = self._state_publisher(PointStamped, "/sim/zmp")
+        self._pub_com = self._state_publisher(PointStamped, "/sim/com")
+        self._pub_fallen = self._state_publisher(Bool, "/sim/fallen")
+        self._pub_joints = self._state_publisher(JointState, "/joint_states")
         self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE_10)
         self.create_subscription(PointStamped, "/sim/place_ball", self._on_place_ball, RELIABLE_10)
         self.create_service(Trigger, "/sim/reset", self._on_reset)
@@ -311,6 +298,12 @@ class Sim(Node):
             f" {self._delay_periods} period(s)"
         )
         self._publish_state()
+
+    def _state_publisher(self, message_type: type, topic: str) -> Publisher:
+        """A publisher of a per-period state stream (msg_docs/sim.md: reliable/1000)."""
+        return self.create_publisher(
+            message_type, topic, RELIABLE_1000, event_callbacks=NO_WRITER_EVENTS
+        )
 
     @property
     def world(self) -> NaoWorld:
