@@ -60,6 +60,8 @@ TORSO_HOLD = "torso_hold"
 TORSO_HOLD_ANCHOR = "torso_hold_anchor"
 HIP_COUPLING = "hip_yaw_pitch_coupling"
 STAND_INIT_KEY = "stand_init"
+#: Decimals of the keyframe's free-joint pose (m, quaternion): 1e-12 is far below any tolerance.
+KEYFRAME_DECIMALS = 12
 KICK_CAMERA = "kick_cam"
 
 # Height of the foot shell above the sole plane. The sources give no foot shape beyond the
@@ -260,7 +262,7 @@ def _camera_axes(position: np.ndarray, target: np.ndarray) -> np.ndarray:
 
 def _header(root: ET.Element, params: SimParameters) -> None:
     ET.SubElement(root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false")
-    ET.SubElement(
+    option = ET.SubElement(
         root,
         "option",
         timestep=_numbers([params.timestep]),
@@ -268,6 +270,9 @@ def _header(root: ET.Element, params: SimParameters) -> None:
         # Elliptic cones: isotropic sole friction and exact rolling friction for the ball.
         cone="elliptic",
     )
+    # The robot and the ball are two islands that the solver would solve apart; for a scene this
+    # small finding them costs more than it saves (the physics benchmark measures both).
+    ET.SubElement(option, "flag", island="disable")
     visual = ET.SubElement(root, "visual")
     ET.SubElement(visual, "global", offwidth="1280", offheight="960")
     ET.SubElement(visual, "quality", shadowsize="4096")
@@ -457,8 +462,10 @@ def _stand_init_keyframe(root: ET.Element) -> None:
     torso_position = -torso_rotation @ sole_midpoint
     torso_quaternion = np.zeros(4)
     mujoco.mju_mat2Quat(torso_quaternion, torso_rotation.ravel())
-    qpos[root_address : root_address + 3] = torso_position
-    qpos[root_address + 3 : root_address + 7] = torso_quaternion
+    # The last bits of the kinematics differ between CPUs (an AMD EPYC and an Intel Xeon here
+    # differed in the 16th digit): rounded, the generated file is the same on every machine.
+    qpos[root_address : root_address + 3] = np.round(torso_position, KEYFRAME_DECIMALS)
+    qpos[root_address + 3 : root_address + 7] = np.round(torso_quaternion, KEYFRAME_DECIMALS)
     ctrl = [STAND_INIT[model.actuator(i).name] for i in range(model.nu)]
     keyframe = ET.SubElement(root, "keyframe")
     ET.SubElement(keyframe, "key", name=STAND_INIT_KEY, qpos=_numbers(qpos), ctrl=_numbers(ctrl))
