@@ -56,6 +56,19 @@ def test_joint_state(stamp_ns, names):
     assert_same_message(encoded, message)
 
 
+@pytest.mark.parametrize("stamp_ns", STAMPS)
+@pytest.mark.parametrize("names", [list(joint_names()), ["a"], ["ab", "abc", "abcde"], []])
+def test_joint_state_of_positions_only(stamp_ns, names):
+    position = np.random.default_rng(len(names)).normal(size=len(names))
+    message = JointState(
+        header=Header(stamp=ns_to_time(stamp_ns)), name=names, position=position.tolist()
+    )
+    layout = joint_state_layout(names, positions_only=True)
+    assert_same_message(layout.encode(position, stamp_ns=stamp_ns), message)
+    with pytest.raises(ValueError, match="1 fields, 3 values"):
+        layout.encode(position, position, position, stamp_ns=stamp_ns)
+
+
 @pytest.mark.parametrize("frame", FRAMES)
 def test_pose_and_point_stamped(frame):
     rng = np.random.default_rng(len(frame))

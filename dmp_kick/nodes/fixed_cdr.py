@@ -90,18 +90,27 @@ class _Builder:
         self._payload += bytes(size * count)
         return self
 
+    def empty_sequence(self) -> _Builder:
+        """A sequence with no elements: its length alone, not a field."""
+        self._u32(0)
+        return self
+
     def layout(self) -> FixedLayout:
         # rmw_fastrtps pads a message to whole 4-byte words; so does this.
         self._align(4)
         return FixedLayout(ENCAPSULATION + bytes(self._payload), self._stamp, self._fields)
 
 
-def joint_state_layout(names: Sequence[str]) -> FixedLayout:
+def joint_state_layout(names: Sequence[str], positions_only: bool = False) -> FixedLayout:
     """``sensor_msgs/JointState`` of ``names`` with an empty frame id; values: position,
-    velocity, effort."""
+    velocity, effort, or with ``positions_only`` position alone (velocity and effort empty)."""
     builder = _Builder().stamp().string("").strings(names)
-    for _ in range(3):
-        builder.numbers("<f8", len(names), sequence=True)
+    builder.numbers("<f8", len(names), sequence=True)
+    for _ in range(2):
+        if positions_only:
+            builder.empty_sequence()
+        else:
+            builder.numbers("<f8", len(names), sequence=True)
     return builder.layout()
 
 

@@ -53,7 +53,6 @@ from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Header
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedule
@@ -69,7 +68,8 @@ from dmp_kick.core.trajectory_follow import (
 )
 from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
 from dmp_kick.nodes.cdr import CdrError, TrajectoryArrays, decode_joint_trajectory
-from dmp_kick.nodes.conversions import SUPPORT_FRAMES, ns_to_time, pose_problem, time_to_ns
+from dmp_kick.nodes.conversions import SUPPORT_FRAMES, pose_problem, time_to_ns
+from dmp_kick.nodes.fixed_cdr import joint_state_layout
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED, NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.spin import run_node
@@ -155,6 +155,9 @@ PARAMETERS = ParameterTable(
 NAMES = joint_names()
 INDEX = {n: i for i, n in enumerate(NAMES)}
 BOUNDS = nao_bounds()
+# The command is on the lock-step loop's critical path: written into a fixed CDR template, it
+# costs a fraction of rclpy's conversion of a JointState object (py-spy, docs/BENCHMARKS.md).
+COMMAND_LAYOUT = joint_state_layout(NAMES, positions_only=True)
 LOWER = np.array([BOUNDS[n].lower for n in NAMES])
 UPPER = np.array([BOUNDS[n].upper for n in NAMES])
 COUPLED_INDEX = [(INDEX[f], INDEX[leader]) for f, leader in COUPLED_JOINTS.items()]
@@ -241,7 +244,7 @@ class SimBridge(Node):
         self._level = DiagnosticStatus.OK
         self._message = "waiting for /joint_states"
         self._last_ns: int | None = None
-        self._last_command: JointState | None = None
+        self._last_command: bytes | None = None
         self._torso: tuple[int, Array] | None = None
         self._legs = LegKinematics()
         self._waiting: tuple[int, dict[str, float]] | None = None  # a state waiting for its torso
@@ -504,11 +507,7 @@ class SimBridge(Node):
                 execution.tracking = np.maximum(execution.tracking, error)
             if when >= execution.end_ns:
                 self._finish(execution)
-        self._last_command = JointState(
-            header=Header(stamp=ns_to_time(when)),
-            name=list(NAMES),
-            position=command.tolist(),
-        )
+        self._last_command = COMMAND_LAYOUT.encode(command, stamp_ns=when)
         self._commands.publish(self._last_command)
         self._last_ns = when
         if when >= self._next_status_ns:
