@@ -7,6 +7,7 @@ the default balance feedback, and measured by ``kick_outcome``; the numbers are 
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -64,3 +65,16 @@ def test_a_run_is_reproducible_without_lock_step() -> None:
     travels.append(kick_outcome(execute_plan(NaoWorld(), plan), plan).ball_travel)
     print(f"\nball travel of three runs: {[round(t, 6) for t in travels]} m")
     assert max(travels) - min(travels) < 1e-3
+
+
+def test_island_discovery_off_leaves_a_kick_as_it_was() -> None:
+    """The scene turns MuJoCo's island discovery off for speed (docs/BENCHMARKS.md); with it on,
+    the same kick ends the same: a change of solver bookkeeping, not of physics."""
+    plan = _plan(BALLS[0])
+    discovering = NaoWorld()
+    assert discovering.model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_ISLAND
+    discovering.model.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
+    with_islands = kick_outcome(execute_plan(discovering, plan), plan).as_dict()
+    without = kick_outcome(execute_plan(NaoWorld(), plan), plan).as_dict()
+    print(f"\nwith island discovery {with_islands}\nwithout {without}")
+    assert with_islands == pytest.approx(without, abs=1e-4)

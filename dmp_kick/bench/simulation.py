@@ -10,18 +10,22 @@ kick stance) as separate processes, as ``dmp-kick kick`` starts them; RTF = adva
 
 from __future__ import annotations
 
-import cProfile
+import contextlib
 import time
+from collections import Counter
+from collections.abc import Iterator
 from pathlib import Path
 
 import mujoco
 import numpy as np
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.parameter import Parameter
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
-from std_msgs.msg import Int32
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Header, Int32
 
+from dmp_kick.bench import sampling
 from dmp_kick.bench.processes import (
     BenchError,
     NodeGroup,
@@ -33,12 +37,12 @@ from dmp_kick.bench.processes import (
     wait_for_nodes,
 )
 from dmp_kick.bench.report import Check, Section
-from dmp_kick.bench.timing import Stats, format_stats, profile_rows
-from dmp_kick.nodes.conversions import time_to_ns
+from dmp_kick.bench.timing import Stats, format_stats
+from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.qos import NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.sim import PARAMETERS as SIM_PARAMETERS
-from dmp_kick.nodes.sim import Sim, kick_stance
-from dmp_kick.nodes.sim_bridge import SimBridge
+from dmp_kick.nodes.sim import kick_stance
+from dmp_kick.nodes.sim_bridge import COMMAND_LAYOUT, NAMES
 from dmp_kick.sim.kick_run import stand_in_posture
 from dmp_kick.sim.world import NaoWorld
 
@@ -46,6 +50,9 @@ PHYSICS_TARGET = 50.0
 #: The sim's control period as shipped (config/sim.yaml), ns.
 PERIOD_NS = round(float(SIM_PARAMETERS.defaults()["control_period"]) * 1e9)
 LOCKSTEP_TARGET = 10.0
+LOOP_NODES = ("sim", "sim_bridge")
+#: py-spy samples per second; it stops a process for each sample with --native.
+PROFILE_RATE = 100
 #: MuJoCo's own timers, in the order of its pipeline (mjData.timer).
 STAGES = (
     ("mjTIMER_STEP", "mj_step (all)"),
@@ -107,6 +114,22 @@ def _physics(section: Section, smoke: bool) -> None:
         "",
     )
     section.table(["stage", "µs per step"], rows)
+    rounds = 2 if smoke else 30
+    discovered, joint = _island_comparison(rounds)
+    section.add(
+        "Island discovery (MuJoCo solves the robot and the ball apart when nothing joins"
+        ' them) is off in the scene (`<flag island="disable"/>`, `model/mjcf.py`): two'
+        f" worlds, one with it on, stepped in turns, {rounds} windows of 0.2 s each, wall µs per"
+        " step. A kick ends the same either way (`test_kick_sim.py`).",
+        "",
+    )
+    section.table(
+        ["island discovery", "min / median / p99 µs per step"],
+        [
+            ["on (MuJoCo's default)", format_stats(discovered, "µs", 1)],
+            ["off (the scene)", format_stats(joint, "µs", 1)],
+        ],
+    )
     budget = 1e6 * world.model.opt.timestep / PHYSICS_TARGET
     section.add(
         f"{PHYSICS_TARGET:.0f}× real time leaves {budget:.0f} µs per"
@@ -131,6 +154,27 @@ def _physics(section: Section, smoke: bool) -> None:
     )
 
 
+def _island_comparison(rounds: int) -> tuple[Stats, Stats]:
+    """Seconds per physics step with island discovery on, and off as the scene has it."""
+    worlds = []
+    for discover in (True, False):
+        world = NaoWorld()
+        if discover:
+            world.model.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
+        stand_in_posture(world, kick_stance(), "left")
+        world.step(20)
+        worlds.append(world)
+    periods = round(0.2 / worlds[0].control_period)
+    steps = periods * worlds[0].physics_steps_per_period
+    times: list[list[float]] = [[], []]
+    for _ in range(rounds):
+        for world, taken in zip(worlds, times, strict=True):
+            start = time.perf_counter()
+            world.step(periods)
+            taken.append((time.perf_counter() - start) / steps)
+    return Stats.of(times[0]), Stats.of(times[1])
+
+
 def _clock_sample(
     node: Node, executor: SingleThreadedExecutor, group: NodeGroup
 ) -> tuple[float, int]:
@@ -150,14 +194,12 @@ def _clock_sample(
     return got[0]
 
 
-def _lockstep_run(
-    workdir: Path, windows: int, window_seconds: float, every_tick: bool
-) -> tuple[list[float], int, dict[str, float], float]:
-    """Real-time factors of ``windows`` windows of the sim/sim_bridge loop, the periods and
-    each process's CPU seconds over them, and the wall time measured. With ``every_tick`` this
-    process also takes every /clock message (as a recorder would) and measures from them."""
-    group = NodeGroup(workdir, bench_domain(3 if every_tick else 7))
-    ticks: list[tuple[float, int]] = []
+@contextlib.contextmanager
+def _running_loop(
+    workdir: Path, group_number: int
+) -> Iterator[tuple[NodeGroup, Node, SingleThreadedExecutor]]:
+    """``sim`` and ``sim_bridge`` running in lock-step (the clock has moved), and a driver node."""
+    group = NodeGroup(workdir, bench_domain(group_number))
     try:
         group.start("sim")
         group.start("sim_bridge")
@@ -169,28 +211,39 @@ def _lockstep_run(
             while _clock_sample(node, executor, group)[1] <= first[1] + 10 * PERIOD_NS:
                 if time.monotonic() > deadline:
                     raise BenchError("timed out after 60 s waiting for the lock-step loop")
-            if every_tick:
-                node.create_subscription(
-                    Clock,
-                    "/clock",
-                    lambda msg: ticks.append((time.perf_counter(), time_to_ns(msg.clock))),
-                    RELIABLE_10,
-                )
-            spin_for(executor, 1.0)
-            cpu_start = {name: cpu_seconds(group.pid(name)) for name in ("sim", "sim_bridge")}
-            if every_tick:
-                start = len(ticks)
-                spin_for(executor, windows * window_seconds)
-                samples = ticks[start:]
-            else:
-                samples = [_clock_sample(node, executor, group)]
-                for _ in range(windows):
-                    spin_for(executor, window_seconds)
-                    samples.append(_clock_sample(node, executor, group))
-            cpu = {name: cpu_seconds(group.pid(name)) - cpu_start[name] for name in cpu_start}
+            yield group, node, executor
             group.check_alive()
     finally:
         group.stop()
+
+
+def _lockstep_run(
+    workdir: Path, windows: int, window_seconds: float, every_tick: bool
+) -> tuple[list[float], int, dict[str, float], float]:
+    """Real-time factors of ``windows`` windows of the sim/sim_bridge loop, the periods and
+    each process's CPU seconds over them, and the wall time measured. With ``every_tick`` this
+    process also takes every /clock message (as a recorder would) and measures from them."""
+    ticks: list[tuple[float, int]] = []
+    with _running_loop(workdir, 3 if every_tick else 7) as (group, node, executor):
+        if every_tick:
+            node.create_subscription(
+                Clock,
+                "/clock",
+                lambda msg: ticks.append((time.perf_counter(), time_to_ns(msg.clock))),
+                RELIABLE_10,
+            )
+        spin_for(executor, 1.0)
+        cpu_start = {name: cpu_seconds(group.pid(name)) for name in LOOP_NODES}
+        if every_tick:
+            start = len(ticks)
+            spin_for(executor, windows * window_seconds)
+            samples = ticks[start:]
+        else:
+            samples = [_clock_sample(node, executor, group)]
+            for _ in range(windows):
+                spin_for(executor, window_seconds)
+                samples.append(_clock_sample(node, executor, group))
+        cpu = {name: cpu_seconds(group.pid(name)) - cpu_start[name] for name in cpu_start}
     if len(samples) < 2:
         raise RuntimeError("the simulation clock did not advance while measured")
     wall = np.array([w for w, _ in samples])
@@ -231,6 +284,27 @@ def _wake_cost(with_writer_events: bool, wakes: int) -> Stats:
         if len(taken) < wakes // 2:
             raise BenchError(f"the wake benchmark took {len(taken)} of {wakes} messages")
     return Stats.of(times)
+
+
+def _command_conversion(repeats: int) -> tuple[Stats, Stats]:
+    """Seconds to turn one command into CDR bytes: via an rclpy message, via the template."""
+    positions = np.linspace(-0.5, 0.5, len(NAMES))
+    stamp_ns = 12 * PERIOD_NS
+    via_object, via_template = [], []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        serialize_message(
+            JointState(
+                header=Header(stamp=ns_to_time(stamp_ns)),
+                name=list(NAMES),
+                position=positions.tolist(),
+            )
+        )
+        middle = time.perf_counter()
+        COMMAND_LAYOUT.encode(positions, stamp_ns=stamp_ns)
+        via_object.append(middle - start)
+        via_template.append(time.perf_counter() - middle)
+    return Stats.of(via_object), Stats.of(via_template)
 
 
 def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
@@ -277,6 +351,22 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
             ["without (as the sim and the bridge publish)", format_stats(without_events, "µs", 0)],
         ],
     )
+    conversions = 20 if smoke else 3000
+    as_object, as_template = _command_conversion(conversions)
+    section.add(
+        "The bridge's command of each period (26 positions) from numbers to the bytes that go"
+        " on the wire, on the loop's critical path: as an rclpy `JointState` (what"
+        " `publish(message)` converts) and written into the fixed CDR template the bridge"
+        f" publishes (`nodes/fixed_cdr.py`); {conversions} each, wall µs.",
+        "",
+    )
+    section.table(
+        ["command", "min / median / p99 µs"],
+        [
+            ["rclpy message object, serialised", format_stats(as_object, "µs", 1)],
+            ["fixed template (as the bridge publishes)", format_stats(as_template, "µs", 1)],
+        ],
+    )
     if periods > 0:
         per_period = 1e3 * measured_wall / periods
         section.add(
@@ -288,35 +378,25 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
             " command back) and the wake-ups.",
             "",
         )
-    replica, rows = _profiled_replica(0.5 if smoke else 5.0)
+    _profile_section(section, workdir, smoke)
     section.add(
-        f"The same loop with both nodes in this process on one executor runs at {replica:.1f}×"
-        " real time; its profile (cProfile, per control period, functions with the most own"
-        " time; the profiler's overhead inflates the numbers, the ranking is what counts):",
-        "",
-    )
-    section.table(["function (own time)", "calls", "own ms", "cumulative ms"], rows)
-    section.add(
-        "Reading: MuJoCo's five steps are a minor part of a period. The rest is rclpy around"
-        " them: the executor machinery for every callback (`_wait_for_ready_callbacks` and the"
-        " wait-set bookkeeping under it) and publishing and taking the seven state messages and"
-        " the command of each period. What was done: the sim publishes `/joint_states` and"
-        " `/sim/torso_pose` first, so that `sim_bridge` computes the next command while the sim"
-        " publishes the rest of the state (the two processes overlap on the two cores); the"
-        " seven state messages are written into fixed CDR templates (`nodes/fixed_cdr.py`)"
-        " instead of being built as rclpy objects; the floor contact forces are read for all"
-        " contacts at once (`sim/contact.py`) and MuJoCo's warning counters as one array; the"
-        " fall check reads one matrix entry; the per-period publishers have no QoS-event"
-        " handlers (the wake table above). What is left: 10× real time is 1 ms per period for"
-        " both processes and two DDS hops, and rclpy's executor alone takes a large share of"
-        " that in each process. Tried and not kept: rclpy's"
-        " experimental C++ `EventsExecutor` for both nodes (faster, but once a callback raises,"
-        " every later"
+        "What was done for the loop: the sim publishes `/joint_states` and `/sim/torso_pose`"
+        " first, so that `sim_bridge` computes the next command while the sim publishes the"
+        " rest (the two processes overlap on the two cores); the sim's seven state messages"
+        " and the bridge's command are written into fixed CDR templates (`nodes/fixed_cdr.py`,"
+        " the conversion table above) instead of being built as rclpy objects; the floor"
+        " contact forces are read for all contacts at once (`sim/contact.py`) and MuJoCo's"
+        " warning counters as one array; the fall check reads one matrix entry; the per-period"
+        " publishers have no QoS-event handlers (the wake table above); MuJoCo's island"
+        " discovery is off (the physics table). Tried and not kept: rclpy's experimental C++"
+        " `EventsExecutor` for both nodes (faster, but once a callback raises, every later"
         " message of that subscription is delivered one message late, which would stall a"
-        " lock-step loop to one period per `republish_period`). Closing the rest needs fewer"
-        " messages per period (the state in one message) or several control periods per"
-        " exchange: changes of the nodes' interfaces (msg_docs/) that the per-topic recording"
-        " and the kick analysis read, not made here.",
+        " lock-step loop to one period per `republish_period`). What is left: 10× real time is"
+        " 1 ms per period for both processes and two DDS hops, and rclpy's executor and DDS"
+        " writes are most of it. Closing that needs fewer messages and wakes per period (the"
+        " state in one message) or several control periods per exchange: changes of the nodes'"
+        " interfaces (msg_docs/) that the per-topic recording and the kick analysis read, not"
+        " made here.",
         "",
     )
     section.checks.append(
@@ -329,30 +409,54 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     )
 
 
-def _profiled_replica(seconds: float) -> tuple[float, list[list[str]]]:
-    """``Sim`` and ``SimBridge`` on this process's executor: RTF and cProfile rows per period."""
-    with driver_node("bench_lockstep_replica", bench_domain(4)) as (node, executor):
-        sim = Sim(context=node.context)
-        bridge = SimBridge(
-            context=node.context, parameter_overrides=[Parameter("use_sim_time", value=True)]
+def _profile_section(section: Section, workdir: Path, smoke: bool) -> None:
+    if smoke:
+        section.add(
+            "Smoke run: no py-spy profile (`test_bench_sampling.py` tests the sampler).", ""
         )
-        for replica in (sim, bridge):
-            executor.add_node(replica)
-        try:
-            spin_until(executor, lambda: sim.time_ns > 0.5e9, 60.0, "the replica to run")
-            start_ns, start = sim.time_ns, time.perf_counter()
-            spin_for(executor, seconds)
-            factor = (sim.time_ns - start_ns) * 1e-9 / (time.perf_counter() - start)
-            start_ns = sim.time_ns
-            profiler = cProfile.Profile()
-            profiler.enable()
-            spin_for(executor, seconds)
-            profiler.disable()
-            advanced = (sim.time_ns - start_ns) * 1e-9
-        finally:
-            sim.destroy_node()
-            bridge.destroy_node()
-    periods = max(round(advanced * 1e9 / PERIOD_NS), 1)
-    # rclpy's wait is the executor idling between messages, not work.
-    rows = profile_rows(profiler, periods, 14, skip=("_rclpy_pybind11.wait",))
-    return factor, rows
+        return
+    seconds = 10.0
+    stacks = {name: sampling.busy(taken) for name, taken in _sampled(workdir, seconds).items()}
+    split = {name: sampling.shares(stacks[name]) for name in LOOP_NODES}
+    section.add(
+        f"Where the time goes in each process: py-spy {sampling.PY_SPY_VERSION} sampled the"
+        f" main thread of both running processes for {seconds:g} s at {PROFILE_RATE} Hz, Python"
+        " and native frames, in another run of the same loop (py-spy stops a process for each"
+        " native sample, which slows the loop, so this run is not timed). Shares of the busy"
+        f" samples ({', '.join(f'{n} {sum(stacks[n].values())}' for n in LOOP_NODES)});"
+        " `bench/sampling.py` says how a sample is put in a row:",
+        "",
+    )
+    rows = [
+        [label] + [f"{100 * split[name][label]:.1f} %" for name in LOOP_NODES]
+        for label in sampling.CATEGORIES
+    ]
+    section.table(["", *(f"`{name}`" for name in LOOP_NODES)], rows)
+    leaves = [
+        [f"`{name}`", function, f"{100 * share:.1f} %"]
+        for name in LOOP_NODES
+        for function, share in sampling.leaf_functions(stacks[name], 6)
+    ]
+    section.add("The functions with the most own samples in each process:", "")
+    section.table(["process", "function (library or file)", "share of busy samples"], leaves)
+    sim, bridge = split["sim"], split["sim_bridge"]
+    section.add(
+        f"Reading: MuJoCo is {100 * sim['MuJoCo']:.0f} % of the sim's busy samples. The rest of"
+        " both processes is the ROS side of a period: handing messages to DDS (the sim writes"
+        f" seven per period: {100 * sim[sampling.NATIVE_CATEGORIES[1][0]]:.0f} %), rclpy's"
+        f" executor in Python ({100 * sim[sampling.PYTHON_CATEGORIES[1][0]]:.0f} % in the sim,"
+        f" {100 * bridge[sampling.PYTHON_CATEGORIES[1][0]]:.0f} % in the bridge: it rebuilds"
+        " the wait set of all the node's entities at every wake, and the bridge wakes twice a"
+        " period, for `/joint_states` and `/sim/torso_pose`), taking messages, and the nodes'"
+        " own Python (the sim applies the command, reads the state out of MuJoCo and fills its"
+        " templates).",
+        "",
+    )
+
+
+def _sampled(workdir: Path, seconds: float) -> dict[str, Counter[sampling.Stack]]:
+    """py-spy samples of the running ``sim`` and ``sim_bridge`` (``bench/sampling.py``)."""
+    with _running_loop(workdir, 4) as (group, _, _):
+        return sampling.record(
+            {name: group.pid(name) for name in LOOP_NODES}, seconds, PROFILE_RATE, workdir
+        )
