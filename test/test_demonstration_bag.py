@@ -21,7 +21,7 @@ from dmp_kick.bag.demonstration import (
     read_demonstration_bag,
     write_demonstration_bag,
 )
-from dmp_kick.bag.io import BagError, Storage, serialize, typestore
+from dmp_kick.bag.io import BagError, Storage, deserialize, serialize, typestore
 from dmp_kick.bag.writer import BagWriter
 from dmp_kick.core.demonstration import STYLES, make_demonstration
 from dmp_kick.resources import demonstration_bag
@@ -89,8 +89,24 @@ def test_make_demo_reproduces_the_shipped_bags(tmp_path):
     for style in sorted(STYLES):
         made, shipped = raw_messages(tmp_path / style), raw_messages(demonstration_bag(style))
         assert len(made) == len(shipped) == 2 * SAMPLES[style]
-        assert made == shipped
+        assert [m[:4] for m in made] == [m[:4] for m in shipped]  # topics, types, times
+        # Positions to 1e-12 m: another CPU ends the demonstration's arithmetic in other last
+        # bits (an AMD EPYC differed from an Intel Xeon in 13 of 1764 messages, by <= 3e-17 m).
+        (made_frames, made_values), (frames, values) = pose_values(made), pose_values(shipped)
+        assert made_frames == frames
+        assert np.allclose(made_values, values, rtol=0.0, atol=1e-12)
         assert metadata(tmp_path / style) == metadata(demonstration_bag(style))
+
+
+def pose_values(messages: list[tuple[str, str, int, int, bytes]]) -> tuple[list[str], np.ndarray]:
+    """Frame id, and stamp, position and orientation, of every PoseStamped."""
+    frames, rows = [], []
+    for _, schema, _, _, data in messages:
+        pose = deserialize(data, schema)
+        p, q, stamp = pose.pose.position, pose.pose.orientation, pose.header.stamp
+        frames.append(pose.header.frame_id)
+        rows.append([stamp.sec, stamp.nanosec, p.x, p.y, p.z, q.x, q.y, q.z, q.w])
+    return frames, np.array(rows)
 
 
 @pytest.mark.parametrize("storage", list(Storage))

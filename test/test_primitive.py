@@ -238,9 +238,32 @@ def test_one_bad_demonstration_refuses_the_average(instep):
         learn_primitive([instep, tuple(a[:30] for a in instep)])
 
 
+def assert_same_document(made, shipped, where: str = "") -> None:
+    """Equal YAML documents, floats to 1e-9: the fit's least squares ends in other last bits
+    on another CPU (an AMD EPYC's weights differed from an Intel Xeon's by up to 2e-10)."""
+    if isinstance(made, dict):
+        assert isinstance(shipped, dict) and made.keys() == shipped.keys(), where
+        for key in made:
+            assert_same_document(made[key], shipped[key], f"{where}/{key}")
+    elif isinstance(made, list):
+        assert isinstance(shipped, list) and len(made) == len(shipped), where
+        for index, (a, b) in enumerate(zip(made, shipped, strict=True)):
+            assert_same_document(a, b, f"{where}[{index}]")
+    elif isinstance(made, float):
+        assert made == pytest.approx(shipped, rel=1e-9, abs=1e-9), where
+    else:
+        assert made == shipped, where
+
+
 def test_shipped_primitive_is_the_one_learned_from_the_shipped_bag():
     learned = learn_primitive([read_demonstration_bag(demonstration_bag("instep"))])
-    assert primitive_to_yaml(learned) == default_primitive_file().read_text(encoding="utf-8")
+    shipped = yaml.safe_load(default_primitive_file().read_text(encoding="utf-8"))
+    assert_same_document(yaml.safe_load(primitive_to_yaml(learned)), shipped)
+    with pytest.raises(AssertionError, match="/foot_strike/duration"):
+        assert_same_document(
+            yaml.safe_load(primitive_to_yaml(learned).replace("duration: 1.175", "duration: 1.18")),
+            shipped,
+        )
 
 
 def test_yaml_round_trip_is_exact(instep, quick, tmp_path):

@@ -836,12 +836,15 @@ def test_simulator_divergence_forced_from_outside_is_detected_reported_and_reset
             wait_for(lambda: clock and clock[-1] >= 500 * MS, 90, "the lock-step loop")
             wait_for(lambda: place.get_subscription_count() >= 1, 10, "the sim's place_ball")
             # The loop runs several times faster than real time: this probe may match the
-            # bridge's commands only after the first periods. Every period is watched from a
-            # tick after both readers are matched.
+            # bridge's commands only after the first periods, and seeing a writer is not yet
+            # being seen by it (on a loaded machine a writer sent to this reader only some
+            # 150 ms of sim time after the reader had counted it). Every period is watched
+            # from the tick after the first state and command this probe received.
             wait_for(lambda: all(s.get_publisher_count() >= 1 for s in watched), 10, "the probe")
-            matched = clock[-1]
-            wait_for(lambda: clock[-1] >= matched + 50 * MS, 20, "periods after the match")
-            watched_from = clock[-1]
+            wait_for(lambda: states and commands, 10, "the first state and command")
+            first = max(time_to_ns(m.header.stamp) for m in (states[0], commands[0]))
+            wait_for(lambda: clock[-1] >= first + 50 * MS, 20, "periods after the first")
+            watched_from = first + 10 * MS
             assert not any(flag for _, flag in fallen)
             # A ball 1e11 m away: MuJoCo finds the state unstable (bad qpos) and resets it.
             ball = PointStamped()
