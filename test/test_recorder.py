@@ -1,5 +1,6 @@
 """Node `recorder` with real DDS: no loss at 1 kHz, QoS matching, signals, refusing to overwrite."""
 
+import math
 import signal
 import subprocess
 import sys
@@ -10,6 +11,8 @@ import pytest
 import yaml
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
+from rclpy.duration import Duration as RclpyDuration
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -21,7 +24,7 @@ from std_msgs.msg import String
 
 from dmp_kick.bag.io import BagError
 from dmp_kick.bag.reader import BagReader
-from dmp_kick.nodes.recorder import Recorder
+from dmp_kick.nodes.recorder import DRAIN_LIMIT, Recorder
 
 JOINT_NAMES = [f"Joint{j:02d}" for j in range(25)]
 RECORDER = Path(sys.executable).with_name("recorder")
@@ -102,6 +105,44 @@ def test_records_a_1khz_joint_state_stream_for_30_s_without_loss(tmp_path):
     print(
         f"1 kHz for {sending:.2f} s: {count} sent, {len(recorded)} recorded, {behind} still queued"
     )
+
+
+def test_a_backlog_is_taken_many_messages_per_callback(tmp_path):
+    """A recorder that fell behind catches up: each callback takes up to DRAIN_LIMIT messages of
+    its topic that DDS already holds, instead of one per executor wake."""
+    count = 1000
+    frames = [joint_state(i) for i in range(count)]
+    bag = tmp_path / "burst"
+    with ros_context() as recorder_context, ros_context() as talker_context:
+        recorder = make_recorder(recorder_context, bag, topics=["/burst"])
+        talker = Node("burst_talker", context=talker_context)
+        qos = QoSProfile(depth=count, reliability=ReliabilityPolicy.RELIABLE)
+        publisher = talker.create_publisher(JointState, "/burst", qos)
+        executor = SingleThreadedExecutor(context=recorder_context)
+        executor.add_node(recorder)
+        deadline = time.monotonic() + 15
+        while publisher.get_subscription_count() < 1 or "/burst" not in recorder.recorded_topics:
+            assert time.monotonic() < deadline, "the recorder did not subscribe to /burst"
+            executor.spin_once(timeout_sec=0.05)
+        for frame in frames:
+            publisher.publish(frame)
+        # Not spinning meanwhile: every message waits in the recorder's DDS reader.
+        assert publisher.wait_for_all_acked(RclpyDuration(seconds=10))
+        wakes = 0
+        while recorder.received_count < count and wakes < count:
+            executor.spin_once(timeout_sec=0.05)
+            wakes += 1
+        wait_for(lambda: recorder.message_count == count, 10, "the writer")
+        executor.shutdown()
+        recorder.close()
+        talker.destroy_node()
+        recorder.destroy_node()
+    print(f"{count} queued messages taken in {wakes} executor wakes")
+    # ceil(1000 / 64) = 16 callbacks; a few more wakes may be the node's timers. One message a
+    # wake, as rclpy hands them out, would be 1000.
+    assert wakes <= math.ceil(count / DRAIN_LIMIT) + 4 <= 20
+    with BagReader(bag) as reader:
+        assert [m.data for m in reader.messages()] == frames
 
 
 @pytest.mark.parametrize("storage", ["mcap", "sqlite3"])

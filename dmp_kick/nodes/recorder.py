@@ -130,6 +130,16 @@ STATUS_QOS = QoSProfile(
 )
 
 
+#: The most messages of one topic taken in one callback, so that a burst on one topic does not
+#: hold up the others for long.
+DRAIN_LIMIT = 64
+
+
+def _receive_stamp(info: dict[str, int]) -> int:
+    """The rmw's receive time of a message; an rmw that does not fill it in reports 0."""
+    return info.get("received_timestamp") or time.time_ns()
+
+
 class Recorder(Node):
     """Records into a new bag; see the module docstring. Raises BagError if the bag exists."""
 
@@ -166,7 +176,13 @@ class Recorder(Node):
 
     @property
     def message_count(self) -> int:
+        """Messages written to the bag so far."""
         return self._writer.message_count
+
+    @property
+    def received_count(self) -> int:
+        """Messages taken from DDS so far; the bag's count follows once they are written."""
+        return sum(self._counts.values())
 
     @property
     def recorded_topics(self) -> list[str]:
@@ -221,10 +237,23 @@ class Recorder(Node):
         # and close() runs only after spinning has stopped.
         if self._closed:
             return
-        # The rmw's receive time; an rmw that does not fill it in reports 0.
-        stamp = info.get("received_timestamp") or time.time_ns()
-        self._io.submit(self._writer.write, topic, stamp, data).add_done_callback(self._written)
-        self._counts[topic] += 1
+        batch = [(_receive_stamp(info), data)]
+        # The messages DDS already holds for this topic are taken here, up to DRAIN_LIMIT: rclpy's
+        # executor rebuilds its whole wait set for every message it hands out, and that, not the
+        # recording, was most of the recorder's time under a 1 kHz stream (py-spy).
+        subscription = self._recordings[topic]
+        with subscription.handle:
+            while len(batch) < DRAIN_LIMIT:
+                taken = subscription.handle.take_message(subscription.msg_type, True)
+                if taken is None:
+                    break
+                batch.append((_receive_stamp(taken[1]), taken[0]))
+        self._io.submit(self._write_batch, topic, batch).add_done_callback(self._written)
+        self._counts[topic] += len(batch)
+
+    def _write_batch(self, topic: str, batch: list[tuple[int, bytes]]) -> None:
+        for stamp, data in batch:
+            self._writer.write(topic, stamp, data)
 
     def _written(self, future: Future[None]) -> None:
         if (err := future.exception()) is not None and not self._write_failed:
