@@ -4,6 +4,7 @@ Times are not checked: CI machines are shared and the smoke sizes are tiny; the 
 come from ``make bench`` (docs/BENCHMARKS.md).
 """
 
+import re
 import subprocess
 import sys
 
@@ -56,6 +57,10 @@ def test_smoke_run_writes_every_section(tmp_path) -> None:
     assert "**Smoke run**" in text
     headings = [line for line in text.splitlines() if line.startswith("## ")]
     assert headings == list(SECTIONS)
+    speed = re.search(
+        r"\| speed reference \| ([\d.]+) ms at the start, ([\d.]+) ms at the end", text
+    )
+    assert speed is not None and 0.0 < float(speed[1]) < 1000.0 and 0.0 < float(speed[2]) < 1000.0
     targets = text.split("## Targets", 1)[1].split("\n## ", 1)[0]
     for item in TARGET_ITEMS:
         assert f"| {item}" in targets, item

@@ -26,7 +26,13 @@ from pathlib import Path
 from typing import TextIO
 
 from dmp_kick.bench.processes import BenchError
-from dmp_kick.bench.report import Section, load_average, machine_rows, write_report
+from dmp_kick.bench.report import (
+    Section,
+    load_average,
+    machine_rows,
+    speed_reference_ms,
+    write_report,
+)
 
 __all__ = ["BenchError", "BenchOptions", "run_benchmarks"]
 
@@ -48,6 +54,7 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
     started = datetime.datetime.now(datetime.UTC)
     clock = time.monotonic()
     load_at_start = load_average()
+    speed_at_start = speed_reference_ms()
     # The benchmark's own ROS nodes find the node processes on this machine only.
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     workdir = Path(tempfile.mkdtemp(prefix="dmp-kick-bench-"))
@@ -78,6 +85,11 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
     rows += [
         ["BLAS", f"{blas}; 1 thread for the in-process benchmarks"],
         ["load average (1/5/15 min)", f"{load_at_start} at the start, {load_average()} at the end"],
+        [
+            "speed reference",
+            f"{speed_at_start:.2f} ms at the start, {speed_reference_ms():.2f} ms at the end"
+            " (best of 20: `sum(range(100000))` in pure Python; lower is faster)",
+        ],
         ["run time", f"{time.monotonic() - clock:.0f} s"],
     ]
     write_report(options.out, sections, rows, options.smoke)

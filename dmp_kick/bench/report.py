@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import datetime
+import math
 import os
 import platform
 import subprocess
+import time
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -109,6 +111,19 @@ def load_average() -> str:
         return " / ".join(f"{v:.2f}" for v in os.getloadavg())
     except OSError:
         return "unknown"
+
+
+def speed_reference_ms(repeats: int = 20) -> float:
+    """Best time of a fixed pure-Python workload, ms: how fast this machine ran the interpreter
+    (a shared virtual machine's speed changes from hour to hour, with no load of its own to show
+    it); the same figure in two reports tells the machine's part of a difference from the
+    code's."""
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        sum(range(100_000))
+        best = min(best, time.perf_counter() - start)
+    return 1e3 * best
 
 
 def machine_rows(command: str, started: datetime.datetime) -> list[list[str]]:
