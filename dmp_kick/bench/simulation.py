@@ -116,19 +116,15 @@ def _physics(section: Section, smoke: bool) -> None:
     section.table(["stage", "µs per step"], rows)
     rounds = 2 if smoke else 30
     discovered, joint = _island_comparison(rounds)
-    section.add(
+    _comparison(
+        section,
         "Island discovery (MuJoCo solves the robot and the ball apart when nothing joins"
         ' them) is off in the scene (`<flag island="disable"/>`, `model/mjcf.py`): two'
         f" worlds, one with it on, stepped in turns, {rounds} windows of 0.2 s each, wall µs per"
         " step. A kick ends the same either way (`test_kick_sim.py`).",
-        "",
-    )
-    section.table(
         ["island discovery", "min / median / p99 µs per step"],
-        [
-            ["on (MuJoCo's default)", format_stats(discovered, "µs", 1)],
-            ["off (the scene)", format_stats(joint, "µs", 1)],
-        ],
+        [("on (MuJoCo's default)", discovered), ("off (the scene)", joint)],
+        1,
     )
     budget = 1e6 * world.model.opt.timestep / PHYSICS_TARGET
     section.add(
@@ -152,6 +148,14 @@ def _physics(section: Section, smoke: bool) -> None:
             stats.median >= PHYSICS_TARGET,
         )
     )
+
+
+def _comparison(
+    section: Section, text: str, header: list[str], rows: list[tuple[str, Stats]], digits: int
+) -> None:
+    """A paragraph and its table of timings in µs, one row per variant."""
+    section.add(text, "")
+    section.table(header, [[label, format_stats(stats, "µs", digits)] for label, stats in rows])
 
 
 def _island_comparison(rounds: int) -> tuple[Stats, Stats]:
@@ -336,36 +340,34 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     )
     wakes = 20 if smoke else 3000
     with_events, without_events = _wake_cost(True, wakes), _wake_cost(False, wakes)
-    section.add(
+    _comparison(
+        section,
         "One executor wake that takes one message, in a node with the sim's seven per-period"
         f" publishers (this process, {wakes} wakes, wall µs): rclpy's executor rebuilds its wait"
         " set at every wake, with two QoS-event handlers per publisher by default. The sim's"
         " and the bridge's per-period publishers have none (`NO_WRITER_EVENTS` in"
         " `nodes/qos.py`); the readers' handlers still log an incompatible QoS.",
-        "",
-    )
-    section.table(
         ["publishers", "min / median / p99 µs"],
         [
-            ["with the default event handlers", format_stats(with_events, "µs", 0)],
-            ["without (as the sim and the bridge publish)", format_stats(without_events, "µs", 0)],
+            ("with the default event handlers", with_events),
+            ("without (as the sim and the bridge publish)", without_events),
         ],
+        0,
     )
     conversions = 20 if smoke else 3000
     as_object, as_template = _command_conversion(conversions)
-    section.add(
+    _comparison(
+        section,
         "The bridge's command of each period (26 positions) from numbers to the bytes that go"
         " on the wire, on the loop's critical path: as an rclpy `JointState` (what"
         " `publish(message)` converts) and written into the fixed CDR template the bridge"
         f" publishes (`nodes/fixed_cdr.py`); {conversions} each, wall µs.",
-        "",
-    )
-    section.table(
         ["command", "min / median / p99 µs"],
         [
-            ["rclpy message object, serialised", format_stats(as_object, "µs", 1)],
-            ["fixed template (as the bridge publishes)", format_stats(as_template, "µs", 1)],
+            ("rclpy message object, serialised", as_object),
+            ("fixed template (as the bridge publishes)", as_template),
         ],
+        1,
     )
     if periods > 0:
         per_period = 1e3 * measured_wall / periods
