@@ -25,7 +25,10 @@ from dmp_kick.resources import config_file
 from dmp_kick.sim.kick_run import KickRecord
 
 NODES = ("sim", "sim_bridge", "ik", "planner", "learner", "recorder")
-SIM_TIME_NODES = ("sim_bridge", "planner")
+#: Nodes that read the simulation time from /clock. Not sim_bridge: it takes time from the state
+#: stamps only, and a /clock subscription would add an executor wake to every lock-step period
+#: (docs/BENCHMARKS.md measures the loop both ways).
+SIM_TIME_NODES = ("planner",)
 
 
 class SessionError(RuntimeError):

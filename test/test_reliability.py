@@ -1104,8 +1104,8 @@ def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(proce
     bag = tmp_path / "load"
     processes.start("recorder", f"bag_path:={bag}", "discovery_period:=0.2")
     processes.start("sim")
-    for name in ("sim_bridge", "planner"):
-        processes.start(name, "use_sim_time:=true")
+    processes.start("sim_bridge")
+    processes.start("planner", "use_sim_time:=true")
     processes.start("ik")
     processes.start("learner")
     pids = {name: processes.running[name].pid for name in LOAD_NODES}

@@ -200,13 +200,14 @@ def _clock_sample(
 
 @contextlib.contextmanager
 def _running_loop(
-    workdir: Path, group_number: int
+    workdir: Path, group_number: int, bridge_parameters: tuple[str, ...] = ()
 ) -> Iterator[tuple[NodeGroup, Node, SingleThreadedExecutor]]:
-    """``sim`` and ``sim_bridge`` running in lock-step (the clock has moved), and a driver node."""
+    """``sim`` and ``sim_bridge`` (with ``-p`` overrides) running in lock-step (the clock has
+    moved), and a driver node."""
     group = NodeGroup(workdir, bench_domain(group_number))
     try:
         group.start("sim")
-        group.start("sim_bridge")
+        group.start("sim_bridge", *bridge_parameters)
         with driver_node("bench_lockstep", group.domain) as (node, executor):
             wait_for_nodes(node, executor, ["sim", "sim_bridge"], group)
             # Running once the clock moves; then a second to leave the start-up behind.
@@ -222,13 +223,18 @@ def _running_loop(
 
 
 def _lockstep_run(
-    workdir: Path, windows: int, window_seconds: float, every_tick: bool
+    workdir: Path,
+    windows: int,
+    window_seconds: float,
+    every_tick: bool,
+    bridge_parameters: tuple[str, ...] = (),
 ) -> tuple[list[float], int, dict[str, float], float]:
     """Real-time factors of ``windows`` windows of the sim/sim_bridge loop, the periods and
     each process's CPU seconds over them, and the wall time measured. With ``every_tick`` this
     process also takes every /clock message (as a recorder would) and measures from them."""
     ticks: list[tuple[float, int]] = []
-    with _running_loop(workdir, 3 if every_tick else 7) as (group, node, executor):
+    group_number = 3 if every_tick else 8 if bridge_parameters else 7
+    with _running_loop(workdir, group_number, bridge_parameters) as (group, node, executor):
         if every_tick:
             node.create_subscription(
                 Clock,
@@ -315,7 +321,10 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     windows, window_seconds = (1, 0.5) if smoke else (10, 1.0)
     factors, periods, cpu, measured_wall = _lockstep_run(workdir, windows, window_seconds, False)
     watched, _, _, _ = _lockstep_run(workdir, windows, window_seconds, True)
-    stats, watched_stats = Stats.of(factors), Stats.of(watched)
+    clocked, clocked_periods, clocked_cpu, _ = _lockstep_run(
+        workdir, windows, window_seconds, False, ("use_sim_time:=true",)
+    )
+    stats = Stats.of(factors)
     section.add(
         f"**ROS loop, lock-step.** `sim` and `sim_bridge` as separate processes (their"
         f" `config/*.yaml`), the robot holding the kick stance; {windows} windows of"
@@ -324,20 +333,29 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
         " with a subscription made for that message alone, so that it takes no share of the"
         " two cores in between. The second row is the same loop with this process taking every"
         " /clock message, as a recorder of the run would: a third reader and its executor on"
-        " the same two cores.",
+        " the same two cores. The third row is the loop with `sim_bridge` on `use_sim_time`,"
+        " which subscribes it to /clock: the bridge takes its time from the state stamps, so"
+        " `dmp-kick kick` starts it without (`kick_session.SIM_TIME_NODES`).",
         "",
     )
     section.table(
         ["", "min", "median", "p99"],
         [
-            ["real-time factor"] + [f"{v:.1f}×" for v in (stats.minimum, stats.median, stats.p99)],
-            ["with a reader of every /clock message"]
-            + [
-                f"{v:.1f}×"
-                for v in (watched_stats.minimum, watched_stats.median, watched_stats.p99)
-            ],
+            [label] + [f"{v:.1f}×" for v in (run.minimum, run.median, run.p99)]
+            for label, run in (
+                ("real-time factor", stats),
+                ("with a reader of every /clock message", Stats.of(watched)),
+                ("with `sim_bridge` on `use_sim_time`", Stats.of(clocked)),
+            )
         ],
     )
+    if periods > 0 and clocked_periods > 0:
+        section.add(
+            f"`sim_bridge` CPU per control period: {1e3 * cpu['sim_bridge'] / periods:.2f} ms"
+            f" as started, {1e3 * clocked_cpu['sim_bridge'] / clocked_periods:.2f} ms on"
+            " `use_sim_time` (`/proc/<pid>/stat`).",
+            "",
+        )
     wakes = 20 if smoke else 3000
     with_events, without_events = _wake_cost(True, wakes), _wake_cost(False, wakes)
     _comparison(
