@@ -244,7 +244,7 @@ class Recorder(Node):
         subscription = self._recordings[topic]
         with subscription.handle:
             while len(batch) < DRAIN_LIMIT:
-                taken = subscription.handle.take_message(subscription.msg_type, True)
+                taken = subscription.handle.take_message(subscription.msg_type, subscription.raw)
                 if taken is None:
                     break
                 batch.append((_receive_stamp(taken[1]), taken[0]))

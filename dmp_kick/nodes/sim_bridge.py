@@ -156,7 +156,8 @@ NAMES = joint_names()
 INDEX = {n: i for i, n in enumerate(NAMES)}
 BOUNDS = nao_bounds()
 # The command is on the lock-step loop's critical path: written into a fixed CDR template, it
-# costs a fraction of rclpy's conversion of a JointState object (py-spy, docs/BENCHMARKS.md).
+# costs a fraction of rclpy's conversion of a JointState object (docs/BENCHMARKS.md, the
+# command conversion table).
 COMMAND_LAYOUT = joint_state_layout(NAMES, positions_only=True)
 LOWER = np.array([BOUNDS[n].lower for n in NAMES])
 UPPER = np.array([BOUNDS[n].upper for n in NAMES])
