@@ -14,6 +14,7 @@ SECTIONS = (
     "## Machine and run",
     "## Targets",
     "## DMP: fit and 500-step rollout vs movement_primitives",
+    "## Quaternion DMP: foot orientation of one plan",
     "## Full planning in-process: ball pose → joint trajectory",
     "## IK cost per sample",
     "## ZMP QP solve time vs kick length",
@@ -28,6 +29,7 @@ SECTIONS = (
 TARGET_ITEMS = (
     "DMP rollout vs mp rk4-cython",
     "DMP rollout vs mp euler-cython",
+    "quaternion DMP rollout (0.7 s at 10 ms)",
     "plan_kick qp, 1.5 s kick",
     "plan_kick paper, 1.5 s kick",
     "plan_kick none, 1.5 s kick",

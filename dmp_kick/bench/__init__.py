@@ -1,6 +1,7 @@
 """``dmp-kick bench``: the benchmarks of docs/BENCHMARKS.md, one module per group.
 
 * ``dmp_compare``: DMP fit and rollout against movement_primitives, same process.
+* ``quaternion_dmp``: the foot orientation DMP's fit, rollouts and endpoint goal of one plan.
 * ``planning``: ``plan_kick`` per method, IK per sample, ZMP QP vs kick length, COM model.
 * ``dds``: ball pose → joint trajectory over DDS with planner and ik as processes.
 * ``simulation``: physics-only and lock-step ROS real-time factors.
@@ -49,7 +50,15 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
     """Run every group, write the report to ``options.out``; returns the sections."""
     from threadpoolctl import threadpool_info, threadpool_limits
 
-    from dmp_kick.bench import dds, dmp_compare, memory, planning, recorder, simulation
+    from dmp_kick.bench import (
+        dds,
+        dmp_compare,
+        memory,
+        planning,
+        quaternion_dmp,
+        recorder,
+        simulation,
+    )
 
     started = datetime.datetime.now(datetime.UTC)
     clock = time.monotonic()
@@ -60,6 +69,7 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
     workdir = Path(tempfile.mkdtemp(prefix="dmp-kick-bench-"))
     groups = (
         ("DMP vs movement_primitives", lambda: [dmp_compare.run(options.smoke)]),
+        ("quaternion DMP", lambda: [quaternion_dmp.run(options.smoke)]),
         ("planning, IK, ZMP QP, COM model", lambda: planning.run(options.smoke)),
         ("end-to-end over DDS", lambda: [dds.run(workdir / "dds", options.smoke)]),
         ("simulator", lambda: [simulation.run(workdir / "sim", options.smoke)]),
