@@ -477,7 +477,7 @@ def _broken(dmp, **changes):
 @pytest.mark.parametrize(
     ("changes", "message"),
     [
-        ({"format_version": 2}, "unsupported format_version 2"),
+        ({"format_version": 3}, "unsupported format_version 3"),
         ({"format_version": "1"}, "unsupported format_version"),
         ({"weights": ...}, "missing key.*weights"),
         ({"goal": ..., "tau": 1.0}, "missing key.*goal"),
@@ -492,6 +492,8 @@ def _broken(dmp, **changes):
         ({"overlap": 1.5}, r"overlap must lie in \(0, 1\)"),
         ({"n_bases": 1, "weights": [[0.0]] * 3}, "n_bases must be an integer >= 2"),
         ({"final_velocity": [0.0, math.inf, 0.0]}, "final_velocity contains non-finite"),
+        ({"goal_velocity": [0.0, 0.0]}, r"goal_velocity must have shape \(3,\)"),
+        ({"goal_velocity": ...}, "missing key.*goal_velocity"),
     ],
 )
 def test_from_dict_rejects_bad_data(dmp, changes, message):
@@ -518,3 +520,145 @@ def test_rollout_argument_errors(dmp):
         DMP.fit(T_DEMO, Y_DEMO, velocities=Y_DEMO)
     with pytest.raises(ValueError, match="strictly increasing"):
         DMP.fit(T_DEMO[::-1], Y_DEMO)
+
+
+# --- contact velocity (moving goal) -------------------------------------------------------------
+
+
+def moving_goal_exact(dmp, times, *, start, goal, goal_velocity, duration, velocity):
+    """DOP853 of the moving-goal system written out from the module docstring, independent of
+    the module's drive and integrator: g_m = g + ġ τ Q(t/τ), Q(u) = −u³(1 − u)(4 − 3u)."""
+    start, goal = np.asarray(start, float), np.asarray(goal, float)
+    goal_velocity = np.asarray(goal_velocity, float)
+    n = start.size
+
+    def rhs(t, z):
+        x, v = z[:n], z[n:]
+        u = min(t / duration, 1.0)
+        q = -(u**3) * (1 - u) * (4 - 3 * u)
+        dq = -12 * u**2 + 28 * u**3 - 15 * u**4
+        ddq = -24 * u + 84 * u**2 - 60 * u**3
+        if t > duration:
+            q = dq = ddq = 0.0
+        g_m = goal + goal_velocity * duration * q
+        gd_m = goal_velocity * dq
+        gdd_m = goal_velocity * ddq / duration
+        s = math.exp(-dmp.phase_decay * t / duration)
+        f = dmp.forcing(np.array([s]))[0]
+        dv = (
+            K * (g_m - x)
+            - D * (v - duration * gd_m)
+            - K * (goal - start) * s
+            + K * f
+            + duration**2 * gdd_m
+        ) / duration
+        return np.concatenate([v / duration, dv])
+
+    z0 = np.concatenate([start, duration * np.asarray(velocity, float)])
+    sol = solve_ivp(
+        rhs, (0.0, times[-1]), z0, method="DOP853", rtol=1e-12, atol=1e-12, t_eval=times
+    )
+    assert sol.success
+    return sol.y[:n].T, sol.y[n:].T / duration
+
+
+STRIKE = T_DEMO <= 0.7  # the kick up to its fastest forward instant, which ends with speed
+
+
+@pytest.fixture(scope="module")
+def strike_dmp():
+    return DMP.fit(T_DEMO[STRIKE], Y_DEMO[STRIKE], moving_goal=True)
+
+
+def test_moving_goal_fit_reproduces_a_strike_ending_with_speed(strike_dmp):
+    times = T_DEMO[STRIKE]
+    assert np.allclose(strike_dmp.goal_velocity, kick_velocity(times[-1:])[0], atol=1e-6)
+    out = strike_dmp.rollout(times=times)
+    assert rms(out.position, Y_DEMO[STRIKE]) < 1e-5
+    assert np.abs(out.velocity[-1] - kick_velocity(times[-1:])[0]).max() < 1e-3
+
+
+def test_zero_goal_velocity_is_the_fixed_goal_form(dmp):
+    fixed = dmp.rollout(dt=DT, goal=[0.1, 0.0, 0.02])
+    again = dmp.rollout(dt=DT, goal=[0.1, 0.0, 0.02], goal_velocity=np.zeros(3))
+    assert np.array_equal(fixed.position, again.position)
+    assert np.array_equal(dmp.goal_velocity, np.zeros(3))
+
+
+@pytest.mark.parametrize(
+    ("position", "velocity", "duration"),
+    [
+        ([0.2, 0.02, 0.03], [1.5, 0.0, 0.0], None),  # about twice the demonstrated speed
+        ([0.1, -0.03, 0.02], [0.3, -0.1, 0.0], None),  # a slow push, sideways
+        ([0.15, 0.05, 0.025], [1.2, 0.6, -0.05], 0.5),  # another duration, 27° to the left
+    ],
+)
+def test_goal_for_contact_meets_position_and_velocity(strike_dmp, position, velocity, duration):
+    tau = strike_dmp.duration if duration is None else duration
+    goal, goal_velocity = strike_dmp.goal_for_contact(
+        position, velocity, dt=0.01 if duration else DT, duration=duration
+    )
+    out = strike_dmp.rollout(
+        dt=0.01 if duration else DT, goal=goal, goal_velocity=goal_velocity, duration=duration
+    )
+    assert np.abs(out.position[-1] - position).max() < 1e-12
+    assert np.abs(out.velocity[-1] - velocity).max() < 1e-12
+    # Checked by an integration of the ODE that does not use the module's rollout.
+    x, v = moving_goal_exact(
+        strike_dmp,
+        np.array([0.0, tau]),
+        start=strike_dmp.start,
+        goal=goal,
+        goal_velocity=goal_velocity,
+        duration=tau,
+        velocity=strike_dmp.initial_velocity * strike_dmp.duration / tau,
+    )
+    assert np.linalg.norm(x[-1] - position) < 1e-3
+    speed = np.linalg.norm(velocity)
+    assert abs(np.linalg.norm(v[-1]) - speed) < 0.03 * speed
+    cos = np.dot(v[-1], velocity) / (np.linalg.norm(v[-1]) * speed)
+    assert math.degrees(math.acos(min(cos, 1.0))) < 2.0
+
+
+def test_moving_goal_rollout_equals_the_exact_solution(strike_dmp):
+    times = np.arange(451) * DT  # through contact (τ = 0.698 s, on the grid) and beyond
+    goal, goal_velocity = [0.2, 0.0, 0.03], [1.4, 0.1, 0.0]
+    out = strike_dmp.rollout(times=times, goal=goal, goal_velocity=goal_velocity)
+    x, v = moving_goal_exact(
+        strike_dmp,
+        times,
+        start=strike_dmp.start,
+        goal=goal,
+        goal_velocity=goal_velocity,
+        duration=strike_dmp.duration,
+        velocity=strike_dmp.initial_velocity,
+    )
+    assert np.abs(out.position - x).max() < 1e-8
+    assert np.abs(out.velocity - v).max() < 1e-6
+
+
+def test_stepper_with_goal_velocity_equals_rollout(strike_dmp):
+    goal, goal_velocity = [0.2, 0.0, 0.03], [1.4, 0.1, 0.0]
+    out = strike_dmp.rollout(dt=DT, goal=goal, goal_velocity=goal_velocity)
+    stepper = strike_dmp.stepper(goal=goal, goal_velocity=goal_velocity)
+    states = [stepper.step(DT) for _ in range(len(out.times) - 1)]
+    assert np.abs(np.array([s.position for s in states]) - out.position[1:]).max() < 1e-12
+    assert np.abs(np.array([s.velocity for s in states]) - out.velocity[1:]).max() < 1e-10
+
+
+def test_online_goal_velocity_change_changes_the_contact_speed(strike_dmp):
+    stepper = strike_dmp.stepper()
+    steps = round(strike_dmp.duration / DT)
+    for k in range(steps):
+        state = stepper.step(DT, goal_velocity=[2.0, 0.0, 0.0] if k == steps // 2 else None)
+    assert np.array_equal(stepper.goal_velocity, [2.0, 0.0, 0.0])
+    assert state.velocity[0] > strike_dmp.goal_velocity[0] + 0.3
+
+
+def test_version_1_data_reads_as_the_fixed_goal(dmp):
+    data = dmp.to_dict()
+    del data["goal_velocity"]
+    data["format_version"] = 1
+    again = DMP.from_dict(data)
+    assert np.array_equal(again.goal_velocity, np.zeros(3))
+    assert np.array_equal(again.rollout(dt=DT).position, dmp.rollout(dt=DT).position)

@@ -381,8 +381,9 @@ def test_bad_files_are_refused_with_the_reason(primitive, make, message):
 def two_dimensional(data: dict) -> None:
     part = data["foot_retract"]
     part["n_dims"] = 2
-    for key in ("start", "goal", "initial_velocity", "final_velocity"):
-        part[key] = part[key][:2]
+    for key in ("start", "goal", "initial_velocity", "final_velocity", "goal_velocity"):
+        if key in part:
+            part[key] = part[key][:2]
     part["weights"] = part["weights"][:2]
 
 

@@ -26,6 +26,28 @@ After t = τ the forcing term decays like s from its value at the end of the dem
 (``basis.py``), so the rollout settles at g without the extrapolation drift of plain normalised
 Gaussians; what remains is the demonstration's own end state (a strike that ends with speed
 follows through and returns).
+
+Contact velocity (a strike that must meet the ball at a given velocity ġ). The goal moves:
+
+    g_m(t) = g + ġ τ Q(t/τ),    Q(u) = −u³(1 − u)(4 − 3u)  for 0 ≤ u ≤ 1, 0 after,
+    τ v̇ = K(g_m − x) − D(v − τ ġ_m) − K(g − x0) s + K f(s) + τ² g̈_m.
+
+Q is the quintic with Q = Q' = Q'' = 0 at u = 0 and Q(1) = 0, Q'(1) = 1, Q''(1) = 0: the goal
+starts where the paper's fixed goal is (the start state is undisturbed), swings back by at most
+0.16 τ ġ and arrives at g with velocity ġ and no acceleration. This is the Mülling et al. 2013
+moving goal (the form of B-Human's DmpKickEngine, Böckmann & Laue 2016), which joins the start
+state to the goal state by one 5th-order polynomial, split in two: its position part is
+replaced by the paper's fixed goal with the −K(g − x0)s term, and only its velocity part
+ġ τ Q(t/τ) is kept. That is why it was chosen over the two published forms:
+(1) ġ = 0 is the paper's eq. 1 exactly, term for term, so every fixed-goal result holds;
+(2) Kober et al. 2010's linear moving goal g + ġ(t − τ) starts the goal ġτ behind the foot
+(0.5 m for a 1 m/s, 0.5 s strike) and drags the foot back with it, where Q's bounded swing
+does not; (3) the extra drive is ġ·h(t) with a known h, so the system stays linear with
+constant coefficients and keeps the exact RK4 integration, and x(τ), ẋ(τ) stay affine in
+(g, ġ): ``goal_for_contact`` meets a contact position AND velocity exactly with one solve.
+In the drive below the moving goal adds ġ (K Q + D Q' + Q''), evaluated at the stage times.
+A DMP fitted with ``moving_goal=True`` learns its forcing term with ġ = the demonstration's
+final velocity (``goal_velocity``); one fitted without it has ``goal_velocity`` = 0.
 """
 
 import math
@@ -47,8 +69,9 @@ DEFAULT_DAMPING = 25.0
 
 DEFAULT_N_BASES = 50
 
-FORMAT_VERSION = 1
-"""Version of the ``to_dict`` layout; ``from_dict`` rejects any other."""
+FORMAT_VERSION = 2
+"""Version of the ``to_dict`` layout (2 added ``goal_velocity``); ``from_dict`` also reads 1,
+whose DMPs all had the fixed goal (``goal_velocity`` 0), and rejects any other."""
 
 _SPLINE_DEGREE = 5
 """Quintic splines keep the estimated acceleration smooth (C³) and exact for smooth data."""
@@ -72,6 +95,7 @@ _DICT_KEYS = (
     "goal",
     "initial_velocity",
     "final_velocity",
+    "goal_velocity",
     "weights",
     "regularization",
     "smoothing",
@@ -111,6 +135,9 @@ class DMP:
     initial_velocity, final_velocity
         Demonstrated ẋ at t = 0 and t = τ (m/s); zero if omitted. The initial one is the default
         start velocity of rollouts; the final one is informational (the fit reproduces it).
+    goal_velocity
+        ġ of the moving goal the forcing term was fitted with (m/s, module docstring); zero
+        (the paper's fixed goal) if omitted. The default goal velocity of rollouts.
     stiffness, damping, phase_decay, overlap
         K, D, α and the basis overlap.
     regularization, smoothing
@@ -126,6 +153,7 @@ class DMP:
         goal: ArrayLike,
         initial_velocity: ArrayLike | None = None,
         final_velocity: ArrayLike | None = None,
+        goal_velocity: ArrayLike | None = None,
         stiffness: float = DEFAULT_STIFFNESS,
         damping: float = DEFAULT_DAMPING,
         phase_decay: float = DEFAULT_PHASE_DECAY,
@@ -152,6 +180,9 @@ class DMP:
         )
         self.final_velocity = _vector(
             "final_velocity", zeros if final_velocity is None else final_velocity, n_dims
+        )
+        self.goal_velocity = _vector(
+            "goal_velocity", zeros if goal_velocity is None else goal_velocity, n_dims
         )
         self.regularization = _non_negative("regularization", regularization)
         self.smoothing = _non_negative("smoothing", smoothing)
@@ -187,6 +218,7 @@ class DMP:
         damping: float = DEFAULT_DAMPING,
         phase_decay: float = DEFAULT_PHASE_DECAY,
         overlap: float = DEFAULT_OVERLAP,
+        moving_goal: bool = False,
     ) -> "DMP":
         """Fit to one demonstration; see ``DemoFitter`` (reuse one to fit many at fixed times)."""
         fitter = DemoFitter(
@@ -199,7 +231,12 @@ class DMP:
             phase_decay=phase_decay,
             overlap=overlap,
         )
-        return fitter.fit(positions, velocities=velocities, accelerations=accelerations)
+        return fitter.fit(
+            positions,
+            velocities=velocities,
+            accelerations=accelerations,
+            moving_goal=moving_goal,
+        )
 
     def forcing(self, phase: ArrayLike) -> np.ndarray:
         """f(s), shape (n_phases, n_dims)."""
@@ -215,21 +252,37 @@ class DMP:
         goal: ArrayLike | None = None,
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
+        goal_velocity: ArrayLike | None = None,
     ) -> Trajectory:
         """Integrate with RK4 from t = 0, one step per output interval.
 
         Give either ``dt`` (uniform grid t_k = k·dt up to the first grid time ≥ ``end_time``,
         default the duration; 1.0 s at 0.002 s gives exactly 501 samples) or ``times``
         (strictly increasing, starting at 0; non-uniform allowed). ``start``, ``goal``,
-        ``duration`` (τ) and ``initial_velocity`` (m/s) default to the demonstration's; the
-        default initial velocity is the demonstrated one rescaled by the duration change, so
-        a rollout with duration τ/c is exactly the demonstration-time rollout compressed by c.
+        ``duration`` (τ), ``initial_velocity`` and ``goal_velocity`` (m/s) default to the
+        demonstration's; the default velocities are the demonstrated ones rescaled by the
+        duration change, so a rollout with duration τ/c is exactly the demonstration-time
+        rollout compressed by c.
         """
-        x0, g, tau, v0 = self._resolve(start, goal, duration, initial_velocity)
+        x0, g, tau, v0, gv = self._resolve(start, goal, duration, initial_velocity, goal_velocity)
         grid, steps = _grid(dt, times, end_time, tau)
-        phase = self.basis.phase(_stage_times(grid, steps), tau)
-        drive = self._drive(phase, g, x0, tau)
-        x, v = _integrate(drive, steps, x0, v0, tau, self.stiffness, self.damping)
+        stages = _stage_times(grid, steps)
+        drive = self._drive(self.basis.phase(stages, tau), stages, g, gv, x0, tau)
+        contact = np.flatnonzero(np.abs(grid - tau) <= _GRID_RTOL * tau)
+        if not np.any(gv) or contact.size == 0 or contact[0] == grid.size - 1:
+            x, v = _integrate(drive, steps, x0, v0, tau, self.stiffness, self.damping)
+        else:
+            # The moving goal stops at τ (its velocity steps from ġ to 0), so a step starting
+            # there sees the drive's right limit: integrate up to τ, then on from there.
+            k = int(contact[0])
+            before, after = (steps, steps) if np.isscalar(steps) else (steps[:k], steps[k:])
+            x1, v1 = _integrate(
+                drive[: 2 * k + 1], before, x0, v0, tau, self.stiffness, self.damping
+            )
+            right = drive[2 * k :].copy()
+            right[0] -= self.damping * gv  # K Q(1) + D Q'(1) + Q''(1) = D
+            x2, v2 = _integrate(right, after, x1[-1], v1[-1], tau, self.stiffness, self.damping)
+            x, v = np.vstack([x1, x2[1:]]), np.vstack([v1, v2[1:]])
         acceleration = self._acceleration(drive[::2], x, v, tau)
         return Trajectory(grid, x, v / tau, acceleration)
 
@@ -242,6 +295,7 @@ class DMP:
         start: ArrayLike | None = None,
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
+        goal_velocity: ArrayLike | None = None,
     ) -> np.ndarray:
         """Goal g for which ``rollout`` with the same arguments passes through ``target`` at τ.
 
@@ -249,8 +303,55 @@ class DMP:
         response of the forcing-free system), so g follows from one integration of n_dims + 1
         columns. τ must lie on the grid: a multiple of ``dt``, or one of ``times``.
         """
-        x0, _, tau, v0 = self._resolve(start, None, duration, initial_velocity)
+        x0, _, tau, v0, gv = self._resolve(start, None, duration, initial_velocity, goal_velocity)
         wanted = _vector("target", target, self.n_dims)
+        free, goal_response, _ = self._unit_responses(dt, times, x0, v0, gv, tau)
+        return (wanted - free[0]) / goal_response[0]
+
+    def goal_for_contact(
+        self,
+        position: ArrayLike,
+        velocity: ArrayLike,
+        *,
+        dt: float | None = None,
+        times: ArrayLike | None = None,
+        start: ArrayLike | None = None,
+        duration: float | None = None,
+        initial_velocity: ArrayLike | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Goal g and goal velocity ġ for which ``rollout`` passes ``position`` at t = τ with
+        ``velocity`` (m/s): the strike meets the ball where and how it is asked.
+
+        x(τ) and ẋ(τ) of the RK4 solution are affine in (g, ġ) with the same 2 × 2 matrix in
+        every dimension (the unit responses of the forcing-free system), so one integration of
+        n_dims + 2 columns and a 2 × 2 solve per dimension give both, exactly. τ must lie on the
+        grid, as for ``goal_for_endpoint``.
+        """
+        x0, _, tau, v0, _ = self._resolve(start, None, duration, initial_velocity, None)
+        wanted = np.stack(
+            [
+                _vector("position", position, self.n_dims),
+                tau * _vector("velocity", velocity, self.n_dims),
+            ]
+        )
+        free, goal_response, velocity_response = self._unit_responses(
+            dt, times, x0, v0, np.zeros(self.n_dims), tau
+        )
+        response = np.column_stack([goal_response, velocity_response])
+        goal, goal_velocity = np.linalg.solve(response, wanted - free)
+        return goal, goal_velocity
+
+    def _unit_responses(
+        self,
+        dt: float | None,
+        times: ArrayLike | None,
+        x0: np.ndarray,
+        v0: np.ndarray,
+        goal_velocity: np.ndarray,
+        tau: float,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """State (x, v = τ ẋ) at t = τ of: the rollout with g = 0 and the given ġ, (2, n_dims);
+        the unit goal; the unit goal velocity (both (2,), forcing-free, from rest at 0)."""
         grid, steps = _grid(dt, times, tau if dt is not None else None, tau)
         hits = np.flatnonzero(np.abs(grid - tau) <= _GRID_RTOL * tau)
         if hits.size == 0:
@@ -261,22 +362,28 @@ class DMP:
         last = int(hits[0])
         if not np.isscalar(steps):
             steps = steps[:last]
-        phase = self.basis.phase(_stage_times(grid[: last + 1], steps), tau)
+        stages = _stage_times(grid[: last + 1], steps)
+        phase = self.basis.phase(stages, tau)
         gain = self.stiffness / tau
-        # Columns 0..n-1: the rollout with g = 0; column n: unit goal, no forcing, rest at 0.
-        drive = np.empty((phase.size, self.n_dims + 1))
-        drive[:, :-1] = gain * (x0 * phase[:, np.newaxis] + self.forcing(phase))
-        drive[:, -1] = gain * (1.0 - phase)
-        x, _ = _integrate(
+        moving = _moving_goal_gain(stages, tau, self.stiffness, self.damping)
+        n = self.n_dims
+        # Columns 0..n-1: the rollout with g = 0; n: unit goal; n + 1: unit goal velocity.
+        drive = np.empty((phase.size, n + 2))
+        drive[:, :n] = gain * (x0 * phase[:, np.newaxis] + self.forcing(phase))
+        drive[:, :n] += moving[:, np.newaxis] * goal_velocity
+        drive[:, n] = gain * (1.0 - phase)
+        drive[:, n + 1] = moving
+        x, v = _integrate(
             drive,
             steps,
-            np.append(x0, 0.0),
-            np.append(v0, 0.0),
+            np.concatenate([x0, [0.0, 0.0]]),
+            np.concatenate([v0, [0.0, 0.0]]),
             tau,
             self.stiffness,
             self.damping,
         )
-        return (wanted - x[-1, :-1]) / x[-1, -1]
+        free = np.stack([x[-1, :n], v[-1, :n]])
+        return free, np.array([x[-1, n], v[-1, n]]), np.array([x[-1, n + 1], v[-1, n + 1]])
 
     def stepper(
         self,
@@ -285,10 +392,11 @@ class DMP:
         goal: ArrayLike | None = None,
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
+        goal_velocity: ArrayLike | None = None,
     ) -> "DMPStepper":
         """A ``DMPStepper`` at t = 0 with the same defaults as ``rollout``."""
-        x0, g, tau, v0 = self._resolve(start, goal, duration, initial_velocity)
-        return DMPStepper(self, x0, g, tau, v0)
+        x0, g, tau, v0, gv = self._resolve(start, goal, duration, initial_velocity, goal_velocity)
+        return DMPStepper(self, x0, g, tau, v0, gv)
 
     def to_dict(self) -> dict[str, Any]:
         """Weights and all metaparameters as YAML/JSON-safe plain types (``FORMAT_VERSION``).
@@ -309,6 +417,7 @@ class DMP:
             "goal": _floats(self.goal),
             "initial_velocity": _floats(self.initial_velocity),
             "final_velocity": _floats(self.final_velocity),
+            "goal_velocity": _floats(self.goal_velocity),
             "weights": [_floats(row) for row in self.weights],
             "regularization": self.regularization,
             "smoothing": self.smoothing,
@@ -319,6 +428,10 @@ class DMP:
         """Inverse of ``to_dict``; any malformed content raises ValueError naming the problem."""
         if not isinstance(data, Mapping):
             raise ValueError(f"DMP data must be a mapping, got {type(data).__name__}")
+        if _integer(data.get("format_version")) == 1 and "goal_velocity" not in data:
+            # Version 1 knew only the fixed goal, i.e. a zero goal velocity.
+            zeros = [0.0] * max(_integer(data.get("n_dims")) or 1, 1)
+            data = {**data, "format_version": FORMAT_VERSION, "goal_velocity": zeros}
         missing = [key for key in _DICT_KEYS if key not in data]
         if missing:
             raise ValueError(f"DMP data is missing key(s): {', '.join(missing)}")
@@ -344,7 +457,7 @@ class DMP:
             )
         vectors = {
             key: _vector(key, data[key], n_dims)
-            for key in ("start", "goal", "initial_velocity", "final_velocity")
+            for key in ("start", "goal", "initial_velocity", "final_velocity", "goal_velocity")
         }
         scalars = {
             key: _real(key, data[key])
@@ -366,8 +479,9 @@ class DMP:
         goal: ArrayLike | None,
         duration: float | None,
         initial_velocity: ArrayLike | None,
-    ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
-        """(x0, g, τ, v0 = τ ẋ0) with the demonstration's values as defaults."""
+        goal_velocity: ArrayLike | None,
+    ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray, np.ndarray]:
+        """(x0, g, τ, v0 = τ ẋ0, ġ) with the demonstration's values as defaults."""
         n = self.n_dims
         x0 = self.start if start is None else _vector("start", start, n)
         g = self.goal if goal is None else _vector("goal", goal, n)
@@ -377,14 +491,29 @@ class DMP:
             v0 = self.duration * self.initial_velocity
         else:
             v0 = tau * _vector("initial_velocity", initial_velocity, n)
-        return x0, g, tau, v0
+        if goal_velocity is None:
+            gv = (self.duration / tau) * self.goal_velocity
+        else:
+            gv = _vector("goal_velocity", goal_velocity, n)
+        return x0, g, tau, v0, gv
 
     def _drive(
-        self, phase: np.ndarray, goal: np.ndarray, start: np.ndarray, tau: float
+        self,
+        phase: np.ndarray,
+        times: np.ndarray,
+        goal: np.ndarray,
+        goal_velocity: np.ndarray,
+        start: np.ndarray,
+        tau: float,
     ) -> np.ndarray:
-        """q(s) = K (g − (g − x0) s + f(s)) / τ, shape (n_phases, n_dims)."""
+        """q = K (g − (g − x0) s + f(s)) / τ + ġ (K Q + D Q' + Q''), shape (n_times, n_dims),
+        for the phases at ``times``."""
         s = phase[:, np.newaxis]
-        return (self.stiffness / tau) * (goal - (goal - start) * s + self.forcing(phase))
+        fixed = (self.stiffness / tau) * (goal - (goal - start) * s + self.forcing(phase))
+        if not np.any(goal_velocity):
+            return fixed
+        gain = _moving_goal_gain(times, tau, self.stiffness, self.damping)
+        return fixed + gain[:, np.newaxis] * goal_velocity
 
     def _acceleration(
         self, drive: np.ndarray, x: np.ndarray, v: np.ndarray, tau: float
@@ -402,15 +531,22 @@ class DMPStepper:
     """
 
     def __init__(
-        self, dmp: DMP, start: np.ndarray, goal: np.ndarray, duration: float, velocity: np.ndarray
+        self,
+        dmp: DMP,
+        start: np.ndarray,
+        goal: np.ndarray,
+        duration: float,
+        velocity: np.ndarray,
+        goal_velocity: np.ndarray,
     ) -> None:
         self._dmp = dmp
         self._start = start
         self._goal = goal
+        self._goal_velocity = goal_velocity
         self._tau = duration
         self._t = 0.0
         self._state = np.stack([start, velocity])  # rows: x and v = τ ẋ
-        drive = dmp._drive(np.ones(1), goal, start, duration)[0]
+        drive = dmp._drive(np.ones(1), np.zeros(1), goal, goal_velocity, start, duration)[0]
         self._acc = dmp._acceleration(drive, start, velocity, duration)
         # A control loop steps with one dt, so the step matrices are computed once per dt.
         self._dt = math.nan
@@ -426,21 +562,34 @@ class DMPStepper:
         return self._goal.copy()
 
     @property
+    def goal_velocity(self) -> np.ndarray:
+        return self._goal_velocity.copy()
+
+    @property
     def state(self) -> DMPState:
         x, v = self._state
         return DMPState(self._t, x.copy(), v / self._tau, self._acc.copy())
 
-    def step(self, dt: float, goal: ArrayLike | None = None) -> DMPState:
-        """Advance by ``dt`` (s); a given ``goal`` takes effect from this step on."""
+    def step(
+        self, dt: float, goal: ArrayLike | None = None, goal_velocity: ArrayLike | None = None
+    ) -> DMPState:
+        """Advance by ``dt`` (s); a given ``goal`` or ``goal_velocity`` (m/s) takes effect from
+        this step on."""
         h = _positive("dt", dt)
         dmp, tau, t = self._dmp, self._tau, self._t
         if goal is not None:
             self._goal = _vector("goal", goal, dmp.n_dims)
+        if goal_velocity is not None:
+            self._goal_velocity = _vector("goal_velocity", goal_velocity, dmp.n_dims)
         if h != self._dt:
             propagator, inputs = _rk4_coefficients(np.array([h]), tau, dmp.stiffness, dmp.damping)
             self._dt, self._propagator, self._inputs = h, propagator[0], inputs[0]
-        phase = dmp.basis.phase(np.array([t, t + 0.5 * h, t + h]), tau)
-        drive = dmp._drive(phase, self._goal, self._start, tau)
+        stages = np.array([t, t + 0.5 * h, t + h])
+        # A step from τ on is after contact, where the goal has stopped (see DMP.rollout).
+        goal_velocity = self._goal_velocity if t < tau * (1.0 - _GRID_RTOL) else 0.0 * self._goal
+        drive = dmp._drive(
+            dmp.basis.phase(stages, tau), stages, self._goal, goal_velocity, self._start, tau
+        )
         self._state = self._propagator @ self._state + self._inputs.T @ drive
         self._t = t + h
         self._acc = dmp._acceleration(drive[2], self._state[0], self._state[1], tau)
@@ -514,12 +663,16 @@ class DemoFitter:
         *,
         velocities: ArrayLike | None = None,
         accelerations: ArrayLike | None = None,
+        moving_goal: bool = False,
     ) -> DMP:
         """Fit the weights to positions (n_samples, n_dims) or (n_samples,).
 
         Without ``velocities``/``accelerations`` (m/s, m/s², same shape; give both or neither)
         the derivatives come from the spline described by ``smoothing``. The demonstration's
         initial and final velocities are kept, not zeroed: a strike ends with speed at contact.
+        With ``moving_goal`` the forcing term is learnt against the moving goal of the
+        demonstration's final velocity (module docstring), so that a rollout can be given
+        another contact velocity; without it, against the paper's fixed goal.
         """
         x = self._samples("positions", positions)
         if velocities is None and accelerations is None:
@@ -533,12 +686,16 @@ class DemoFitter:
             xdd = self._samples("accelerations", accelerations, x.shape[1])
         tau, stiffness = self.duration, self.stiffness
         start, goal = x[0], x[-1]
+        goal_velocity = xd[-1] if moving_goal else np.zeros(x.shape[1])
         # Eq. 1 solved for f at every sample, with v = τ ẋ and τ v̇ = τ² ẍ.
         target = (
             (tau**2 * xdd + self.damping * tau * xd) / stiffness
             - (goal - x)
             + (goal - start) * self.phase[:, np.newaxis]
         )
+        if moving_goal:
+            gain = _moving_goal_gain(self.times, tau, stiffness, self.damping)
+            target -= (tau / stiffness) * gain[:, np.newaxis] * goal_velocity
         return DMP(
             (self._solver @ target).T,
             duration=tau,
@@ -546,6 +703,7 @@ class DemoFitter:
             goal=goal,
             initial_velocity=xd[0],
             final_velocity=xd[-1],
+            goal_velocity=goal_velocity,
             stiffness=stiffness,
             damping=self.damping,
             phase_decay=self.basis.phase_decay,
@@ -563,6 +721,22 @@ class DemoFitter:
         if n_dims is not None and arr.shape[1] != n_dims:
             raise ValueError(f"{name} must have {n_dims} dimensions, got {arr.shape[1]}")
         return arr
+
+
+def _moving_goal_gain(
+    times: np.ndarray, tau: float, stiffness: float, damping: float
+) -> np.ndarray:
+    """K Q(u) + D Q'(u) + Q''(u) at u = t/τ, 0 beyond τ: the drive per unit goal velocity ġ.
+
+    Q' steps from 1 to 0 at τ (the goal stops there), so a stage time that lands on τ up to
+    rounding, as a stepper's summed steps do, counts as τ itself.
+    """
+    t = np.asarray(times, dtype=float)
+    u = np.minimum(t / tau, 1.0)
+    q = u**3 * (-4.0 + u * (7.0 - 3.0 * u))
+    dq = u**2 * (-12.0 + u * (28.0 - 15.0 * u))
+    ddq = u * (-24.0 + u * (84.0 - 60.0 * u))
+    return np.where(t <= tau * (1.0 + _GRID_RTOL), stiffness * q + damping * dq + ddq, 0.0)
 
 
 def _spline_derivatives(
