@@ -41,3 +41,9 @@ sim:
     # Deceleration of a ball rolling on the floor, m/s².
     # range [0.0, 5.0]; read-only
     params_ball_rolling_deceleration: 0.3
+    # Coefficient of restitution of the foot-ball impact.
+    # range [0.05, 0.95]; read-only
+    params_ball_restitution: 0.55
+    # Duration of the foot-ball impact, s (at least five physics steps).
+    # range [0.002, 0.05]; read-only
+    params_ball_contact_time: 0.01

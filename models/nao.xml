@@ -178,6 +178,10 @@
       <geom name="ball" type="sphere" size="0.05" material="ball" contype="1" conaffinity="7" condim="6" friction="1.0 0.005 0.0021406727828746173" />
     </body>
   </worldbody>
+  <contact>
+    <pair name="l_foot_ball" geom1="l_foot" geom2="ball" condim="3" friction="1.0 1.0 0.005 0.0001 0.0001" solref="-102270.13480561832 -119.56740015112408" />
+    <pair name="r_foot_ball" geom1="r_foot" geom2="ball" condim="3" friction="1.0 1.0 0.005 0.0001 0.0001" solref="-102270.13480561832 -119.56740015112408" />
+  </contact>
   <equality>
     <joint name="hip_yaw_pitch_coupling" joint1="RHipYawPitch" joint2="LHipYawPitch" polycoef="0 1 0 0 0" solref="0.004 1.0" />
     <weld name="torso_hold" site1="torso" site2="torso_hold_anchor" active="false" solref="0.004 1.0" />

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dmp_kick.core.support import signed_distance
-from dmp_kick.model.mjcf import FOOT_SHELL_HEIGHT
+from dmp_kick.model.mjcf import FOOT_SHELL_HEIGHT, ROOT_JOINT
 from dmp_kick.model.nao_table import BALL_RADIUS, STAND_INIT, sole_hull
 from dmp_kick.model.servo import SimParameters
 from dmp_kick.sim.world import NaoWorld
@@ -136,7 +136,7 @@ def test_right_foot_kicks_the_ball_which_rolls_and_stops() -> None:
     reach = math.sqrt(BALL_RADIUS**2 - (BALL_RADIUS - FOOT_SHELL_HEIGHT) ** 2)
     ball_start = sole.position + sole.rotation @ [toe + reach + 0.002, 0.01, 0.0]
     world.place_ball(ball_start[:2])
-    world.step(20)
+    world.step(100)
     np.testing.assert_allclose(world.ball_position()[:2], ball_start[:2], atol=1e-4)
 
     stand = {name: STAND_INIT[name] for name in ("RHipPitch", "RKneePitch", "RAnklePitch")}
@@ -181,6 +181,32 @@ def test_ball_rolls_out_like_on_carpet() -> None:
     assert -slope == pytest.approx(SimParameters().ball_rolling_deceleration, rel=0.1)
     assert intercept == pytest.approx(5.0 / 7.0, abs=0.03)
     assert speeds[-1] < 0.01
+
+
+@pytest.mark.parametrize(("restitution", "contact_time"), [(0.55, 0.010), (0.3, 0.012)])
+def test_ball_rebounds_from_a_held_foot_with_the_configured_restitution(
+    restitution: float, contact_time: float
+) -> None:
+    """A ball thrown at the foot of a robot held in the air, gravity off: the rebound ratio
+    and the contact duration are the configured ones (the servo-held leg gives a little)."""
+    params = SimParameters(ball_restitution=restitution, ball_contact_time=contact_time)
+    world = NaoWorld(params, control_period=params.timestep)
+    world.model.opt.gravity[:] = 0.0
+    world.data.qpos[world.model.joint(ROOT_JOINT).qposadr[0] + 2] += 0.2  # feet in the air
+    world.hold_torso()
+    world.step(100)
+    sole = world.sole_pose("right")
+    world.place_ball(sole.position + sole.rotation @ np.array([0.25, 0.0, 0.02]), (-2.0, 0, 0))
+    touching, durations, rebound = False, 0, 0.0
+    while world.time < 1.0 and rebound == 0.0:
+        world.step()
+        now = "r_foot" in world.ball_contacts()
+        durations += int(now)
+        if touching and not now:
+            rebound = float(world.ball_velocity()[0]) / 2.0
+        touching = now
+    assert rebound == pytest.approx(restitution, abs=0.05)
+    assert durations * world.params.timestep == pytest.approx(contact_time, abs=0.0021)
 
 
 def test_hold_torso_keeps_the_robot_in_the_air() -> None:

@@ -83,6 +83,10 @@ BALL_INERTIA = 0.4 * BALL_MASS * BALL_RADIUS**2
 # wins because MuJoCo takes the larger coefficient of a contact pair.
 FLOOR_TORSIONAL_FRICTION = 0.005
 FLOOR_ROLLING_FRICTION = 0.0001
+# Sliding friction of the foot shell on the foam ball: the value the foot-ball contact had when
+# MuJoCo mixed it from the two geoms (the larger of ball and foot, both 1.0), now fixed so that a
+# randomised floor friction does not change the kick.
+FOOT_BALL_FRICTION = 1.0
 
 # Collision bits (contype/conaffinity).
 CONTACT_WORLD = 1
@@ -403,6 +407,22 @@ def _world(root: ET.Element, params: SimParameters) -> None:
     _ball(worldbody, params)
 
 
+def _foot_ball_contacts(root: ET.Element, params: SimParameters) -> None:
+    """The feet meet the ball through explicit pairs with the impact's restitution (servo.py)."""
+    contact = ET.SubElement(root, "contact")
+    for side in ("l", "r"):
+        ET.SubElement(
+            contact,
+            "pair",
+            name=f"{side}_foot_ball",
+            geom1=f"{side}_foot",
+            geom2=BALL_BODY,
+            condim="3",
+            friction=_numbers([FOOT_BALL_FRICTION, FOOT_BALL_FRICTION, 0.005, 0.0001, 0.0001]),
+            solref=_numbers(params.ball_contact_solref),
+        )
+
+
 def _constraints_and_actuators(root: ET.Element, params: SimParameters) -> None:
     # The stiffest time constant MuJoCo allows without its safety clamp (2 timesteps).
     solref = _numbers([2.0 * params.timestep, 1.0])
@@ -476,6 +496,7 @@ def build_mjcf(params: SimParameters = DEFAULT_SIM_PARAMETERS) -> str:
     root = ET.Element("mujoco", model=MODEL_NAME)
     _header(root, params)
     _world(root, params)
+    _foot_ball_contacts(root, params)
     _constraints_and_actuators(root, params)
     _stand_init_keyframe(root)
     ET.indent(root)

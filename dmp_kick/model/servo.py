@@ -23,6 +23,13 @@ The NAO sources give no joint friction, damping, rotor inertia or servo gains
 * ``floor_friction`` 1.0: sliding friction of rubber soles on carpet; MuJoCo's default.
 * ``ball_rolling_deceleration`` 0.30 m/s^2: B-Human's carpet rolling-friction model (S6, via
   nao_parameters.md section 6). It is turned into MuJoCo's rolling-friction length below.
+* ``ball_restitution`` 0.55 and ``ball_contact_time`` 10 ms: the foot–ball impact. No NAO
+  foot–ball coefficient of restitution is published; 0.55 is the central foot–ball value of
+  human soccer (range 0.4–0.7) with an 8–12 ms contact (shared/reference/kick_power_direction.md
+  section 4.3). MuJoCo has no restitution parameter, so the foot–ball contacts get a direct
+  spring-damper (negative ``solref``) of that period and damping ratio; MuJoCo's own default
+  contact (20 ms time constant, critically damped) kept the foam ball on the foot for 78 ms.
+  ``test_world.py`` measures e of a ball thrown at a held foot.
 * ``actuator_delay`` 0 s: optional servo latency (MuJoCo actuator ``delay``); the real NAO has
   about 4 motion frames of delay (kick_sim_bags.md section 1.3), useful for robustness tests.
 """
@@ -65,6 +72,8 @@ class SimParameters:
     frictionloss: float = 0.03
     floor_friction: float = 1.0
     ball_rolling_deceleration: float = 0.30
+    ball_restitution: float = 0.55
+    ball_contact_time: float = 0.010
     actuator_delay: float = 0.0
     rotor_inertia_large: float = 1.0 * _G_CM2
     rotor_inertia_small: float = 0.5 * _G_CM2
@@ -100,6 +109,19 @@ class SimParameters:
             * (1.0 + _SOLID_SPHERE_INERTIA_RATIO)
             / GRAVITY
         )
+
+    @property
+    def ball_contact_solref(self) -> tuple[float, float]:
+        """MuJoCo's direct (−stiffness, −damping) contact reference of the foot–ball impact.
+
+        A linear spring-damper per unit mass, ẍ = −k x − b ẋ, with damping ratio ζ and natural
+        frequency ω0 separates after half a damped period T = π / (ω0 √(1 − ζ²)) with the
+        rebound ratio e = exp(−π ζ / √(1 − ζ²)); solved for k = ω0² and b = 2 ζ ω0.
+        """
+        log_e = math.log(self.ball_restitution)
+        zeta = -log_e / math.sqrt(math.pi**2 + log_e**2)
+        omega = math.pi / (self.ball_contact_time * math.sqrt(1.0 - zeta**2))
+        return -(omega**2), -2.0 * zeta * omega
 
     @property
     def delay_samples(self) -> int:

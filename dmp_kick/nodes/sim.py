@@ -179,6 +179,20 @@ PARAMETERS = ParameterTable(
             range=(0.0, 5.0),
             read_only=True,
         ),
+        ParameterSpec(
+            "params_ball_restitution",
+            _SIM.ball_restitution,
+            "Coefficient of restitution of the foot-ball impact.",
+            range=(0.05, 0.95),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "params_ball_contact_time",
+            _SIM.ball_contact_time,
+            "Duration of the foot-ball impact, s (at least five physics steps).",
+            range=(0.002, 0.05),
+            read_only=True,
+        ),
     ),
     rules=(
         Rule(
@@ -248,6 +262,8 @@ class Sim(Node):
             frictionloss=p.get("params_frictionloss", float),
             floor_friction=p.get("params_floor_friction", float),
             ball_rolling_deceleration=p.get("params_ball_rolling_deceleration", float),
+            ball_restitution=p.get("params_ball_restitution", float),
+            ball_contact_time=p.get("params_ball_contact_time", float),
         )
         control_period = p.get("control_period", float)
         self._world = NaoWorld(physics, control_period)
