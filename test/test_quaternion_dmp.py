@@ -45,20 +45,23 @@ def about(axis, angle):
     return q
 
 
-def qmul(p, q):
-    """Hamilton product, rows broadcast; written out independently of the module's table."""
-    p, q = np.broadcast_arrays(np.atleast_2d(p), np.atleast_2d(q))
-    w1, x1, y1, z1 = p.T
-    w2, x2, y2, z2 = q.T
-    return np.stack(
+def hamilton(p, q):
+    """p ∗ q written out (independently of the module's table), over the first axis."""
+    w1, x1, y1, z1 = p
+    w2, x2, y2, z2 = q
+    return np.array(
         [
             w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
             w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
             w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
             w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        ],
-        axis=1,
+        ]
     )
+
+
+def qmul(p, q):
+    """Hamilton product of quaternion rows (n, 4), broadcast."""
+    return hamilton(np.atleast_2d(p).T, np.atleast_2d(q).T).T
 
 
 def conj(q):
@@ -84,7 +87,7 @@ def yaw_pitch(q):
 
 
 def foot_orientation(t):
-    """A kicking foot through the strike: the toe turns 15° inward and pitches up 20° in the
+    """A kicking foot through the strike: the toe turns 15° and pitches up 20° in the
     back-swing, then down through the swing; the demonstration ends at contact while the foot
     still turns (yaw, pitch and roll in min-jerk segments, z-y-x order)."""
     t = np.atleast_1d(np.asarray(t, dtype=float))
@@ -109,20 +112,6 @@ TURN_30 = about(2, 30 * DEG)[0]  # the ball sent 30° further left
 @pytest.fixture(scope="module")
 def dmp():
     return QuaternionDMP.fit(T_DEMO, Q_DEMO)
-
-
-def hamilton(p, q):
-    """p ∗ q of two quaternions as plain floats (the reference's hot path)."""
-    w1, x1, y1, z1 = p
-    w2, x2, y2, z2 = q
-    return np.array(
-        [
-            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        ]
-    )
 
 
 def reference(forcing, times, *, start, goal, duration, angular_velocity, phase_decay):
