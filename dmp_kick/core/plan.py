@@ -142,19 +142,25 @@ def _pelvis_pattern(primitive: KickPrimitive, samples: int, dt: float) -> Array:
 
 
 def correct_pelvis_for_com(
-    ik: KickIK, pelvis: Array, foot: Array, com_model: ComModel, iterations: int
+    ik: KickIK,
+    pelvis: Array,
+    foot: Array,
+    com_model: ComModel,
+    iterations: int,
+    foot_rotation: Array | None = None,
 ) -> Array:
     """Shift the pelvis so pinocchio's whole-body COM equals the eq. 4 COM of the plan.
 
     The ZMP plan is exact for the eq. 4 COM; the real COM differs by the model's residual. As in
     B-Human's kick, the legs are re-solved with the pelvis moved by that residual (divided by the
-    pelvis gain k1/k3), a few fixed-point iterations.
+    pelvis gain k1/k3), a few fixed-point iterations. ``foot_rotation`` (T,3,3): the kicking
+    sole's rotation in S (None: flat), as :meth:`KickIK.solve` takes it.
     """
     target = com_model.com(pelvis[:, :2], foot[:, :2])
     corrected = pelvis.copy()
     gains = np.array([com_model.k1, com_model.k3])
     for _ in range(iterations):
-        positions = ik.joint_angles(corrected, foot)
+        positions = ik.joint_angles(corrected, foot, foot_rotation)
         actual = ik.com_in_support_frame(positions, corrected)[:, :2]
         corrected[:, :2] -= (actual - target) / gains
     return corrected
