@@ -12,9 +12,11 @@ from nav_msgs.msg import Path as PathMsg
 from rclpy.parameter import Parameter
 from ros_helpers import StatusProbe, ros_context, spinning, wait_for
 from std_msgs.msg import String
+from test_ik import rotation_y, rotation_z
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.bench.message_objects import path_arrays
+from dmp_kick.core.ik import KickIK
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive, primitive_to_yaml
 from dmp_kick.model.nao_table import joint_limits
@@ -225,13 +227,19 @@ def ik_alone():
             probe.destroy_node()
 
 
-def _plan_bytes(stamp_ns: int, frame: str = "l_sole", pelvis_shift: float = 0.0):
-    """The default ball's foot and pelvis paths as the planner publishes them."""
+def _plan_bytes(
+    stamp_ns: int,
+    frame: str = "l_sole",
+    pelvis_shift: float = 0.0,
+    foot_orientations: np.ndarray | None = None,
+):
+    """The default ball's foot and pelvis paths as the planner publishes them (the foot's
+    orientations x y z w: None, the identity)."""
     plan = plan_kick(load_primitive(default_primitive_file()), np.array([*DEFAULT_BALL, 0.05]))
     stamps = stamp_ns + np.round(plan.times * 1e9).astype(np.int64)
     pelvis = plan.pelvis + np.array([0.0, 0.0, pelvis_shift])
     return (
-        encode_path(frame, stamp_ns, stamps, plan.foot),
+        encode_path(frame, stamp_ns, stamps, plan.foot, foot_orientations),
         encode_path(frame, stamp_ns, stamps, pelvis),
         plan,
     )
@@ -244,6 +252,7 @@ def _plan_bytes(stamp_ns: int, frame: str = "l_sole", pelvis_shift: float = 0.0)
         ("truncated", "/planner/foot_path is not a nav_msgs/Path: truncated"),
         ("frame", "plan frames 'map'/'map' are not one support sole frame"),
         ("one_pose", "must share ≥ 2 strictly increasing stamps"),
+        ("quaternion", "foot orientation [0.0, 0.0, 0.0, 0.5] at pose 7 is not a unit quaternion"),
         ("unreachable", "plan not executable"),
     ],
 )
@@ -264,6 +273,10 @@ def test_a_bad_plan_is_refused_with_a_reason_and_the_next_good_one_is_solved(
         stamps = np.array([1_000_000_000])
         foot = encode_path("l_sole", 1_000_000_000, stamps, plan.foot[:1])
         pelvis = encode_path("l_sole", 1_000_000_000, stamps, plan.pelvis[:1])
+    elif case == "quaternion":
+        orientations = np.tile([0.0, 0.0, 0.0, 1.0], (len(plan.times), 1))
+        orientations[7, 3] = 0.5
+        foot, pelvis, _ = _plan_bytes(1_000_000_000, foot_orientations=orientations)
     paths["foot"].publish(foot)
     paths["pelvis"].publish(pelvis)
     wait_for(lambda: reason in status.message, 10, f"the ik node's refusal ({reason})")
@@ -278,3 +291,40 @@ def test_a_bad_plan_is_refused_with_a_reason_and_the_next_good_one_is_solved(
     names = list(trajectories[-1].joint_names)
     columns = [list(plan.joint_names).index(n) for n in names]
     np.testing.assert_allclose(positions, plan.joint_positions[:, columns], atol=1e-9)
+
+
+def test_a_turned_and_pitched_foot_path_is_solved_with_its_orientation(ik_alone) -> None:
+    # The foot path's orientations are the kicking sole's rotation in the support sole frame:
+    # toe out to 0.3 rad and pitched to 0.15 rad mid-kick, as quaternions R_z(yaw) R_y(pitch).
+    paths, trajectories, status = ik_alone
+    plan = plan_kick(load_primitive(default_primitive_file()), np.array([*DEFAULT_BALL, 0.05]))
+    bump = np.sin(np.pi * np.arange(len(plan.times)) / (len(plan.times) - 1))
+    yaw, pitch = -0.3 * bump, 0.15 * bump
+    quaternions = np.column_stack(
+        [
+            -np.sin(yaw / 2) * np.sin(pitch / 2),
+            np.cos(yaw / 2) * np.sin(pitch / 2),
+            np.sin(yaw / 2) * np.cos(pitch / 2),
+            np.cos(yaw / 2) * np.cos(pitch / 2),
+        ]
+    )
+    foot, pelvis, _ = _plan_bytes(3_000_000_000, foot_orientations=quaternions)
+    paths["foot"].publish(foot)
+    paths["pelvis"].publish(pelvis)
+    wait_for(lambda: trajectories, 10, "the trajectory of the turned plan")
+    expected = KickIK("right").solve(plan.pelvis, plan.foot, rotation_z(yaw) @ rotation_y(pitch))
+    assert expected.report.reachable
+    names = list(trajectories[-1].joint_names)
+    positions = np.array([p.positions for p in trajectories[-1].points])
+    columns = [list(expected.joint_names).index(n) for n in names]
+    np.testing.assert_allclose(positions, expected.positions[:, columns], atol=1e-9)
+    # Not the flat kick: the shared hip motor turns and the torso with it.
+    assert np.max(np.abs(positions[:, names.index("LHipYawPitch")])) > 0.1
+    np.testing.assert_array_equal(
+        positions[:, names.index("LHipYawPitch")], positions[:, names.index("RHipYawPitch")]
+    )
+    assert status.values["state"] == "published"
+    assert float(status.values["max_torso_yaw"]) == pytest.approx(
+        np.max(np.abs(expected.report.torso_yaw)), abs=1e-4
+    )
+    assert float(status.values["fk_rotation_error"]) < 1e-9

@@ -50,6 +50,28 @@ def pose_problem(msg: PoseStamped) -> str | None:
     return None
 
 
+def quaternions_to_rotations(quaternions: Array) -> Array:
+    """Rotation matrices (T,3,3) of unit quaternions (T,4) in ROS order x y z w.
+
+    The identity quaternion gives the identity matrix exactly (every term is a product with 0).
+    """
+    x, y, z, w = np.asarray(quaternions, dtype=float).T
+    return np.stack(
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+        axis=-1,
+    ).reshape(-1, 3, 3)
+
+
 def status_message(
     name: str,
     level: bytes,

@@ -1,10 +1,12 @@
 """``ik`` node: the planner's foot and pelvis paths in, a NAO joint trajectory out.
 
 The two paths of one plan share their header stamp and their frame (the support sole,
-``l_sole`` or ``r_sole``, which also says which foot kicks). When both have arrived, the legs are
-solved with :class:`dmp_kick.core.ik.KickIK` (paper section 2.3) and the 26-joint trajectory is
-published; a plan that is not reachable is reported and nothing is published. See
-msg_docs/ik.md.
+``l_sole`` or ``r_sole``, which also says which foot kicks). The foot path's poses are the
+kicking sole's position and orientation (the identity quaternion: flat and unturned); the pelvis
+path's are the pelvis point (its orientation is the IK's to choose: the erect torso turns about
+z as the shared HipYawPitch needs). When both have arrived, the legs are solved with
+:class:`dmp_kick.core.ik.KickIK` (paper section 2.3) and the 26-joint trajectory is published; a
+plan that is not reachable is reported and nothing is published. See msg_docs/ik.md.
 """
 
 from __future__ import annotations
@@ -21,7 +23,12 @@ from trajectory_msgs.msg import JointTrajectory
 from dmp_kick.core.ik import KickIK
 from dmp_kick.nodes.cdr import CdrError, PathArrays, decode_path, encode_joint_trajectory
 from dmp_kick.nodes.collection import collection_paused
-from dmp_kick.nodes.conversions import SUPPORT_FRAMES, status_message
+from dmp_kick.nodes.conversions import (
+    QUATERNION_TOLERANCE,
+    SUPPORT_FRAMES,
+    quaternions_to_rotations,
+    status_message,
+)
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
 from dmp_kick.nodes.qos import LATCHED
 from dmp_kick.nodes.spin import run_node
@@ -35,6 +42,13 @@ PARAMETERS = ParameterTable(
             1e-4,
             "Largest foot/pelvis error the pinocchio check accepts, m.",
             range=(1e-9, 0.01),
+        ),
+        ParameterSpec(
+            "max_fk_rotation_error",
+            1e-6,
+            "Largest kicking-sole rotation error or torso tilt/yaw error the pinocchio check"
+            " accepts, rad.",
+            range=(1e-9, 0.1),
         ),
     ),
 )
@@ -117,9 +131,23 @@ class IKNode(Node):
             )
             return
         side = KICK_SIDE_OF_FRAME[frame]
+        quaternions = foot_path.orientations
+        norms = np.linalg.norm(quaternions, axis=1)
+        # NaN fails the comparison too: a non-finite quaternion is refused here as well.
+        bad = np.nonzero(~(np.abs(norms - 1.0) <= QUATERNION_TOLERANCE))[0]
+        if len(bad):
+            self.report(
+                DiagnosticStatus.ERROR,
+                f"plan refused: foot orientation {quaternions[bad[0]].tolist()} at pose "
+                f"{bad[0]} is not a unit quaternion (|q| = {norms[bad[0]]:.6g}); nothing published",
+                state="refused",
+                stamp_ns=stamp,
+            )
+            return
+        rotations = quaternions_to_rotations(quaternions / norms[:, None])
         try:
             solution = self.solvers[side].solve(
-                pelvis, foot, verify=self.params.get("verify", bool)
+                pelvis, foot, rotations, verify=self.params.get("verify", bool)
             )
         except ValueError as error:
             self.report(
@@ -127,13 +155,18 @@ class IKNode(Node):
             )
             return
         report = solution.report
-        if not report.reachable or report.fk_position_error > self.params.get(
-            "max_fk_error", float
+        rotation_error = max(
+            report.fk_orientation_error, report.fk_torso_tilt, report.fk_torso_yaw_error
+        )
+        if (
+            not report.reachable
+            or report.fk_position_error > self.params.get("max_fk_error", float)
+            or rotation_error > self.params.get("max_fk_rotation_error", float)
         ):
             self.report(
                 DiagnosticStatus.ERROR,
                 f"plan not executable: {report.describe()} "
-                f"(FK error {report.fk_position_error:.2e} m);"
+                f"(FK error {report.fk_position_error:.2e} m, {rotation_error:.2e} rad);"
                 " nothing published",
                 state="unreachable",
                 stamp_ns=stamp,
@@ -152,6 +185,8 @@ class IKNode(Node):
             kick_side=side,
             stamp_ns=stamp,
             fk_error=f"{report.fk_position_error:.3e}",
+            fk_rotation_error=f"{rotation_error:.3e}",
+            max_torso_yaw=f"{np.max(np.abs(report.torso_yaw)):.4f}",
             points=len(times),
         )
 
