@@ -19,7 +19,7 @@ from dmp_kick.bench.timing import Timing, format_stats, profile_rows, repeat
 from dmp_kick.core.cart_table import ComModel
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.demonstration import PELVIS_REST
-from dmp_kick.core.ik import KickIK
+from dmp_kick.core.ik import KickIK, _rotation_y, _rotation_z
 from dmp_kick.core.kick_geometry import BallRefused, kick_target
 from dmp_kick.core.pelvis import METHODS, PelvisPlan, _build_qp, _pdas, _solve_qp, plan_pelvis
 from dmp_kick.core.plan import (
@@ -345,6 +345,18 @@ def _ik_section(planning: Planning, smoke: bool) -> Section:
     )
     checked = repeat(lambda: planning.ik.solve(pelvis, foot, verify=True), repeats)
     row("`KickIK.solve` with the pinocchio FK check", checked)
+    # The same kick with the kicking sole turned toe-out to 0.3 rad and pitched to 0.15 rad
+    # mid-kick: the pose IK with its torso-yaw solve.
+    bump = np.sin(np.pi * np.arange(samples) / (samples - 1))
+    rotation = _rotation_z(-0.3 * bump) @ _rotation_y(0.15 * bump)
+    row(
+        "`KickIK.joint_angles`, sole turned and pitched (torso yaw solved)",
+        repeat(lambda: planning.ik.joint_angles(pelvis, foot, rotation), repeats),
+    )
+    row(
+        "`KickIK.solve` with the check, sole turned and pitched",
+        repeat(lambda: planning.ik.solve(pelvis, foot, rotation, verify=True), repeats),
+    )
     positions = planning.ik.joint_angles(pelvis, foot)
     row(
         "pinocchio whole-body COM (`com_in_support_frame`)",

@@ -218,10 +218,7 @@ def solve_leg_pose(hip_to_ankle: Array, sole_rotation: Array, side: str) -> tupl
     # What the three hip joints must turn: R_x(−φ) R R_x(−roll) R_y(−(knee + pitch)), which is
     # R_z(−σ·HipYawPitch) R_x(HipRoll − φ) R_y(HipPitch), a z-x-y Euler sequence.
     hip_turn = (
-        _rotation_x(np.array([-tilt]))
-        @ rotation
-        @ _rotation_x(-ankle_roll)
-        @ _rotation_y(-(knee + ankle_pitch))
+        _rotation_x(np.array([-tilt])) @ rotation @ _rotation_xy(-ankle_roll, -(knee + ankle_pitch))
     )
     yaw = np.arctan2(-hip_turn[:, 0, 1], hip_turn[:, 1, 1])
     roll = np.arctan2(hip_turn[:, 2, 1], np.hypot(hip_turn[:, 0, 1], hip_turn[:, 1, 1]))
@@ -445,7 +442,9 @@ class KickIK:
             hip_to_ankle = np.einsum("nij,nj->ni", turn_back, ankle_from_pelvis) - np.array(
                 [0.0, side_sign(side) * HIP_OFFSET_Y, 0.0]
             )
-            angles, beyond = solve_leg_pose(hip_to_ankle, turn_back @ rotation, side)
+            # The support sole's rotation is the identity: no product needed for it.
+            in_torso = turn_back if rotation is support_rotation else turn_back @ rotation
+            angles, beyond = solve_leg_pose(hip_to_ankle, in_torso, side)
             for column, name in enumerate(leg_joint_names(side)):
                 positions[:, self._index[name]] = angles[:, column]
             shared += 0.5 * angles[:, 0]
@@ -665,6 +664,22 @@ def _rotation_y(angle: Array) -> Array:
     rotation[:, 0, 2] = s
     rotation[:, 2, 0] = -s
     rotation[:, 2, 2] = c
+    return rotation
+
+
+def _rotation_xy(about_x: Array, about_y: Array) -> Array:
+    """R_x(about_x) R_y(about_y) (T,3,3), built at once (one product fewer per leg solve)."""
+    cx, sx, cy, sy = np.cos(about_x), np.sin(about_x), np.cos(about_y), np.sin(about_y)
+    rotation = np.empty((len(about_x), 3, 3))
+    rotation[:, 0, 0] = cy
+    rotation[:, 0, 1] = 0.0
+    rotation[:, 0, 2] = sy
+    rotation[:, 1, 0] = sx * sy
+    rotation[:, 1, 1] = cx
+    rotation[:, 1, 2] = -sx * cy
+    rotation[:, 2, 0] = -cx * sy
+    rotation[:, 2, 1] = sx
+    rotation[:, 2, 2] = cx * cy
     return rotation
 
 
