@@ -12,10 +12,13 @@ roll and pitch (2), 17 as well. So nothing is free and something the targets do 
 give: the torso's yaw ψ about the vertical. A kicking sole yawed by φ needs HipYawPitch θ ≠ 0;
 the shared motor turns the support hip by the same θ, and the support leg's five other joints
 cannot then keep its sole unturned under an unturned torso; turning the erect torso by ψ lets
-both legs meet their soles exactly. To first order θ turns a flat sole by −σθ/√2 against the
-torso (σ = +1 left, −1 right: the vertical component of the 45° axis), so the turn is shared
-between the hips: θ ≈ σ_kick √2 (ψ − φ) = σ_support √2 ψ gives ψ ≈ φ/2 and |θ| ≈ |φ|/√2
-(test_ik.py holds the solver to it within 0.025 at the rest stance for |φ| ≤ 45°).
+both legs meet their soles exactly. Nothing else could give: under an unturned torso the
+support leg's six joints are all taken by its sole's pose, whose one solution on NAO's branch is
+the feet-flat one with θ = 0, so no freedom of the kicking sole (its roll, say) could buy it a
+yaw. To first order θ turns a flat sole by −σθ/√2 against the torso (σ = +1 left, −1 right: the
+vertical component of the 45° axis), so the turn is shared between the hips:
+θ ≈ σ_kick √2 (ψ − φ) = σ_support √2 ψ gives ψ ≈ φ/2 and |θ| ≈ |φ|/√2 (test_ik.py holds the
+solver to it within 0.025 at the rest stance for |φ| ≤ 45°).
 
 Alternatives. B-Human's ``InverseKinematic::calcLegJoints`` takes both feet in torso
 coordinates, solves each leg's own HipYawPitch, blends the two by a ratio into the shared one
