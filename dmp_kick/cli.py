@@ -33,7 +33,7 @@ def _make_demo(args: argparse.Namespace) -> int:
             raise CommandError(str(error)) from error
         path = Path(args.out) / style
         try:
-            write_demonstration_bag(path, demo.times, demo.foot, demo.pelvis)
+            write_demonstration_bag(path, demo)
         except BagError as error:
             raise CommandError(str(error)) from error
         print(f"{path}: {len(demo.times)} samples at {args.rate:g} Hz, {demo.times[-1]:.2f} s")

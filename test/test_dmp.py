@@ -527,22 +527,25 @@ def test_rollout_argument_errors(dmp):
 
 def moving_goal_exact(dmp, times, *, start, goal, goal_velocity, duration, velocity):
     """DOP853 of the moving-goal system written out from the module docstring, independent of
-    the module's drive and integrator: g_m = g + ġ τ Q(t/τ), Q(u) = −u³(1 − u)(4 − 3u)."""
+    the module's drive and integrator: g_m = g + ġ T Q((t − τ + T)/T), T = w τ,
+    Q(u) = −u³(1 − u)(4 − 3u)."""
     start, goal = np.asarray(start, float), np.asarray(goal, float)
     goal_velocity = np.asarray(goal_velocity, float)
     n = start.size
 
+    window = dmp.goal_velocity_window * duration
+
     def rhs(t, z):
         x, v = z[:n], z[n:]
-        u = min(t / duration, 1.0)
+        u = min(max((t - duration + window) / window, 0.0), 1.0)
         q = -(u**3) * (1 - u) * (4 - 3 * u)
         dq = -12 * u**2 + 28 * u**3 - 15 * u**4
         ddq = -24 * u + 84 * u**2 - 60 * u**3
         if t > duration:
             q = dq = ddq = 0.0
-        g_m = goal + goal_velocity * duration * q
+        g_m = goal + goal_velocity * window * q
         gd_m = goal_velocity * dq
-        gdd_m = goal_velocity * ddq / duration
+        gdd_m = goal_velocity * ddq / window
         s = math.exp(-dmp.phase_decay * t / duration)
         f = dmp.forcing(np.array([s]))[0]
         dv = (
@@ -565,9 +568,21 @@ def moving_goal_exact(dmp, times, *, start, goal, goal_velocity, duration, veloc
 STRIKE = T_DEMO <= 0.7  # the kick up to its fastest forward instant, which ends with speed
 
 
-@pytest.fixture(scope="module")
-def strike_dmp():
-    return DMP.fit(T_DEMO[STRIKE], Y_DEMO[STRIKE], moving_goal=True)
+@pytest.fixture(scope="module", params=[1.0, 0.3], ids=["whole", "last-30%"])
+def strike_dmp(request):
+    return DMP.fit(
+        T_DEMO[STRIKE], Y_DEMO[STRIKE], moving_goal=True, goal_velocity_window=request.param
+    )
+
+
+def test_a_window_keeps_the_path_before_it(strike_dmp):
+    goal, _, goal_velocity = strike_dmp.goal_for_contact([0.3, 0.0, 0.03], [1.5, 0.0, 0.0], dt=DT)
+    moved = strike_dmp.rollout(dt=DT, goal=goal, goal_velocity=goal_velocity)
+    demonstrated = strike_dmp.rollout(dt=DT, goal=goal, goal_velocity=strike_dmp.goal_velocity)
+    before = moved.times < strike_dmp.duration * (1.0 - strike_dmp.goal_velocity_window)
+    # Before the window the two differ only by what the fixed-goal system carries forward.
+    deviation = np.abs(moved.position[before] - demonstrated.position[before]).max(initial=0.0)
+    assert deviation == 0.0
 
 
 def test_moving_goal_fit_reproduces_a_strike_ending_with_speed(strike_dmp):
@@ -595,7 +610,7 @@ def test_zero_goal_velocity_is_the_fixed_goal_form(dmp):
 )
 def test_goal_for_contact_meets_position_and_velocity(strike_dmp, position, velocity, duration):
     tau = strike_dmp.duration if duration is None else duration
-    goal, goal_velocity = strike_dmp.goal_for_contact(
+    goal, _, goal_velocity = strike_dmp.goal_for_contact(
         position, velocity, dt=0.01 if duration else DT, duration=duration
     )
     out = strike_dmp.rollout(
@@ -633,8 +648,11 @@ def test_moving_goal_rollout_equals_the_exact_solution(strike_dmp):
         duration=strike_dmp.duration,
         velocity=strike_dmp.initial_velocity,
     )
-    assert np.abs(out.position - x).max() < 1e-8
-    assert np.abs(out.velocity - v).max() < 1e-6
+    # The window opening inside a step is a kink in the slope of the drive (the third derivative
+    # of Q at 0): RK4 is of lower order in that one step.
+    whole = strike_dmp.goal_velocity_window == 1.0
+    assert np.abs(out.position - x).max() < (1e-8 if whole else 1e-6)
+    assert np.abs(out.velocity - v).max() < (1e-6 if whole else 3e-5)
 
 
 def test_stepper_with_goal_velocity_equals_rollout(strike_dmp):
@@ -662,3 +680,38 @@ def test_version_1_data_reads_as_the_fixed_goal(dmp):
     again = DMP.from_dict(data)
     assert np.array_equal(again.goal_velocity, np.zeros(3))
     assert np.array_equal(again.rollout(dt=DT).position, dmp.rollout(dt=DT).position)
+
+
+def test_scaled_demonstration_with_a_goal_shift_meets_the_contact(strike_dmp):
+    """η f with g = x0 + η (g_d − x0) is the demonstration scaled about its start, exactly;
+    the window's shift and velocity then meet the contact, and nothing changes before it."""
+    eta = np.array([0.6, 1.0, 0.6])
+    start = strike_dmp.start
+    goal = start + eta * (strike_dmp.goal - start)
+    scaled = strike_dmp.rollout(
+        dt=DT, goal=goal, goal_velocity=eta * strike_dmp.goal_velocity, forcing_scale=eta
+    )
+    demonstrated = strike_dmp.rollout(dt=DT)
+    assert np.abs(scaled.position - (start + eta * (demonstrated.position - start))).max() < 1e-12
+    wanted, speed = np.array([0.28, 0.01, 0.03]), np.array([1.1, 0.0, -0.2])
+    contact = strike_dmp.goal_for_contact(wanted, speed, dt=DT, forcing_scale=eta, goal=goal)
+    assert np.array_equal(contact.goal, goal)
+    out = strike_dmp.rollout(
+        dt=DT,
+        goal=goal,
+        goal_velocity=contact.goal_velocity,
+        goal_shift=contact.goal_shift,
+        forcing_scale=eta,
+    )
+    assert np.abs(out.position[-1] - wanted).max() < 1e-12
+    assert np.abs(out.velocity[-1] - speed).max() < 1e-12
+    before = out.times < strike_dmp.duration * (1.0 - strike_dmp.goal_velocity_window)
+    assert np.array_equal(out.position[before], scaled.position[before])
+    stepper = strike_dmp.stepper(
+        goal=goal,
+        goal_velocity=contact.goal_velocity,
+        goal_shift=contact.goal_shift,
+        forcing_scale=eta,
+    )
+    stepped = [stepper.step(DT).position for _ in range(len(out.times) - 1)]
+    assert np.abs(np.array(stepped) - out.position[1:]).max() < 1e-12

@@ -1,7 +1,8 @@
 """Kick demonstrations as rosbag2 bags: two ``geometry_msgs/msg/PoseStamped`` topics in S.
 
-``/demonstration/foot_pose`` carries the kicking-foot point E, ``/demonstration/pelvis_pose`` the
-pelvis point P, both with ``header.frame_id = "support_sole"`` and stamped with the sample time;
+``/demonstration/foot_pose`` carries the kicking-foot point E and the kicking sole's
+orientation, ``/demonstration/pelvis_pose`` the pelvis point P (its orientation is the erect
+torso's, identity), both with ``header.frame_id = "support_sole"`` and stamped with the sample time;
 the bag time of each message equals its stamp (as ``ros2 bag record`` of a replay would give).
 See msg_docs/demonstration.md.
 """
@@ -16,6 +17,7 @@ from numpy.typing import NDArray
 from dmp_kick.bag.io import BagError, Storage, serialize, typestore
 from dmp_kick.bag.reader import BagReader
 from dmp_kick.bag.writer import BagWriter
+from dmp_kick.core.demonstration import KickDemonstration
 
 Array = NDArray[np.float64]
 
@@ -28,8 +30,16 @@ SUPPORT_FRAME = "support_sole"
 RECORDING_START_NS = 1_700_000_000_000_000_000
 
 
-def pose_message(stamp_ns: int, position: Array, frame_id: str = SUPPORT_FRAME) -> object:
-    """A PoseStamped (rosbags class) at ``position`` with identity orientation (the foot flat)."""
+IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+
+
+def pose_message(
+    stamp_ns: int,
+    position: Array,
+    frame_id: str = SUPPORT_FRAME,
+    orientation: Array = IDENTITY,
+) -> object:
+    """A PoseStamped (rosbags class) at ``position`` with ``orientation`` (w, x, y, z)."""
     types = typestore().types
     header = types["std_msgs/msg/Header"](
         stamp=types["builtin_interfaces/msg/Time"](
@@ -41,31 +51,46 @@ def pose_message(stamp_ns: int, position: Array, frame_id: str = SUPPORT_FRAME) 
         position=types["geometry_msgs/msg/Point"](
             x=float(position[0]), y=float(position[1]), z=float(position[2])
         ),
-        orientation=types["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0),
+        orientation=types["geometry_msgs/msg/Quaternion"](
+            w=float(orientation[0]),
+            x=float(orientation[1]),
+            y=float(orientation[2]),
+            z=float(orientation[3]),
+        ),
     )
     return types[POSE_TYPE](header=header, pose=pose)
 
 
 def write_demonstration_bag(
-    path: Path, times: Array, foot: Array, pelvis: Array, storage: Storage = Storage.MCAP
+    path: Path, demonstration: KickDemonstration, storage: Storage = Storage.MCAP
 ) -> Path:
     """Write one demonstration (times in s from its start) as a new bag at ``path``."""
     with BagWriter(path, storage=storage) as writer:
         for topic in DEMONSTRATION_TOPICS:
             writer.add_topic(topic, POSE_TYPE)
-        for t, e, p in zip(times, foot, pelvis, strict=True):
+        for t, e, q, p in zip(
+            demonstration.times,
+            demonstration.foot,
+            demonstration.foot_orientation,
+            demonstration.pelvis,
+            strict=True,
+        ):
             stamp = RECORDING_START_NS + round(float(t) * 1e9)
-            writer.write(FOOT_TOPIC, stamp, serialize(pose_message(stamp, e), POSE_TYPE))
+            foot = pose_message(stamp, e, orientation=q)
+            writer.write(FOOT_TOPIC, stamp, serialize(foot, POSE_TYPE))
             writer.write(PELVIS_TOPIC, stamp, serialize(pose_message(stamp, p), POSE_TYPE))
     return path
 
 
-def read_demonstration_bag(path: Path) -> tuple[Array, Array, Array]:
-    """(times from the first sample in s, foot (T,3), pelvis (T,3)) from a demonstration bag.
+def read_demonstration_bag(path: Path) -> KickDemonstration:
+    """The demonstration of a bag: times from the first sample (s), foot (T,3), pelvis (T,3),
+    foot orientation (T,4, w x y z; a bag written before orientations were recorded holds the
+    identity, the flat foot).
 
     Samples are paired by header stamp; a stamp present on only one topic is dropped.
     """
     samples: dict[str, dict[int, Array]] = {FOOT_TOPIC: {}, PELVIS_TOPIC: {}}
+    orientations: dict[int, Array] = {}
     with BagReader(path, topics=DEMONSTRATION_TOPICS) as reader:
         for message in reader.messages(DEMONSTRATION_TOPICS):
             if message.msgtype != POSE_TYPE:
@@ -81,10 +106,14 @@ def read_demonstration_bag(path: Path) -> tuple[Array, Array, Array]:
                 )
             p = pose.pose.position
             samples[message.topic][stamp] = np.array([p.x, p.y, p.z])
+            if message.topic == FOOT_TOPIC:
+                q = pose.pose.orientation
+                orientations[stamp] = np.array([q.w, q.x, q.y, q.z])
     stamps = sorted(samples[FOOT_TOPIC].keys() & samples[PELVIS_TOPIC].keys())
     if not stamps:
         raise BagError(path, "foot and pelvis poses share no stamps: nothing to learn from")
     times = (np.array(stamps, dtype=np.int64) - stamps[0]) * 1e-9
     foot = np.array([samples[FOOT_TOPIC][s] for s in stamps])
     pelvis = np.array([samples[PELVIS_TOPIC][s] for s in stamps])
-    return times, foot, pelvis
+    orientation = np.array([orientations[s] for s in stamps])
+    return KickDemonstration(times, foot, pelvis, orientation)

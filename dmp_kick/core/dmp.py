@@ -27,14 +27,18 @@ After t = τ the forcing term decays like s from its value at the end of the dem
 Gaussians; what remains is the demonstration's own end state (a strike that ends with speed
 follows through and returns).
 
-Contact velocity (a strike that must meet the ball at a given velocity ġ). The goal moves:
+Contact velocity (a strike that must meet the ball at a given velocity ġ). The goal moves
+during the last share w (``goal_velocity_window``, 0 < w ≤ 1) of the movement, T = w τ:
 
-    g_m(t) = g + ġ τ Q(t/τ),    Q(u) = −u³(1 − u)(4 − 3u)  for 0 ≤ u ≤ 1, 0 after,
+    g_m(t) = g + ġ T Q((t − τ + T)/T),    Q(u) = −u³(1 − u)(4 − 3u)  for 0 ≤ u ≤ 1, 0 outside,
     τ v̇ = K(g_m − x) − D(v − τ ġ_m) − K(g − x0) s + K f(s) + τ² g̈_m.
 
 Q is the quintic with Q = Q' = Q'' = 0 at u = 0 and Q(1) = 0, Q'(1) = 1, Q''(1) = 0: the goal
-starts where the paper's fixed goal is (the start state is undisturbed), swings back by at most
-0.16 τ ġ and arrives at g with velocity ġ and no acceleration. This is the Mülling et al. 2013
+stays where the paper's fixed goal is until the window opens, swings back by at most 0.16 T ġ
+and arrives at g with velocity ġ and no acceleration. A window shorter than the movement keeps
+the demonstrated path (a kick's lift and back-swing) where it was and changes only its last
+part, the swing through the ball: with w = 1 a strike of 0.8 s asked for 0.15 m/s more vertical
+speed lifts its back-swing by 2 cm. This is the Mülling et al. 2013
 moving goal (the form of B-Human's DmpKickEngine, Böckmann & Laue 2016), which joins the start
 state to the goal state by one 5th-order polynomial, split in two: its position part is
 replaced by the paper's fixed goal with the −K(g − x0)s term, and only its velocity part
@@ -45,9 +49,33 @@ replaced by the paper's fixed goal with the −K(g − x0)s term, and only its v
 does not; (3) the extra drive is ġ·h(t) with a known h, so the system stays linear with
 constant coefficients and keeps the exact RK4 integration, and x(τ), ẋ(τ) stay affine in
 (g, ġ): ``goal_for_contact`` meets a contact position AND velocity exactly with one solve.
-In the drive below the moving goal adds ġ (K Q + D Q' + Q''), evaluated at the stage times.
+In the drive below the moving goal adds ġ (K w Q + D Q' + Q''/w), evaluated at the stage times.
 A DMP fitted with ``moving_goal=True`` learns its forcing term with ġ = the demonstration's
-final velocity (``goal_velocity``); one fitted without it has ``goal_velocity`` = 0.
+final velocity (``goal_velocity``) and its window; one fitted without it has ``goal_velocity``
+= 0.
+
+A contact speed far from the demonstrated one is more than the moving goal should carry: the
+forcing term still drives the demonstrated swing, and the goal would have to brake or push it
+hard within its window (a power swing asked for 0.8 of its speed needed 1.4–1.5 times the
+joints' speed limits). As in B-Human's DmpKickEngine (Böckmann & Laue 2016), every method that
+integrates takes a per-dimension ``forcing_scale`` η, f → η f, which scales the demonstrated
+shape along a dimension (η = new contact speed / demonstrated one in the kick's direction: a
+softer kick swings back less and forward slower); the moving goal then makes the contact exact.
+η = 1 everywhere is the fitted DMP.
+
+η f alone would not leave the rest of the movement alone: in the paper's form the spring pulls
+from the start towards the goal over the whole movement and the forcing term holds the
+demonstrated path against it, so a smaller f lets the foot creep towards the contact from the
+first instant (a 0.7 m/s kick lifted its foot during the weight shift). With g = x0 + η (g_d − x0)
+and η f the rollout is exactly the demonstration scaled about its start, x0 + η (x_d − x0);
+the contact is then met by moving the goal only inside the window, by a shift Δ as well as the
+velocity ġ,
+
+    g_m(t) = g + Δ P(u) + ġ T Q(u),    P(u) = u³(10 − 15u + 6u²),
+
+P rising from 0 to 1 with zero slope and curvature at both ends; ``goal_for_contact`` with a
+given ``goal`` solves (Δ, ġ) exactly, as it solves (g, ġ) without one. The shift's drive is
+Δ (K P + D P'/w + P''/w²) / τ.
 """
 
 import math
@@ -96,6 +124,7 @@ _DICT_KEYS = (
     "initial_velocity",
     "final_velocity",
     "goal_velocity",
+    "goal_velocity_window",
     "weights",
     "regularization",
     "smoothing",
@@ -109,6 +138,14 @@ class Trajectory(NamedTuple):
     position: np.ndarray
     velocity: np.ndarray
     acceleration: np.ndarray
+
+
+class ContactGoal(NamedTuple):
+    """The moving goal of a strike (``DMP.goal_for_contact``): g, shift Δ, velocity ġ (m, m/s)."""
+
+    goal: np.ndarray
+    goal_shift: np.ndarray
+    goal_velocity: np.ndarray
 
 
 class DMPState(NamedTuple):
@@ -138,6 +175,8 @@ class DMP:
     goal_velocity
         ġ of the moving goal the forcing term was fitted with (m/s, module docstring); zero
         (the paper's fixed goal) if omitted. The default goal velocity of rollouts.
+    goal_velocity_window
+        w, the share of the movement at whose end the goal moves (module docstring).
     stiffness, damping, phase_decay, overlap
         K, D, α and the basis overlap.
     regularization, smoothing
@@ -154,6 +193,7 @@ class DMP:
         initial_velocity: ArrayLike | None = None,
         final_velocity: ArrayLike | None = None,
         goal_velocity: ArrayLike | None = None,
+        goal_velocity_window: float = 1.0,
         stiffness: float = DEFAULT_STIFFNESS,
         damping: float = DEFAULT_DAMPING,
         phase_decay: float = DEFAULT_PHASE_DECAY,
@@ -184,6 +224,7 @@ class DMP:
         self.goal_velocity = _vector(
             "goal_velocity", zeros if goal_velocity is None else goal_velocity, n_dims
         )
+        self.goal_velocity_window = _window(goal_velocity_window)
         self.regularization = _non_negative("regularization", regularization)
         self.smoothing = _non_negative("smoothing", smoothing)
 
@@ -219,6 +260,7 @@ class DMP:
         phase_decay: float = DEFAULT_PHASE_DECAY,
         overlap: float = DEFAULT_OVERLAP,
         moving_goal: bool = False,
+        goal_velocity_window: float = 1.0,
     ) -> "DMP":
         """Fit to one demonstration; see ``DemoFitter`` (reuse one to fit many at fixed times)."""
         fitter = DemoFitter(
@@ -236,6 +278,7 @@ class DMP:
             velocities=velocities,
             accelerations=accelerations,
             moving_goal=moving_goal,
+            goal_velocity_window=goal_velocity_window,
         )
 
     def forcing(self, phase: ArrayLike) -> np.ndarray:
@@ -253,6 +296,8 @@ class DMP:
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
         goal_velocity: ArrayLike | None = None,
+        forcing_scale: ArrayLike | None = None,
+        goal_shift: ArrayLike | None = None,
     ) -> Trajectory:
         """Integrate with RK4 from t = 0, one step per output interval.
 
@@ -265,9 +310,11 @@ class DMP:
         rollout compressed by c.
         """
         x0, g, tau, v0, gv = self._resolve(start, goal, duration, initial_velocity, goal_velocity)
+        scale = self._scale(forcing_scale)
         grid, steps = _grid(dt, times, end_time, tau)
         stages = _stage_times(grid, steps)
-        drive = self._drive(self.basis.phase(stages, tau), stages, g, gv, x0, tau)
+        shift = self._shift(goal_shift)
+        drive = self._drive(self.basis.phase(stages, tau), stages, g, gv, x0, tau, scale, shift)
         contact = np.flatnonzero(np.abs(grid - tau) <= _GRID_RTOL * tau)
         if not np.any(gv) or contact.size == 0 or contact[0] == grid.size - 1:
             x, v = _integrate(drive, steps, x0, v0, tau, self.stiffness, self.damping)
@@ -280,7 +327,7 @@ class DMP:
                 drive[: 2 * k + 1], before, x0, v0, tau, self.stiffness, self.damping
             )
             right = drive[2 * k :].copy()
-            right[0] -= self.damping * gv  # K Q(1) + D Q'(1) + Q''(1) = D
+            right[0] -= self.damping * gv  # K w Q(1) + D Q'(1) + Q''(1)/w = D
             x2, v2 = _integrate(right, after, x1[-1], v1[-1], tau, self.stiffness, self.damping)
             x, v = np.vstack([x1, x2[1:]]), np.vstack([v1, v2[1:]])
         acceleration = self._acceleration(drive[::2], x, v, tau)
@@ -296,6 +343,7 @@ class DMP:
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
         goal_velocity: ArrayLike | None = None,
+        forcing_scale: ArrayLike | None = None,
     ) -> np.ndarray:
         """Goal g for which ``rollout`` with the same arguments passes through ``target`` at τ.
 
@@ -305,8 +353,9 @@ class DMP:
         """
         x0, _, tau, v0, gv = self._resolve(start, None, duration, initial_velocity, goal_velocity)
         wanted = _vector("target", target, self.n_dims)
-        free, goal_response, _ = self._unit_responses(dt, times, x0, v0, gv, tau)
-        return (wanted - free[0]) / goal_response[0]
+        scale = self._scale(forcing_scale)
+        free, responses = self._unit_responses(dt, times, x0, v0, gv, tau, scale)
+        return (wanted - free[0]) / responses[0, 0]
 
     def goal_for_contact(
         self,
@@ -318,14 +367,18 @@ class DMP:
         start: ArrayLike | None = None,
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Goal g and goal velocity ġ for which ``rollout`` passes ``position`` at t = τ with
-        ``velocity`` (m/s): the strike meets the ball where and how it is asked.
+        forcing_scale: ArrayLike | None = None,
+        goal: ArrayLike | None = None,
+    ) -> ContactGoal:
+        """The moving goal for which ``rollout`` passes ``position`` at t = τ with ``velocity``
+        (m/s): the strike meets the ball where and how it is asked.
 
-        x(τ) and ẋ(τ) of the RK4 solution are affine in (g, ġ) with the same 2 × 2 matrix in
-        every dimension (the unit responses of the forcing-free system), so one integration of
-        n_dims + 2 columns and a 2 × 2 solve per dimension give both, exactly. τ must lie on the
-        grid, as for ``goal_for_endpoint``.
+        Without ``goal``, the goal g and velocity ġ (shift Δ = 0); with ``goal``, that g is
+        kept and the window's shift Δ and ġ are solved (module docstring). x(τ) and ẋ(τ) of the
+        RK4 solution are affine in each pair with the same 2 × 2 matrix in every dimension (the
+        unit responses of the forcing-free system), so one integration of n_dims + 3 columns
+        and a 2 × 2 solve per dimension give both, exactly. τ must lie on the grid, as for
+        ``goal_for_endpoint``.
         """
         x0, _, tau, v0, _ = self._resolve(start, None, duration, initial_velocity, None)
         wanted = np.stack(
@@ -334,12 +387,20 @@ class DMP:
                 tau * _vector("velocity", velocity, self.n_dims),
             ]
         )
-        free, goal_response, velocity_response = self._unit_responses(
-            dt, times, x0, v0, np.zeros(self.n_dims), tau
+        free, responses = self._unit_responses(
+            dt, times, x0, v0, np.zeros(self.n_dims), tau, self._scale(forcing_scale)
         )
-        response = np.column_stack([goal_response, velocity_response])
-        goal, goal_velocity = np.linalg.solve(response, wanted - free)
-        return goal, goal_velocity
+        goal_response, velocity_response, shift_response = responses.T
+        if goal is None:
+            response = np.column_stack([goal_response, velocity_response])
+            fixed, goal_velocity = np.linalg.solve(response, wanted - free)
+            return ContactGoal(fixed, np.zeros(self.n_dims), goal_velocity)
+        fixed = _vector("goal", goal, self.n_dims)
+        response = np.column_stack([shift_response, velocity_response])
+        shift, goal_velocity = np.linalg.solve(
+            response, wanted - free - np.outer(goal_response, fixed)
+        )
+        return ContactGoal(fixed, shift, goal_velocity)
 
     def _unit_responses(
         self,
@@ -349,9 +410,11 @@ class DMP:
         v0: np.ndarray,
         goal_velocity: np.ndarray,
         tau: float,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """State (x, v = τ ẋ) at t = τ of: the rollout with g = 0 and the given ġ, (2, n_dims);
-        the unit goal; the unit goal velocity (both (2,), forcing-free, from rest at 0)."""
+        scale: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """State (x, v = τ ẋ) at t = τ of the rollout with g = 0 and the given ġ, (2, n_dims),
+        and (2, 3) of the forcing-free responses from rest at 0 to a unit goal, goal velocity
+        and goal shift (columns)."""
         grid, steps = _grid(dt, times, tau if dt is not None else None, tau)
         hits = np.flatnonzero(np.abs(grid - tau) <= _GRID_RTOL * tau)
         if hits.size == 0:
@@ -365,25 +428,27 @@ class DMP:
         stages = _stage_times(grid[: last + 1], steps)
         phase = self.basis.phase(stages, tau)
         gain = self.stiffness / tau
-        moving = _moving_goal_gain(stages, tau, self.stiffness, self.damping)
+        moving = self._moving_goal_gain(stages, tau)
         n = self.n_dims
-        # Columns 0..n-1: the rollout with g = 0; n: unit goal; n + 1: unit goal velocity.
-        drive = np.empty((phase.size, n + 2))
-        drive[:, :n] = gain * (x0 * phase[:, np.newaxis] + self.forcing(phase))
+        # Columns 0..n-1: the rollout with g = 0; n: unit goal; n + 1: unit goal velocity;
+        # n + 2: unit goal shift.
+        drive = np.empty((phase.size, n + 3))
+        drive[:, :n] = gain * (x0 * phase[:, np.newaxis] + scale * self.forcing(phase))
         drive[:, :n] += moving[:, np.newaxis] * goal_velocity
         drive[:, n] = gain * (1.0 - phase)
         drive[:, n + 1] = moving
+        drive[:, n + 2] = self._shift_gain(stages, tau)
         x, v = _integrate(
             drive,
             steps,
-            np.concatenate([x0, [0.0, 0.0]]),
-            np.concatenate([v0, [0.0, 0.0]]),
+            np.concatenate([x0, np.zeros(3)]),
+            np.concatenate([v0, np.zeros(3)]),
             tau,
             self.stiffness,
             self.damping,
         )
         free = np.stack([x[-1, :n], v[-1, :n]])
-        return free, np.array([x[-1, n], v[-1, n]]), np.array([x[-1, n + 1], v[-1, n + 1]])
+        return free, np.stack([x[-1, n:], v[-1, n:]])
 
     def stepper(
         self,
@@ -393,10 +458,13 @@ class DMP:
         duration: float | None = None,
         initial_velocity: ArrayLike | None = None,
         goal_velocity: ArrayLike | None = None,
+        forcing_scale: ArrayLike | None = None,
+        goal_shift: ArrayLike | None = None,
     ) -> "DMPStepper":
         """A ``DMPStepper`` at t = 0 with the same defaults as ``rollout``."""
         x0, g, tau, v0, gv = self._resolve(start, goal, duration, initial_velocity, goal_velocity)
-        return DMPStepper(self, x0, g, tau, v0, gv)
+        scale, shift = self._scale(forcing_scale), self._shift(goal_shift)
+        return DMPStepper(self, x0, g, tau, v0, gv, scale, shift)
 
     def to_dict(self) -> dict[str, Any]:
         """Weights and all metaparameters as YAML/JSON-safe plain types (``FORMAT_VERSION``).
@@ -418,6 +486,7 @@ class DMP:
             "initial_velocity": _floats(self.initial_velocity),
             "final_velocity": _floats(self.final_velocity),
             "goal_velocity": _floats(self.goal_velocity),
+            "goal_velocity_window": self.goal_velocity_window,
             "weights": [_floats(row) for row in self.weights],
             "regularization": self.regularization,
             "smoothing": self.smoothing,
@@ -431,7 +500,12 @@ class DMP:
         if _integer(data.get("format_version")) == 1 and "goal_velocity" not in data:
             # Version 1 knew only the fixed goal, i.e. a zero goal velocity.
             zeros = [0.0] * max(_integer(data.get("n_dims")) or 1, 1)
-            data = {**data, "format_version": FORMAT_VERSION, "goal_velocity": zeros}
+            data = {
+                **data,
+                "format_version": FORMAT_VERSION,
+                "goal_velocity": zeros,
+                "goal_velocity_window": 1.0,
+            }
         missing = [key for key in _DICT_KEYS if key not in data]
         if missing:
             raise ValueError(f"DMP data is missing key(s): {', '.join(missing)}")
@@ -469,6 +543,7 @@ class DMP:
                 "duration",
                 "regularization",
                 "smoothing",
+                "goal_velocity_window",
             )
         }
         return cls(weights, **vectors, **scalars)
@@ -497,6 +572,16 @@ class DMP:
             gv = _vector("goal_velocity", goal_velocity, n)
         return x0, g, tau, v0, gv
 
+    def _scale(self, forcing_scale: ArrayLike | None) -> np.ndarray:
+        if forcing_scale is None:
+            return np.ones(self.n_dims)
+        return _vector("forcing_scale", forcing_scale, self.n_dims)
+
+    def _shift(self, goal_shift: ArrayLike | None) -> np.ndarray:
+        if goal_shift is None:
+            return np.zeros(self.n_dims)
+        return _vector("goal_shift", goal_shift, self.n_dims)
+
     def _drive(
         self,
         phase: np.ndarray,
@@ -505,15 +590,32 @@ class DMP:
         goal_velocity: np.ndarray,
         start: np.ndarray,
         tau: float,
+        scale: np.ndarray,
+        shift: np.ndarray,
     ) -> np.ndarray:
-        """q = K (g − (g − x0) s + f(s)) / τ + ġ (K Q + D Q' + Q''), shape (n_times, n_dims),
-        for the phases at ``times``."""
+        """q = K (g − (g − x0) s + η f(s)) / τ + ġ (K w Q + D Q' + Q''/w)
+        + Δ (K P + D P'/w + P''/w²) / τ, shape (n_times, n_dims), for the phases at ``times``."""
         s = phase[:, np.newaxis]
-        fixed = (self.stiffness / tau) * (goal - (goal - start) * s + self.forcing(phase))
-        if not np.any(goal_velocity):
-            return fixed
-        gain = _moving_goal_gain(times, tau, self.stiffness, self.damping)
-        return fixed + gain[:, np.newaxis] * goal_velocity
+        drive = (self.stiffness / tau) * (goal - (goal - start) * s + scale * self.forcing(phase))
+        if np.any(goal_velocity):
+            drive = drive + self._moving_goal_gain(times, tau)[:, np.newaxis] * goal_velocity
+        if np.any(shift):
+            drive = drive + self._shift_gain(times, tau)[:, np.newaxis] * shift
+        return drive
+
+    def _shift_gain(self, times: np.ndarray, tau: float) -> np.ndarray:
+        """(K P + D P'/w + P''/w²) / τ at u = (t − τ + wτ)/(wτ): the drive per unit shift Δ."""
+        w = self.goal_velocity_window
+        u = np.clip((np.asarray(times, dtype=float) - tau) / (w * tau) + 1.0, 0.0, 1.0)
+        p = u**3 * (10.0 + u * (-15.0 + 6.0 * u))
+        dp = u**2 * (30.0 + u * (-60.0 + 30.0 * u))
+        ddp = u * (60.0 + u * (-180.0 + 120.0 * u))
+        return (self.stiffness * p + self.damping * dp / w + ddp / w**2) / tau
+
+    def _moving_goal_gain(self, times: np.ndarray, tau: float) -> np.ndarray:
+        return _moving_goal_gain(
+            times, tau, self.stiffness, self.damping, self.goal_velocity_window
+        )
 
     def _acceleration(
         self, drive: np.ndarray, x: np.ndarray, v: np.ndarray, tau: float
@@ -538,15 +640,21 @@ class DMPStepper:
         duration: float,
         velocity: np.ndarray,
         goal_velocity: np.ndarray,
+        scale: np.ndarray,
+        shift: np.ndarray,
     ) -> None:
         self._dmp = dmp
+        self._scale = scale
+        self._shift = shift
         self._start = start
         self._goal = goal
         self._goal_velocity = goal_velocity
         self._tau = duration
         self._t = 0.0
         self._state = np.stack([start, velocity])  # rows: x and v = τ ẋ
-        drive = dmp._drive(np.ones(1), np.zeros(1), goal, goal_velocity, start, duration)[0]
+        drive = dmp._drive(
+            np.ones(1), np.zeros(1), goal, goal_velocity, start, duration, scale, shift
+        )[0]
         self._acc = dmp._acceleration(drive, start, velocity, duration)
         # A control loop steps with one dt, so the step matrices are computed once per dt.
         self._dt = math.nan
@@ -587,8 +695,9 @@ class DMPStepper:
         stages = np.array([t, t + 0.5 * h, t + h])
         # A step from τ on is after contact, where the goal has stopped (see DMP.rollout).
         goal_velocity = self._goal_velocity if t < tau * (1.0 - _GRID_RTOL) else 0.0 * self._goal
+        phase = dmp.basis.phase(stages, tau)
         drive = dmp._drive(
-            dmp.basis.phase(stages, tau), stages, self._goal, goal_velocity, self._start, tau
+            phase, stages, self._goal, goal_velocity, self._start, tau, self._scale, self._shift
         )
         self._state = self._propagator @ self._state + self._inputs.T @ drive
         self._t = t + h
@@ -664,6 +773,7 @@ class DemoFitter:
         velocities: ArrayLike | None = None,
         accelerations: ArrayLike | None = None,
         moving_goal: bool = False,
+        goal_velocity_window: float = 1.0,
     ) -> DMP:
         """Fit the weights to positions (n_samples, n_dims) or (n_samples,).
 
@@ -671,8 +781,9 @@ class DemoFitter:
         the derivatives come from the spline described by ``smoothing``. The demonstration's
         initial and final velocities are kept, not zeroed: a strike ends with speed at contact.
         With ``moving_goal`` the forcing term is learnt against the moving goal of the
-        demonstration's final velocity (module docstring), so that a rollout can be given
-        another contact velocity; without it, against the paper's fixed goal.
+        demonstration's final velocity in the last ``goal_velocity_window`` share of the
+        movement (module docstring), so that a rollout can be given another contact velocity;
+        without it, against the paper's fixed goal.
         """
         x = self._samples("positions", positions)
         if velocities is None and accelerations is None:
@@ -694,7 +805,8 @@ class DemoFitter:
             + (goal - start) * self.phase[:, np.newaxis]
         )
         if moving_goal:
-            gain = _moving_goal_gain(self.times, tau, stiffness, self.damping)
+            window = _window(goal_velocity_window)
+            gain = _moving_goal_gain(self.times, tau, stiffness, self.damping, window)
             target -= (tau / stiffness) * gain[:, np.newaxis] * goal_velocity
         return DMP(
             (self._solver @ target).T,
@@ -704,6 +816,7 @@ class DemoFitter:
             initial_velocity=xd[0],
             final_velocity=xd[-1],
             goal_velocity=goal_velocity,
+            goal_velocity_window=goal_velocity_window,
             stiffness=stiffness,
             damping=self.damping,
             phase_decay=self.basis.phase_decay,
@@ -724,19 +837,28 @@ class DemoFitter:
 
 
 def _moving_goal_gain(
-    times: np.ndarray, tau: float, stiffness: float, damping: float
+    times: np.ndarray, tau: float, stiffness: float, damping: float, window: float
 ) -> np.ndarray:
-    """K Q(u) + D Q'(u) + Q''(u) at u = t/τ, 0 beyond τ: the drive per unit goal velocity ġ.
+    """K w Q(u) + D Q'(u) + Q''(u)/w at u = (t − τ + wτ)/(wτ), 0 outside the window: the drive
+    per unit goal velocity ġ.
 
     Q' steps from 1 to 0 at τ (the goal stops there), so a stage time that lands on τ up to
     rounding, as a stepper's summed steps do, counts as τ itself.
     """
     t = np.asarray(times, dtype=float)
-    u = np.minimum(t / tau, 1.0)
+    u = np.clip((t - tau) / (window * tau) + 1.0, 0.0, 1.0)
     q = u**3 * (-4.0 + u * (7.0 - 3.0 * u))
     dq = u**2 * (-12.0 + u * (28.0 - 15.0 * u))
     ddq = u * (-24.0 + u * (84.0 - 60.0 * u))
-    return np.where(t <= tau * (1.0 + _GRID_RTOL), stiffness * q + damping * dq + ddq, 0.0)
+    gain = stiffness * window * q + damping * dq + ddq / window
+    return np.where(t <= tau * (1.0 + _GRID_RTOL), gain, 0.0)
+
+
+def _window(value: Any) -> float:
+    number = _real("goal_velocity_window", value)
+    if not 0.0 < number <= 1.0:
+        raise ValueError(f"goal_velocity_window must lie in (0, 1], got {value!r}")
+    return number
 
 
 def _spline_derivatives(

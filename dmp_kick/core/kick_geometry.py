@@ -3,6 +3,16 @@
 Plans are made for a right-foot kick in the support-sole frame S (docs/CONVENTIONS.md). A left
 kick is its mirror image: the ball is mirrored (y → −y) before planning and every planned
 trajectory is mirrored back, so one learned primitive serves both feet.
+
+Where the foot meets the ball (``strike_geometry``). The front of the foot shell is the sole
+outline, a convex polygon, extruded upwards. A sphere pushed by a flat face leaves along the
+face's normal wherever on the face it is touched, but pushed by a corner it leaves along the line
+from the corner through its centre, which turns with every millimetre of misplacement. So the
+ball is met with the middle of one of the front edges of the outline, turned (the sole's yaw)
+until that edge faces the requested direction; of the edges at least ``MIN_STRIKE_EDGE`` long,
+the one needing the least yaw is used. The foot then moves along that direction at contact, so
+that no sliding friction between shell and ball pulls the ball aside. The point of the edge that
+touches the ball is at ``strike_height`` above the sole, the ball's centre height.
 """
 
 from __future__ import annotations
@@ -14,6 +24,10 @@ from numpy.typing import NDArray
 
 from dmp_kick.core.support import signed_distance
 from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y, sole_hull
+
+#: Shortest front edge of the sole outline the ball is struck with (m): the ball may land off
+#: the edge's middle by half its length before a corner strikes it.
+MIN_STRIKE_EDGE = 0.012
 
 Array = NDArray[np.float64]
 
@@ -111,3 +125,51 @@ def support_to_footprint(points: Array, kick_side: str) -> Array:
     """Points (…,3) in the executing support frame S to ``base_footprint``."""
     support_y = HIP_OFFSET_Y if kick_side == "right" else -HIP_OFFSET_Y
     return points + np.array([0.0, support_y, 0.0])
+
+
+@dataclass(frozen=True)
+class StrikeGeometry:
+    """How the right kicking sole meets the ball for a ball direction (S, rad from +x).
+
+    ``strike_point`` is the sole-frame point (m) that touches the ball: the middle of ``edge``
+    of the outline at the strike height; ``foot_yaw`` turns the sole so that the edge's outward
+    normal points along ``direction``.
+    """
+
+    direction: float
+    foot_yaw: float
+    edge: int
+    strike_point: Array
+
+    @property
+    def unit(self) -> Array:
+        """The horizontal unit vector of ``direction``."""
+        return np.array([np.cos(self.direction), np.sin(self.direction), 0.0])
+
+
+def _front_edges() -> list[tuple[int, float, Array]]:
+    """(index, outward normal angle, midpoint) of the right sole's outline edges long enough."""
+    hull = np.array(sole_hull("right"))
+    edges = []
+    for index, (a, b) in enumerate(zip(hull, np.roll(hull, -1, axis=0), strict=True)):
+        along = b - a
+        length = float(np.linalg.norm(along))
+        # Counter-clockwise outline: the outward normal is the edge turned clockwise.
+        normal = np.arctan2(-along[0], along[1])
+        if length >= MIN_STRIKE_EDGE and abs(normal) < np.pi / 2:
+            edges.append((index, float(normal), 0.5 * (a + b)))
+    return edges
+
+
+_FRONT_EDGES = _front_edges()
+
+
+def strike_geometry(direction: float, strike_height: float) -> StrikeGeometry:
+    """The edge, sole yaw and strike point for a ball sent along ``direction`` (module doc)."""
+    index, normal, middle = min(_FRONT_EDGES, key=lambda edge: abs(direction - edge[1]))
+    return StrikeGeometry(
+        direction=float(direction),
+        foot_yaw=float(direction - normal),
+        edge=index,
+        strike_point=np.array([middle[0], middle[1], strike_height]),
+    )

@@ -1,39 +1,62 @@
-"""One planning call: a ball position in, a balanced kick (trajectories and joints) out.
+"""Planning: a ball position (and where it should come to rest) in, a balanced kick out.
 
-``plan_kick`` chains the paper's steps: the foot DMP is driven to the ball contact point
-(section 2.1), the pelvis follows the ZMP constraint of the cart-table model (section 2.2, method
-``qp``, ``paper`` or ``none``), and inverse kinematics gives the joints (section 2.3).
+``KickPlanner`` chains the paper's steps: the foot DMP is driven to the ball contact point
+(section 2.1) with the contact velocity the requested distance needs and the sole turned to the
+requested direction, the pelvis follows the ZMP constraint of the cart-table model (section 2.2,
+method ``qp``, ``paper`` or ``none``), and inverse kinematics gives the joints (section 2.3).
+It is built once (the COM model, the IK and its pinocchio models, the support geometry) and
+plans a ball per call, as pink's and mink's ``Configuration`` hold their model; ``plan_kick``
+is a one-call convenience that builds one.
+
+A request is a ball and, optionally, a target: the point where the ball should come to rest
+(``base_footprint``). Its direction from the ball sets the sole's yaw and the foot's velocity
+direction at contact (``kick_geometry.strike_geometry``); its distance sets the contact speed
+through the distance calibration (``distance.DistanceModel``). Without a target the kick is
+straight ahead, ``PlanOptions.default_distance`` long. Without a calibration the foot meets the
+ball at the demonstrated contact speed and a target is refused.
 """
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from dmp_kick.core.cart_table import ComModel
+from dmp_kick.core.centroidal import CentroidalModel
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
+from dmp_kick.core.distance import CalibrationError, DistanceModel
 from dmp_kick.core.ik import IKReport, KickIK
 from dmp_kick.core.kick_geometry import (
     BallRefused,
+    StrikeGeometry,
     Workspace,
     kick_target,
     mirror_if_left,
+    strike_geometry,
+    support_to_footprint,
 )
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.pelvis import InfeasiblePelvisPlan, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
+from dmp_kick.core.rotations import about_z, mirror, multiply, quaternion_to_matrix, yaw
 from dmp_kick.core.support import zmp_bounds
-from dmp_kick.model.nao_table import joint, sole_hull
+from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull, total_mass
+from dmp_kick.model.servo import GRAVITY
 
 Array = NDArray[np.float64]
 
 
 class KickUnreachable(BallRefused):
     """The ball is in the workspace box but the planned kick breaks a joint limit or reach."""
+
+
+class TargetRefused(BallRefused):
+    """A target the kick cannot serve (distance or direction); the message names the limit."""
 
 
 @dataclass(frozen=True)
@@ -46,12 +69,30 @@ class PlanOptions:
     time_scale: float = 1.0  # DMP temporal scaling: > 1 kicks slower than demonstrated
     zmp_margin: float = 0.015  # m kept between the model ZMP and the support polygon edge
     lift_height: float = 0.002  # m above which the kicking foot counts as lifted
-    #: Kicking-foot point E relative to the ball centre at contact (toe front meets the ball).
-    #: The sole 25 mm below the ball centre (15 mm before): the kicking leg is less folded at
-    #: contact, so its AnklePitch stays within the limit for the near balls (10 of 50 balls on
-    #: a 5x5 grid of the Workspace box, both feet, were unreachable), and the foot face leaves the
-    #: rolling ball sooner instead of braking it (least MuJoCo ball travel there 0.34 -> 0.61 m).
-    contact_offset: tuple[float, float, float] = (-0.150, 0.0, -0.025)
+    #: Height (m) above the sole of the point of the foot's front that meets the ball, at the
+    #: ball's centre height so the ball is pushed level. 25 mm (15 mm before): the kicking leg
+    #: is less folded at contact, so its AnklePitch stays within the limit for the near balls,
+    #: and the foot face leaves the rolling ball sooner instead of braking it.
+    strike_height: float = 0.025
+    #: Rest distance (m) of a kick requested without a target: straight ahead.
+    default_distance: float = 2.0
+    #: Largest |direction| (rad) from straight ahead that a target may ask for.
+    max_direction: float = math.radians(45.0)
+    #: Share of the support ankle's pitch and roll effort the single-support ZMP may ask for:
+    #: beyond it the ankle servo saturates and the robot tips about its sole's edge. The power
+    #: kick's plan put the ZMP 64 mm ahead of the ankle, which needs 3.3 of the AnklePitch's
+    #: 3.02 N m, and the robot fell forward; the rest is left to the balance feedback.
+    ankle_torque_share: float = 0.7
+    #: Replans of the pelvis with the eq. 6 bounds moved by the difference between the plan's
+    #: multibody ZMP (pinocchio's centroidal momentum) and its eq. 5 ZMP; 0 is the paper's
+    #: cart-table plan alone (core/centroidal.py says why a power swing needs it).
+    momentum_correction_iterations: int = 1
+    #: Time (s) over which the ZMP bounds blend between the single-support box and the
+    #: double-support polygon before a lift-off and after a touch-down: a foot planned down
+    #: carries no load until it has pressed into the floor (the power kick's robot stood on its
+    #: support sole alone for 0.05-0.1 s after the planned touch-down, its CoP at the sole's
+    #: edge where the double-support plan had put the ZMP).
+    support_transition: float = 0.2
     com_correction: bool = True
     com_correction_iterations: int = 3
     verify_ik: bool = True
@@ -68,6 +109,20 @@ class PlanOptions:
             raise ValueError(f"zmp_margin must be non-negative, got {self.zmp_margin}")
         if self.com_correction_iterations < 0:
             raise ValueError("com_correction_iterations must be non-negative")
+        if self.support_transition < 0.0:
+            raise ValueError(f"support_transition must be >= 0, got {self.support_transition}")
+        if self.momentum_correction_iterations < 0:
+            raise ValueError("momentum_correction_iterations must be non-negative")
+        if not 0.0 <= self.strike_height < 0.035:
+            raise ValueError(f"strike_height must be within the shell, got {self.strike_height}")
+        if not self.default_distance > 0.0:
+            raise ValueError(f"default_distance must be positive, got {self.default_distance}")
+        if not 0.0 <= self.max_direction <= math.pi / 2:
+            raise ValueError(f"max_direction must be within 0 .. pi/2, got {self.max_direction}")
+        if not 0.0 < self.ankle_torque_share <= 1.0:
+            raise ValueError(
+                f"ankle_torque_share must be within (0, 1], got {self.ankle_torque_share}"
+            )
 
 
 @dataclass
@@ -83,11 +138,16 @@ class KickPlan:
     foot: Array  # (T,3) E
     foot_velocity: Array
     foot_acceleration: Array
+    foot_orientation: Array  # (T,4) kicking sole, unit quaternions w x y z in S
+    foot_angular_velocity: Array  # (T,3) rad/s, S
     pelvis: Array  # (T,3) P
     pelvis_velocity: Array
     pelvis_acceleration: Array
     pelvis_pattern: Array  # (T,3) the demonstrated pelvis (pelvis DMP)
     zmp: Array  # (T,2) model ZMP (eq. 5)
+    #: (T,2) multibody minus eq. 5 ZMP of the plan before the last pelvis plan, which kept
+    #: zmp + zmp_correction inside the bounds (zeros: no momentum correction)
+    zmp_correction: Array
     zmp_lower: Array  # (T,2) eq. 6 bounds
     zmp_upper: Array
     joint_names: tuple[str, ...]
@@ -95,44 +155,195 @@ class KickPlan:
     joint_velocities: Array  # (T,J) rad/s
     ik_report: IKReport
     com_model: ComModel
+    #: Planned velocity (m/s, S) of the shell's strike point at contact; its horizontal part
+    #: is the contact speed along the ball's direction.
+    contact_velocity: Array = field(default_factory=lambda: np.zeros(3))
+    #: Where the plan predicts the ball to rest (base_footprint, m); NaN without a calibration.
+    predicted_rest: Array = field(default_factory=lambda: np.full(2, np.nan))
+    #: The requested rest point (base_footprint), None if the kick was asked without a target.
+    target: Array | None = None
     planning_time: float = 0.0  # s
 
     @property
+    def contact_speed(self) -> float:
+        """Horizontal speed (m/s) of the strike point at contact: what the distance needs."""
+        return float(np.hypot(*self.contact_velocity[:2]))
+
+    @property
+    def direction(self) -> float:
+        """Planned ball direction (rad, base_footprint: 0 straight ahead, > 0 to the left)."""
+        return float(np.arctan2(self.contact_velocity[1], self.contact_velocity[0]))
+
+    @property
     def zmp_violation(self) -> float:
-        """Largest excursion of the model ZMP beyond its bounds (m); 0 when inside."""
+        """Largest excursion of the planned ZMP (eq. 5 with its momentum correction) beyond its
+        bounds (m); 0 when inside."""
+        planned = self.zmp + self.zmp_correction
         return float(
             max(
-                np.max(self.zmp_lower - self.zmp, initial=0.0),
-                np.max(self.zmp - self.zmp_upper, initial=0.0),
+                np.max(self.zmp_lower - planned, initial=0.0),
+                np.max(planned - self.zmp_upper, initial=0.0),
             )
         )
 
 
-def _foot_trajectory(
-    primitive: KickPrimitive, contact: Array, dt: float, time_scale: float
-) -> tuple[Array, Array, Array, int]:
-    """Strike driven exactly through ``contact`` at its end, then the retraction from there."""
+@dataclass(frozen=True)
+class FootPlan:
+    """The kicking sole over the kick (S): position, velocity, acceleration (T,3), orientation
+    (T,4) and angular velocity (T,3); ``contact`` is the index of the contact sample and
+    ``strike_velocity`` the planned velocity of the strike point there."""
+
+    position: Array
+    velocity: Array
+    acceleration: Array
+    orientation: Array
+    angular_velocity: Array
+    contact: int
+    strike_velocity: Array
+
+
+def plan_foot(
+    primitive: KickPrimitive,
+    ball_in_support: Array,
+    strike: StrikeGeometry,
+    contact_speed: float,
+    dt: float,
+    time_scale: float,
+) -> FootPlan:
+    """The strike driven to meet the ball as ``strike`` says at ``contact_speed``, then the
+    retraction from the strike's end state back to rest (right kick, S).
+
+    Both DMPs of the foot run in the kick's frame: S turned about the vertical by the ball's
+    direction (turning a DMP's inputs and outputs by a rotation about z is exact for the
+    position DMP, whose dimensions share their constants, and turns the forcing term of the
+    orientation DMP, ``quaternion_dmp.py``), so the demonstrated forward swing becomes a swing
+    along the ball's direction n and the sole pitches about its own lateral axis. The forcing
+    terms are scaled by the speed ratio (B-Human's η, ``dmp.py``) along n and up, and about the
+    pitch axis: a softer kick winds up less, back and up, turns its sole less quickly, and
+    follows through less (unscaled, the retraction learnt from the power swing sped a 1 m/s
+    contact up to 1.35 m/s after the ball).
+
+    The orientation DMP is driven to the demonstrated contact orientation turned to the
+    strike's yaw; its angular velocity at contact ω is then known, so the sole point E is given
+    the velocity that makes the strike point p move as asked, v_E = v_p − ω × (R p). v_p is
+    ``contact_speed`` along n horizontally and, vertically, the demonstrated strike point's
+    vertical speed scaled by the same ratio, so that every kick keeps the demonstrated swing's
+    shape (the power swing rises through the ball by 6°; flattened, its knee needed 8.9 of its
+    6.96 rad/s). The strike meets E's contact position and velocity exactly
+    (``DMP.goal_for_contact``).
+    """
     strike_steps = max(round(time_scale * primitive.contact_time / dt), 2)
     strike_duration = strike_steps * dt
-    start = np.array(FOOT_REST)
-    goal = primitive.foot_strike.goal_for_endpoint(
-        contact, dt=dt, start=start, duration=strike_duration
-    )
-    strike = primitive.foot_strike.rollout(dt=dt, start=start, goal=goal, duration=strike_duration)
     retract_steps = max(round(time_scale * primitive.foot_retract.duration / dt), 2)
-    retract = primitive.foot_retract.rollout(
-        dt=dt,
-        start=strike.position[-1],
-        goal=np.array(FOOT_REST),
-        duration=retract_steps * dt,
-        initial_velocity=strike.velocity[-1],
+    retract_duration = retract_steps * dt
+    height = float(strike.strike_point[2])
+    straight = demonstrated_strike_velocity(primitive, strike_geometry(0.0, height))
+    ratio = contact_speed / float(np.hypot(*straight[:2]))
+    # Rows of ``frame`` are the kick frame's axes in S: x along n, y to its left, z up.
+    turn = about_z(strike.direction)
+    frame = quaternion_to_matrix(turn).T
+    into_frame = turn * np.array([1.0, -1.0, -1.0, -1.0])  # the conjugate turn
+
+    # Orientation, in the kick frame.
+    to_strike_yaw = about_z(strike.foot_yaw - float(yaw(primitive.contact_orientation)))
+    contact_orientation = multiply(
+        into_frame, multiply(to_strike_yaw, primitive.contact_orientation)
     )
-    position = np.vstack([strike.position, retract.position[1:]])
-    velocity = np.vstack([strike.velocity, retract.velocity[1:]])
-    acceleration = np.vstack([strike.acceleration, retract.acceleration[1:]])
+    turning_scale = np.array([1.0, ratio, 1.0])
+    orientation_goal = primitive.foot_strike_orientation.goal_for_endpoint(
+        contact_orientation,
+        dt=dt,
+        start=into_frame,
+        duration=strike_duration,
+        forcing_scale=turning_scale,
+    )
+    turning = primitive.foot_strike_orientation.rollout(
+        dt=dt,
+        start=into_frame,
+        goal=orientation_goal,
+        duration=strike_duration,
+        forcing_scale=turning_scale,
+    )
+    untwist = primitive.foot_retract_orientation.rollout(
+        dt=dt,
+        start=turning.quaternion[-1],
+        goal=into_frame,
+        duration=retract_duration,
+        initial_angular_velocity=turning.angular_velocity[-1],
+        forcing_scale=turning_scale,
+    )
+    orientation = multiply(turn, np.vstack([turning.quaternion, untwist.quaternion[1:]]))
+    angular_velocity = np.vstack([turning.angular_velocity, untwist.angular_velocity[1:]]) @ frame
+
+    # Position: the contact and E's velocity there in S, then the DMPs in the kick frame.
+    lever = quaternion_to_matrix(orientation[strike_steps]) @ strike.strike_point
+    direction = strike.unit
+    contact = ball_in_support - BALL_RADIUS * direction - lever
+    strike_velocity = contact_speed * direction + np.array([0.0, 0.0, ratio * straight[2]])
+    velocity = strike_velocity - np.cross(angular_velocity[strike_steps], lever)
+    start = np.array(FOOT_REST)
+    scale = np.array([ratio, 1.0, ratio])
+    strike_dmp = primitive.foot_strike
+    # The demonstration scaled about its start until the window, where the goal moves to meet
+    # the contact (dmp.py): the foot rests, lifts and winds up as demonstrated, scaled.
+    scaled_goal = frame @ start + scale * (strike_dmp.goal - strike_dmp.start)
+    meet = strike_dmp.goal_for_contact(
+        frame @ contact,
+        frame @ velocity,
+        dt=dt,
+        start=frame @ start,
+        duration=strike_duration,
+        forcing_scale=scale,
+        goal=scaled_goal,
+    )
+    swing = strike_dmp.rollout(
+        dt=dt,
+        start=frame @ start,
+        goal=meet.goal,
+        goal_velocity=meet.goal_velocity,
+        goal_shift=meet.goal_shift,
+        duration=strike_duration,
+        forcing_scale=scale,
+    )
+    back = primitive.foot_retract.rollout(
+        dt=dt,
+        start=swing.position[-1],
+        goal=frame @ start,
+        duration=retract_duration,
+        initial_velocity=swing.velocity[-1],
+        # Not scaled up: the follow-through's rise and the landing keep their demonstrated
+        # heights and times (scaled, the foot hovered 1-5 mm above the floor after its planned
+        # touch-down, unloaded, while the plan already counted on it).
+        forcing_scale=scale * np.array([1.0, 1.0, 0.0]) + np.array([0.0, 0.0, 1.0]),
+    )
+    position = np.vstack([swing.position, back.position[1:]]) @ frame
     # Once back at rest the foot is on the floor: never plan it below the floor.
     position[:, 2] = np.maximum(position[:, 2], 0.0)
-    return position, velocity, acceleration, strike_steps
+    return FootPlan(
+        position=position,
+        velocity=np.vstack([swing.velocity, back.velocity[1:]]) @ frame,
+        acceleration=np.vstack([swing.acceleration, back.acceleration[1:]]) @ frame,
+        orientation=orientation,
+        angular_velocity=angular_velocity,
+        contact=strike_steps,
+        strike_velocity=strike_velocity,
+    )
+
+
+def ankle_reach(share: float) -> tuple[float, float]:
+    """How far (x, y, m) from the support ankle ``share`` of its pitch and roll efforts hold the
+    robot's centre of pressure: effort / (mass · g)."""
+    weight = total_mass() * GRAVITY
+    pitch, roll = (joint(f"LAnkle{axis}").effort for axis in ("Pitch", "Roll"))
+    return share * pitch / weight, share * roll / weight
+
+
+def demonstrated_strike_velocity(primitive: KickPrimitive, strike: StrikeGeometry) -> Array:
+    """Velocity (m/s, S) of ``strike``'s strike point p at the demonstrated contact:
+    v_E + ω × (R p) of the demonstration."""
+    lever = quaternion_to_matrix(primitive.contact_orientation) @ strike.strike_point
+    angular = primitive.foot_strike_orientation.final_angular_velocity
+    return primitive.contact_velocity + np.cross(angular, lever)
 
 
 def _pelvis_pattern(primitive: KickPrimitive, samples: int, dt: float) -> Array:
@@ -166,116 +377,263 @@ def correct_pelvis_for_com(
     return corrected
 
 
+@dataclass(frozen=True)
+class KickRequest:
+    """A validated request for a right kick in S: the ball, its direction and distance."""
+
+    kick_side: str
+    ball_in_support: Array  # (3,) in the right-kick support frame S
+    direction: float  # rad in that frame (mirrored for a left kick)
+    distance: float  # requested rest distance, m
+    target: Array | None  # (2,) base_footprint, as asked
+
+
+class KickPlanner:
+    """Plans kicks with one primitive; built once, then one ``plan`` call per ball (see the
+    module docstring). ``calibration`` is the distance model (None: the demonstrated contact
+    speed, targets refused); one that does not hold for the primitive is refused here."""
+
+    def __init__(
+        self,
+        primitive: KickPrimitive,
+        options: PlanOptions = PlanOptions(),
+        *,
+        calibration: DistanceModel | None = None,
+        com_model: ComModel | None = None,
+        ik: KickIK | None = None,
+    ) -> None:
+        self.primitive = primitive
+        self.options = options
+        self.calibration = calibration
+        self.com_model = com_model if com_model is not None else calibrated_com_model()[0]
+        self.ik = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
+        self.centroidal = CentroidalModel()
+
+    def request(self, ball_position: ArrayLike, target: ArrayLike | None = None) -> KickRequest:
+        """Validate a ball (base_footprint, m) and an optional rest point for it.
+
+        Raises :class:`BallRefused` for a ball that must not be kicked and
+        :class:`TargetRefused` for a target the kick cannot serve, naming the limit.
+        """
+        options = self.options
+        ball = np.asarray(ball_position, dtype=float)
+        where = kick_target(ball, options.kick_foot, options.workspace)
+        if target is None:
+            return KickRequest(
+                where.kick_side, where.ball_in_support, 0.0, options.default_distance, None
+            )
+        point = np.asarray(target, dtype=float).reshape(-1)[:2]
+        if point.shape != (2,) or not np.all(np.isfinite(point)):
+            raise TargetRefused(f"target is not a finite point: {np.asarray(target).tolist()}")
+        offset = point - ball[:2]
+        distance = float(np.hypot(*offset))
+        direction = float(np.arctan2(offset[1], offset[0]))
+        if abs(direction) > options.max_direction:
+            raise TargetRefused(
+                f"target ({point[0]:.2f}, {point[1]:.2f}) is {math.degrees(direction):.1f}° from "
+                "straight ahead of the ball, beyond the "
+                f"±{math.degrees(options.max_direction):.0f}° the kick serves"
+            )
+        if self.calibration is None:
+            raise TargetRefused(
+                "no distance calibration holds for this kick primitive (dmp-kick calibrate): "
+                "only a ball without a target is kicked, at the demonstrated contact speed"
+            )
+        model = self.calibration
+        if not model.min_distance <= distance <= model.max_distance:
+            raise TargetRefused(
+                f"target ({point[0]:.2f}, {point[1]:.2f}) is {distance:.2f} m from the ball, "
+                f"outside the {model.min_distance:.2f}..{model.max_distance:.2f} m the distance "
+                "calibration supports"
+            )
+        mirrored = -direction if where.kick_side == "left" else direction
+        return KickRequest(where.kick_side, where.ball_in_support, mirrored, distance, point)
+
+    def contact_speed(self, distance: float) -> float:
+        """The planned contact speed (m/s) for a rest ``distance`` (m); without a calibration
+        the demonstrated one."""
+        if self.calibration is None:
+            straight = strike_geometry(0.0, self.options.strike_height)
+            velocity = demonstrated_strike_velocity(self.primitive, straight)
+            return float(np.hypot(*velocity[:2]))
+        model = self.calibration
+        try:
+            return model.contact_speed(distance)
+        except CalibrationError as error:
+            raise TargetRefused(f"default_distance {distance:.2f} m: {error}") from error
+
+    def plan(self, ball_position: ArrayLike, target: ArrayLike | None = None) -> KickPlan:
+        """Plan a kick of the ball at ``ball_position`` (base_footprint, m) that rests at
+        ``target`` (base_footprint, m; None: straight ahead, ``default_distance``).
+
+        Raises :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball that must not be
+        kicked, :class:`TargetRefused` for a target that cannot be served, and
+        :class:`KickUnreachable` when the joints cannot follow the plan; the message says why.
+        """
+        started = time.perf_counter()
+        request = self.request(ball_position, target)
+        plan = self._plan(np.asarray(ball_position, dtype=float), request)
+        plan.planning_time = time.perf_counter() - started
+        return plan
+
+    def _plan(self, ball: Array, request: KickRequest) -> KickPlan:
+        options, model, solver = self.options, self.com_model, self.ik
+        where = f"kick to ball {np.round(ball, 3).tolist()}"
+        speed = self.contact_speed(request.distance)
+        strike = strike_geometry(request.direction, options.strike_height)
+        foot_plan = plan_foot(
+            self.primitive, request.ball_in_support, strike, speed, options.dt, options.time_scale
+        )
+        foot = foot_plan.position
+        foot_rotation = quaternion_to_matrix(foot_plan.orientation)
+        samples = len(foot)
+        times = np.arange(samples) * options.dt
+        pattern = _pelvis_pattern(self.primitive, samples, options.dt)
+        lower, upper = zmp_bounds(
+            foot[:, 2],
+            np.array(sole_hull("left")),
+            np.array(sole_hull("right")),
+            foot[:, :2],
+            options.zmp_margin,
+            lift_height=options.lift_height,
+            ankle_reach=ankle_reach(options.ankle_torque_share),
+            transition_samples=round(options.support_transition / options.dt),
+        )
+        correction = np.zeros((samples, 2))
+        rounds = 1 if options.method == "none" else 1 + options.momentum_correction_iterations
+        for round_ in range(rounds):
+            try:
+                pelvis_plan = plan_pelvis(
+                    options.dt,
+                    foot,
+                    foot_plan.acceleration,
+                    pattern,
+                    model,
+                    lower - correction,
+                    upper - correction,
+                    start_position=np.array(PELVIS_REST),
+                    start_velocity=np.zeros(3),
+                    method=options.method,
+                )
+            except InfeasiblePelvisPlan as error:
+                raise KickUnreachable(f"{where}: {error}") from error
+            pelvis = pelvis_plan.position
+            if options.com_correction and options.method != "none":
+                pelvis = correct_pelvis_for_com(
+                    solver, pelvis, foot, model, options.com_correction_iterations, foot_rotation
+                )
+            solution = solver.solve(pelvis, foot, foot_rotation, verify=options.verify_ik)
+            if not solution.report.reachable:
+                raise KickUnreachable(f"{where}: {solution.report.describe()}")
+            if round_ + 1 < rounds:
+                # The multibody ZMP of this plan against its eq. 5 ZMP: the next pelvis keeps
+                # eq. 5's ZMP inside the bounds moved by the difference (centroidal.py).
+                multibody, _ = self.centroidal.zmp(
+                    options.dt, pelvis, solution.report.torso_yaw, solution.positions
+                )
+                correction = multibody - pelvis_plan.zmp
+        joint_velocities = np.gradient(solution.positions, options.dt, axis=0)
+        if (too_fast := velocity_excess(solution.joint_names, joint_velocities)) is not None:
+            raise KickUnreachable(f"{where}: {too_fast.describe()}{self._slower(speed, too_fast)}")
+
+        side = request.kick_side
+        names, joints = solution.joint_names, solution.positions
+        if side == "left":
+            names, joints = mirror_joints(names, joints)
+        predicted = np.full(2, np.nan)
+        if self.calibration is not None:
+            rest_in_support = request.ball_in_support + request.distance * strike.unit
+            predicted = support_to_footprint(mirror_if_left(rest_in_support, side), side)[:2]
+        orientation = foot_plan.orientation if side == "right" else mirror(foot_plan.orientation)
+        angular = foot_plan.angular_velocity * (
+            1.0 if side == "right" else np.array([-1.0, 1.0, -1.0])
+        )
+        return KickPlan(
+            kick_side=side,
+            method=options.method,
+            ball=ball.copy(),
+            contact_point=mirror_if_left(foot[foot_plan.contact], side),
+            contact_index=foot_plan.contact,
+            times=times,
+            foot=mirror_if_left(foot, side),
+            foot_velocity=mirror_if_left(foot_plan.velocity, side),
+            foot_acceleration=mirror_if_left(foot_plan.acceleration, side),
+            foot_orientation=orientation,
+            foot_angular_velocity=angular,
+            pelvis=mirror_if_left(pelvis, side),
+            pelvis_velocity=mirror_if_left(pelvis_plan.velocity, side),
+            pelvis_acceleration=mirror_if_left(pelvis_plan.acceleration, side),
+            pelvis_pattern=mirror_if_left(pattern, side),
+            zmp=mirror_if_left(pelvis_plan.zmp, side),
+            zmp_correction=mirror_if_left(correction, side),
+            zmp_lower=lower if side == "right" else _mirror_bounds(lower, upper)[0],
+            zmp_upper=upper if side == "right" else _mirror_bounds(lower, upper)[1],
+            joint_names=names,
+            joint_positions=joints,
+            joint_velocities=np.gradient(joints, options.dt, axis=0),
+            ik_report=solution.report,
+            com_model=model,
+            contact_velocity=mirror_if_left(foot_plan.strike_velocity, side),
+            predicted_rest=predicted,
+            target=None if request.target is None else request.target.copy(),
+        )
+
+    def _slower(self, speed: float, excess: VelocityExcess) -> str:
+        """What a slower kick would reach, for a refusal that names a joint speed: the joint
+        speeds of a swing scale about with its contact speed."""
+        if self.calibration is None:
+            return ""
+        slower = speed * excess.limit / excess.needed
+        if slower < self.calibration.min_speed:
+            return ""
+        return (
+            f"; from this ball the kick reaches about "
+            f"{self.calibration.rest_distance(slower):.1f} m at most"
+        )
+
+
 def plan_kick(
     primitive: KickPrimitive,
     ball_position: Array,
     options: PlanOptions = PlanOptions(),
     com_model: ComModel | None = None,
     ik: KickIK | None = None,
+    *,
+    target: ArrayLike | None = None,
+    calibration: DistanceModel | None = None,
 ) -> KickPlan:
-    """Plan a kick of the ball at ``ball_position`` (base_footprint, m).
+    """One plan with a planner built for it: a convenience for one-off calls (a
+    :class:`KickPlanner` built once plans every further ball without rebuilding)."""
+    planner = KickPlanner(primitive, options, calibration=calibration, com_model=com_model, ik=ik)
+    return planner.plan(ball_position, target)
 
-    Raises :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball that must not be
-    kicked (not finite, outside the workspace) and :class:`KickUnreachable` when the joints
-    cannot follow the plan; the message says by how much.
-    """
-    started = time.perf_counter()
-    target = kick_target(
-        np.asarray(ball_position, dtype=float), options.kick_foot, options.workspace
-    )
-    model = com_model if com_model is not None else calibrated_com_model()[0]
-    contact = target.ball_in_support + np.array(options.contact_offset)
-    foot, foot_velocity, foot_acceleration, contact_index = _foot_trajectory(
-        primitive, contact, options.dt, options.time_scale
-    )
-    samples = len(foot)
-    times = np.arange(samples) * options.dt
-    pattern = _pelvis_pattern(primitive, samples, options.dt)
 
-    support = np.array(sole_hull("left"))
-    lower, upper = zmp_bounds(
-        foot[:, 2],
-        support,
-        np.array(sole_hull("right")),
-        foot[:, :2],
-        options.zmp_margin,
-        lift_height=options.lift_height,
-    )
-    try:
-        pelvis_plan = plan_pelvis(
-            options.dt,
-            foot,
-            foot_acceleration,
-            pattern,
-            model,
-            lower,
-            upper,
-            start_position=np.array(PELVIS_REST),
-            start_velocity=np.zeros(3),
-            method=options.method,
+@dataclass(frozen=True)
+class VelocityExcess:
+    """A joint a trajectory drives faster than its motor allows (rad/s), first at ``sample``."""
+
+    joint: str
+    needed: float
+    limit: float
+    sample: int
+
+    def describe(self) -> str:
+        return (
+            f"{self.joint} needs {self.needed:.2f} rad/s at sample {self.sample}, "
+            f"above its {self.limit:.2f} rad/s limit"
         )
-    except InfeasiblePelvisPlan as error:
-        raise KickUnreachable(
-            f"kick to ball {np.round(ball_position, 3).tolist()}: {error}"
-        ) from error
-    pelvis = pelvis_plan.position
-    solver = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
-    if options.com_correction and options.method != "none":
-        pelvis = correct_pelvis_for_com(
-            solver, pelvis, foot, model, options.com_correction_iterations
-        )
-    solution = solver.solve(pelvis, foot, verify=options.verify_ik)
-    if not solution.report.reachable:
-        raise KickUnreachable(
-            f"kick to ball {np.round(ball_position, 3).tolist()}: {solution.report.describe()}"
-        )
-    joint_velocities = np.gradient(solution.positions, options.dt, axis=0)
-    if (too_fast := velocity_excess(solution.joint_names, joint_velocities)) is not None:
-        raise KickUnreachable(f"kick to ball {np.round(ball_position, 3).tolist()}: {too_fast}")
-
-    side = target.kick_side
-    joints = solution.positions
-    names = solution.joint_names
-    if side == "left":
-        names, joints = mirror_joints(names, joints)
-    plan = KickPlan(
-        kick_side=side,
-        method=options.method,
-        ball=np.asarray(ball_position, dtype=float).copy(),
-        contact_point=mirror_if_left(contact, side),
-        contact_index=contact_index,
-        times=times,
-        foot=mirror_if_left(foot, side),
-        foot_velocity=mirror_if_left(foot_velocity, side),
-        foot_acceleration=mirror_if_left(foot_acceleration, side),
-        pelvis=mirror_if_left(pelvis, side),
-        pelvis_velocity=mirror_if_left(pelvis_plan.velocity, side),
-        pelvis_acceleration=mirror_if_left(pelvis_plan.acceleration, side),
-        pelvis_pattern=mirror_if_left(pattern, side),
-        zmp=mirror_if_left(pelvis_plan.zmp, side),
-        zmp_lower=lower if side == "right" else _mirror_bounds(lower, upper)[0],
-        zmp_upper=upper if side == "right" else _mirror_bounds(lower, upper)[1],
-        joint_names=names,
-        joint_positions=joints,
-        joint_velocities=np.gradient(joints, options.dt, axis=0),
-        ik_report=solution.report,
-        com_model=model,
-    )
-    plan.planning_time = time.perf_counter() - started
-    return plan
 
 
-def velocity_excess(names: tuple[str, ...], velocities: Array) -> str | None:
-    """Which joint a trajectory drives faster than its motor allows (the table's no-load
-    speed), by how much and when; None when every joint stays within its limit."""
+def velocity_excess(names: tuple[str, ...], velocities: Array) -> VelocityExcess | None:
+    """The joint a trajectory drives furthest beyond its motor's no-load speed (the table's),
+    or None when every joint stays within its limit."""
     limits = np.array([joint(name).velocity for name in names])
     ratio = np.abs(velocities) / limits
     sample, column = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
     if ratio[sample, column] <= 1.0:
         return None
-    return (
-        f"{names[column]} needs {abs(velocities[sample, column]):.2f} rad/s at sample {sample}, "
-        f"above its {limits[column]:.2f} rad/s limit (slow the kick with time_scale)"
+    return VelocityExcess(
+        names[column], float(abs(velocities[sample, column])), float(limits[column]), int(sample)
     )
 
 

@@ -1,19 +1,23 @@
 """The learned kick: foot and pelvis DMPs segmented from rest to rest, and their file format.
 
-A kick demonstration (foot point E and pelvis point P in S, docs/CONVENTIONS.md) is cut into
+A kick demonstration (foot point E with the kicking sole's orientation, and pelvis point P, in
+S, docs/CONVENTIONS.md) is cut into
 
 * the active part, from the first to the last sample that moves (speed above ``rest_speed``),
   padded by ``rest_padding`` of rest on either side;
 * the strike, from the start to ball contact, taken as the instant of the largest forward
-  foot speed: the foot DMP of the strike is then driven to the ball (paper section 2.1);
+  foot speed: the foot DMP of the strike is then driven to the ball (paper section 2.1) with a
+  contact velocity (its moving goal, ``dmp.py``), and the sole's orientation DMP (Ude 2014,
+  ``quaternion_dmp.py``) to the sole's orientation at contact;
 * the retraction, from contact back to rest; it starts from the strike's end state.
 
 The pelvis pattern is one DMP over the whole active part (its z is used as is, eq. 1–2; x and y
 are the pattern the ZMP plan stays close to).
 
 Several demonstrations are time-normalised per segment (start → contact → end, linearly),
-averaged sample by sample, and one primitive is fitted to the mean kick, with the mean segment
-durations: the primitive is the average kick of the recordings.
+averaged sample by sample (orientations: the normalised mean of the sign-aligned quaternions,
+exact enough for rotations this close), and one primitive is fitted to the mean kick, with the
+mean segment durations: the primitive is the average kick of the recordings.
 """
 
 from __future__ import annotations
@@ -26,13 +30,18 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.interpolate import CubicSpline
 
+from dmp_kick.core.demonstration import KickDemonstration
 from dmp_kick.core.dmp import DMP
+from dmp_kick.core.quaternion_dmp import QuaternionDMP
 
 Array = NDArray[np.float64]
 
-PRIMITIVE_FORMAT_VERSION = 1
+PRIMITIVE_FORMAT_VERSION = 2
+_POSITION_PARTS = ("foot_strike", "foot_retract", "pelvis")
+_ORIENTATION_PARTS = ("foot_strike_orientation", "foot_retract_orientation")
+_PARTS = (*_POSITION_PARTS, *_ORIENTATION_PARTS)
 _PRIMITIVE_KEYS = frozenset(
-    {"format_version", "kind", "frame", "demonstrations", "foot_strike", "foot_retract", "pelvis"}
+    {"format_version", "kind", "frame", "demonstrations", *_POSITION_PARTS, *_ORIENTATION_PARTS}
 )
 #: Fewest samples a demonstration segment must have to fit a DMP to it.
 MIN_SEGMENT_SAMPLES = 20
@@ -49,6 +58,10 @@ class LearningOptions:
     rest_speed: float = 0.005  # m/s: slower than this counts as rest
     rest_padding: float = 0.05  # s of rest kept before and after the motion
     resample_rate: float = 200.0  # Hz, grid of the averaged kick when several are given
+    #: Share of the strike at whose end its goal moves to give the contact velocity (dmp.py):
+    #: the last 30 %, about the swing through the ball, so the lift and back-swing stay as
+    #: demonstrated whatever speed is asked.
+    goal_velocity_window: float = 0.3
 
     def __post_init__(self) -> None:
         if self.n_bases < 2:
@@ -57,6 +70,10 @@ class LearningOptions:
             raise ValueError("regularization, rest_padding must be ≥ 0 and rest_speed > 0")
         if self.resample_rate <= 0.0:
             raise ValueError(f"resample_rate must be positive, got {self.resample_rate}")
+        if not 0.0 < self.goal_velocity_window <= 1.0:
+            raise ValueError(
+                f"goal_velocity_window must lie in (0, 1], got {self.goal_velocity_window}"
+            )
 
 
 @dataclass(frozen=True)
@@ -70,11 +87,15 @@ class KickSegments:
 
 @dataclass(frozen=True)
 class KickPrimitive:
-    """Foot strike, foot retraction and pelvis DMPs of one kick, all in the support frame S."""
+    """Foot strike and retraction (position and sole orientation) and pelvis DMPs of one kick,
+    all in the support frame S. The strike's position DMP has a moving goal whose velocity is
+    the demonstrated contact velocity."""
 
     foot_strike: DMP
     foot_retract: DMP
     pelvis: DMP
+    foot_strike_orientation: QuaternionDMP
+    foot_retract_orientation: QuaternionDMP
     demonstrations: int = 1
 
     @property
@@ -89,15 +110,23 @@ class KickPrimitive:
     def contact_position(self) -> Array:
         return self.foot_strike.goal
 
+    @property
+    def contact_velocity(self) -> Array:
+        """The demonstrated foot velocity at contact (m/s, S)."""
+        return self.foot_strike.final_velocity
+
+    @property
+    def contact_orientation(self) -> Array:
+        """The demonstrated sole orientation at contact (unit quaternion w, x, y, z, S)."""
+        return self.foot_strike_orientation.goal
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "format_version": PRIMITIVE_FORMAT_VERSION,
             "kind": "dmp_kick/KickPrimitive",
             "frame": "support_sole",
             "demonstrations": self.demonstrations,
-            "foot_strike": self.foot_strike.to_dict(),
-            "foot_retract": self.foot_retract.to_dict(),
-            "pelvis": self.pelvis.to_dict(),
+            **{key: getattr(self, key).to_dict() for key in _PARTS},
         }
 
     @classmethod
@@ -116,15 +145,16 @@ class KickPrimitive:
                 raise ValueError(f"kick primitive '{key}' is {data.get(key)!r}, not {expected!r}")
         if unknown := sorted(str(k) for k in data if k not in _PRIMITIVE_KEYS):
             raise ValueError(f"kick primitive has unknown key(s): {', '.join(unknown)}")
-        parts = {}
-        for key in ("foot_strike", "foot_retract", "pelvis"):
+        parts: dict[str, Any] = {}
+        for key in _PARTS:
             if key not in data:
                 raise ValueError(f"kick primitive lacks '{key}'")
+            kind = DMP if key in _POSITION_PARTS else QuaternionDMP
             try:
-                parts[key] = DMP.from_dict(data[key])
+                parts[key] = kind.from_dict(data[key])
             except ValueError as error:
                 raise ValueError(f"kick primitive '{key}': {error}") from error
-            if parts[key].n_dims != 3:
+            if key in _POSITION_PARTS and parts[key].n_dims != 3:
                 raise ValueError(f"kick primitive '{key}' must have 3 dimensions")
         demonstrations = data.get("demonstrations", 1)
         if type(demonstrations) is not int or demonstrations < 1:
@@ -189,46 +219,80 @@ def segment_kick(
     return KickSegments(start, contact, end)
 
 
-def _fit(times: Array, positions: Array, options: LearningOptions) -> DMP:
+def _fit(
+    times: Array, positions: Array, options: LearningOptions, moving_goal: bool = False
+) -> DMP:
     return DMP.fit(
-        times - times[0], positions, n_bases=options.n_bases, regularization=options.regularization
+        times - times[0],
+        positions,
+        n_bases=options.n_bases,
+        regularization=options.regularization,
+        moving_goal=moving_goal,
+        goal_velocity_window=options.goal_velocity_window,
+    )
+
+
+def _fit_orientation(times: Array, quaternions: Array, options: LearningOptions) -> QuaternionDMP:
+    return QuaternionDMP.fit(
+        times - times[0],
+        quaternions,
+        n_bases=options.n_bases,
+        regularization=options.regularization,
     )
 
 
 def learn_primitive(
-    demonstrations: Sequence[tuple[Array, Array, Array]],
+    demonstrations: Sequence[KickDemonstration],
     options: LearningOptions = LearningOptions(),
 ) -> KickPrimitive:
-    """Fit a :class:`KickPrimitive` to one or more (times, foot, pelvis) demonstrations."""
+    """Fit a :class:`KickPrimitive` to one or more demonstrations."""
     if not demonstrations:
         raise DemonstrationError("no demonstration given")
-    arrays = [tuple(np.asarray(a, dtype=float) for a in demo) for demo in demonstrations]
-    segments = [segment_kick(t, f, p, options) for t, f, p in arrays]
-    if len(arrays) == 1:
-        (times, foot, pelvis), seg = arrays[0], segments[0]
+    demos = [_checked(demo) for demo in demonstrations]
+    segments = [segment_kick(d.times, d.foot, d.pelvis, options) for d in demos]
+    if len(demos) == 1:
+        demo, seg = demos[0], segments[0]
     else:
-        times, foot, pelvis, seg = _average(arrays, segments, options)
+        demo, seg = _average(demos, segments, options)
+    times, foot, pelvis, orientation = demo
     strike = slice(seg.start, seg.contact + 1)
     retract = slice(seg.contact, seg.end + 1)
     span = slice(seg.start, seg.end + 1)
     return KickPrimitive(
-        foot_strike=_fit(times[strike], foot[strike], options),
+        foot_strike=_fit(times[strike], foot[strike], options, moving_goal=True),
         foot_retract=_fit(times[retract], foot[retract], options),
         pelvis=_fit(times[span], pelvis[span], options),
-        demonstrations=len(arrays),
+        foot_strike_orientation=_fit_orientation(times[strike], orientation[strike], options),
+        foot_retract_orientation=_fit_orientation(times[retract], orientation[retract], options),
+        demonstrations=len(demos),
     )
+
+
+def _checked(demo: KickDemonstration) -> KickDemonstration:
+    """The demonstration as float arrays, its orientation the right shape and unit."""
+    times, foot, pelvis, orientation = (np.asarray(a, dtype=float) for a in demo)
+    if orientation.shape != (len(times), 4):
+        raise DemonstrationError(
+            f"expected foot orientations (T,4) for {len(times)} samples, got {orientation.shape}"
+        )
+    if not np.all(np.isfinite(orientation)):
+        raise DemonstrationError("demonstration contains NaN or infinite foot orientations")
+    norms = np.linalg.norm(orientation, axis=1)
+    if np.any(np.abs(norms - 1.0) > 1e-6):
+        bad = int(np.argmax(np.abs(norms - 1.0)))
+        raise DemonstrationError(
+            f"foot orientation {bad} is not a unit quaternion (norm {norms[bad]:.6f})"
+        )
+    return KickDemonstration(times, foot, pelvis, orientation / norms[:, None])
 
 
 def _average(
-    arrays: list[tuple[Array, ...]], segments: list[KickSegments], options: LearningOptions
-) -> tuple[Array, Array, Array, KickSegments]:
+    demos: list[KickDemonstration], segments: list[KickSegments], options: LearningOptions
+) -> tuple[KickDemonstration, KickSegments]:
     """Mean kick: each demonstration warped linearly per segment onto the mean timing."""
-    strike = float(
-        np.mean([t[s.contact] - t[s.start] for (t, _, _), s in zip(arrays, segments, strict=True)])
-    )
-    retract = float(
-        np.mean([t[s.end] - t[s.contact] for (t, _, _), s in zip(arrays, segments, strict=True)])
-    )
+    pairs = list(zip(demos, segments, strict=True))
+    strike = float(np.mean([d.times[s.contact] - d.times[s.start] for d, s in pairs]))
+    retract = float(np.mean([d.times[s.end] - d.times[s.contact] for d, s in pairs]))
     n_strike = max(round(strike * options.resample_rate), MIN_SEGMENT_SAMPLES)
     n_retract = max(round(retract * options.resample_rate), MIN_SEGMENT_SAMPLES)
     times = np.concatenate(
@@ -239,7 +303,9 @@ def _average(
     )
     foot_sum = np.zeros((len(times), 3))
     pelvis_sum = np.zeros((len(times), 3))
-    for (t, f, p), s in zip(arrays, segments, strict=True):
+    orientation_sum = np.zeros((len(times), 4))
+    reference = demos[0].foot_orientation[segments[0].contact]
+    for (t, f, p, q), s in pairs:
         # Map the mean timeline back onto this demonstration's own timeline, segment by segment.
         own = np.where(
             times <= strike,
@@ -248,5 +314,9 @@ def _average(
         )
         foot_sum += CubicSpline(t, f, axis=0)(own)
         pelvis_sum += CubicSpline(t, p, axis=0)(own)
-    count = len(arrays)
-    return times, foot_sum / count, pelvis_sum / count, KickSegments(0, n_strike, len(times) - 1)
+        aligned = q * np.where(q @ reference < 0.0, -1.0, 1.0)[:, None]
+        orientation_sum += CubicSpline(t, aligned, axis=0)(own)
+    count = len(demos)
+    orientation = orientation_sum / np.linalg.norm(orientation_sum, axis=1)[:, None]
+    mean = KickDemonstration(times, foot_sum / count, pelvis_sum / count, orientation)
+    return mean, KickSegments(0, n_strike, len(times) - 1)

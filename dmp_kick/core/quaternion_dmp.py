@@ -39,6 +39,12 @@ the step that crosses that jump is first order (``test_half_turn_from_the_goal_p
 
 A new goal (``QuaternionDMPStepper.step``) re-expresses x and x0 in the new goal's chart; q and η
 are kept.
+
+As the position DMP's, every integrating method takes a per-axis ``forcing_scale`` η, f → η f
+(B-Human's amplitude scaling, ``dmp.py``): a softer kick turns its sole less quickly about the
+axis it pitches about. A frame turned by r (q → r̄ ∗ q for start, goal and target, ω → Rᵀω)
+is the same system with the forcing term turned by R, since Log(r̄ a r) = Rᵀ Log(a): a caller
+that wants the demonstrated turning about another axis integrates in such a frame.
 """
 
 import math
@@ -271,6 +277,7 @@ class QuaternionDMP:
         goal: ArrayLike | None = None,
         duration: float | None = None,
         initial_angular_velocity: ArrayLike | None = None,
+        forcing_scale: ArrayLike | None = None,
     ) -> OrientationTrajectory:
         """Integrate with RK4 from t = 0, one step per output interval; the grid is ``DMP``'s.
 
@@ -283,7 +290,7 @@ class QuaternionDMP:
         grid, steps = _grid(dt, times, end_time, tau)
         phase = self.basis.phase(_stage_times(grid, steps), tau)
         x0 = _log(_multiply(q0, _conjugate(g)))
-        drive = self._drive(phase, x0, tau)
+        drive = self._drive(phase, x0, tau, self._scale(forcing_scale))
         state = _integrate_chart(x0, eta0, drive, steps, tau, self.stiffness, self.damping)
         x, eta = state[:, :3], state[:, 3:]
         quaternion = _same_hemisphere(_multiply(_exp(x), g), q0)
@@ -299,6 +306,7 @@ class QuaternionDMP:
         start: ArrayLike | None = None,
         duration: float | None = None,
         initial_angular_velocity: ArrayLike | None = None,
+        forcing_scale: ArrayLike | None = None,
         tolerance: float = DEFAULT_ENDPOINT_TOLERANCE,
         max_iterations: int = 20,
     ) -> np.ndarray:
@@ -329,7 +337,7 @@ class QuaternionDMP:
         if not np.isscalar(steps):
             steps = steps[:last]
         phase = self.basis.phase(_stage_times(grid[: last + 1], steps), tau)
-        forcing = self.forcing(phase)
+        forcing = self._scale(forcing_scale) * self.forcing(phase)
         gain = (self.stiffness / tau) * (1.0 - phase)[:, np.newaxis]
         response, _ = _integrate(
             gain, steps, np.zeros(1), np.zeros(1), tau, self.stiffness, self.damping
@@ -370,10 +378,11 @@ class QuaternionDMP:
         goal: ArrayLike | None = None,
         duration: float | None = None,
         initial_angular_velocity: ArrayLike | None = None,
+        forcing_scale: ArrayLike | None = None,
     ) -> "QuaternionDMPStepper":
         """A ``QuaternionDMPStepper`` at t = 0 with the same defaults as ``rollout``."""
         q0, g, tau, eta0 = self._resolve(start, goal, duration, initial_angular_velocity)
-        return QuaternionDMPStepper(self, q0, g, tau, eta0)
+        return QuaternionDMPStepper(self, q0, g, tau, eta0, self._scale(forcing_scale))
 
     def to_dict(self) -> dict[str, Any]:
         """Weights and all metaparameters as YAML/JSON-safe plain types (``FORMAT_VERSION``)."""
@@ -448,9 +457,17 @@ class QuaternionDMP:
             eta0 = tau * _vector("initial_angular_velocity", initial_angular_velocity, 3)
         return q0, g, tau, eta0
 
-    def _drive(self, phase: np.ndarray, start_chart: np.ndarray, tau: float) -> np.ndarray:
-        """K (x0 s + f(s)) / τ, shape (n_phases, 3): the η equation's known input."""
-        return (self.stiffness / tau) * (phase[:, np.newaxis] * start_chart + self.forcing(phase))
+    def _scale(self, forcing_scale: ArrayLike | None) -> np.ndarray:
+        if forcing_scale is None:
+            return np.ones(3)
+        return _vector("forcing_scale", forcing_scale, 3)
+
+    def _drive(
+        self, phase: np.ndarray, start_chart: np.ndarray, tau: float, scale: np.ndarray
+    ) -> np.ndarray:
+        """K (x0 s + η f(s)) / τ, shape (n_phases, 3): the η equation's known input."""
+        forcing = scale * self.forcing(phase)
+        return (self.stiffness / tau) * (phase[:, np.newaxis] * start_chart + forcing)
 
     def _acceleration(
         self, drive: np.ndarray, x: np.ndarray, eta: np.ndarray, tau: float
@@ -475,8 +492,10 @@ class QuaternionDMPStepper:
         goal: np.ndarray,
         duration: float,
         eta: np.ndarray,
+        scale: np.ndarray,
     ) -> None:
         self._dmp = dmp
+        self._scale = scale
         self._start = start
         self._tau = duration
         self._t = 0.0
@@ -485,7 +504,7 @@ class QuaternionDMPStepper:
         self._x = self._start_chart
         self._eta = np.asarray(eta, dtype=float)
         self._quaternion = _same_hemisphere(_multiply(_exp(self._x), goal)[np.newaxis], start)[0]
-        drive = dmp._drive(np.ones(1), self._start_chart, duration)[0]
+        drive = dmp._drive(np.ones(1), self._start_chart, duration, scale)[0]
         self._acc = dmp._acceleration(drive, self._x, self._eta, duration)
 
     @property
@@ -513,7 +532,7 @@ class QuaternionDMPStepper:
             self._start_chart = _log(_multiply(self._start, conjugate))
             self._goal = new_goal
         phase = dmp.basis.phase(np.array([t, t + 0.5 * h, t + h]), tau)
-        drive = dmp._drive(phase, self._start_chart, tau)
+        drive = dmp._drive(phase, self._start_chart, tau, self._scale)
         end = _integrate_chart(self._x, self._eta, drive, h, tau, dmp.stiffness, dmp.damping)[-1]
         self._x, self._eta = end[:3], end[3:]
         self._t = t + h

@@ -281,6 +281,7 @@ def zmp_bounds(
     margin: float,
     lift_height: float = 0.005,
     transition_samples: int = 0,
+    ankle_reach: tuple[float, float] | None = None,
 ) -> tuple[Array, Array]:
     """Time-varying eq. 6 bounds: (lower (T,2), upper (T,2)).
 
@@ -290,7 +291,10 @@ def zmp_bounds(
     ``kick_polygon`` the kicking sole about its own origin, ``kick_positions_xy`` (T,2) that
     origin's position in S.
 
-    * Foot lifted: the single-support box of the support sole, always, exactly.
+    * Foot lifted: the single-support box of the support sole, always, exactly; with
+      ``ankle_reach`` (x, y) also no farther from the support sole's origin (the ankle's foot
+      point) than the ankle's torque can hold the centre of pressure: a CoP a from the ankle
+      needs an ankle torque of a times the robot's weight.
     * Foot down: the box of the double-support polygon (hull of both soles). The foot does not
       slide while down, but a planned trajectory may creep a little below ``lift_height``; so a
       contact run uses the kicking sole eroded by a creep radius r and placed at a centre c with
@@ -316,6 +320,12 @@ def zmp_bounds(
     support = _polygon_key(support_polygon)
     kick = _polygon_key(kick_polygon)
     single_lower, single_upper = (np.array(bound) for bound in _single_box(support, margin))
+    if ankle_reach is not None:
+        reach = np.asarray(ankle_reach, dtype=float)
+        single_lower = np.maximum(single_lower, -reach)
+        single_upper = np.minimum(single_upper, reach)
+        if np.any(single_lower >= single_upper):
+            raise ValueError(f"ankle_reach {ankle_reach} leaves no room in the support box")
     lower = np.tile(single_lower, (n, 1))
     upper = np.tile(single_upper, (n, 1))
     for start, stop in _contact_segments(contact):

@@ -42,6 +42,7 @@ from dmp_kick.bag.demonstration import (
     read_demonstration_bag,
 )
 from dmp_kick.bag.io import BagError
+from dmp_kick.core.demonstration import KickDemonstration
 from dmp_kick.core.primitive import (
     DemonstrationError,
     KickPrimitive,
@@ -160,18 +161,14 @@ PARAMETERS = ParameterTable(
 )
 
 
-class Demonstration(NamedTuple):
-    """One cut demonstration: times from its first sample (s), foot (T,3), pelvis (T,3) in S."""
-
-    times: Array
-    foot: Array
-    pelvis: Array
+_IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 
 
 class _Sample(NamedTuple):
     stamp_ns: int
     foot: Array
     pelvis: Array
+    foot_orientation: Array
 
 
 class _Saved(NamedTuple):
@@ -202,7 +199,11 @@ class StreamSegmenter:
         self.rest_speed = rest_speed
         self.rest_duration = rest_duration
         self.max_duration = max_duration
-        self._pending: dict[str, dict[int, Array]] = {FOOT_TOPIC: {}, PELVIS_TOPIC: {}}
+        # Per topic: stamp -> (position, orientation w x y z) of a pose awaiting its partner.
+        self._pending: dict[str, dict[int, tuple[Array, Array]]] = {
+            FOOT_TOPIC: {},
+            PELVIS_TOPIC: {},
+        }
         self._last_stamp: dict[str, int] = {}
         self._samples: deque[_Sample] = deque()
         self._last_motion_ns: int | None = None
@@ -216,8 +217,13 @@ class StreamSegmenter:
         return len(self._samples)
 
     def add(
-        self, topic: str, stamp_ns: int, position: Array, problem: str | None = None
-    ) -> Demonstration | None:
+        self,
+        topic: str,
+        stamp_ns: int,
+        position: Array,
+        problem: str | None = None,
+        orientation: Array = _IDENTITY,
+    ) -> KickDemonstration | None:
         done = None
         last = self._last_stamp.get(topic)
         if last is not None and stamp_ns <= last:
@@ -233,7 +239,7 @@ class StreamSegmenter:
         partner = other.pop(stamp_ns, None)
         if partner is None:
             pending = self._pending[topic]
-            pending[stamp_ns] = position
+            pending[stamp_ns] = (position, orientation)
             if len(pending) > PENDING_LIMIT:
                 del pending[next(iter(pending))]
             return done
@@ -241,12 +247,15 @@ class StreamSegmenter:
         for poses in self._pending.values():
             for stale in [s for s in poses if s < stamp_ns]:
                 del poses[stale]
-        foot, pelvis = (position, partner) if topic == FOOT_TOPIC else (partner, position)
+        own = (position, orientation)
+        (foot, foot_orientation), (pelvis, _) = (
+            (own, partner) if topic == FOOT_TOPIC else (partner, own)
+        )
         # A restart leaves the buffer empty, so this sample cannot complete a second demonstration.
-        finished = self._append(_Sample(stamp_ns, foot, pelvis))
+        finished = self._append(_Sample(stamp_ns, foot, pelvis, foot_orientation))
         return finished if finished is not None else done
 
-    def idle(self) -> Demonstration | None:
+    def idle(self) -> KickDemonstration | None:
         """No pose arrived for a while: finish what was collected and start afresh."""
         count, moved = len(self._samples), self._last_motion_ns is not None
         quiet_tail, refused = self._tail, self._refused
@@ -267,7 +276,7 @@ class StreamSegmenter:
             )
         return None
 
-    def _append(self, sample: _Sample) -> Demonstration | None:
+    def _append(self, sample: _Sample) -> KickDemonstration | None:
         moving = False
         if self._samples:
             previous = self._samples[-1]
@@ -301,7 +310,7 @@ class StreamSegmenter:
             )
         return None
 
-    def _finish(self) -> Demonstration | None:
+    def _finish(self) -> KickDemonstration | None:
         """The collected samples as a demonstration if they moved; the buffer is emptied."""
         samples, moved = list(self._samples), self._last_motion_ns is not None
         self._samples.clear()
@@ -309,13 +318,14 @@ class StreamSegmenter:
         if not moved:
             return None
         stamps = np.array([s.stamp_ns for s in samples], dtype=np.int64)
-        return Demonstration(
+        return KickDemonstration(
             (stamps - stamps[0]) * 1e-9,
             np.array([s.foot for s in samples]),
             np.array([s.pelvis for s in samples]),
+            np.array([s.foot_orientation for s in samples]),
         )
 
-    def _restart(self) -> Demonstration | None:
+    def _restart(self) -> KickDemonstration | None:
         done = None if self._refused else self._finish()
         self._samples.clear()
         self._last_motion_ns = None
@@ -344,7 +354,7 @@ class Learner(Node):
             n_bases=self._params.get("n_bases", int),
             rest_speed=self._params.get("rest_speed", float),
         )
-        self._pool: list[Demonstration] = []
+        self._pool: list[KickDemonstration] = []
         self._primitive: KickPrimitive | None = None
         self._yaml = ""
         self._segmenter = StreamSegmenter(
@@ -384,9 +394,15 @@ class Learner(Node):
             problem = bad
         if problem is not None:
             problem = f"pose on {topic} stamped {stamp * 1e-9:.3f} s: {problem}"
-        p = msg.pose.position
+        p, q = msg.pose.position, msg.pose.orientation
         try:
-            done = self._segmenter.add(topic, stamp, np.array([p.x, p.y, p.z]), problem)
+            done = self._segmenter.add(
+                topic,
+                stamp,
+                np.array([p.x, p.y, p.z]),
+                problem,
+                orientation=np.array([q.w, q.x, q.y, q.z]),
+            )
         except DemonstrationError as error:
             self._refuse("topics", f"demonstration refused: {error}")
             return
@@ -407,7 +423,7 @@ class Learner(Node):
         if done is not None:
             self._learn_heard(done)
 
-    def _learn_heard(self, demo: Demonstration) -> None:
+    def _learn_heard(self, demo: KickDemonstration) -> None:
         try:
             # Alone first, so the message is about this demonstration, not the pool.
             segment_kick(demo.times, demo.foot, demo.pelvis, self._options)
@@ -421,7 +437,7 @@ class Learner(Node):
         demos, problems = [], []
         for path in paths:
             try:
-                demo = Demonstration(*read_demonstration_bag(Path(path)))
+                demo = read_demonstration_bag(Path(path))
                 segment_kick(demo.times, demo.foot, demo.pelvis, self._options)
             except BagError as error:
                 problems.append(str(error))
@@ -434,7 +450,7 @@ class Learner(Node):
             return
         self._learn(demos, "bag_paths")
 
-    def _learn(self, demos: list[Demonstration], source: str) -> None:
+    def _learn(self, demos: list[KickDemonstration], source: str) -> None:
         try:
             primitive = learn_primitive(demos, self._options)
         except ValueError as error:
