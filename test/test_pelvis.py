@@ -6,9 +6,15 @@ import numpy as np
 import pytest
 
 from dmp_kick.core import pelvis as pelvis_module
-from dmp_kick.core import support
+from dmp_kick.core import pelvis_readings, support
 from dmp_kick.core.cart_table import ComModel, fit_com_model
-from dmp_kick.core.pelvis import InfeasiblePelvisPlan, central_differences, plan_pelvis
+from dmp_kick.core.pelvis import (
+    InfeasiblePelvisPlan,
+    ReadingOutOfBounds,
+    central_differences,
+    plan_pelvis,
+)
+from dmp_kick.core.pelvis_readings import READINGS
 
 NAO = ComModel(k1=0.9, k2=0.07, k3=0.9, k4=0.07, k5=0.003, l=0.25)
 LEFT_SOLE_HULL_MM = [
@@ -354,3 +360,249 @@ def test_qp_is_fast_for_a_kick_at_100_hz():
         plan(kick)
         durations.append(time.perf_counter() - start)
     assert np.median(durations) < 5e-3
+
+
+# --- per-sample readings of eq. 8-9 (pelvis_readings) ----------------------------------------
+
+
+def fast_kick(duration, dt, speed=1.5):
+    """A power-kick-like right kick: weight shift over 35 % of ``duration``, a 0.2 m swing whose
+    peak speed is ``speed`` (min-jerk: 1.875 × mean), back down at 80 %."""
+    t = dt * np.arange(round(duration / dt) + 1)
+    lift, land, back, forward = 0.35 * duration, 0.8 * duration, 0.06, 0.14
+    swing = 1.875 * (back + forward) / speed
+    wind_up = lift + 0.3 * (land - lift - swing)
+    key_t = [0.0, lift, wind_up, wind_up + swing, land, duration]
+    x, ax = min_jerk(key_t, [0.0, 0.0, -back, forward, 0.0, 0.0], t)
+    z, az = min_jerk(key_t, [0.0, 0.0, 0.05, 0.03, 0.0, 0.0], t)
+    foot = np.column_stack([x, np.full_like(t, FOOT_REST[1]), z])
+    foot_acc = np.column_stack([ax, np.zeros_like(t), az])
+    pelvis_t = [0.0, 0.05 * duration, lift, land, 0.97 * duration, duration]
+    share, _ = min_jerk(pelvis_t, [0.0, 0.0, 1.0, 1.0, 0.0, 0.0], t)
+    demo = PELVIS_REST + share[:, None] * np.array([0.005, 0.04, -0.01])
+    lower, upper = support.zmp_bounds(foot[:, 2], LEFT_SOLE, RIGHT_SOLE, foot[:, :2], MARGIN)
+    return t, foot, foot_acc, demo, lower, upper
+
+
+def eq9_next(model, dt, axis, foot, foot_acc, x_now, x_before, zmp):
+    """The pelvis sample after x_now that puts the central-difference ZMP of x_now's sample at
+    ``zmp`` (the eq. 8 band's point for that ZMP), written out from eq. 5 independently."""
+    kp, ke, offset = model.axis_terms[axis]
+    h = model.l / model.gravity
+    static = kp * x_now + ke * foot[axis] + offset - h * ke * foot_acc[axis]
+    # zmp = static − h·kp·(x_next − 2x_now + x_before)/dt²
+    return (static - zmp) * dt**2 / (h * kp) + 2 * x_now - x_before
+
+
+@pytest.mark.parametrize("reading", READINGS)
+def test_reading_chooses_every_sample_from_its_eq8_band(reading):
+    """After the weight shift each pelvis sample is the eq. 9 point of its band for the reading's
+    ZMP target (the bounds' midpoint, or the demonstrated ZMP clipped to them), given the plan's
+    own two previous samples; in the weight shift the ZMP is that target plus λ of its room."""
+    rng = np.random.default_rng(15)
+    for _ in range(10):
+        kick = make_kick(rng)
+        _, foot, foot_acc, demo, lower, upper = kick
+        result = plan(kick, reading)
+        x = result.position[:, :2]
+        join = pelvis_readings.join_samples(lower, upper)
+        assert 0.2 * 1.5 < join * 0.01 < 0.35 * 2.5  # the foot lifts at 30 % of the kick
+        demo_zmp = plan(kick, "none").zmp
+        target = np.clip(demo_zmp, lower, upper) if reading == "paper-nearest" else None
+        target = 0.5 * (lower + upper) if target is None else target
+        for axis in range(2):
+            predicted = [
+                eq9_next(NAO, 0.01, axis, foot[k], foot_acc[k], x[k, axis], x[k - 1, axis],
+                         target[k, axis])
+                for k in range(join, len(x) - 1)
+            ]  # fmt: skip
+            np.testing.assert_allclose(x[join + 1 :, axis], predicted, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(result.zmp[join:-1, axis], target[join:-1, axis], atol=1e-12)
+            offset = result.zmp[:join, axis] - target[:join, axis]
+            room = (
+                np.where(offset >= 0, upper[:join, axis], lower[:join, axis]) - target[:join, axis]
+            )
+            fraction = offset / np.where(room == 0, np.inf, room)
+            assert np.ptp(fraction) < 1e-9 and abs(fraction[0]) <= 1.0
+        assert np.max(result.zmp_violation) <= 1e-9
+        np.testing.assert_array_equal(result.position[0, :2], demo[0, :2])
+        np.testing.assert_allclose(result.velocity[0, :2], 0.0, atol=1e-12)
+        # At rest at the end; paper-start only up to its rounding, which the forward
+        # recursion amplifies by ~e^(ωT) (see the next test).
+        at_rest = 1e-8 if reading == "paper-start" else 1e-12
+        np.testing.assert_allclose(result.velocity[-1, :2], 0.0, atol=at_rest)
+
+
+@pytest.mark.parametrize(
+    ("dt", "printed_growth", "end_share", "velocity_reach"),
+    [
+        (0.002, 3875.32, (0.00208471, 0.00245957), (0.118954, 0.000244072)),
+        (0.005, 4129.44, (0.00211118, 0.00249180), (0.118993, 0.000246306)),
+        (0.010, 4607.92, (0.00211412, 0.00249693), (0.118657, 0.000253054)),
+        (0.012, 4821.17, (0.00219330, 0.00259568), (0.119201, 0.000240309)),
+    ],
+)
+def test_readings_absorb_a_start_error_that_paper_amplifies(
+    dt, printed_growth, end_share, velocity_reach
+):
+    """A 1.5 s kick and a 1 µm start error: the printed eq. 9 ends 3.9-4.8 mm off (the roots of
+    test_paper_recursion_amplifies_a_micrometre, whatever the kick). The readings re-solve their
+    start offset for the state they are given, so the error is absorbed: at the end 1 µm of
+    start position is down to 2.1 nm (midpoint target) or 2.5 nm (nearest), and 1 µm/s of start
+    velocity moves the pelvis by at most 0.12 µm or 0.25 nm. paper-start, which runs the
+    unstable recursion forward, agrees with paper-backward to its amplified rounding (~1 %)."""
+    kick = make_kick(np.random.default_rng(13), duration=1.5, dt=dt)
+
+    def deviation(method, position_error, velocity_error):
+        start = kick[3][0] + np.array([position_error, 0.0, 0.0])
+        velocity = np.array([velocity_error, 0.0, 0.0])
+        perturbed = plan(kick, method, start, velocity, dt).position[:, 0]
+        return perturbed - plan(kick, method, dt=dt).position[:, 0]
+
+    assert deviation("paper", 1e-6, 0.0)[-1] / 1e-6 == pytest.approx(printed_growth, rel=1e-5)
+    for reading, end, reach, rel in (
+        ("paper-backward", end_share[0], velocity_reach[0], 1e-4),
+        ("paper-nearest", end_share[1], velocity_reach[1], 1e-4),
+        ("paper-start", end_share[0], velocity_reach[0], 0.05),
+    ):
+        position = deviation(reading, 1e-6, 0.0) / 1e-6
+        velocity = deviation(reading, 0.0, 1e-6) / 1e-6
+        assert np.max(np.abs(position)) == pytest.approx(1.0, abs=1e-6)  # the start sample
+        assert position[-1] == pytest.approx(end, rel=rel)
+        assert np.max(np.abs(velocity)) == pytest.approx(reach, rel=rel)
+        assert abs(velocity[-1]) < 1e-3
+
+
+@pytest.mark.parametrize("dt", [0.010, 0.012])
+@pytest.mark.parametrize("duration", [1.2, 1.5])
+def test_readings_stay_bounded_on_a_fast_kick(duration, dt):
+    """A 1.2-1.5 s kick with a 1.5 m/s swing (its demonstrated ZMP leaves the bounds by 4-8 cm):
+    eq. 9 as printed runs away by 14-95 m; the readings keep the ZMP inside and the pelvis
+    within 11 mm (nearest) or 33 mm (midpoint) of the demonstration."""
+    kick = fast_kick(duration, dt)
+    _, foot, _, demo, _, _ = kick
+    speed = np.max(np.abs(np.gradient(foot[:, 0], dt)))
+    assert speed == pytest.approx(1.5, abs=0.02)
+    assert np.max(plan(kick, "none", dt=dt).zmp_violation) > 0.035
+    assert np.max(np.abs(plan(kick, "paper", dt=dt).position[:, :2] - demo[:, :2])) > 10.0
+    for reading, reach in (("paper-nearest", 0.011), ("paper-backward", 0.033)):
+        result = plan(kick, reading, dt=dt)
+        assert np.max(result.zmp_violation) <= 1e-9
+        assert np.max(np.abs(result.position[:, :2] - demo[:, :2])) < reach
+        np.testing.assert_allclose(result.velocity[-1, :2], 0.0, atol=1e-12)
+
+
+def test_readings_keep_the_zmp_inside_for_many_kicks():
+    rng = np.random.default_rng(5)
+    for duration in [None] * 30 + [0.8, 1.0]:
+        kick = make_kick(rng, duration)
+        for reading, reach in (("paper-nearest", 0.03), ("paper-backward", 0.06)):
+            result = plan(kick, reading)
+            assert np.max(result.zmp_violation) <= 1e-9
+            assert np.max(np.abs(result.position[:, :2] - kick[3][:, :2])) < reach
+
+
+def test_paper_start_loses_a_long_kick_to_its_rounding():
+    """paper-start and paper-backward solve the same equations: on a 1.5 s kick their plans
+    agree to 1e-10 m. paper-start then runs eq. 9 forward, which amplifies its own rounding by
+    e^(ωT): over an 8 s kick that is ~1e21 and its ZMP leaves the bounds by kilometres, while
+    paper-backward, whose recursions all contract, plans it inside."""
+    short = make_kick(np.random.default_rng(13), duration=1.5)
+    np.testing.assert_allclose(
+        plan(short, "paper-start").position, plan(short, "paper-backward").position, atol=1e-10
+    )
+    long = make_kick(np.random.default_rng(14), duration=8.0)
+    with pytest.raises(ReadingOutOfBounds, match="amplifies its rounding") as raised:
+        plan(long, "paper-start")
+    assert raised.value.excess > 1e3
+    assert raised.value.method == "paper-start"
+    for reading in ("paper-backward", "paper-nearest"):
+        assert np.max(plan(long, reading).zmp_violation) <= 1e-9
+
+
+def test_reading_refuses_a_start_it_cannot_join(monkeypatch):
+    kick = make_kick(np.random.default_rng(13), duration=1.5)
+    assert np.max(plan(kick, "paper-nearest", velocity=np.array([0.3, 0, 0])).zmp_violation) <= 1e-9
+    with pytest.raises(ReadingOutOfBounds, match=r"offset of \+1\.01 of its room") as raised:
+        plan(kick, "paper-nearest", velocity=np.array([0.5, 0.0, 0.0]))  # 0.5 m/s forward
+    assert raised.value.axis == "x" and 0 < raised.value.worst_sample < 51
+    # The demonstrated ZMP 9 cm ahead rides the upper bound all through the weight shift, and
+    # the COM starts ahead of that bound: stopping it needs the ZMP further ahead, no room.
+    ahead = (*kick[:3], kick[3] + [0.1, 0.0, 0.0], *kick[4:])
+    with pytest.raises(ReadingOutOfBounds, match="no room towards the bound") as raised:
+        plan(ahead, "paper-nearest", start=np.array([0.1, -0.05, 0.225]))
+    assert str(raised.value).endswith("leaves the x bounds (no bounded plan)")
+    # Only the first sample as the free start (no weight shift): 10 times the room is needed.
+    monkeypatch.setattr(pelvis_readings, "join_samples", lambda lower, upper: 1)
+    with pytest.raises(ReadingOutOfBounds, match=r"offset of -10\.09 of its room"):
+        plan(kick, "paper-backward")
+
+
+# The readings tried and dropped (pelvis_readings' docstring reports them): written out here
+# in the central form of eq. 5, with eq9_next as the step.
+
+
+def _recursion(kick, axis, zmp_of_sample, first, second, backward=False):
+    """Eq. 9 samples from two given ones, forward (or backward from the last two)."""
+    _, foot, foot_acc, demo, _, _ = kick
+    n = len(demo)
+    x = np.empty(n)
+    order = range(n - 2, 0, -1) if backward else range(1, n - 1)
+    x[[-1, -2] if backward else [0, 1]] = first, second
+    c = NAO.l / (NAO.gravity * 0.01**2)
+    for k in order:
+        kp = NAO.axis_terms[axis][0]
+        if backward:  # ZMP_k fixes x_{k−1} from x_k, x_{k+1} (the same three-sample equation)
+            x[k - 1] = eq9_next(NAO, 0.01, axis, foot[k], foot_acc[k], x[k], x[k + 1],
+                                zmp_of_sample(k, x[k + 1], x[k], c, kp))  # fmt: skip
+        else:
+            x[k + 1] = eq9_next(NAO, 0.01, axis, foot[k], foot_acc[k], x[k], x[k - 1],
+                                zmp_of_sample(k, x[k - 1], x[k], c, kp))  # fmt: skip
+    return x
+
+
+def test_dropped_readings_diverge():
+    """1.5 s kick at 100 Hz. (a) Eq. 9 with the midpoint run backward from the end at rest:
+    time-reversed, the pendulum is unstable again (its other root), a 1 µm end error grows
+    ×5824 by the start and the plan misses the current state by 210 m. (b) The point of the
+    band nearest the demonstration given the plan's OWN past, forward: where the demonstrated
+    ZMP leaves the bounds the ZMP rides a bound and the error's divergent part grows (the ZMP
+    would have had to move the other way first); y ends 3.7 m away. (c) Holding still until a
+    start instant, then eq. 9 forward: the instant is discrete and cannot zero the unstable
+    mode; the best one still runs 5.4 m away."""
+    kick = make_kick(np.random.default_rng(13), duration=1.5)
+    _, foot, foot_acc, demo, lower, upper = kick
+    middle = 0.5 * (lower + upper)
+
+    def at_midpoint(axis):
+        return lambda k, *_: middle[k, axis]
+
+    end = demo[-1, 0]
+    backward = _recursion(kick, 0, at_midpoint(0), end, end, backward=True)
+    shifted = _recursion(kick, 0, at_midpoint(0), end + 1e-6, end + 1e-6, backward=True)
+    assert (shifted[0] - backward[0]) / 1e-6 == pytest.approx(5824.26, rel=1e-4)
+    assert abs(backward[0] - demo[0, 0]) == pytest.approx(210.32, rel=1e-3)
+
+    def nearest_own_past(axis):
+        def zmp(k, x_before, x_now, c, kp):
+            # The ZMP that x_{k+1} = demo_{k+1} would give, clipped to the bounds (the band's
+            # point nearest the demonstration, in ZMP terms).
+            static = kp * x_now + NAO.axis_terms[axis][1] * foot[k, axis] + NAO.axis_terms[axis][2]
+            static -= (NAO.l / NAO.gravity) * NAO.axis_terms[axis][1] * foot_acc[k, axis]
+            wanted = static - kp * c * (demo[k + 1, axis] - 2 * x_now + x_before)
+            return np.clip(wanted, lower[k, axis], upper[k, axis])
+
+        return zmp
+
+    greedy_y = _recursion(kick, 1, nearest_own_past(1), demo[0, 1], demo[1, 1])
+    assert greedy_y[-1] == pytest.approx(-3.7066, rel=1e-3)
+
+    join = pelvis_readings.join_samples(lower, upper)
+    still_pelvis = np.tile(demo[0, :2], (len(demo), 1))
+    still = NAO.zmp(still_pelvis, 0.0 * still_pelvis, foot[:, :2], foot_acc[:, :2])[:, 0]
+    worst = []
+    for start in range(2, join + 1):
+        zmp = np.where(np.arange(len(demo)) < start, still, middle[:, 0])
+        x = _recursion(kick, 0, lambda k, *_, zmp=zmp: zmp[k], demo[0, 0], demo[0, 0])
+        worst.append(np.max(np.abs(x - demo[:, 0])))
+    assert min(worst) == pytest.approx(5.3967, rel=1e-3)

@@ -43,6 +43,12 @@ class ComModel:
         if not self.l > 0.0 or not self.gravity > 0.0:
             raise ValueError(f"l and gravity must be positive, got l={self.l}, g={self.gravity}")
 
+    @property
+    def axis_terms(self) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+        """Eq. 4-5 per axis: (pelvis gain, foot gain, offset), for x (k1, k2, k0) and y (k3, k4,
+        k5)."""
+        return (self.k1, self.k2, self.k0), (self.k3, self.k4, self.k5)
+
     def com(self, pelvis_xy: ArrayLike, foot_xy: ArrayLike) -> Array:
         """Eq. 4: horizontal COM (..., 2) from pelvis and kicking-foot positions (..., 2)."""
         p = np.asarray(pelvis_xy, dtype=float)

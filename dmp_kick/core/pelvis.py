@@ -1,6 +1,6 @@
 """Pelvis x_P, y_P plan for a sampled kick that keeps the eq. 5 ZMP inside the eq. 6 bounds.
 
-Three methods (``method``):
+The methods (``method``, :data:`METHODS`):
 
 * ``"none"``: the pelvis DMP rollout (the demonstrated pattern) replayed unchanged.
 * ``"paper"``: eq. 8-9 of the paper exactly as printed: backward-difference pelvis acceleration
@@ -14,6 +14,14 @@ Three methods (``method``):
   grows to 3.88 mm after 1.5 s at Δt = 2 ms (4.13 mm at 5 ms, 4.61 mm at 10 ms), a 1 µm/s
   error of the start velocity to 0.66 mm (0.82 mm at 10 ms), i.e. ×1/√(k1·g/l); test_pelvis.py
   pins these. It is kept faithful, not "fixed", as the paper's reference.
+* ``"paper-start"``, ``"paper-backward"``, ``"paper-nearest"``: per-sample readings of eq. 8-9
+  that stay bounded (:mod:`dmp_kick.core.pelvis_readings` gives their equations, why they are
+  stable and the readings tried and dropped): eq. 8 in the central-difference form below, each
+  sample one point of its band given the plan's own previous two, the midpoint or the point
+  nearest the demonstrated pattern, with the free start of the recursion chosen over the
+  weight shift so that the pendulum's unstable mode is cancelled. Their ZMP is checked: a
+  kick the reading cannot keep inside raises :class:`ReadingOutOfBounds` (a
+  :class:`PelvisPlanRefused`) with the reason.
 * ``"qp"`` (default): a convex QP over the whole kick, per axis (x and y decouple)::
 
       minimise   Σ_k (x_k − d_k)² + (τ/Δt)⁴ Σ_k (Δ²(x − d)_k)²      (d: the demonstrated pelvis)
@@ -25,7 +33,7 @@ Three methods (``method``):
   (τ = ``smoothing_time``), not of the pelvis itself, so a demonstration that already meets all
   constraints costs zero and is returned unchanged, bit for bit.
 
-Discretisation, shared by the QP constraint and every reported quantity (all three methods):
+Discretisation, shared by the QP constraint, the readings and every reported quantity:
 central differences ``ẍ_k = (x_{k+1} − 2x_k + x_{k−1})/Δt²``, ``ẋ_k = (x_{k+1} − x_{k−1})/(2Δt)``
 with two ghost samples: before the plan the pelvis moved with the current velocity
 (``x_{−1} = x_1 − 2Δt·v_0``), after it the pelvis holds its last position (``x_T = x_{T−1}``).
@@ -68,12 +76,14 @@ from scipy.linalg import cho_solve_banded, cholesky_banded, solve_banded
 from scipy.optimize import linprog
 
 from dmp_kick.core.cart_table import ComModel
+from dmp_kick.core.pelvis_readings import READINGS, ReadingStart, reading_pelvis
 
 Array = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
-PelvisMethod = Literal["qp", "paper", "none"]
-METHODS: tuple[PelvisMethod, ...] = ("qp", "paper", "none")
+PelvisMethod = Literal["qp", "paper", "paper-start", "paper-backward", "paper-nearest", "none"]
+#: Every pelvis method, the one list the planner parameter, the CLI and the evaluation use.
+METHODS: tuple[PelvisMethod, ...] = ("qp", "paper", *READINGS, "none")
 
 #: Accepted bound violation of a plan, m (the QP's exact solves reach ~1e-14).
 FEASIBILITY_TOLERANCE = 1e-9
@@ -84,7 +94,11 @@ _IPM_ITERATIONS = 150
 _BAND = 4
 
 
-class InfeasiblePelvisPlan(ValueError):
+class PelvisPlanRefused(ValueError):
+    """The pelvis method cannot plan this kick inside the ZMP bounds; the message says why."""
+
+
+class InfeasiblePelvisPlan(PelvisPlanRefused):
     """No pelvis trajectory keeps the model ZMP in the bounds with the start and end states."""
 
     def __init__(
@@ -100,6 +114,33 @@ class InfeasiblePelvisPlan(ValueError):
         self.worst_sample = worst_sample
         self.worst_time = worst_time
         self.least_violation = least_violation
+
+
+class ReadingOutOfBounds(PelvisPlanRefused):
+    """A per-sample reading of eq. 8-9 (:mod:`dmp_kick.core.pelvis_readings`) leaves the ZMP
+    bounds on this kick; a method over the whole horizon (``qp``) may still plan it."""
+
+    def __init__(
+        self,
+        method: str,
+        reason: str,
+        axis: str,
+        worst_sample: int,
+        worst_time: float,
+        excess: float,
+    ) -> None:
+        where = (
+            f"by {excess * 1000:.3f} mm, worst at sample {worst_sample} (t = {worst_time:.3f} s)"
+            if np.isfinite(excess)
+            else "(no bounded plan)"
+        )
+        super().__init__(f"{method}: {reason}; its model ZMP leaves the {axis} bounds {where}")
+        self.method = method
+        self.reason = reason
+        self.axis = axis
+        self.worst_sample = worst_sample
+        self.worst_time = worst_time
+        self.excess = excess
 
 
 @dataclass(frozen=True)
@@ -181,6 +222,12 @@ def plan_pelvis(
         xy = demo[:, :2].copy()
     elif method == "paper":
         xy = _paper_recursion(dt, foot, foot_acc, model, lower, upper, p0[:2], v0[:2])
+    elif method in READINGS:
+        _, demo_acc = central_differences(demo[:, :2], v0[:2], dt)
+        pattern_zmp = model.zmp(demo[:, :2], demo_acc, foot[:, :2], foot_acc[:, :2])
+        xy, start = reading_pelvis(
+            method, dt, foot, foot_acc, pattern_zmp, model, lower, upper, p0[:2], v0[:2]
+        )
     else:
         xy = _qp_plan(dt, foot, foot_acc, demo, model, lower, upper, p0[:2], v0[:2], smoothing_time)
     position = np.column_stack([xy, demo[:, 2]])
@@ -200,12 +247,45 @@ def plan_pelvis(
         raise RuntimeError(  # the solvers verify their own results; this is a consistency net
             f"QP plan leaves the bounds by {np.max(plan.zmp_violation):.3g} m"
         )
+    if method in READINGS:
+        _check_reading(plan, start, dt)
     return plan
 
 
-def _axis_terms(model: ComModel) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-    """Eq. 5 per axis: (pelvis gain, foot gain, offset) for x and for y."""
-    return (model.k1, model.k2, model.k0), (model.k3, model.k4, model.k5)
+def _check_reading(plan: PelvisPlan, start: ReadingStart, dt: float) -> None:
+    """Raise ReadingOutOfBounds unless the reading's ZMP is inside the bounds, saying why."""
+    excess = np.maximum(plan.zmp - plan.zmp_upper, plan.zmp_lower - plan.zmp)
+    excess[~np.isfinite(excess)] = np.inf
+    if np.max(excess) <= FEASIBILITY_TOLERANCE:
+        return
+    sample, axis = np.unravel_index(int(np.argmax(excess)), excess.shape)
+    offset = start.offsets[axis]
+    if not np.isfinite(offset):
+        reason = (
+            "no ZMP offset in the weight shift cancels the unstable mode from the current state "
+            "(no room towards the bound it needs)"
+        )
+    elif abs(offset) > 1.0:
+        reason = (
+            "cancelling the unstable mode from the current state needs a ZMP offset of "
+            f"{offset:+.2f} of its room during the weight shift (samples 0-"
+            f"{start.join_samples - 1}; beyond ±1 it leaves the bounds)"
+        )
+    else:
+        reason = "the ZMP leaves the bounds although the start offset fits"
+        if plan.method == "paper-start":
+            reason += (
+                " (the forward eq. 9 recursion amplifies its rounding by e^(ωT); "
+                "paper-backward plans the same pelvis without that growth)"
+            )
+    raise ReadingOutOfBounds(
+        plan.method,
+        reason,
+        "xy"[axis],
+        int(sample),
+        float(sample) * dt,
+        float(excess[sample, axis]),
+    )
 
 
 def _paper_recursion(
@@ -221,7 +301,7 @@ def _paper_recursion(
     """Eq. 9 sample by sample; samples 0 and 1 from the current state (x_0, x_0 + v_0Δt)."""
     c = model.l / (model.gravity * dt**2)
     xy = np.empty((len(foot), 2))
-    for axis, (kp, ke, offset) in enumerate(_axis_terms(model)):
+    for axis, (kp, ke, offset) in enumerate(model.axis_terms):
         x = xy[:, axis]
         x[0] = p0[axis]
         x[1] = p0[axis] + v0[axis] * dt
@@ -306,7 +386,7 @@ def _build_qp(
 
     rows, cols, vals, g, scales = [], [], [], [], []
     k = np.arange(1, t_count - 1)
-    for axis, (kp, _, _) in enumerate(_axis_terms(model)):
+    for axis, (kp, _, _) in enumerate(model.axis_terms):
         scale = kp * (1.0 + 2.0 * c)
         # ZMP row k in x_{k-1}, x_k, x_{k+1} (ghost rows 0 and T-1 folded in), as columns of ε.
         r = np.concatenate([[0], k[1:], k, k, [t_count - 1, t_count - 1]])

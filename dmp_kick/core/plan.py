@@ -1,8 +1,8 @@
 """One planning call: a ball position in, a balanced kick (trajectories and joints) out.
 
 ``plan_kick`` chains the paper's steps: the foot DMP is driven to the ball contact point
-(section 2.1), the pelvis follows the ZMP constraint of the cart-table model (section 2.2, method
-``qp``, ``paper`` or ``none``), and inverse kinematics gives the joints (section 2.3).
+(section 2.1), the pelvis follows the ZMP constraint of the cart-table model (section 2.2, one of
+:data:`dmp_kick.core.pelvis.METHODS`), and inverse kinematics gives the joints (section 2.3).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from dmp_kick.core.kick_geometry import (
     mirror_if_left,
 )
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
-from dmp_kick.core.pelvis import InfeasiblePelvisPlan, plan_pelvis
+from dmp_kick.core.pelvis import PelvisPlanRefused, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.support import zmp_bounds
 from dmp_kick.model.nao_table import joint, sole_hull
@@ -208,7 +208,7 @@ def plan_kick(
             start_velocity=np.zeros(3),
             method=options.method,
         )
-    except InfeasiblePelvisPlan as error:
+    except PelvisPlanRefused as error:
         raise KickUnreachable(
             f"kick to ball {np.round(ball_position, 3).tolist()}: {error}"
         ) from error
