@@ -6,8 +6,10 @@ planner:
     #   A primitive on /learner/primitive replaces it.
     # read-only
     primitive_file: ""
-    # Pelvis method (paper section 2.2).
-    # one of: qp, paper, none
+    # Pelvis method (paper section 2.2): qp, the horizon QP; paper, eq. 8-9 as printed (diverges);
+    #   paper-start, paper-backward, paper-nearest, per-sample readings of eq. 8-9 that stay bounded
+    #   (core/pelvis_readings.py); none, the demonstrated pelvis.
+    # one of: qp, paper, paper-start, paper-backward, paper-nearest, none
     method: "qp"
     # Kicking foot; auto kicks with the foot on the ball's side.
     # one of: auto, left, right

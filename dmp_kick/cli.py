@@ -151,14 +151,16 @@ def _eval(args: argparse.Namespace) -> int:
 
     # MuJoCo picks its GL backend at its first import: headless EGL must be chosen before.
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from dmp_kick.report.evaluation import DEFAULT_WORKERS, run_evaluation
+    from dmp_kick.report.evaluation import DEFAULT_WORKERS, METHODS, run_evaluation
 
     if args.workers < 1:
         raise CommandError(f"--workers must be at least 1, got {args.workers}")
     command = "dmp-kick eval" + " --quick" * args.quick
     command += f" --out {args.out}" if args.out != "docs" else ""
     command += f" --workers {args.workers}" if args.workers != DEFAULT_WORKERS else ""
-    evaluation = run_evaluation(Path(args.out), args.quick, args.workers, command)
+    methods = args.method or list(METHODS)
+    command += "".join(f" --method {m}" for m in args.method or ())
+    evaluation = run_evaluation(Path(args.out), args.quick, args.workers, command, methods=methods)
     for method, rate in evaluation.method_rates.items():
         print(f"{method}: {rate['success']}/{rate['kicks']} successful kicks")
     print(f"{Path(args.out) / 'EVALUATION.md'} written in {evaluation.meta['runtime_s']:.0f} s")
@@ -181,6 +183,8 @@ def _bench(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
+
     parser = argparse.ArgumentParser(
         prog="dmp-kick",
         description="NAO kick from one demonstration: DMP foot, ZMP pelvis, IK, MuJoCo.",
@@ -217,7 +221,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     plan = commands.add_parser("plan", help="plan a kick for a ball (base_footprint, m)")
     plan.add_argument("--ball", nargs=2, type=float, required=True, metavar=("X", "Y"))
-    plan.add_argument("--method", default="qp", choices=("qp", "paper", "none"))
+    plan.add_argument("--method", default="qp", choices=PELVIS_METHODS, help="pelvis method")
     plan.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
     plan.add_argument("--primitive", metavar="FILE", help="primitive YAML (default: shipped)")
     plan.add_argument("--json", action="store_true", help="print the whole plan as JSON")
@@ -227,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
         "kick", help="run the whole pipeline as node processes and kick a ball in MuJoCo"
     )
     kick.add_argument("--ball", nargs=2, type=float, default=(0.165, -0.05), metavar=("X", "Y"))
-    kick.add_argument("--method", default="qp", choices=("qp", "paper", "none"))
+    kick.add_argument("--method", default="qp", choices=PELVIS_METHODS, help="pelvis method")
     kick.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
     kick.add_argument("--demonstration", default="instep", help="shipped demonstration to learn")
     kick.add_argument("--out", metavar="DIR", help="output folder (default out/kick-<time>)")
@@ -241,6 +245,12 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--quick", action="store_true", help="three balls only (for CI)")
     evaluate.add_argument("--out", default="docs", metavar="DIR", help="output folder")
     evaluate.add_argument("--workers", type=int, default=2, help="worker processes")
+    evaluate.add_argument(
+        "--method",
+        action="append",
+        choices=PELVIS_METHODS,
+        help="a pelvis method of the grid (repeat for more; default: all; qp always runs)",
+    )
     evaluate.set_defaults(handler=_eval)
 
     bench = commands.add_parser("bench", help="run the benchmarks; write docs/BENCHMARKS.md")

@@ -31,3 +31,19 @@ def test_unknown_subcommand_is_a_usage_error() -> None:
         [sys.executable, "-m", "dmp_kick.cli", "fly"], capture_output=True, text=True, timeout=60
     )
     assert result.returncode == 2 and "invalid choice: 'fly'" in result.stderr
+
+
+def test_every_pelvis_method_is_a_choice_of_plan_kick_and_eval() -> None:
+    from dmp_kick.cli import build_parser
+    from dmp_kick.core.pelvis import METHODS
+
+    parser = build_parser()
+    for method in METHODS:
+        assert (
+            parser.parse_args(["plan", "--ball", "0.17", "-0.05", "--method", method]).method
+            == method
+        )
+        assert parser.parse_args(["kick", "--method", method]).method == method
+    evaluate = parser.parse_args(["eval", "--method", "paper-nearest", "--method", "none"])
+    assert evaluate.method == ["paper-nearest", "none"]
+    assert parser.parse_args(["eval"]).method is None  # every method

@@ -10,6 +10,7 @@ import pytest
 from dmp_kick.cli import main
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.kick_geometry import Workspace
+from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.report import evaluation
 from dmp_kick.sim.kick_run import KickOutcome
 
@@ -138,3 +139,27 @@ def test_unscaled_leg_mass_refit_is_the_calibrated_model():
         assert getattr(refit, name) == pytest.approx(value, rel=1e-9, abs=1e-12)
     heavier = evaluation.leg_mass_model(1.1)
     assert heavier.k2 > nominal.k2 and heavier.k4 > nominal.k4  # the swinging leg weighs more
+
+
+def test_the_evaluation_lists_every_pelvis_method_and_refuses_an_unknown_one(tmp_path):
+    assert evaluation.METHODS == PELVIS_METHODS
+    with pytest.raises(ValueError, match=r"unknown method\(s\) \['lqr'\]"):
+        evaluation.run_evaluation(tmp_path, quick=True, methods=["qp", "lqr"])
+    assert not (tmp_path / "EVALUATION.md").exists()
+
+
+def test_best_reading_has_the_most_successes_then_plans_then_least_deviation():
+    def row(method, success, planned=True, deviation=0.001):
+        return {
+            "method": method,
+            "success": success,
+            "planned": planned,
+            "pelvis_deviation_rms": deviation if planned else None,
+        }
+
+    rows = [row("qp", True), row("paper-start", False, planned=False)]
+    assert evaluation.best_reading(rows[:1]) is None
+    rows += [row("paper-nearest", True), row("paper-backward", True, deviation=0.0005)]
+    assert evaluation.best_reading(rows) == "paper-backward"
+    rows += [row("paper-nearest", False)]
+    assert evaluation.best_reading(rows) == "paper-nearest"

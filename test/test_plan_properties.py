@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import BallRefused
+from dmp_kick.core.pelvis import METHODS
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.model.nao_table import joint_limits
@@ -27,7 +28,7 @@ coordinates = st.one_of(
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(x=coordinates, y=coordinates, method=st.sampled_from(["qp", "paper", "none"]))
+@given(x=coordinates, y=coordinates, method=st.sampled_from(METHODS))
 def test_plan_is_valid_or_refused_with_a_reason(x: float, y: float, method: str) -> None:
     try:
         plan = plan_kick(

@@ -57,7 +57,12 @@ PARAMETERS = ParameterTable(
             read_only=True,
         ),
         ParameterSpec(
-            "method", _DEFAULTS.method, "Pelvis method (paper section 2.2).", choices=PELVIS_METHODS
+            "method",
+            _DEFAULTS.method,
+            "Pelvis method (paper section 2.2): qp, the horizon QP; paper, eq. 8-9 as printed"
+            " (diverges); paper-start, paper-backward, paper-nearest, per-sample readings of"
+            " eq. 8-9 that stay bounded (core/pelvis_readings.py); none, the demonstrated pelvis.",
+            choices=PELVIS_METHODS,
         ),
         ParameterSpec(
             "kick_foot",

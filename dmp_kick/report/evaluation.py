@@ -3,12 +3,13 @@
 What runs (the generated ``EVALUATION.md`` states the same for the reader):
 
 * Figures 2-4 of the paper for three balls (a)-(c) with method ``qp``, plus the planned ZMP
-  against the measured CoP of kick (a).
+  against the measured CoP of kick (a), and Fig. 2 once more for the best per-sample reading
+  of eq. 8-9 (``paper-*``, :mod:`dmp_kick.core.pelvis_readings`).
 * A grid over the documented reachable workspace (:class:`~dmp_kick.core.kick_geometry.
-  Workspace`, right box and its mirror for the left foot), every ball planned with methods
-  ``none``, ``paper`` and ``qp`` and kicked in MuJoCo (``execute_plan`` + ``kick_outcome``). A
-  ball the planner refuses (``ValueError``: ``BallRefused``, ``KickUnreachable``,
-  ``InfeasiblePelvisPlan``) is a failure with the planner's reason.
+  Workspace`, right box and its mirror for the left foot), every ball planned with every pelvis
+  method (:data:`METHODS`, the planner's list) and kicked in MuJoCo (``execute_plan`` +
+  ``kick_outcome``). A ball the planner refuses (``ValueError``: ``BallRefused``,
+  ``KickUnreachable``, ``InfeasiblePelvisPlan``) is a failure with the planner's reason.
 * Robustness of ``qp`` on the same grid: errors in the PLANNER's model only (kicking-leg mass
   ±10 %, COM height ±10 %) and a 20 ms actuator delay in the simulator.
 * Both shipped demonstrations (primitives learned from their bags): does the demonstrated pelvis,
@@ -48,6 +49,7 @@ from dmp_kick.core.com_calibration import calibrated_com_model, sample_postures
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import Workspace, choose_kick_side
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
+from dmp_kick.core.pelvis_readings import READINGS
 from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive, learn_primitive
 from dmp_kick.core.primitive_io import load_primitive
@@ -62,8 +64,8 @@ from dmp_kick.sim.world import NaoWorld
 
 Array = NDArray[np.float64]
 
-#: Evaluation order of the methods (the planner's names).
-METHODS: tuple[str, ...] = ("none", "paper", "qp")
+#: The methods evaluated by default: every pelvis method of the planner, in its order.
+METHODS: tuple[str, ...] = PELVIS_METHODS
 DEMONSTRATION_STYLES = ("instep", "quick")
 #: The paper's three kicks (a)-(c): the default ball, a far-outside right ball, a left ball.
 FIGURE_BALLS: tuple[tuple[float, float], ...] = ((0.165, -0.050), (0.190, -0.030), (0.175, 0.060))
@@ -334,14 +336,20 @@ def _plan_or_reason(
 
 
 def demonstration_check(
-    style: str, balls: Sequence[tuple[float, float]], model: ComModel, ik: KickIK
+    style: str,
+    balls: Sequence[tuple[float, float]],
+    model: ComModel,
+    ik: KickIK,
+    methods: Sequence[str] = METHODS,
 ) -> dict[str, Any]:
-    """Model-ZMP check of one demonstration over ``balls`` (planning only, no simulation)."""
+    """Model-ZMP check of one demonstration over ``balls`` (planning only, no simulation) with
+    ``none`` and ``methods``."""
     primitive = learn_primitive([read_demonstration_bag(demonstration_bag(style))])
+    generated = [m for m in methods if m != "none"]
     rows = []
     for ball in balls:
         row: dict[str, Any] = {"ball_x": ball[0], "ball_y": ball[1]}
-        for method in PELVIS_METHODS:
+        for method in ("none", *generated):
             plan = _plan_or_reason(primitive, ball, method, model, ik)
             planned = not isinstance(plan, str)
             row[method] = {
@@ -367,7 +375,7 @@ def demonstration_check(
             (r["none"]["zmp_violation"] for r in rows if r["none"]["planned"]), default=None
         ),
     }
-    for method in ("qp", "paper"):
+    for method in generated:
         summary[f"{method}_inside_where_demo_outside"] = sum(
             inside(r[method]) for r in demo_outside
         )
@@ -384,7 +392,8 @@ def _figure_outputs(
     primitive: KickPrimitive, model: ComModel, kicks: Sequence[dict[str, Any]], image_dir: Path
 ) -> dict[str, Any]:
     """Fig. 2, 3 (one strip per kick), 4, the ZMP/CoP plot of kick (a) and the workspace map of
-    the nominal ``qp`` ``kicks``; measured outcomes and eq. 8 band statistics of (a)-(c)."""
+    the nominal ``qp`` ``kicks``; measured outcomes and eq. 8 band statistics of (a)-(c). Fig. 2
+    once more for the best per-sample reading of eq. 8-9 among ``kicks`` (planned only)."""
     ik = KickIK("right")
     plans = [
         plan_kick(primitive, np.array([x, y, BALL_RADIUS]), PlanOptions(method="qp"), model, ik)
@@ -395,6 +404,7 @@ def _figure_outputs(
         "fig4": figures.plot_fig4(plans, image_dir / "fig4.png", FIGURE_LABELS),
     }
     qp_rows = [r for r in kicks if r["method"] == "qp"]
+    reading = best_reading(kicks)
     files["workspace"] = figures.plot_workspace_map(
         np.array([[r["ball_x"], r["ball_y"]] for r in qp_rows]),
         [r["success"] for r in qp_rows],
@@ -450,10 +460,53 @@ def _figure_outputs(
                 ),
             }
         )
+    reading_kicks = []
+    if reading is not None:
+        planned = []
+        for label, ball in zip(FIGURE_LABELS, FIGURE_BALLS, strict=True):
+            plan = _plan_or_reason(primitive, ball, reading, model, ik)
+            entry: dict[str, Any] = {"label": label, "ball": list(ball), "reason": ""}
+            if isinstance(plan, str):
+                entry["reason"] = plan
+            else:
+                planned.append((label, plan))
+                lower, upper = figures.eq8_pelvis_bounds(plan)
+                entry |= {
+                    "eq8_band_mean": float(np.mean(upper - lower)),
+                    "eq8_excursion_generated": _excursion(plan.pelvis[:, :2], lower, upper),
+                    "zmp_violation": plan.zmp_violation,
+                    "pelvis_deviation_max": pelvis_deviation(plan)[1],
+                }
+            reading_kicks.append(entry)
+        if planned:
+            files["fig2_reading"] = figures.plot_fig2(
+                [plan for _, plan in planned],
+                primitive,
+                image_dir / "fig2_reading.png",
+                [label for label, _ in planned],
+            )
     return {
         "files": {k: str(v.relative_to(image_dir.parent)) for k, v in files.items()},
         "kicks": kicks,
+        "reading": {"method": reading, "kicks": reading_kicks},
     }
+
+
+def best_reading(rows: Sequence[dict[str, Any]]) -> str | None:
+    """The per-sample reading of eq. 8-9 among ``rows`` (grid kicks) with the most successes,
+    then the most planned kicks, then the least median pelvis deviation; None without one."""
+    ran = [m for m in READINGS if any(r["method"] == m for r in rows)]
+
+    def score(method: str) -> tuple[int, int, float]:
+        mine = [r for r in rows if r["method"] == method]
+        deviations = [r["pelvis_deviation_rms"] for r in mine if r["planned"]]
+        return (
+            sum(r["success"] for r in mine),
+            sum(r["planned"] for r in mine),
+            -float(np.median(deviations)) if deviations else -math.inf,
+        )
+
+    return max(ran, key=score, default=None)
 
 
 def _excursion(values: Array, lower: Array, upper: Array) -> float:
@@ -578,9 +631,16 @@ def run_evaluation(
     workers: int = DEFAULT_WORKERS,
     command: str = "dmp-kick eval",
     stream: TextIO = sys.stderr,
+    methods: Sequence[str] = METHODS,
 ) -> Evaluation:
     """Run the evaluation and write ``EVALUATION.md``, ``evaluation.json`` and ``img/`` into
-    ``out_dir``. ``quick``: the three figure balls instead of the workspace grid (for CI)."""
+    ``out_dir``. ``quick``: the three figure balls instead of the workspace grid (for CI).
+    ``methods``: the grid's pelvis methods; ``qp`` always runs (the figures and the robustness
+    section are about it)."""
+    unknown = sorted(set(methods) - set(METHODS))
+    if unknown:
+        raise ValueError(f"unknown method(s) {unknown}; choose from {', '.join(METHODS)}")
+    grid_methods = [m for m in METHODS if m in methods or m == "qp"]
     started = time.perf_counter()
     machine = machine_info()  # before the run, so the load average is the competing load
     out_dir = Path(out_dir)
@@ -591,7 +651,7 @@ def run_evaluation(
     balls = list(FIGURE_BALLS) if quick else workspace_grid(Workspace(), GRID_PER_AXIS)
 
     models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
-    tasks = [KickTask(b, m, NOMINAL, models[NOMINAL.name]) for b in balls for m in METHODS]
+    tasks = [KickTask(b, m, NOMINAL, models[NOMINAL.name]) for b in balls for m in grid_methods]
     tasks += [KickTask(b, "qp", c, models[c.name]) for c in ROBUSTNESS for b in balls]
     rows = run_tasks(primitive, tasks, workers, ProgressBar(len(tasks), "kicks", stream))
     kicks = [r for r in rows if r["condition"] == NOMINAL.name]
@@ -600,7 +660,8 @@ def run_evaluation(
     stream.write("demonstrations and figures ...\n")
     ik = KickIK("right")
     demonstrations = [
-        demonstration_check(style, balls, nominal_model, ik) for style in DEMONSTRATION_STYLES
+        demonstration_check(style, balls, nominal_model, ik, grid_methods)
+        for style in DEMONSTRATION_STYLES
     ]
     figure_data = _figure_outputs(primitive, nominal_model, kicks, image_dir)
 
@@ -610,6 +671,7 @@ def run_evaluation(
         "machine": machine,
         "command": command,
         "quick": quick,
+        "methods": grid_methods,
         "workers": workers,
         "runtime_s": time.perf_counter() - started,
         "conditions": [dataclasses.asdict(c) for c in (NOMINAL, *ROBUSTNESS)],
@@ -807,7 +869,11 @@ def render_markdown(evaluation: Evaluation) -> str:
         "Planned model ZMP (red) with its eq. 6 bounds (dotted) against the measured support-foot "
         "CoP (green) of kick (a), in `base_footprint`.",
         "",
-        f"## Workspace grid: {len(evaluation.balls)} balls × {len(METHODS)} methods",
+    ]
+    lines += _reading_figure(evaluation)
+    methods = meta["methods"]
+    lines += [
+        f"## Workspace grid: {len(evaluation.balls)} balls × {len(methods)} methods",
         "",
         f"Balls: {GRID_PER_AXIS} × {GRID_PER_AXIS} over the documented reachable box of a right "
         f"kick (x {ws.x_min:.3f}..{ws.x_max:.3f} m, y {ws.y_min:.3f}..{ws.y_max:.3f} m, "
@@ -823,6 +889,8 @@ def render_markdown(evaluation: Evaluation) -> str:
             "method",
             "success",
             "refused by the planner",
+            "model ZMP excess, max (mm)",
+            "pelvis deviation, median RMS / max (mm)",
             "fell",
             "kicked but missed: travel / sole tilt / CoP share",
             "median planning time (ms)",
@@ -832,6 +900,7 @@ def render_markdown(evaluation: Evaluation) -> str:
                 method,
                 _rate(evaluation.method_rates[method]),
                 str(evaluation.method_rates[method]["refused"]),
+                *_plan_quality(r for r in evaluation.kicks if r["method"] == method),
                 str(evaluation.method_rates[method]["fell"]),
                 " / ".join(
                     str(n)
@@ -847,7 +916,7 @@ def render_markdown(evaluation: Evaluation) -> str:
                     0,
                 ),
             ]
-            for method in METHODS
+            for method in methods
         ),
     )
     lines += [
@@ -950,7 +1019,8 @@ def render_markdown(evaluation: Evaluation) -> str:
         "",
         "For each shipped demonstration a primitive is learned from its bag "
         "(`read_demonstration_bag` + `learn_primitive`) and every ball of the grid is planned "
-        "(no simulation) with `none` (the demonstrated pelvis replayed as is), `qp` and `paper`. "
+        "(no simulation) with `none` (the demonstrated pelvis replayed as is) and every other "
+        "method. "
         f"Outside means the model ZMP leaves the eq. 6 bounds by more than "
         f"{ZMP_OUTSIDE_TOLERANCE * 1e6:.0f} µm. The paper's claim (demonstration outside, "
         "generated inside) is checked on the balls where the demonstration is outside.",
@@ -963,8 +1033,7 @@ def render_markdown(evaluation: Evaluation) -> str:
             "`none` planned",
             "demo outside / inside",
             "demo max excess (mm)",
-            "of those outside: `qp` inside / refused",
-            "of those outside: `paper` inside / refused",
+            *(f"of those outside: `{m}` inside / refused" for m in methods if m != "none"),
         ],
         (
             [
@@ -973,8 +1042,12 @@ def render_markdown(evaluation: Evaluation) -> str:
                 str(s["none_planned"]),
                 f"{s['demo_outside']} / {s['demo_inside']}",
                 _number(s["demo_max_violation"], 1000.0),
-                f"{s['qp_inside_where_demo_outside']} / {s['qp_refused_where_demo_outside']}",
-                f"{s['paper_inside_where_demo_outside']} / {s['paper_refused_where_demo_outside']}",
+                *(
+                    f"{s[f'{m}_inside_where_demo_outside']} / "
+                    f"{s[f'{m}_refused_where_demo_outside']}"
+                    for m in methods
+                    if m != "none"
+                ),
             ]
             for d in evaluation.demonstrations
             for s in (d["summary"],)
@@ -985,7 +1058,7 @@ def render_markdown(evaluation: Evaluation) -> str:
             r["paper"]["reason"].split(":")[0]
             for d in evaluation.demonstrations
             for r in d["balls"]
-            if not r["paper"]["planned"]
+            if "paper" in r and not r["paper"]["planned"]
         }
     )
     if paper_reasons:
@@ -993,9 +1066,71 @@ def render_markdown(evaluation: Evaluation) -> str:
             "",
             f"`paper` refusals raise {', '.join(paper_reasons)}: the eq. 9 recursion runs the "
             "inverted pendulum forward, in its unstable direction, so the pelvis diverges within "
-            "the kick and the legs cannot follow (dmp_kick/core/pelvis.py explains the growth).",
+            "the kick and the legs cannot follow (dmp_kick/core/pelvis.py explains the growth). "
+            "The `paper-*` methods are per-sample readings of the same equations that stay "
+            "bounded (dmp_kick/core/pelvis_readings.py: their equations, why they are stable, "
+            "and the readings tried and dropped, with their measurements).",
         ]
     return "\n".join(lines) + "\n"
+
+
+def _plan_quality(rows: Iterable[dict[str, Any]]) -> list[str]:
+    """Of the planned rows: the largest model ZMP excess, and the median RMS / largest max
+    pelvis deviation from the demonstrated pattern (mm)."""
+    planned = [r for r in rows if r["planned"]]
+    excess = max((r["zmp_violation"] for r in planned), default=None)
+    worst = max((r["pelvis_deviation_max"] for r in planned), default=None)
+    return [
+        _number(excess, 1000.0, 2),
+        f"{_median((r['pelvis_deviation_rms'] for r in planned), 1000.0)} / "
+        f"{_number(worst, 1000.0)}",
+    ]
+
+
+def _reading_figure(evaluation: Evaluation) -> list[str]:
+    """The Fig. 2 section of the best per-sample reading (none if no reading ran)."""
+    reading = evaluation.figures["reading"]
+    method = reading["method"]
+    if method is None:
+        return []
+    lines = [
+        f"## Fig. 2 with the paper's per-sample rule: `{method}`",
+        "",
+        f"`{method}` is the per-sample reading of eq. 8-9 with the most successful grid kicks "
+        "below (dmp_kick/core/pelvis_readings.py): every pelvis sample is one point of its eq. 8 "
+        "band given the plan's own two previous samples, and the free start of the recursion is "
+        "chosen over the weight shift so that the pendulum's unstable mode is cancelled. Same "
+        "kicks and rows as Fig. 2 above; red: this reading (with plan_kick's COM correction), "
+        "blue: the demonstration, dotted: the eq. 8 bands of the red pelvis (rows 3-4) and the "
+        "eq. 6 ZMP bounds (rows 5-6).",
+        "",
+    ]
+    if "fig2_reading" in evaluation.figures["files"]:
+        lines += [f"![Fig. 2, {method}]({evaluation.figures['files']['fig2_reading']})", ""]
+    lines += _table(
+        [
+            "kick",
+            "ball (m)",
+            "planned",
+            "eq. 8 band mean (mm)",
+            "red outside its band, max (mm)",
+            "plan ZMP excess (mm)",
+            "pelvis deviation from the pattern, max (mm)",
+        ],
+        (
+            [
+                f"({k['label']})",
+                f"({k['ball'][0]:.3f}, {k['ball'][1]:.3f})",
+                "yes" if not k["reason"] else "refused: " + k["reason"],
+                _number(k.get("eq8_band_mean"), 1000.0, 2),
+                _number(k.get("eq8_excursion_generated"), 1000.0, 2),
+                _number(k.get("zmp_violation"), 1000.0, 2),
+                _number(k.get("pelvis_deviation_max"), 1000.0),
+            ]
+            for k in reading["kicks"]
+        ),
+    )
+    return [*lines, ""]
 
 
 def _condition_rows(evaluation: Evaluation, condition: Condition) -> list[dict[str, Any]]:
