@@ -54,10 +54,15 @@ Readings (all per sample; the target is what eq. 9's midpoint becomes):
   follows the demonstration up to the decaying start transient; where it is not, the ZMP rides
   the bound and the backward part makes the pelvis lean early, just enough.
 
-The midpoint target ignores the demonstration: on the grid's 2.3 s kicks it puts the pelvis up
-to 34 mm from the demonstrated pattern, the NAO's ankle roll and hip roll then leave their
-limits on 44 of 50 balls (refused by the IK); ``paper-nearest`` stays within 6 mm, plans every
-ball and is the reading docs/EVALUATION.md shows in its Fig. 2.
+Measured on the grid of docs/EVALUATION.md (50 balls, the shipped 2.3 s kick, ``make eval``):
+the midpoint target ignores the demonstration and centres the COM over the support sole, up to
+34 mm from the demonstrated pelvis (y +17 mm where the pattern holds −12 mm); the kicking ankle
+roll or the support hip roll then leaves its limit on 44 balls (refused by the IK), and the 6
+it plans tilt the support sole by 2.7-4.2° in simulation (for ball (0.17, −0.025) the support
+HipRoll comes within 2 mrad of its limit): 0/50 successful kicks for ``paper-start`` and
+``paper-backward``. ``paper-nearest`` plans all 50 with the model ZMP inside the bounds, within
+5.9 mm of the pattern (``qp``: 5.6 mm), and kicks 50/50 successfully; it is the reading
+docs/EVALUATION.md shows in its own Fig. 2.
 
 Tried and dropped (test_pelvis.py::test_dropped_readings_diverge measures them on a 1.5 s kick):
 
