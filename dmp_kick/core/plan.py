@@ -3,7 +3,7 @@
 ``KickPlanner`` chains the paper's steps: the foot DMP is driven to the ball contact point
 (section 2.1) with the contact velocity the requested distance needs and the sole turned to the
 requested direction, the pelvis follows the ZMP constraint of the cart-table model (section 2.2,
-method ``qp``, ``paper`` or ``none``), and inverse kinematics gives the joints (section 2.3).
+one of :data:`dmp_kick.core.pelvis.METHODS`), and inverse kinematics gives the joints (section 2.3).
 It is built once (the COM model, the IK and its pinocchio models, the support geometry) and
 plans a ball per call, as pink's and mink's ``Configuration`` hold their model; ``plan_kick``
 is a one-call convenience that builds one.
@@ -41,7 +41,7 @@ from dmp_kick.core.kick_geometry import (
     support_to_footprint,
 )
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
-from dmp_kick.core.pelvis import InfeasiblePelvisPlan, plan_pelvis
+from dmp_kick.core.pelvis import PelvisPlanRefused, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.rotations import about_z, mirror, multiply, quaternion_to_matrix, yaw
 from dmp_kick.core.support import zmp_bounds
@@ -515,7 +515,7 @@ class KickPlanner:
                     start_velocity=np.zeros(3),
                     method=options.method,
                 )
-            except InfeasiblePelvisPlan as error:
+            except PelvisPlanRefused as error:
                 raise KickUnreachable(f"{where}: {error}") from error
             pelvis = pelvis_plan.position
             if options.com_correction and options.method != "none":
