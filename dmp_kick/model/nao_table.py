@@ -367,3 +367,53 @@ def mirror_sole_hull(hull: tuple[Point2, ...]) -> tuple[Point2, ...]:
 def sole_hull(side: str) -> tuple[Point2, ...]:
     """Convex sole outline of ``side`` in its sole frame, m, counter-clockwise."""
     return LEFT_SOLE_HULL if _prefix(side) == "L" else mirror_sole_hull(LEFT_SOLE_HULL)
+
+
+# --- Sensors (nao_parameters.md section 1c and the FSR table of section 4; S1, S2) -----------
+
+#: Accelerometer and gyrometer positions in the torso frame, m (their axes are the torso's).
+ACCELEROMETER_POSITION: Vector3 = _mm(-8.0, 6.06, 27.0)
+GYROMETER_POSITION: Vector3 = _mm(-8.0, 6.0, 29.0)
+#: The four force-sensitive resistors under each foot, (x, y) in the foot (AnkleRoll) frame, m,
+#: in LoLA's order: front-left, front-right, rear-left, rear-right. All sit 45.11 mm below the
+#: ankle, 0.08 mm above the sole plane: (x, y) are also their positions in the sole frame.
+FSR_POSITIONS: dict[str, tuple[Point2, ...]] = {
+    "left": ((0.07025, 0.0299), (0.07025, -0.0231), (-0.03025, 0.0299), (-0.02965, -0.0191)),
+    "right": ((0.07025, 0.0231), (0.07025, -0.0299), (-0.03025, 0.0191), (-0.02965, -0.0299)),
+}
+#: N, the V6 datasheet's FSR range (S9).
+FSR_RANGE = 25.0
+
+# --- LoLA, the V6's RoboCup interface (shared/reference/nao_lola.md) -------------------------
+
+#: s: LoLA's real-time cycle, 83 Hz (nao_lola.md section 1).
+LOLA_CYCLE = 0.012
+#: Joint order of every 25-element LoLA array (nao_lola.md section 4): no RHipYawPitch (one motor
+#: with LHipYawPitch), the hands after RWristYaw.
+LOLA_JOINTS: tuple[str, ...] = (
+    "HeadYaw",
+    "HeadPitch",
+    "LShoulderPitch",
+    "LShoulderRoll",
+    "LElbowYaw",
+    "LElbowRoll",
+    "LWristYaw",
+    "LHipYawPitch",
+    "LHipRoll",
+    "LHipPitch",
+    "LKneePitch",
+    "LAnklePitch",
+    "LAnkleRoll",
+    "RHipRoll",
+    "RHipPitch",
+    "RKneePitch",
+    "RAnklePitch",
+    "RAnkleRoll",
+    "RShoulderPitch",
+    "RShoulderRoll",
+    "RElbowYaw",
+    "RElbowRoll",
+    "RWristYaw",
+    "LHand",
+    "RHand",
+)

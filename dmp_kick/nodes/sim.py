@@ -54,8 +54,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
-from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
-from dmp_kick.core.ik import KickIK
+from dmp_kick.core.kick_control import kick_stance
 from dmp_kick.model.mjcf import BALL_JOINT
 from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
@@ -193,12 +192,6 @@ PARAMETERS = ParameterTable(
         ),
     ),
 )
-
-
-def kick_stance() -> dict[str, float]:
-    """All 26 joints of the right-kick rest stance: rest pelvis and foot, both soles flat."""
-    solution = KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), verify=False)
-    return {n: float(v) for n, v in zip(solution.joint_names, solution.positions[0], strict=True)}
 
 
 class CommandRejected(ValueError):

@@ -7,9 +7,11 @@ again, unchanged.
 
 * Holding (no trajectory running): the last command, unchanged; before the first trajectory the
   kick stance (``initial_hold`` = kick_stance) or the first measured posture (``measured``).
-* Executing a ``/kick/joint_trajectory``: the trajectory sampled at t - t_start on top of the held
-  posture (joints it does not list keep their command), plus the balance feedback of
-  :mod:`dmp_kick.core.balance` on the support ankle, clamped to the joint limits. t_start is the
+* Executing a ``/kick/joint_trajectory``: the control law of
+  :class:`dmp_kick.core.kick_control.KickController` (shared with ``lola_bridge``): the trajectory
+  sampled at t - t_start on top of the held posture (joints it does not list keep their command),
+  plus the balance feedback of :mod:`dmp_kick.core.balance` on the support ankle, clamped to the
+  joint limits. t_start is the
   stamp of the first state after the trajectory arrived, or its ``header.stamp`` if that is
   later (a future stamp schedules the start; until then the posture holds). The support side is
   ``header.frame_id``: ``l_sole`` or ``r_sole``, the support sole frame of the plan; an empty
@@ -42,7 +44,6 @@ from __future__ import annotations
 
 import sys
 import time
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -53,20 +54,20 @@ from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
 from trajectory_msgs.msg import JointTrajectory
 
-from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedule
-from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
-from dmp_kick.core.feedback_inputs import LegKinematics
-from dmp_kick.core.ik import KickIK
-from dmp_kick.core.trajectory_follow import (
-    FollowTrajectory,
-    JointBounds,
-    TrajectoryRefused,
-    nao_bounds,
-    prepare_trajectory,
+from dmp_kick.core.balance import BalanceGains
+from dmp_kick.core.kick_control import (
+    INDEX,
+    NAMES,
+    Execution,
+    KickController,
+    initial_posture,
+    scaled_bounds,
 )
-from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
+from dmp_kick.core.trajectory_follow import TrajectoryRefused
+from dmp_kick.nodes.bridge_status import Refusal, seconds_text, trajectory_values
 from dmp_kick.nodes.cdr import CdrError, TrajectoryArrays, decode_joint_trajectory
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, pose_problem, time_to_ns
 from dmp_kick.nodes.fixed_cdr import joint_state_layout
@@ -79,6 +80,8 @@ Array = NDArray[np.float64]
 _GAINS = BalanceGains()
 # header.frame_id -> support side; an empty frame: no support foot, no feedback.
 SUPPORT_SIDES = {frame: side for side, frame in SUPPORT_FRAMES.items()} | {"": "none"}
+#: The executing bridge announces its control period here (latched): the planner plans at it.
+CONTROL_PERIOD_TOPIC = "/kick/control_period"
 
 PARAMETERS = ParameterTable(
     node="sim_bridge",
@@ -152,16 +155,10 @@ PARAMETERS = ParameterTable(
     ),
 )
 
-NAMES = joint_names()
-INDEX = {n: i for i, n in enumerate(NAMES)}
-BOUNDS = nao_bounds()
 # The command is on the lock-step loop's critical path: written into a fixed CDR template, it
 # costs a fraction of rclpy's conversion of a JointState object (docs/BENCHMARKS.md, the
 # command conversion table).
 COMMAND_LAYOUT = joint_state_layout(NAMES, positions_only=True)
-LOWER = np.array([BOUNDS[n].lower for n in NAMES])
-UPPER = np.array([BOUNDS[n].upper for n in NAMES])
-COUPLED_INDEX = [(INDEX[f], INDEX[leader]) for f, leader in COUPLED_JOINTS.items()]
 
 
 def quaternion_matrix(x: float, y: float, z: float, w: float) -> Array:
@@ -177,44 +174,15 @@ def quaternion_matrix(x: float, y: float, z: float, w: float) -> Array:
     )
 
 
-@dataclass
-class Execution:
-    """One accepted trajectory and what it has done so far."""
-
-    number: int
-    header_ns: int
-    trajectory: FollowTrajectory
-    columns: list[int]  # posture index of each trajectory joint
-    base: Array  # (26,) the posture the unlisted joints hold
-    support: str  # left, right or none
-    feedback: BalanceFeedback | None
-    support_weights: Array | None  # per trajectory point, for the feedback's schedule
-    clamped: str
-    start_ns: int | None = None  # set by the first state after acceptance
-    tracking: Array = field(default_factory=lambda: np.zeros(len(NAMES)))
-
-    @property
-    def end_ns(self) -> int:
-        assert self.start_ns is not None
-        return self.start_ns + round(self.trajectory.duration * S_TO_NS)
-
-
-@dataclass(frozen=True)
-class Refusal:
-    number: int
-    header_ns: int
-
-
-TRAJECTORY_KEYS = (
-    "trajectory_id",
-    "trajectory_stamp",
-    "support_side",
-    "t_start",
-    "duration",
-    "tracking_error_max",
-    "tracking_error_joint",
-    "clamped_joints",
-)
+def balance_gains(params: Any) -> BalanceGains:
+    """The feedback gains of a bridge's ``feedback_*`` parameters."""
+    return BalanceGains(
+        pitch_p=params.get("feedback_pitch_p", float),
+        pitch_d=params.get("feedback_pitch_d", float),
+        roll_p=params.get("feedback_roll_p", float),
+        roll_d=params.get("feedback_roll_d", float),
+        limit=params.get("feedback_limit", float),
+    )
 
 
 class SimBridge(Node):
@@ -235,9 +203,12 @@ class SimBridge(Node):
         )
         self.create_subscription(JointState, "/joint_states", self._on_joint_states, RELIABLE_10)
         self.create_subscription(PoseStamped, "/sim/torso_pose", self._on_torso, RELIABLE_10)
+        self.create_publisher(Float64, CONTROL_PERIOD_TOPIC, LATCHED).publish(
+            Float64(data=self._period)
+        )
 
-        self._hold: Array | None = None  # the last command (26,), None before the first state
-        self._execution: Execution | None = None
+        # The control law, shared with lola_bridge; hold is None before the first state.
+        self._control = KickController(self._period)
         self._about: Execution | Refusal | None = None  # the trajectory the status is about
         self._unvalidated: tuple[int, TrajectoryArrays] | None = None  # came before any state
         self._received = 0
@@ -247,9 +218,7 @@ class SimBridge(Node):
         self._last_ns: int | None = None
         self._last_command: bytes | None = None
         self._torso: tuple[int, Array] | None = None
-        self._legs = LegKinematics()
         self._waiting: tuple[int, dict[str, float]] | None = None  # a state waiting for its torso
-        self._period_error = np.zeros(len(NAMES))
         self._next_status_ns = 0
         self._last_state_wall: float | None = None
         self._stalled = False  # executing, and no state for state_timeout
@@ -266,7 +235,7 @@ class SimBridge(Node):
         except CdrError as error:
             self._refuse(self._received, 0, f"not a trajectory_msgs/JointTrajectory: {error}")
             return
-        if self._hold is None:
+        if self._control.hold is None:
             # The motion from the current command is part of the validation: wait for a state.
             self._unvalidated = (self._received, message)
             text = f"trajectory {self._received} received, waits for the first /joint_states"
@@ -280,7 +249,7 @@ class SimBridge(Node):
         if (problem := pose_problem(message)) is not None:
             # Feedback from a broken orientation could only command nonsense: stop executing.
             self._torso = None
-            self._abort(f"/sim/torso_pose at {_s(when)} s is unusable: {problem}")
+            self._abort(f"/sim/torso_pose at {seconds_text(when)} s is unusable: {problem}")
         else:
             q = message.pose.orientation
             self._torso = (when, quaternion_matrix(q.x, q.y, q.z, q.w))
@@ -309,31 +278,27 @@ class SimBridge(Node):
             for n, p in zip(message.name, message.position, strict=False)
             if n in INDEX and np.isfinite(p)
         }
-        if self._hold is None:
-            self._hold = self._initial_hold(measured)
+        if self._control.hold is None:
+            self._control.begin(initial_posture(self._params.get("initial_hold", str), measured))
             self._message = "holding"
             if self._unvalidated is not None:
                 number, trajectory = self._unvalidated
                 self._unvalidated = None
                 self._accept(number, trajectory)
-        execution = self._execution
+        execution = self._control.execution
         if execution is not None and execution.start_ns is None:
-            execution.start_ns = max(execution.header_ns, when)
-            self._report_event(f"trajectory {execution.number} starts at {_s(execution.start_ns)}")
-        needs_torso = (
-            execution is not None
-            and execution.feedback is not None
-            and execution.start_ns is not None
-            and when >= execution.start_ns
-        )
-        if needs_torso and (self._torso is None or self._torso[0] != when):
+            self._control.start(max(execution.header_ns, when))
+            self._report_event(
+                f"trajectory {execution.number} starts at {seconds_text(execution.start_ns)}"
+            )
+        if self._control.needs_torso(when) and (self._torso is None or self._torso[0] != when):
             self._waiting = (when, measured)
             return
         self._waiting = None
         self._answer(when, measured)
 
     def _watch_state(self) -> None:
-        if self._execution is None or self._last_state_wall is None or self._stalled:
+        if self._control.execution is None or self._last_state_wall is None or self._stalled:
             return
         silence = time.monotonic() - self._last_state_wall
         if silence > self._params.get("state_timeout", float):
@@ -349,7 +314,9 @@ class SimBridge(Node):
         assert self._last_ns is not None
         gap = when - self._last_ns
         if gap == round(self._period * S_TO_NS):
-            self._report_event(f"/joint_states back at {_s(when)} s, no period missed: resuming")
+            self._report_event(
+                f"/joint_states back at {seconds_text(when)} s, no period missed: resuming"
+            )
         else:
             self._abort(
                 f"/joint_states came back {gap / S_TO_NS:.3f} s of sim time after the last one"
@@ -358,29 +325,10 @@ class SimBridge(Node):
 
     # --- execution ------------------------------------------------------------------------
 
-    def _initial_hold(self, measured: dict[str, float]) -> Array:
-        solution = KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), verify=False)
-        stance = dict(zip(solution.joint_names, solution.positions[0].tolist(), strict=True))
-        if self._params.get("initial_hold", str) == "measured":
-            stance |= measured
-        posture = np.clip([stance[n] for n in NAMES], LOWER, UPPER)
-        for follower, leader in COUPLED_INDEX:
-            posture[follower] = posture[leader]
-        return posture
-
     def _accept(self, number: int, message: TrajectoryArrays) -> None:
-        assert self._hold is not None
         header_ns = message.stamp_ns
-        if self._execution is not None:
-            self._refuse(
-                number,
-                header_ns,
-                f"trajectory {self._execution.number} is still executing; send the next one"
-                " after it is done",
-            )
-            return
         support = SUPPORT_SIDES.get(message.frame_id)
-        if support is None:
+        if support is None and self._control.execution is None:
             self._refuse(
                 number,
                 header_ns,
@@ -389,50 +337,22 @@ class SimBridge(Node):
             )
             return
         try:
-            trajectory = prepare_trajectory(
+            execution = self._control.accept(
+                number,
+                header_ns,
+                support or "none",
                 list(message.joint_names),
                 (message.times_ns / S_TO_NS).tolist(),
                 message.positions,
                 message.velocities,
-                dict(zip(NAMES, self._hold.tolist(), strict=True)),
-                self._bounds(),
-                self._period,
+                scaled_bounds(self._params.get("velocity_limit_factor", float)),
+                balance_gains(self._params),
             )
         except TrajectoryRefused as err:
             self._refuse(number, header_ns, str(err))
             return
-        feedback = None
-        weights = None
-        if support != "none":
-            p = self._params
-            gains = BalanceGains(
-                pitch_p=p.get("feedback_pitch_p", float),
-                pitch_d=p.get("feedback_pitch_d", float),
-                roll_p=p.get("feedback_roll_p", float),
-                roll_d=p.get("feedback_roll_d", float),
-                limit=p.get("feedback_limit", float),
-            )
-            feedback = BalanceFeedback(support, gains, self._period)
-            # The single-support weight schedules the feedback terms; it follows from the
-            # kicking foot's planned height, which forward kinematics recovers from the joints.
-            kick_side = "right" if support == "left" else "left"
-            heights = self._legs.kick_foot_heights(
-                trajectory.joint_names, trajectory.positions, kick_side
-            )
-            spacing = float(np.median(np.diff(trajectory.times)))
-            weights = support_schedule(heights, spacing)
-        execution = Execution(
-            number=number,
-            header_ns=header_ns,
-            trajectory=trajectory,
-            columns=[INDEX[n] for n in trajectory.joint_names],
-            base=self._hold.copy(),
-            support=support,
-            feedback=feedback,
-            support_weights=weights,
-            clamped="; ".join(c.describe() for c in trajectory.clamps),
-        )
-        self._execution = self._about = execution
+        trajectory = execution.trajectory
+        self._about = execution
         self._state = "executing"
         self._level = DiagnosticStatus.WARN if trajectory.clamps else DiagnosticStatus.OK
         text = (
@@ -446,26 +366,21 @@ class SimBridge(Node):
             self.get_logger().info(text)
         self._report_event(text)
 
-    def _bounds(self) -> dict[str, JointBounds]:
-        factor = self._params.get("velocity_limit_factor", float)
-        return {n: JointBounds(b.lower, b.upper, b.velocity * factor) for n, b in BOUNDS.items()}
-
     def _refuse(self, number: int, header_ns: int, reason: str) -> None:
         text = f"trajectory {number} refused: {reason}"
         self.get_logger().error(text)
         refusal = Refusal(number, header_ns)
         self._report(state="refused", level=DiagnosticStatus.ERROR, message=text, about=refusal)
-        if self._execution is None:
+        if self._control.execution is None:
             # Refusing leaves the bridge idle; a refusal during a run leaves the run's state.
             self._state, self._level, self._message = "refused", DiagnosticStatus.ERROR, text
             self._about = refusal
 
     def _abort(self, reason: str) -> None:
-        execution = self._execution
         self._stalled = False
+        execution = self._control.abort()
         if execution is None:
             return
-        self._execution = None
         text = f"trajectory {execution.number} aborted: {reason}; holding the last command"
         self.get_logger().warning(text)
         self._state, self._level, self._message = "aborted", DiagnosticStatus.WARN, text
@@ -473,52 +388,20 @@ class SimBridge(Node):
 
     def _answer(self, when: int, measured: dict[str, float]) -> None:
         """Publish the command for ``when`` and account for its tracking error."""
-        assert self._hold is not None
-        execution = self._execution
-        if execution is None or execution.start_ns is None or when < execution.start_ns:
-            command = self._hold
-        else:
-            elapsed = (when - execution.start_ns) / S_TO_NS
-            command = execution.base.copy()
-            command[execution.columns] = execution.trajectory.sample(elapsed)
-            if execution.feedback is not None:
-                assert self._torso is not None
-                torso = self._torso[1]
-                weight = float(
-                    np.interp(elapsed, execution.trajectory.times, execution.support_weights)
-                )
-                corrected = execution.feedback.apply(
-                    dict(zip(NAMES, command.tolist(), strict=True)),
-                    torso,
-                    joint_positions=measured,
-                    support_weight=weight,
-                    sole_rotation=self._legs.sole_rotation(measured, torso, execution.support),
-                )
-                command = np.array([corrected[n] for n in NAMES])
-            command = np.clip(command, LOWER, UPPER)
-            for follower, leader in COUPLED_INDEX:
-                command[follower] = command[leader]
-            self._hold = command
-        error = np.zeros(len(NAMES))
-        for name, position in measured.items():
-            error[INDEX[name]] = abs(command[INDEX[name]] - position)
-        self._period_error = np.maximum(self._period_error, error)
-        if execution is not None and execution.start_ns is not None:
-            if when >= execution.start_ns:
-                execution.tracking = np.maximum(execution.tracking, error)
-            if when >= execution.end_ns:
-                self._finish(execution)
+        torso = self._torso[1] if self._control.needs_torso(when) and self._torso else None
+        command, finished = self._control.step(when, measured, torso)
+        if finished is not None:
+            self._finish(finished)
         self._last_command = COMMAND_LAYOUT.encode(command, stamp_ns=when)
         self._commands.publish(self._last_command)
         self._last_ns = when
         if when >= self._next_status_ns:
             self._report()
-            self._period_error = np.zeros(len(NAMES))
+            self._control.period_error(reset=True)
             period_ns = round(self._params.get("status_period", float) * S_TO_NS)
             self._next_status_ns = when + period_ns
 
     def _finish(self, execution: Execution) -> None:
-        self._execution = None
         worst = int(np.argmax(execution.tracking))
         text = (
             f"trajectory {execution.number} done; largest tracking error"
@@ -543,9 +426,9 @@ class SimBridge(Node):
     ) -> None:
         values = {
             "state": state or self._state,
-            "sim_time": _s(self._last_ns) if self._last_ns is not None else "",
-            "tracking_error_period": f"{np.max(self._period_error):.6g}",
-        } | _trajectory_values(about or self._about)
+            "sim_time": seconds_text(self._last_ns) if self._last_ns is not None else "",
+            "tracking_error_period": f"{self._control.period_error():.6g}",
+        } | trajectory_values(about or self._about)
         self._status.publish(
             DiagnosticStatus(
                 level=self._level if level is None else level,
@@ -555,31 +438,6 @@ class SimBridge(Node):
                 values=[KeyValue(key=k, value=v) for k, v in values.items()],
             )
         )
-
-
-def _trajectory_values(about: Execution | Refusal | None) -> dict[str, str]:
-    """The status values that describe one trajectory (empty strings: not known / none)."""
-    values = dict.fromkeys(TRAJECTORY_KEYS, "")
-    if about is None:
-        return values
-    values["trajectory_id"] = str(about.number)
-    values["trajectory_stamp"] = _s(about.header_ns)
-    if isinstance(about, Execution):
-        worst = int(np.argmax(about.tracking))
-        values |= {
-            "support_side": about.support,
-            "t_start": "" if about.start_ns is None else _s(about.start_ns),
-            "duration": f"{about.trajectory.duration:.6g}",
-            "tracking_error_max": f"{about.tracking[worst]:.6g}",
-            "tracking_error_joint": NAMES[worst],
-            "clamped_joints": about.clamped,
-        }
-    return values
-
-
-def _s(ns: int) -> str:
-    """A stamp in seconds, exact to the nanosecond."""
-    return f"{ns // S_TO_NS}.{ns % S_TO_NS:09d}"
 
 
 def main(args: list[str] | None = None) -> int:

@@ -29,8 +29,11 @@ from dmp_kick.model.mjcf import (
     TORSO_SITE,
 )
 from dmp_kick.model.nao_table import (
+    ACCELEROMETER_POSITION,
     BALL_RADIUS,
     COUPLED_JOINTS,
+    FSR_POSITIONS,
+    FSR_RANGE,
     ROOT_LINK,
     foot_link,
     joint_names,
@@ -65,6 +68,21 @@ class Pose:
         quaternion = np.zeros(4)
         mujoco.mju_mat2Quat(quaternion, self.rotation.ravel())
         return quaternion
+
+
+@dataclass(frozen=True)
+class ImuReading:
+    """What the torso's inertial board measures, in torso axes (x forward, y left, z up).
+
+    ``linear_acceleration``: specific force at the accelerometer, m/s² (+9.81 in z when upright
+    at rest, as sensor_msgs/Imu wants it); ``angular_velocity``: rad/s; ``roll``, ``pitch``: the
+    torso's ZYX Euler angles, rad (0 upright; the yaw is not observable from gravity).
+    """
+
+    angular_velocity: np.ndarray
+    linear_acceleration: np.ndarray
+    roll: float
+    pitch: float
 
 
 @dataclass(frozen=True)
@@ -115,6 +133,10 @@ class NaoWorld:
         self._qpos_columns = np.array([self._joint_qpos[name] for name in joint_names()])
         self._dof_columns = np.array([self._joint_dof[name] for name in joint_names()])
         self._actuator = {model.actuator(i).name: i for i in range(model.nu)}
+        # Full-stiffness servo gains; a stiffness s in [0, 1] scales kp and kv (set_stiffness).
+        self._kp = model.actuator_gainprm[:, 0].copy()
+        self._bias = model.actuator_biasprm[:, 1:3].copy()
+        self._fsr_basis = {side: _fsr_basis(FSR_POSITIONS[side]) for side in ("left", "right")}
         self._stale = True
         self.reset()
 
@@ -145,6 +167,26 @@ class NaoWorld:
         for actuator, value in resolved.items():
             self.data.ctrl[self._actuator[actuator]] = value
         self._stale = True
+
+    def set_stiffness(self, stiffness: Mapping[str, float]) -> None:
+        """Scale servo gains by joint name: 1 is the model's servo, 0 a limp joint (as a NAO's
+        stiffness 0..1 limits its motor). The coupled pair follows as in :meth:`set_targets`."""
+        for name, value in stiffness.items():
+            actuator = COUPLED_JOINTS.get(name, name)
+            if actuator not in self._actuator:
+                raise KeyError(f"unknown joint {name!r}")
+            if not 0.0 <= value <= 1.0:
+                raise ValueError(f"stiffness of {name} must be in [0, 1], got {value}")
+            i = self._actuator[actuator]
+            self.model.actuator_gainprm[i, 0] = value * self._kp[i]
+            self.model.actuator_biasprm[i, 1:3] = value * self._bias[i]
+        self._stale = True
+
+    def stiffness(self) -> dict[str, float]:
+        """Current stiffness (gain scale) of all 26 joints."""
+        scale = self.model.actuator_gainprm[:, 0] / self._kp
+        by_actuator = {name: float(scale[i]) for name, i in self._actuator.items()}
+        return {n: by_actuator[COUPLED_JOINTS.get(n, n)] for n in joint_names()}
 
     def targets(self) -> dict[str, float]:
         """Current servo targets of all 26 joints (the coupled joint reports its leader's)."""
@@ -248,6 +290,52 @@ class NaoWorld:
     def sole_pose(self, side: str) -> Pose:
         return self._site_pose(self._sole_sites[side])
 
+    def imu(self) -> ImuReading:
+        """The torso's accelerometer and gyrometer (see :class:`ImuReading`)."""
+        self._sync()
+        model, data = self.model, self.data
+        # Accelerations of the bodies (cacc) are not part of mj_forward without an acceleration
+        # sensor; MuJoCo's cacc of the world is -gravity, so the result is the specific force.
+        mujoco.mj_rnePostConstraint(model, data)
+        rotation = data.site_xmat[self._torso_site].reshape(3, 3)
+        velocity = np.zeros(6)
+        acceleration = np.zeros(6)
+        mujoco.mj_objectVelocity(
+            model, data, mujoco.mjtObj.mjOBJ_SITE, self._torso_site, velocity, 1
+        )
+        mujoco.mj_objectAcceleration(
+            model, data, mujoco.mjtObj.mjOBJ_SITE, self._torso_site, acceleration, 1
+        )
+        omega, alpha = velocity[:3], acceleration[:3]
+        # The torso site is the torso frame's origin; the accelerometer sits off it, so its
+        # rigid-body acceleration there is added (the gyrometer needs no lever: a rigid body
+        # turns at one rate everywhere).
+        lever = np.array(ACCELEROMETER_POSITION)
+        specific = (
+            acceleration[3:] + np.cross(alpha, lever) + np.cross(omega, np.cross(omega, lever))
+        )
+        roll = math.atan2(rotation[2, 1], rotation[2, 2])
+        pitch = math.asin(float(np.clip(-rotation[2, 0], -1.0, 1.0)))
+        return ImuReading(omega.copy(), specific, roll, pitch)
+
+    def fsr(self, side: str) -> np.ndarray:
+        """Forces (4,) on the FSRs of one foot, N, LoLA order (FSR_POSITIONS), each within the
+        sensor's 0..25 N range.
+
+        The foot's floor contacts give its normal force and CoP in the sole frame; the four forces
+        are the least-squares split with that sum and that CoP (exact while the CoP lies inside
+        the sensors' quadrilateral). Beyond it, as on a robot, a sensor cannot pull: negative
+        shares are cut to 0 and the rest rescaled to the foot's force.
+        """
+        pressure = self.center_of_pressure(side)
+        if pressure is None:
+            return np.zeros(4)
+        sole = self.sole_pose(side)
+        local = sole.rotation.T @ (pressure.point - sole.position)
+        shares = np.clip(self._fsr_basis[side] @ np.array([1.0, local[0], local[1]]), 0.0, None)
+        forces = pressure.normal_force * shares / np.sum(shares)
+        return np.minimum(forces, FSR_RANGE)
+
     def fallen(self) -> bool:
         # Pose.tilt > FALLEN_TILT without building the pose: checked every control period.
         self._sync()
@@ -282,3 +370,10 @@ class NaoWorld:
     def joint_arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions and velocities of all 26 joints, in ``joint_names()`` order."""
         return self.data.qpos[self._qpos_columns], self.data.qvel[self._dof_columns]
+
+
+def _fsr_basis(positions: Sequence[tuple[float, float]]) -> np.ndarray:
+    """(4, 3): the minimum-norm shares w of four sensors with sum(w) = 1, sum(w p) = c are
+    basis @ (1, c_x, c_y)."""
+    constraints = np.vstack([np.ones(len(positions)), np.array(positions).T])
+    return np.linalg.pinv(constraints)
