@@ -23,6 +23,7 @@
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-msgpack</exec_depend>
   <exec_depend>pinocchio</exec_depend>
   <!-- Not in rosdep's base keys; installed from PyPI (see requirements.txt). -->
   <exec_depend>python3-mujoco-pip</exec_depend>

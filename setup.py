@@ -23,6 +23,7 @@ NODES = {
     "planner": "dmp_kick.nodes.planner:main",
     "ik": "dmp_kick.nodes.ik:main",
     "sim_bridge": "dmp_kick.nodes.sim_bridge:main",
+    "lola_bridge": "dmp_kick.nodes.lola_bridge:main",
     "sim": "dmp_kick.nodes.sim:main",
     "player": "dmp_kick.nodes.player:main",
     "recorder": "dmp_kick.nodes.recorder:main",

@@ -15,7 +15,8 @@ planner:
     # The frame ball poses must be given in.
     # a frame name, not empty
     frame_id: "base_footprint"
-    # Plan sample period, s (NAO motion cycle).
+    # Plan sample period, s, until the executing bridge announces its control period on
+    #   /kick/control_period (then that period).
     # range [0.002, 0.05]
     dt: 0.01
     # DMP temporal scaling of the kick: > 1 kicks slower than demonstrated.

@@ -3,8 +3,9 @@
 sim:
   ros__parameters:
     # lockstep: advance one control period per command stamped with the current sim time
-    #   (reproducible); realtime: advance with the wall clock, latest command wins.
-    # one of: lockstep, realtime; read-only
+    #   (reproducible); realtime: advance with the wall clock, latest command wins; lola: serve the
+    #   robot's LoLA socket protocol (lola_socket) in its 12 ms cycles instead of /joint_commands.
+    # one of: lockstep, realtime, lola; read-only
     mode: "lockstep"
     # Seconds of simulation per command and per published state.
     # range [0.001, 0.1]; read-only
@@ -17,6 +18,17 @@ sim:
     #   advancing); 0: as fast as the controller answers.
     # range [0.0, 1000.0]; read-only
     max_real_time_factor: 0.0
+    # Mode lola: the Unix socket path LoLA serves (a NAO's is /tmp/robocup).
+    # read-only
+    lola_socket: "/tmp/robocup"
+    # Mode lola: LoLA cycles run at this multiple of real time (1: the robot's); 0: unpaced, with
+    #   lola_lockstep.
+    # range [0.0, 100.0]; read-only
+    lola_speed: 1.0
+    # Mode lola: every cycle waits for the client's command (reproducible runs) instead of holding
+    #   the previous one when it comes late, as the robot does.
+    # read-only
+    lola_lockstep: false
     # Seconds between a command's instant and the instant it takes effect (robustness tests).
     # range [0.0, 1.0]; read-only
     actuation_delay: 0.0

@@ -136,6 +136,7 @@ def _kick(args: argparse.Namespace) -> int:
         out=out,
         demonstration=args.demonstration,
         figures=not args.no_figures,
+        bridge=args.bridge,
     )
     try:
         summary = run_session(options)
@@ -178,6 +179,26 @@ def _bench(args: argparse.Namespace) -> int:
         print(f"{check.verdict:>12}  {check.item}: {check.measured} (target {check.target})")
     print(f"{args.out} written")
     return 0
+
+
+def _lola_sim(args: argparse.Namespace) -> int:
+    from dmp_kick.model.nao_table import LOLA_CYCLE
+    from dmp_kick.nodes.sim import main as sim_main
+
+    if args.speed < 0.0 or (args.speed == 0.0 and not args.lockstep):
+        raise CommandError("--speed must be > 0, or 0 (unpaced) with --lockstep")
+    # The sim node in mode lola; its other parameters keep their defaults (config/sim.yaml).
+    parameters = {
+        "mode": "lola",
+        "control_period": LOLA_CYCLE,
+        "lola_socket": args.socket,
+        "lola_speed": args.speed,
+        "lola_lockstep": "true" if args.lockstep else "false",
+    }
+    ros_args = ["--ros-args"]
+    for name, value in parameters.items():
+        ros_args += ["-p", f"{name}:={value}"]
+    return sim_main(ros_args)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -233,7 +254,26 @@ def build_parser() -> argparse.ArgumentParser:
     kick.add_argument("--out", metavar="DIR", help="output folder (default out/kick-<time>)")
     kick.add_argument("--json", action="store_true", help="print the summary as JSON")
     kick.add_argument("--no-figures", action="store_true", help="skip plots and snapshots")
+    kick.add_argument(
+        "--bridge",
+        default="sim",
+        choices=("sim", "lola"),
+        help="execute through sim_bridge, or through lola_bridge and the sim's LoLA socket",
+    )
     kick.set_defaults(handler=_kick)
+
+    lola = commands.add_parser(
+        "lola-sim",
+        help="serve the NAO's LoLA socket protocol from the MuJoCo NAO (for lola_bridge)",
+    )
+    lola.add_argument("--socket", default="/tmp/robocup", metavar="PATH", help="Unix socket path")
+    lola.add_argument(
+        "--speed", type=float, default=1.0, help="cycles per 12 ms of wall time (1: real time)"
+    )
+    lola.add_argument(
+        "--lockstep", action="store_true", help="wait for every command (reproducible runs)"
+    )
+    lola.set_defaults(handler=_lola_sim)
 
     evaluate = commands.add_parser(
         "eval", help="kick a workspace grid in MuJoCo; write EVALUATION.md, JSON and figures"

@@ -15,6 +15,7 @@ import random
 import signal
 import subprocess
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
@@ -25,6 +26,9 @@ from dmp_kick.resources import config_file
 from dmp_kick.sim.kick_run import KickRecord
 
 NODES = ("sim", "sim_bridge", "ik", "planner", "learner", "recorder")
+#: The bridge that executes the kick: sim_bridge over ROS, or lola_bridge over the LoLA socket
+#: the sim serves in mode lola (the robot's protocol, 12 ms cycles).
+BRIDGES = ("sim", "lola")
 #: Nodes that read the simulation time from /clock. Not sim_bridge: it takes time from the state
 #: stamps only, and a /clock subscription would add an executor wake to every lock-step period
 #: (docs/BENCHMARKS.md measures the loop both ways).
@@ -47,6 +51,11 @@ class SessionOptions:
     roll_time: float = 6.0  # sim s after the kick for the ball to stop
     figures: bool = True
     progress: TextIO = sys.stderr
+    bridge: str = "sim"
+
+    @property
+    def bridge_node(self) -> str:
+        return f"{self.bridge}_bridge"
 
 
 @dataclass
@@ -125,13 +134,28 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     # The orchestrating node below lives in this process: same domain as the nodes.
     os.environ.update({k: env[k] for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")})
+    if options.bridge not in BRIDGES:
+        raise SessionError(f"bridge must be one of {BRIDGES}, got {options.bridge!r}")
     session = Session(options, env)
     total = 7
+    nodes = [n if n != "sim_bridge" else options.bridge_node for n in NODES]
     try:
-        _progress(options, 1, total, f"starting {', '.join(NODES)} (domain {env['ROS_DOMAIN_ID']})")
+        _progress(options, 1, total, f"starting {', '.join(nodes)} (domain {env['ROS_DOMAIN_ID']})")
         session.start("recorder", f"bag_path:={options.out / 'bag'}")
-        session.start("sim")
-        session.start("sim_bridge")
+        if options.bridge == "lola":
+            # A socket path of its own (a Unix socket path has at most 107 bytes, --out may not).
+            socket = (
+                Path(tempfile.gettempdir()) / f"dmp-kick-lola-{env['ROS_DOMAIN_ID']}-{os.getpid()}"
+            )
+            lola = (f"lola_socket:={socket}", "lola_lockstep:=true")
+            session.start("sim", "mode:=lola", "control_period:=0.012", "lola_speed:=0.0", *lola)
+            # LoLA states carry no stamp: the bridge takes ROS time from the sim's /clock.
+            # In lock-step the world waits for the bridge, and the bridge for the world: a
+            # state that is late because the machine is busy is no fault of the robot's.
+            session.start("lola_bridge", lola[0], "use_sim_time:=true", "state_timeout:=5.0")
+        else:
+            session.start("sim")
+            session.start("sim_bridge")
         session.start("ik")
         session.start("planner", f"method:={options.method}", f"kick_foot:={options.kick_foot}")
         session.start("learner", f"output_file:={options.out / 'primitive.yaml'}")
@@ -157,7 +181,11 @@ def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]
 
     reference = KickReference(result["kick_side"], np.array(result["contact_point"]))
     record = kick_record_from_bag(
-        options.out / "bag", result["kick_side"], result["start_ns"], result["duration"]
+        options.out / "bag",
+        result["kick_side"],
+        result["start_ns"],
+        result["duration"],
+        joint_topic=_joint_topic(options),
     )
     outcome = kick_outcome(record, reference)
     summary = {
@@ -173,6 +201,7 @@ def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]
         "max_sole_tilt_deg": float(np.degrees(outcome.max_sole_tilt)),
         "planning_time_ms": 1000 * result["planning_time"],
         "success": bool(outcome.success),
+        "bridge": options.bridge_node,
         "bag": str(options.out / "bag"),
     }
     if options.figures:
@@ -197,7 +226,7 @@ def write_figures(options: SessionOptions, result: dict[str, Any], record: KickR
         plot_fig4([plan], options.out / "fig4.png", [label]),
         plot_zmp(plan, record, options.out / "zmp.png"),
     ]
-    run = RecordedRun.read(options.out / "bag", result["start_ns"])
+    run = RecordedRun.read(options.out / "bag", result["start_ns"], _joint_topic(options))
     model = load_mujoco_model()
     data = mujoco.MjData(model)
     frames, labels = [], []
@@ -210,6 +239,13 @@ def write_figures(options: SessionOptions, result: dict[str, Any], record: KickR
         labels.append(f"t = {t:.2f} s")
     paths.append(render_snapshots(frames, model, options.out / "fig3.png", labels=labels))
     return [str(p) for p in paths]
+
+
+def _joint_topic(options: SessionOptions) -> str:
+    """Where the bag has the simulation's joints: /joint_states, or its truth beside LoLA's."""
+    from dmp_kick.bag.kick_analysis import TRUTH_JOINT_TOPIC
+
+    return TRUTH_JOINT_TOPIC if options.bridge == "lola" else "/joint_states"
 
 
 def format_summary(summary: dict[str, Any]) -> str:

@@ -45,7 +45,7 @@ def reset_time_ns(message: str) -> int:
 class SessionNode(Node):
     """Listens to the statuses, the primitive and the ball; sends the ball and the reset."""
 
-    def __init__(self) -> None:
+    def __init__(self, bridge_status: str = "/sim_bridge/status") -> None:
         super().__init__(
             "kick_session", parameter_overrides=[Parameter("use_sim_time", value=True)]
         )
@@ -53,12 +53,12 @@ class SessionNode(Node):
         self.status: dict[str, dict[str, str]] = {}
         self.ball_speed = np.inf
         self.create_subscription(String, "/learner/primitive", self._on_primitive, LATCHED)
-        for topic in ("/planner/status", "/sim_bridge/status", "/learner/status", "/ik/status"):
+        for topic in ("/planner/status", bridge_status, "/learner/status", "/ik/status"):
             self.create_subscription(
                 DiagnosticStatus,
                 topic,
                 lambda m, t=topic: self._on_status(t, m),
-                LATCHED if topic != "/sim_bridge/status" else RELIABLE_10,
+                LATCHED if topic != bridge_status else RELIABLE_10,
             )
         self.create_subscription(PoseStamped, "/sim/ball_pose", self._on_ball, RELIABLE_10)
         self.ball_pub = self.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
@@ -111,7 +111,8 @@ def drive_kick(
 ) -> dict[str, Any]:
     """Steps 2–5 of the session; returns what the analysis needs."""
     rclpy.init()
-    node = SessionNode()
+    bridge_status = f"/{options.bridge_node}/status"
+    node = SessionNode(bridge_status)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     timeout = options.step_timeout
@@ -199,18 +200,22 @@ def drive_kick(
         _wait(
             executor,
             session,
+            # About a trajectory: lola_bridge may report a safe hold before any (a stall).
             lambda: (
-                node.status.get("/sim_bridge/status", {}).get("state")
-                in ("done", "refused", "aborted")
+                node.status.get(bridge_status, {}).get("state")
+                in ("done", "refused", "aborted", "safe_hold")
+                and node.status[bridge_status].get("trajectory_id", "") != ""
             ),
             timeout * 3,
             "the kick to finish in the simulation",
         )
-        bridge = node.status["/sim_bridge/status"]
+        bridge = node.status[bridge_status]
         if bridge["state"] != "done":
             from dmp_kick.kick_session import SessionError
 
-            raise SessionError(f"sim_bridge {bridge['state']} the kick: {bridge['_message']}")
+            raise SessionError(
+                f"{options.bridge_node} {bridge['state']} the kick: {bridge['_message']}"
+            )
         kick_done_ns = node.now_ns()
         progress(5, "letting the ball roll")
         _wait(

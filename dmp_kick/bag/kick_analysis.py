@@ -24,6 +24,9 @@ from dmp_kick.sim.kick_run import BALL_STOPPED_SPEED, KickRecord
 Array = NDArray[np.float64]
 
 STATE_TOPICS = ("/joint_states", "/sim/torso_pose", "/sim/ball_pose", "/sim/zmp")
+#: Where the simulator publishes its joints when a LoLA bridge publishes the robot's on
+#: /joint_states (sim mode lola): the simulation's truth, stamped like the other state topics.
+TRUTH_JOINT_TOPIC = "/sim/joint_states"
 #: A sole lower than this above the floor (m) is taken to be standing on it.
 FOOT_DOWN_HEIGHT = 0.002
 
@@ -40,13 +43,16 @@ def _stamp_ns(header: object) -> int:
     return header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
 
 
-def read_states(path: Path) -> dict[str, dict[int, object]]:
-    """Messages of the state topics, by topic and header stamp."""
+def read_states(path: Path, joint_topic: str = "/joint_states") -> dict[str, dict[int, object]]:
+    """Messages of the state topics, by topic and header stamp; the joints of ``joint_topic``
+    are filed under ``/joint_states``."""
+    topics = (joint_topic, *STATE_TOPICS[1:])
     states: dict[str, dict[int, object]] = {topic: {} for topic in STATE_TOPICS}
-    with BagReader(path, topics=STATE_TOPICS) as reader:
-        for message in reader.messages(STATE_TOPICS):
+    with BagReader(path, topics=topics) as reader:
+        for message in reader.messages(topics):
             decoded = reader.deserialize(message)
-            states[message.topic][_stamp_ns(decoded.header)] = decoded
+            topic = "/joint_states" if message.topic == joint_topic else message.topic
+            states[topic][_stamp_ns(decoded.header)] = decoded
     return states
 
 
@@ -58,8 +64,8 @@ class RecordedRun:
     stamps: list[int]
 
     @classmethod
-    def read(cls, path: Path, start_ns: int = 0) -> RecordedRun:
-        states = read_states(path)
+    def read(cls, path: Path, start_ns: int = 0, joint_topic: str = "/joint_states") -> RecordedRun:
+        states = read_states(path, joint_topic)
         stamps = sorted(set.intersection(*(set(s) for s in states.values())))
         stamps = [s for s in stamps if s >= start_ns]
         if not stamps:
@@ -80,10 +86,16 @@ class RecordedRun:
 
 
 def kick_record_from_bag(
-    path: Path, kick_side: str, start_ns: int, duration: float, after_time: float = 2.0
+    path: Path,
+    kick_side: str,
+    start_ns: int,
+    duration: float,
+    after_time: float = 2.0,
+    joint_topic: str = "/joint_states",
 ) -> KickRecord:
-    """The KickRecord of the kick that started at sim time ``start_ns`` and lasted ``duration``."""
-    run = RecordedRun.read(path, start_ns)
+    """The KickRecord of the kick that started at sim time ``start_ns`` and lasted ``duration``
+    (joints from ``joint_topic``: :data:`TRUTH_JOINT_TOPIC` for a run through LoLA)."""
+    run = RecordedRun.read(path, start_ns, joint_topic)
     states = run.states
     model = load_mujoco_model()
     data = mujoco.MjData(model)

@@ -124,6 +124,20 @@ def point_stamped_layout(frame_id: str) -> FixedLayout:
     return _Builder().stamp().string(frame_id).numbers("<f8", 3).layout()
 
 
+def imu_layout(frame_id: str) -> FixedLayout:
+    """``sensor_msgs/Imu``; values: orientation x y z w, its covariance (9), angular velocity
+    x y z, its covariance (9), linear acceleration x y z, its covariance (9)."""
+    builder = _Builder().stamp().string(frame_id)
+    for count in (4, 9, 3, 9, 3, 9):
+        builder.numbers("<f8", count)
+    return builder.layout()
+
+
+def wrench_stamped_layout(frame_id: str) -> FixedLayout:
+    """``geometry_msgs/WrenchStamped``; value: force x y z, torque x y z."""
+    return _Builder().stamp().string(frame_id).numbers("<f8", 6).layout()
+
+
 #: ``rosgraph_msgs/Clock``: the stamp alone.
 CLOCK_LAYOUT = _Builder().stamp().layout()
 #: ``std_msgs/Bool``; value: 0 or 1.

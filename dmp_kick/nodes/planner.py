@@ -15,7 +15,7 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from rclpy.node import Node
-from std_msgs.msg import Float64MultiArray, MultiArrayDimension, String
+from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
 
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.ik import KickIK
@@ -24,6 +24,7 @@ from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
+from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
 from dmp_kick.nodes.cdr import encode_path
 from dmp_kick.nodes.collection import collection_paused
 from dmp_kick.nodes.conversions import (
@@ -72,7 +73,11 @@ PARAMETERS = ParameterTable(
             validator=Validator(bool, "a frame name, not empty"),
         ),
         ParameterSpec(
-            "dt", _DEFAULTS.dt, "Plan sample period, s (NAO motion cycle).", range=(0.002, 0.05)
+            "dt",
+            _DEFAULTS.dt,
+            "Plan sample period, s, until the executing bridge announces its control period on"
+            " /kick/control_period (then that period).",
+            range=(0.002, 0.05),
         ),
         ParameterSpec(
             "time_scale",
@@ -173,6 +178,9 @@ class Planner(Node):
         self.status_pub = self.create_publisher(DiagnosticStatus, "/planner/status", LATCHED)
         self.create_subscription(String, "/learner/primitive", self.on_primitive, LATCHED)
         self.create_subscription(PoseStamped, "/ball_pose", self.on_ball, RELIABLE_LATEST)
+        # The executing bridge's control period (10 ms sim_bridge, 12 ms LoLA) is the plan's dt.
+        self.bridge_period: float | None = None
+        self.create_subscription(Float64, CONTROL_PERIOD_TOPIC, self.on_control_period, LATCHED)
         try:
             self.primitive = load_primitive(Path(file) if file else default_primitive_file())
             self.get_logger().info(f"loaded primitive {file or default_primitive_file()}")
@@ -190,7 +198,7 @@ class Planner(Node):
         return PlanOptions(
             method=p.get("method", str),
             kick_foot=p.get("kick_foot", str),
-            dt=p.get("dt", float),
+            dt=self.bridge_period or p.get("dt", float),
             zmp_margin=p.get("zmp_margin", float),
             contact_offset=tuple(p.get("contact_offset", list)),
             com_correction=p.get("com_correction", bool),
@@ -210,6 +218,16 @@ class Planner(Node):
         else:
             self.get_logger().warning(message)
         self.status_pub.publish(status_message("planner", level, message, values))
+
+    def on_control_period(self, msg: Float64) -> None:
+        low, high = PARAMETERS["dt"].range
+        if not low <= msg.data <= high:
+            self.get_logger().error(
+                f"ignored {CONTROL_PERIOD_TOPIC} = {msg.data} s: outside [{low}, {high}] s"
+            )
+            return
+        self.bridge_period = msg.data
+        self.get_logger().info(f"planning at the bridge's control period, {msg.data} s")
 
     def on_primitive(self, msg: String) -> None:
         try:

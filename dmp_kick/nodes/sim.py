@@ -38,25 +38,26 @@ from __future__ import annotations
 import collections
 import math
 import sys
+import threading
 import time
 from collections.abc import Mapping
 from typing import Any
 
 import mujoco
 import numpy as np
-from geometry_msgs.msg import PointStamped, PoseStamped
+from geometry_msgs.msg import PointStamped, PoseStamped, WrenchStamped
 from rclpy.clock import Clock, ClockType
 from rclpy.constants import S_TO_NS
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock as ClockMessage
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from dmp_kick.core.kick_control import kick_stance
 from dmp_kick.model.mjcf import BALL_JOINT
-from dmp_kick.model.nao_table import COUPLED_JOINTS, joint_names
+from dmp_kick.model.nao_table import COUPLED_JOINTS, LOLA_CYCLE, joint_names
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
 from dmp_kick.nodes.conversions import time_to_ns
 from dmp_kick.nodes.fixed_cdr import (
@@ -68,8 +69,10 @@ from dmp_kick.nodes.fixed_cdr import (
 )
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable, Rule
 from dmp_kick.nodes.qos import NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
+from dmp_kick.nodes.robot_sensors import FSR_TOPICS, IMU_TOPIC, fsr_message, imu_message
 from dmp_kick.nodes.spin import run_node
 from dmp_kick.sim.kick_run import stand_in_posture
+from dmp_kick.sim.lola_endpoint import LolaEndpoint
 from dmp_kick.sim.world import COUPLING_TOLERANCE, NaoWorld
 
 FRAME = "base_footprint"
@@ -93,8 +96,10 @@ PARAMETERS = ParameterTable(
             "mode",
             "lockstep",
             "lockstep: advance one control period per command stamped with the current sim"
-            " time (reproducible); realtime: advance with the wall clock, latest command wins.",
-            choices=("lockstep", "realtime"),
+            " time (reproducible); realtime: advance with the wall clock, latest command wins;"
+            " lola: serve the robot's LoLA socket protocol (lola_socket) in its 12 ms cycles"
+            " instead of /joint_commands.",
+            choices=("lockstep", "realtime", "lola"),
             read_only=True,
         ),
         ParameterSpec(
@@ -118,6 +123,27 @@ PARAMETERS = ParameterTable(
             "Lock-step: at most this many simulated seconds per wall second (the node waits"
             " before advancing); 0: as fast as the controller answers.",
             range=(0.0, 1000.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "lola_socket",
+            "/tmp/robocup",
+            "Mode lola: the Unix socket path LoLA serves (a NAO's is /tmp/robocup).",
+            read_only=True,
+        ),
+        ParameterSpec(
+            "lola_speed",
+            1.0,
+            "Mode lola: LoLA cycles run at this multiple of real time (1: the robot's); 0:"
+            " unpaced, with lola_lockstep.",
+            range=(0.0, 100.0),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "lola_lockstep",
+            False,
+            "Mode lola: every cycle waits for the client's command (reproducible runs) instead"
+            " of holding the previous one when it comes late, as the robot does.",
             read_only=True,
         ),
         ParameterSpec(
@@ -186,6 +212,21 @@ PARAMETERS = ParameterTable(
             "control_period must be a whole number of physics steps (params_timestep)",
         ),
         Rule(
+            ("mode", "control_period"),
+            lambda mode, period: mode != "lola" or math.isclose(period, LOLA_CYCLE),
+            f"mode lola runs LoLA's cycle: control_period must be {LOLA_CYCLE}",
+        ),
+        Rule(
+            ("mode", "lola_speed", "lola_lockstep"),
+            lambda mode, speed, lockstep: mode != "lola" or speed > 0.0 or lockstep,
+            "lola_speed 0 (unpaced) needs lola_lockstep",
+        ),
+        Rule(
+            ("mode", "actuation_delay"),
+            lambda mode, delay: mode != "lola" or delay == 0.0,
+            "mode lola takes no actuation_delay",
+        ),
+        Rule(
             ("actuation_delay", "control_period"),
             _is_multiple,
             "actuation_delay must be a whole number of control periods",
@@ -247,6 +288,7 @@ class Sim(Node):
         self._period_ns = round(control_period * S_TO_NS)
         self._delay_periods = round(p.get("actuation_delay", float) / control_period)
         self._lockstep = p.get("mode", str) == "lockstep"
+        self._lola = p.get("mode", str) == "lola"
         factor = p.get("max_real_time_factor", float)
         self._min_wall_period = control_period / factor if factor > 0.0 else 0.0
         self._next_advance = 0.0
@@ -272,18 +314,46 @@ class Sim(Node):
         self._pub_zmp = self._state_publisher(PointStamped, "/sim/zmp")
         self._pub_com = self._state_publisher(PointStamped, "/sim/com")
         self._pub_fallen = self._state_publisher(Bool, "/sim/fallen")
-        self._pub_joints = self._state_publisher(JointState, "/joint_states")
-        self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE_10)
+        # In mode lola the robot's own sensors reach ROS through lola_bridge; this node then
+        # publishes the joints as the simulation's truth, beside the torso and the ball.
+        self._pub_joints = self._state_publisher(
+            JointState, "/sim/joint_states" if self._lola else "/joint_states"
+        )
+        if not self._lola:
+            self._pub_imu = self._state_publisher(Imu, IMU_TOPIC)
+            self._pub_fsr = {
+                side: self._state_publisher(WrenchStamped, topic)
+                for side, topic in FSR_TOPICS.items()
+            }
+            self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE_10)
         self.create_subscription(PointStamped, "/sim/place_ball", self._on_place_ball, RELIABLE_10)
         self.create_service(Trigger, "/sim/reset", self._on_reset)
 
+        # Mode lola: the endpoint's thread steps the world, ROS callbacks reset it in between.
+        self._world_lock = threading.Lock()
         self._reset_world()
         # Wall-clock timers: the node is the clock source, its own ROS time is not sim time.
         wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self._stop = threading.Event()
+        self._endpoint_thread: threading.Thread | None = None
         if self._lockstep:
             self._republish = self.create_timer(
                 p.get("republish_period", float), self._publish_state, clock=wall
             )
+        elif self._lola:
+            endpoint = LolaEndpoint(
+                self._world,
+                p.get("lola_socket", str),
+                speed=p.get("lola_speed", float),
+                lockstep=p.get("lola_lockstep", bool),
+                lock=self._world_lock,
+                on_cycle=self._after_step,
+                logger=self.get_logger(),
+            )
+            self._endpoint_thread = threading.Thread(
+                target=endpoint.run, args=(self._stop,), name="lola_endpoint", daemon=True
+            )
+            self.get_logger().info(f"serving LoLA on {p['lola_socket']}")
         else:
             self.create_timer(control_period, self._on_realtime_tick, clock=wall)
         self.get_logger().info(
@@ -291,6 +361,14 @@ class Sim(Node):
             f" {self._delay_periods} period(s)"
         )
         self._publish_state()
+        if self._endpoint_thread is not None:
+            self._endpoint_thread.start()
+
+    def destroy_node(self) -> None:
+        if self._endpoint_thread is not None:
+            self._stop.set()
+            self._endpoint_thread.join(timeout=5.0)
+        super().destroy_node()
 
     def _state_publisher(self, message_type: type, topic: str) -> Publisher:
         """A publisher of a per-period state stream (msg_docs/sim.md: reliable/1000)."""
@@ -357,11 +435,13 @@ class Sim(Node):
         if not (math.isfinite(x) and math.isfinite(y)):
             self.get_logger().error(f"ignored /sim/place_ball at non-finite ({x}, {y})")
             return
-        self._world.place_ball((x, y))
+        with self._world_lock:
+            self._world.place_ball((x, y))
         self.get_logger().info(f"ball placed at ({x:.3f}, {y:.3f})")
 
     def _on_reset(self, _request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        self._reset_world()
+        with self._world_lock:
+            self._reset_world()
         if self._lockstep:
             self._publish_state()
         response.success = True
@@ -387,6 +467,10 @@ class Sim(Node):
         due = self._pending.popleft()
         self._world.set_targets({n: v for n, v in due.items() if n not in COUPLED_JOINTS})
         self._world.step()
+        self._after_step()
+
+    def _after_step(self) -> None:
+        """After a simulated control period: the time, the checks, the new state published."""
         self._time_ns += self._period_ns
         if (problem := self._divergence()) is not None:
             self.get_logger().error(
@@ -446,6 +530,15 @@ class Sim(Node):
             self._pub_zmp.publish(self._point.encode(pressure.point, stamp_ns=stamp))
         self._pub_com.publish(self._point.encode(world.com(), stamp_ns=stamp))
         self._pub_fallen.publish(BOOL_LAYOUT.encode([self._fallen]))
+        if not self._lola:
+            imu = world.imu()
+            self._pub_imu.publish(
+                imu_message(
+                    stamp, imu.roll, imu.pitch, imu.angular_velocity, imu.linear_acceleration
+                )
+            )
+            for side, publisher in self._pub_fsr.items():
+                publisher.publish(fsr_message(stamp, side, world.fsr(side)))
         if self._lockstep:
             # The republish countdown starts again from every publication.
             self._republish.reset()

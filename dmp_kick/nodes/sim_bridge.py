@@ -57,7 +57,6 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from trajectory_msgs.msg import JointTrajectory
 
-from dmp_kick.core.balance import BalanceGains
 from dmp_kick.core.kick_control import (
     INDEX,
     NAMES,
@@ -67,7 +66,14 @@ from dmp_kick.core.kick_control import (
     scaled_bounds,
 )
 from dmp_kick.core.trajectory_follow import TrajectoryRefused
-from dmp_kick.nodes.bridge_status import Refusal, seconds_text, trajectory_values
+from dmp_kick.nodes.bridge_common import (
+    CONTROL_PERIOD_TOPIC,
+    FEEDBACK_SPECS,
+    Refusal,
+    balance_gains,
+    seconds_text,
+    trajectory_values,
+)
 from dmp_kick.nodes.cdr import CdrError, TrajectoryArrays, decode_joint_trajectory
 from dmp_kick.nodes.conversions import SUPPORT_FRAMES, pose_problem, time_to_ns
 from dmp_kick.nodes.fixed_cdr import joint_state_layout
@@ -77,11 +83,8 @@ from dmp_kick.nodes.spin import run_node
 
 Array = NDArray[np.float64]
 
-_GAINS = BalanceGains()
 # header.frame_id -> support side; an empty frame: no support foot, no feedback.
 SUPPORT_SIDES = {frame: side for side, frame in SUPPORT_FRAMES.items()} | {"": "none"}
-#: The executing bridge announces its control period here (latched): the planner plans at it.
-CONTROL_PERIOD_TOPIC = "/kick/control_period"
 
 PARAMETERS = ParameterTable(
     node="sim_bridge",
@@ -122,36 +125,7 @@ PARAMETERS = ParameterTable(
             " trajectory on.",
             range=(0.1, 10.0),
         ),
-        ParameterSpec(
-            "feedback_pitch_p",
-            _GAINS.pitch_p,
-            "Support ankle pitch per torso pitch, rad/rad.",
-            range=(0.0, 10.0),
-        ),
-        ParameterSpec(
-            "feedback_pitch_d",
-            _GAINS.pitch_d,
-            "Support ankle pitch per torso pitch rate, rad/(rad/s).",
-            range=(0.0, 1.0),
-        ),
-        ParameterSpec(
-            "feedback_roll_p",
-            _GAINS.roll_p,
-            "Support ankle roll per torso roll, rad/rad.",
-            range=(0.0, 10.0),
-        ),
-        ParameterSpec(
-            "feedback_roll_d",
-            _GAINS.roll_d,
-            "Support ankle roll per torso roll rate, rad/(rad/s).",
-            range=(0.0, 1.0),
-        ),
-        ParameterSpec(
-            "feedback_limit",
-            _GAINS.limit,
-            "Largest feedback correction of either ankle joint, rad (0 turns feedback off).",
-            range=(0.0, 0.5),
-        ),
+        *FEEDBACK_SPECS,
     ),
 )
 
@@ -171,17 +145,6 @@ def quaternion_matrix(x: float, y: float, z: float, w: float) -> Array:
             [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
             [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
         ]
-    )
-
-
-def balance_gains(params: Any) -> BalanceGains:
-    """The feedback gains of a bridge's ``feedback_*`` parameters."""
-    return BalanceGains(
-        pitch_p=params.get("feedback_pitch_p", float),
-        pitch_d=params.get("feedback_pitch_d", float),
-        roll_p=params.get("feedback_roll_p", float),
-        roll_d=params.get("feedback_roll_d", float),
-        limit=params.get("feedback_limit", float),
     )
 
 
