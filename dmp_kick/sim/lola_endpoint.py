@@ -209,9 +209,9 @@ class LolaEndpoint:
         """The client's command for this cycle (the last complete map if it sent several),
         waiting until ``deadline`` (monotonic s), or, with None, until one comes."""
         while self._client is not None and not stop.is_set():
-            command = self._parsed()
-            if command is not None:
-                return command
+            answered, command = self._parsed()
+            if answered:
+                return command  # None for a rejected one: it answers the cycle all the same
             if self._client is None:
                 return None
             wait = _IDLE_WAIT if deadline is None else deadline - time.monotonic()
@@ -232,18 +232,21 @@ class LolaEndpoint:
             self._unpacker.feed(data)
         return None
 
-    def _parsed(self) -> LolaCommand | None:
-        """The last valid command among the complete maps received so far."""
-        command = None
+    def _parsed(self) -> tuple[bool, LolaCommand | None]:
+        """Whether a joint command came among the complete maps received so far, and the last
+        valid one (None: all were rejected)."""
+        answered, command = False, None
         try:
             for message in self._unpacker:
                 if not isinstance(message, dict):
+                    answered = True
                     self.rejected += 1
                     kind = type(message).__name__
                     self._log.error(f"LoLA command rejected: a {kind}, not a map")
                     continue
                 if "Position" not in message and "Stiffness" not in message:
                     continue  # LEDs or sonars alone (rUNSWift sends its sonars in a second map)
+                answered = True
                 try:
                     command = decode_command(message)
                 except ProtocolError as error:
@@ -251,4 +254,4 @@ class LolaEndpoint:
                     self._log.error(f"LoLA command rejected, previous targets kept: {error}")
         except (ValueError, msgpack.ExtraData, msgpack.FormatError, msgpack.StackError) as error:
             self._drop_client(f"bytes that are not msgpack ({error})")
-        return command
+        return answered, command
