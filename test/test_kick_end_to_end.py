@@ -1,10 +1,12 @@
-"""End to end: every node its own process, a ball pose in, a kick in MuJoCo, a bag out."""
+"""End to end: every node its own process, a ball pose in, a kick in MuJoCo, a bag out; through
+sim_bridge and through lola_bridge and the simulator's LoLA socket."""
 
 from __future__ import annotations
 
 import io
 from pathlib import Path
 
+import numpy as np
 import pytest
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
@@ -12,9 +14,29 @@ from mcap_ros2.decoder import DecoderFactory
 from dmp_kick.kick_session import SessionOptions, run_session
 
 
-def session(out: Path) -> dict:
-    options = SessionOptions(out=out, figures=False, progress=io.StringIO())
+def session(out: Path, bridge: str = "sim") -> dict:
+    options = SessionOptions(out=out, figures=False, progress=io.StringIO(), bridge=bridge)
     return run_session(options)
+
+
+def decoded(bag: str, topics: list[str]) -> dict[str, list]:
+    """The messages of ``topics`` in a run's bag, decoded by the mcap reader (not dmp_kick)."""
+    messages: dict[str, list] = {topic: [] for topic in topics}
+    with open(next(Path(bag).glob("*.mcap")), "rb") as stream:
+        reader = make_reader(stream, decoder_factories=[DecoderFactory()])
+        for _, channel, _, message in reader.iter_decoded_messages(topics=topics):
+            messages[channel.topic].append(message)
+    return messages
+
+
+def knot_spacing(trajectory) -> float:
+    """The time between the points of a JointTrajectory, s (all equal)."""
+    times = np.array(
+        [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in trajectory.points]
+    )
+    spacing = np.diff(times)
+    assert np.ptp(spacing) < 1e-9
+    return float(spacing[0])
 
 
 @pytest.fixture(scope="module")
@@ -48,3 +70,51 @@ def test_two_lockstep_runs_give_the_same_ball_travel(first_run: dict, tmp_path: 
         f"first {first_run}, second {second}"
     )
     assert second["min_zmp_margin_mm"] == pytest.approx(first_run["min_zmp_margin_mm"], abs=0.1)
+
+
+@pytest.fixture(scope="module")
+def lola_run(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    return session(tmp_path_factory.mktemp("kick") / "lola", bridge="lola")
+
+
+def test_through_lola_the_kick_has_the_outcome_it_has_through_sim_bridge(
+    first_run: dict, lola_run: dict
+) -> None:
+    print({k: lola_run[k] for k in ("kick_distance_m", "foot_ball_error_mm", "zmp_share_inside")})
+    assert lola_run["bridge"] == "lola_bridge" and first_run["bridge"] == "sim_bridge"
+    assert lola_run["success"] and first_run["success"]
+    assert not lola_run["fell"]
+    assert lola_run["kick_distance_m"] > 0.3
+    assert lola_run["foot_ball_error_mm"] < 15.0
+
+
+def test_the_planner_plans_at_the_executing_bridge_s_cycle(first_run: dict, lola_run: dict) -> None:
+    topics = ["/kick/joint_trajectory", "/kick/control_period"]
+    sim, lola = decoded(first_run["bag"], topics), decoded(lola_run["bag"], topics)
+    assert [m.data for m in sim["/kick/control_period"]] == [0.01]
+    assert [m.data for m in lola["/kick/control_period"]] == [0.012]
+    assert knot_spacing(sim["/kick/joint_trajectory"][0]) == pytest.approx(0.010, abs=1e-9)
+    assert knot_spacing(lola["/kick/joint_trajectory"][0]) == pytest.approx(0.012, abs=1e-9)
+
+
+def test_the_lola_run_s_bag_holds_the_robot_s_sensors_and_the_bridge_s_status(
+    lola_run: dict,
+) -> None:
+    topics = ["/joint_states", "/imu", "/fsr/left", "/fsr/right", "/lola_bridge/status"]
+    messages = decoded(lola_run["bag"], topics)
+    # LoLA's 83 Hz over a kick of more than two seconds, each sensor once a cycle.
+    assert len(messages["/joint_states"]) > 2.3 / 0.012
+    assert len(messages["/imu"]) == len(messages["/joint_states"])
+    assert len(messages["/fsr/left"]) == len(messages["/fsr/right"]) == len(messages["/imu"])
+    assert all(len(m.name) == 26 and len(m.position) == 26 for m in messages["/joint_states"])
+    # Standing at the start: the accelerometer reads +g up and the FSRs carry the robot.
+    first = 0
+    assert messages["/imu"][first].linear_acceleration.z == pytest.approx(9.81, abs=0.2)
+    weight = (
+        messages["/fsr/left"][first].wrench.force.z + messages["/fsr/right"][first].wrench.force.z
+    )
+    assert weight == pytest.approx(5.36 * 9.81, rel=0.05)
+    states = [
+        {kv.key: kv.value for kv in m.values}["state"] for m in messages["/lola_bridge/status"]
+    ]
+    assert "executing" in states and "done" in states and "safe_hold" not in states

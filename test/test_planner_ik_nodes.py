@@ -11,13 +11,14 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from rclpy.parameter import Parameter
 from ros_helpers import StatusProbe, ros_context, spinning, wait_for
-from std_msgs.msg import String
+from std_msgs.msg import Float64, String
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.bench.message_objects import path_arrays
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive, primitive_to_yaml
 from dmp_kick.model.nao_table import joint_limits
+from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
 from dmp_kick.nodes.cdr import encode_path
 from dmp_kick.nodes.conversions import duration_to_seconds, time_to_ns
 from dmp_kick.nodes.ik import IKNode
@@ -130,6 +131,24 @@ def test_ball_pose_gives_plan_and_trajectory_equal_to_the_core(pipeline) -> None
         lower, upper = limits[name]
         assert lower <= positions[:, column].min() and positions[:, column].max() <= upper
     assert status.values.get("state") == "planned"
+
+
+@pytest.mark.parametrize("period", [0.012, 0.01])
+def test_the_plan_is_sampled_at_the_announced_control_period(pipeline, period) -> None:
+    """A bridge announces its control period (lola_bridge 12 ms, sim_bridge 10 ms): the plan's
+    and the trajectory's knots are that far apart, and the kick lasts as long either way."""
+    _, listener, _ = pipeline
+    announcer = listener.node.create_publisher(Float64, CONTROL_PERIOD_TOPIC, LATCHED)
+    announcer.publish(Float64(data=period))
+    wait_for(lambda: pipeline[0].bridge_period == period, 5, "the planner to take the period")
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: listener.trajectories, 20, "a joint trajectory")
+    times, _ = path_arrays(listener.foot[-1])
+    point_times = [duration_to_seconds(p.time_from_start) for p in listener.trajectories[-1].points]
+    np.testing.assert_allclose(np.diff(times), period, atol=1e-9)
+    np.testing.assert_allclose(np.diff(point_times), period, atol=1e-9)
+    # The DMP's duration is the demonstration's, rounded to whole periods.
+    assert abs(times[-1] - 2.3) < 2 * period
 
 
 def test_left_ball_is_kicked_with_the_left_foot(pipeline) -> None:

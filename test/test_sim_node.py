@@ -336,3 +336,35 @@ def test_a_reader_with_incompatible_qos_is_told_although_the_writer_has_no_event
     assert told[0] == "DURABILITY"
     reader.destroy_node()
     sim.destroy_node()
+
+
+def test_the_robot_s_imu_and_fsrs_are_published_as_the_lola_bridge_publishes_them(loop):
+    from geometry_msgs.msg import WrenchStamped
+    from sensor_msgs.msg import Imu
+
+    sim, driver = loop
+    imu: list[Imu] = []
+    wrenches: dict[str, list[WrenchStamped]] = {"left": [], "right": []}
+    driver.node.create_subscription(Imu, "/imu", imu.append, RELIABLE_10)
+    for side in wrenches:
+        driver.node.create_subscription(
+            WrenchStamped, f"/fsr/{side}", wrenches[side].append, RELIABLE_10
+        )
+    driver.run(0.3)
+    wait_for(lambda: imu and all(wrenches.values()), 5, "/imu and /fsr/*")
+    last = imu[-1]
+    assert last.header.frame_id == "torso"
+    assert last.linear_acceleration.z == pytest.approx(9.81, abs=0.1)
+    assert last.orientation.w == pytest.approx(1.0, abs=1e-4)
+    assert last.orientation_covariance[8] == pytest.approx(math.pi**2)
+    weight = 0.0
+    for side, frame in (("left", "l_sole"), ("right", "r_sole")):
+        wrench = wrenches[side][-1]
+        assert wrench.header.frame_id == frame
+        assert stamp_ns(wrench.header.stamp) == stamp_ns(last.header.stamp)
+        force = wrench.wrench.force.z
+        weight += force
+        # The foot's centre of pressure lies on its sole.
+        cop = (-wrench.wrench.torque.y / force, wrench.wrench.torque.x / force)
+        assert signed_distance(cop, np.array(sole_hull(side)))[0] > 0.01
+    assert weight == pytest.approx(sim.world.robot_mass * 9.81, rel=0.02)

@@ -251,3 +251,64 @@ def test_support_polygon_covers_both_soles() -> None:
     assert xs.max() == pytest.approx(0.09942, abs=1e-3)
     assert ys.max() == pytest.approx(0.05 + 0.05002, abs=1e-3)
     assert ys.min() == pytest.approx(-0.05 - 0.05002, abs=1e-3)
+
+
+def standing_world() -> NaoWorld:
+    from dmp_kick.core.kick_control import kick_stance
+    from dmp_kick.sim.kick_run import stand_in_posture
+
+    world = NaoWorld(control_period=0.012)
+    stand_in_posture(world, kick_stance(), "left")
+    world.step(40)
+    return world
+
+
+def test_the_fsrs_split_each_foot_s_load_at_its_centre_of_pressure() -> None:
+    from dmp_kick.model.nao_table import FSR_POSITIONS
+
+    world = standing_world()
+    total = 0.0
+    for side in ("left", "right"):
+        forces = world.fsr(side)
+        pressure = world.center_of_pressure(side)
+        sole = world.sole_pose(side)
+        local = sole.rotation.T @ (pressure.point - sole.position)
+        assert np.all(forces > 0.0) and np.all(forces < 25.0)
+        assert forces.sum() == pytest.approx(pressure.normal_force, rel=1e-9)
+        # The sensors' moments put the centre of pressure where the contacts have it.
+        cop = forces @ np.array(FSR_POSITIONS[side]) / forces.sum()
+        np.testing.assert_allclose(cop, local[:2], atol=1e-9)
+        total += forces.sum()
+    assert total == pytest.approx(world.robot_mass * GRAVITY, rel=0.01)
+
+
+def test_the_imu_reads_the_specific_force_and_the_torso_s_tilt() -> None:
+    world = standing_world()
+    imu = world.imu()
+    np.testing.assert_allclose(imu.linear_acceleration, [0.0, 0.0, GRAVITY], atol=0.05)
+    assert np.abs(imu.angular_velocity).max() < 0.01
+    torso = world.torso_pose().rotation
+    assert imu.pitch == pytest.approx(math.asin(-torso[2, 0]), abs=1e-12)
+    # Hanging from the weld, tipped forward by 0.3 rad: gravity moves into -x of the torso.
+    world.hold_torso(True)
+    mocap = world.model.body_mocapid[world.model.body("torso_hold_anchor").id]
+    world.data.mocap_quat[mocap] = (math.cos(0.15), 0.0, math.sin(0.15), 0.0)
+    world.step(100)
+    imu = world.imu()
+    assert imu.pitch == pytest.approx(0.3, abs=0.01)
+    assert imu.linear_acceleration[0] == pytest.approx(-GRAVITY * math.sin(0.3), abs=0.1)
+
+
+def test_stiffness_scales_the_servo_gain() -> None:
+    world = NaoWorld(control_period=0.012)
+    world.hold_torso(True)
+    world.set_targets({"LShoulderPitch": 0.0, "RShoulderPitch": 0.0})  # arms forward
+    world.set_stiffness({"LShoulderPitch": 0.0, "RShoulderPitch": 1.0})
+    world.step(100)
+    arms = world.joint_positions(["LShoulderPitch", "RShoulderPitch"])
+    # The limp arm hangs down (pitch > 0 is down); the stiff one holds within its servo's sag.
+    assert arms["LShoulderPitch"] > 1.0
+    assert abs(arms["RShoulderPitch"]) < 0.05
+    assert world.stiffness()["LShoulderPitch"] == 0.0
+    with pytest.raises(ValueError, match="must be in"):
+        world.set_stiffness({"HeadYaw": 1.5})
