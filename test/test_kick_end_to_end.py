@@ -104,8 +104,9 @@ def test_the_lola_run_s_bag_holds_the_robot_s_sensors_and_the_bridge_s_status(
     messages = decoded(lola_run["bag"], topics)
     # LoLA's 83 Hz over a kick of more than two seconds, each sensor once a cycle.
     assert len(messages["/joint_states"]) > 2.3 / 0.012
-    assert len(messages["/imu"]) == len(messages["/joint_states"])
-    assert len(messages["/fsr/left"]) == len(messages["/fsr/right"]) == len(messages["/imu"])
+    # (The recorder starts and stops recording each topic at its own instant.)
+    counts = [len(messages[t]) for t in ("/joint_states", "/imu", "/fsr/left", "/fsr/right")]
+    assert max(counts) - min(counts) <= 2, counts
     assert all(len(m.name) == 26 and len(m.position) == 26 for m in messages["/joint_states"])
     # Standing at the start: the accelerometer reads +g up and the FSRs carry the robot.
     first = 0
