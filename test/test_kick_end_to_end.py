@@ -108,11 +108,16 @@ def test_the_lola_run_s_bag_holds_the_robot_s_sensors_and_the_bridge_s_status(
     counts = [len(messages[t]) for t in ("/joint_states", "/imu", "/fsr/left", "/fsr/right")]
     assert max(counts) - min(counts) <= 2, counts
     assert all(len(m.name) == 26 and len(m.position) == 26 for m in messages["/joint_states"])
-    # Standing at the start: the accelerometer reads +g up and the FSRs carry the robot.
-    first = 0
-    assert messages["/imu"][first].linear_acceleration.z == pytest.approx(9.81, abs=0.2)
-    weight = (
-        messages["/fsr/left"][first].wrench.force.z + messages["/fsr/right"][first].wrench.force.z
+    # Standing before the kick (cycles 40-80, after the sim's first settling): the accelerometer
+    # reads +g up and the FSRs carry the robot.
+    standing = range(40, 80)
+    up = np.median([messages["/imu"][i].linear_acceleration.z for i in standing])
+    assert up == pytest.approx(9.81, abs=0.2)
+    weight = np.median(
+        [
+            messages["/fsr/left"][i].wrench.force.z + messages["/fsr/right"][i].wrench.force.z
+            for i in standing
+        ]
     )
     assert weight == pytest.approx(5.36 * 9.81, rel=0.05)
     states = [
