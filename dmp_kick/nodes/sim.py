@@ -3,8 +3,8 @@
 Every control period the node publishes, all stamped with the simulation time: first
 ``/joint_states`` (26 joints: position, velocity, effort), the message a controller answers, and
 ``/sim/torso_pose``, then ``/clock`` and the ball, centre of pressure, centre of mass and fall flag
-on ``/sim/...``.
-Position targets arrive on ``/joint_commands``.
+on ``/sim/...``, and the robot's IMU and foot sensors on ``/imu`` and ``/fsr/left|right``
+(:mod:`dmp_kick.nodes.robot_sensors`). Position targets arrive on ``/joint_commands``.
 
 Modes (parameter ``mode``):
 
@@ -15,6 +15,10 @@ Modes (parameter ``mode``):
   stamp), so a controller that starts late, or missed a message to discovery, picks up.
   ``max_real_time_factor`` caps how fast it may run (0: as fast as the controller answers).
 * ``realtime``: physics advances on a wall-clock timer with the latest valid command.
+* ``lola``: the robot is served over the NAO's LoLA socket protocol instead, in LoLA's 12 ms
+  cycles (:class:`dmp_kick.sim.lola_endpoint.LolaEndpoint`, ``dmp-kick lola-sim``), for
+  ``lola_bridge``; the joints are then published as the simulation's truth on
+  ``/sim/joint_states``, and ``/imu`` and ``/fsr/*`` come from the bridge.
 
 Commands: every name must be a NAO joint, listed once, with a finite position (a subset of the
 joints is fine: the others keep their targets). A bad command is rejected with a log line naming

@@ -12,8 +12,9 @@ command and simulates the cycle under it:
   Other keys (LEDs, sonars) are read and ignored; a client may omit them.
 * No command in time: the previous targets and stiffnesses hold. What the real LoLA does then is
   not documented (nao_lola.md, "Not found"); holding is the stand-in's choice. A map whose
-  ``Position`` or ``Stiffness`` breaks the layout is rejected (logged) the same way. Bytes that do
-  not parse as msgpack put the stream out of step: the client is disconnected.
+  ``Position`` or ``Stiffness`` breaks the layout is rejected (logged) the same way, and still
+  answers its cycle in lock-step. Bytes that do not parse as msgpack put the stream out of step:
+  the client is disconnected.
 * Pacing: ``speed`` cycles per 12 ms of wall time (1: real time, the robot's; 0: unpaced). A
   command counts for the cycle if it arrives before the next cycle is due, so on a busy machine a
   late client misses cycles as it would on the robot. ``lockstep`` instead waits for each command
