@@ -364,15 +364,10 @@ class LolaBridge(Node):
         """The command for this cycle (control law, stiffness ramp, the per-cycle guard)."""
         measured = from_lola_order(state.position)
         roll, pitch = (float(a) for a in state.angles)
-        if not self._fallen and math.acos(math.cos(roll) * math.cos(pitch)) > self._params.get(
-            "fall_tilt", float
-        ):
+        tilt = math.acos(math.cos(roll) * math.cos(pitch))  # of the torso's up axis, rad
+        if not self._fallen and tilt > self._params.get("fall_tilt", float):
             self._fallen = True
-            self._safe_hold(
-                "fall",
-                f"the torso leans {math.degrees(math.acos(math.cos(roll) * math.cos(pitch))):.1f}"
-                " deg: fallen",
-            )
+            self._safe_hold("fall", f"the torso leans {math.degrees(tilt):.1f} deg: fallen")
         self._take_trajectories()
         execution = self._control.execution
         if execution is not None and execution.start_ns is None and self._may_start(execution):

@@ -303,6 +303,7 @@ class SimBridge(Node):
             execution = self._control.accept(
                 number,
                 header_ns,
+                # (With a bad frame the bridge is executing: the controller says so first.)
                 support or "none",
                 list(message.joint_names),
                 (message.times_ns / S_TO_NS).tolist(),
