@@ -683,6 +683,16 @@ RULE_EXAMPLES: dict[tuple[str, str], list[dict[str, object]]] = {
     ("sim", "actuation_delay must be a whole number of control periods"): [
         {"actuation_delay": 0.015}
     ],
+    ("sim", "mode lola runs LoLA's cycle: control_period must be 0.012"): [{"mode": "lola"}],
+    ("sim", "lola_speed 0 (unpaced) needs lola_lockstep"): [
+        {"mode": "lola", "control_period": 0.012, "lola_speed": 0.0}
+    ],
+    ("sim", "mode lola takes no actuation_delay"): [
+        {"mode": "lola", "control_period": 0.012, "actuation_delay": 0.012}
+    ],
+    ("lola_bridge", "hold_stiffness must not exceed kick_stiffness"): [
+        {"hold_stiffness": 0.9, "kick_stiffness": 0.8}
+    ],
 }
 
 
