@@ -16,13 +16,18 @@ def share_directory() -> Path:
     return Path(get_package_share_directory("dmp_kick"))
 
 
-def demonstration_bag(style: str = "instep") -> Path:
+def demonstration_bag(style: str = "power") -> Path:
     return share_directory() / "data" / "demonstrations" / style
 
 
 def default_primitive_file() -> Path:
-    """The primitive learned from the shipped instep demonstration (``make primitive``)."""
+    """The primitive learned from the shipped power demonstration (``dmp-kick learn``)."""
     return share_directory() / "data" / "primitives" / "kick.yaml"
+
+
+def default_calibration_file() -> Path:
+    """The distance calibration of the default primitive (``dmp-kick calibrate``)."""
+    return share_directory() / "data" / "calibration" / "kick_distance.yaml"
 
 
 def config_file(node: str) -> Path:

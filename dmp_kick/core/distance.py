@@ -11,11 +11,17 @@ The model (``DistanceModel``) follows the ball from the strike to rest:
   d = v_roll²/(2a) (B-Human's ``BallPhysics`` model, §4.2).
 
 None of these shares is known for a NAO and a foam ball, so their product is fitted from
-simulated kicks (``dmp-kick calibrate``) as the rolling speed's affine law in the planned speed,
+simulated kicks (``dmp-kick calibrate``) as a quadratic law of the rolling speed in the planned
+speed, with the ball's place,
 
-    v_roll = gain·v + offset,   d(v) = max(v_roll, 0)² / (2a),
+    v_roll = c0 + c1·v + c2·v² + c3·(x − x_r) + c4·(|y| − y_r),   d = max(v_roll, 0)² / (2a),
 
-by least squares on the measured v_roll = √(2a·d). The fit holds for the floor it was made on
+(x, y the ball in ``base_footprint``, |y| for both feet; x_r, y_r the middle of the workspace) by
+least squares on the measured v_roll = √(2a·d). On the default floor an affine law in v alone
+left 0.31 m RMS: the servos deliver less of a fast swing and the slowest pushes lose more to the
+slide (the quadratic: 0.23 m), and the farther the ball, the less of the swing's speed meets it
+(with the place: 0.19 m, at most 13 % of the distance). The fit is used only where it rises,
+within the calibrated speeds. The fit holds for the floor it was made on
 (``FloorParameters``: rolling deceleration, friction, the impact's restitution and contact
 time) and for the kick primitive it was made with (its strike's signature: the demonstrated
 strike sampled at 11 instants, compared to 1e-6, so that the last bits a CPU gives a fit do not
@@ -28,14 +34,19 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from dmp_kick.core.primitive import KickPrimitive
 
 CALIBRATION_FORMAT_VERSION = 1
 CALIBRATION_KIND = "dmp_kick/DistanceModel"
+#: The ball place the model's place terms are relative to: the middle of the workspace of a
+#: right kick (x, |y|), base_footprint.
+REFERENCE_BALL = (0.17, 0.045)
 
 
 class CalibrationError(ValueError):
@@ -63,10 +74,10 @@ class CalibrationKick:
 
 @dataclass(frozen=True)
 class DistanceModel:
-    """v_roll = gain·v + offset and d = v_roll²/(2a) over the calibrated speeds (module docs)."""
+    """v_roll(v, ball) and d = v_roll²/(2a) over the calibrated speeds (module docstring);
+    ``coefficients`` are (c0, c1, c2, c3, c4)."""
 
-    gain: float
-    offset: float
+    coefficients: tuple[float, ...]
     min_speed: float
     max_speed: float
     floor: FloorParameters
@@ -74,49 +85,85 @@ class DistanceModel:
     kicks: tuple[CalibrationKick, ...] = field(default=())
 
     def __post_init__(self) -> None:
-        if not (self.gain > 0.0 and math.isfinite(self.offset)):
-            raise CalibrationError(f"calibration gain must be > 0, got {self.gain}")
+        if len(self.coefficients) != 5 or not all(map(math.isfinite, self.coefficients)):
+            raise CalibrationError(f"calibration needs 5 finite coefficients: {self.coefficients}")
         if not 0.0 < self.min_speed < self.max_speed:
             raise CalibrationError(
                 f"calibrated speeds must satisfy 0 < min < max, got {self.min_speed}, "
                 f"{self.max_speed}"
             )
-        if self.rest_distance(self.min_speed) <= 0.0:
+        if self.rest_distance(self.min_speed, REFERENCE_BALL) <= 0.0:
             raise CalibrationError("the slowest calibrated kick does not move the ball")
+        _, c1, c2, _, _ = self.coefficients
+        if min(c1 + 2.0 * c2 * v for v in (self.min_speed, self.max_speed)) <= 0.0:
+            raise CalibrationError(
+                "the fitted rolling speed does not rise with the contact speed over the "
+                f"calibrated {self.min_speed}..{self.max_speed} m/s"
+            )
 
     @property
     def deceleration(self) -> float:
         return self.floor.rolling_deceleration
 
-    @property
-    def min_distance(self) -> float:
-        return self.rest_distance(self.min_speed)
+    def min_distance(self, ball: tuple[float, float]) -> float:
+        """The shortest calibrated rest distance (m) from ``ball`` (base_footprint x, y)."""
+        return self.rest_distance(self.min_speed, ball)
 
-    @property
-    def max_distance(self) -> float:
-        return self.rest_distance(self.max_speed)
+    def max_distance(self, ball: tuple[float, float]) -> float:
+        """The longest calibrated rest distance (m) from ``ball``."""
+        return self.rest_distance(self.max_speed, ball)
 
-    def rest_distance(self, contact_speed: float) -> float:
-        """Predicted rest distance (m) of a kick at ``contact_speed`` (m/s)."""
-        rolling = max(self.gain * contact_speed + self.offset, 0.0)
-        return rolling**2 / (2.0 * self.deceleration)
+    def _place(self, ball: tuple[float, float]) -> float:
+        """c0 plus the ball's place terms."""
+        c0, _, _, c3, c4 = self.coefficients
+        return c0 + c3 * (ball[0] - REFERENCE_BALL[0]) + c4 * (abs(ball[1]) - REFERENCE_BALL[1])
 
-    def contact_speed(self, distance: float) -> float:
-        """The contact speed (m/s) for a rest ``distance`` (m) inside the calibrated range."""
-        if not self.min_distance <= distance <= self.max_distance:
+    def rolling_speed(self, contact_speed: float, ball: tuple[float, float]) -> float:
+        _, c1, c2, _, _ = self.coefficients
+        return self._place(ball) + contact_speed * (c1 + c2 * contact_speed)
+
+    def rest_distance(self, contact_speed: float, ball: tuple[float, float]) -> float:
+        """Predicted rest distance (m) of a kick from ``ball`` at ``contact_speed`` (m/s)."""
+        rolling = self.rolling_speed(contact_speed, ball)
+        return max(rolling, 0.0) ** 2 / (2.0 * self.deceleration)
+
+    def contact_speed(self, distance: float, ball: tuple[float, float]) -> float:
+        """The contact speed (m/s) for a rest ``distance`` (m) from ``ball``, inside the
+        calibrated range."""
+        low, high = self.min_distance(ball), self.max_distance(ball)
+        if not low <= distance <= high:
             raise CalibrationError(
-                f"distance {distance:.2f} m is outside the calibrated "
-                f"{self.min_distance:.2f}..{self.max_distance:.2f} m"
+                f"distance {distance:.2f} m is outside the calibrated {low:.2f}..{high:.2f} m "
+                f"from this ball"
             )
-        return (math.sqrt(2.0 * self.deceleration * distance) - self.offset) / self.gain
+        wanted = math.sqrt(2.0 * self.deceleration * distance)
+        _, c1, c2, _, _ = self.coefficients
+        c0 = self._place(ball)
+        if abs(c2) < 1e-12:
+            return (wanted - c0) / c1
+        # The rising root: v_roll increases over the calibrated speeds (checked at the fit).
+        root = math.sqrt(max(c1 * c1 - 4.0 * c2 * (c0 - wanted), 0.0))
+        return (-c1 + root) / (2.0 * c2)
 
     def residuals(self) -> np.ndarray:
         """Measured minus predicted rest distance (m) of every calibration kick."""
-        return np.array([k.distance - self.rest_distance(k.contact_speed) for k in self.kicks])
+        return np.array(
+            [k.distance - self.rest_distance(k.contact_speed, k.ball) for k in self.kicks]
+        )
 
-    def holds_for(self, floor: FloorParameters, primitive: KickPrimitive) -> str | None:
-        """Why this model does not hold for ``floor`` and ``primitive``, or None if it does."""
-        if floor != self.floor:
+    def relative_residual_max(self) -> float:
+        """Largest |measured − predicted| / measured rest distance over the calibration."""
+        if not self.kicks:
+            return 0.0
+        measured = np.array([k.distance for k in self.kicks])
+        return float(np.max(np.abs(self.residuals()) / measured))
+
+    def holds_for(
+        self, primitive: KickPrimitive, floor: FloorParameters | None = None
+    ) -> str | None:
+        """Why this model does not hold for ``primitive`` (and ``floor``, if given), or None
+        if it does."""
+        if floor is not None and floor != self.floor:
             return f"it was fitted on floor {asdict(self.floor)}, not {asdict(floor)}"
         signature = strike_signature(primitive)
         if (
@@ -131,16 +178,17 @@ class DistanceModel:
         return {
             "format_version": CALIBRATION_FORMAT_VERSION,
             "kind": CALIBRATION_KIND,
-            "gain": self.gain,
-            "offset": self.offset,
+            "coefficients": list(self.coefficients),
             "min_speed": self.min_speed,
             "max_speed": self.max_speed,
-            "min_distance": self.min_distance,
-            "max_distance": self.max_distance,
+            "reference_ball": list(REFERENCE_BALL),
+            "min_distance": self.min_distance(REFERENCE_BALL),
+            "max_distance": self.max_distance(REFERENCE_BALL),
             "floor": asdict(self.floor),
             "strike": list(self.strike),
             "residual_rms": float(np.sqrt(np.mean(residuals**2))) if len(residuals) else 0.0,
             "residual_max": float(np.max(np.abs(residuals))) if len(residuals) else 0.0,
+            "relative_residual_max": self.relative_residual_max(),
             "kicks": [asdict(kick) | {"ball": list(kick.ball)} for kick in self.kicks],
         }
 
@@ -166,8 +214,7 @@ class DistanceModel:
                 for k in data.get("kicks", ())
             )
             return cls(
-                gain=float(data["gain"]),
-                offset=float(data["offset"]),
+                coefficients=tuple(float(c) for c in data["coefficients"]),
                 min_speed=float(data["min_speed"]),
                 max_speed=float(data["max_speed"]),
                 floor=floor,
@@ -183,17 +230,19 @@ def fit_distance_model(
     floor: FloorParameters,
     primitive: KickPrimitive,
 ) -> DistanceModel:
-    """Least-squares fit of v_roll = gain·v + offset to simulated kicks (module docstring)."""
-    if len(kicks) < 3:
-        raise CalibrationError(f"a distance fit needs at least 3 kicks, got {len(kicks)}")
+    """Least-squares fit of v_roll = c0 + c1 v + c2 v² to simulated kicks (module docs)."""
+    if len(kicks) < 4:
+        raise CalibrationError(f"a distance fit needs at least 4 kicks, got {len(kicks)}")
     speed = np.array([k.contact_speed for k in kicks])
     rolling = np.sqrt(2.0 * floor.rolling_deceleration * np.array([k.distance for k in kicks]))
     if np.ptp(speed) <= 0.0:
         raise CalibrationError("the calibration kicks all have one contact speed")
-    gain, offset = np.polyfit(speed, rolling, 1)
+    x = np.array([k.ball[0] for k in kicks]) - REFERENCE_BALL[0]
+    y = np.abs(np.array([k.ball[1] for k in kicks])) - REFERENCE_BALL[1]
+    design = np.column_stack([np.ones_like(speed), speed, speed**2, x, y])
+    coefficients, *_ = np.linalg.lstsq(design, rolling, rcond=None)
     return DistanceModel(
-        gain=float(gain),
-        offset=float(offset),
+        coefficients=tuple(float(c) for c in coefficients),
         min_speed=float(speed.min()),
         max_speed=float(speed.max()),
         floor=floor,
@@ -214,3 +263,23 @@ def strike_signature(primitive: KickPrimitive) -> tuple[float, ...]:
     orientation = primitive.foot_strike_orientation.rollout(times=times).quaternion
     samples = np.concatenate([position, orientation], axis=1).ravel()
     return tuple(round(float(v), 9) for v in samples)
+
+
+def load_calibration(path: Path) -> DistanceModel:
+    """A calibration file (``dmp-kick calibrate``); CalibrationError names the problem."""
+    if not path.is_file():
+        raise CalibrationError(f"calibration file {path} does not exist")
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise CalibrationError(f"{path}: not valid YAML ({error})") from error
+    try:
+        return DistanceModel.from_dict(data)
+    except CalibrationError as error:
+        raise CalibrationError(f"{path}: {error}") from error
+
+
+def save_calibration(model: DistanceModel, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump(model.to_dict(), sort_keys=False), encoding="utf-8")
+    return path

@@ -439,47 +439,61 @@ class KickPlanner:
                 "no distance calibration holds for this kick primitive (dmp-kick calibrate): "
                 "only a ball without a target is kicked, at the demonstrated contact speed"
             )
-        model = self.calibration
-        if not model.min_distance <= distance <= model.max_distance:
+        model, place = self.calibration, (float(ball[0]), float(ball[1]))
+        low, high = model.min_distance(place), model.max_distance(place)
+        if not low <= distance <= high:
             raise TargetRefused(
                 f"target ({point[0]:.2f}, {point[1]:.2f}) is {distance:.2f} m from the ball, "
-                f"outside the {model.min_distance:.2f}..{model.max_distance:.2f} m the distance "
-                "calibration supports"
+                f"outside the {low:.2f}..{high:.2f} m the distance calibration supports from "
+                "this ball"
             )
         mirrored = -direction if where.kick_side == "left" else direction
         return KickRequest(where.kick_side, where.ball_in_support, mirrored, distance, point)
 
-    def contact_speed(self, distance: float) -> float:
-        """The planned contact speed (m/s) for a rest ``distance`` (m); without a calibration
-        the demonstrated one."""
+    def contact_speed(self, distance: float, ball: ArrayLike) -> float:
+        """The planned contact speed (m/s) for a rest ``distance`` (m) from ``ball``
+        (base_footprint); without a calibration the demonstrated one."""
         if self.calibration is None:
             straight = strike_geometry(0.0, self.options.strike_height)
             velocity = demonstrated_strike_velocity(self.primitive, straight)
             return float(np.hypot(*velocity[:2]))
-        model = self.calibration
+        place = np.asarray(ball, dtype=float)
         try:
-            return model.contact_speed(distance)
+            return self.calibration.contact_speed(distance, (float(place[0]), float(place[1])))
         except CalibrationError as error:
             raise TargetRefused(f"default_distance {distance:.2f} m: {error}") from error
 
-    def plan(self, ball_position: ArrayLike, target: ArrayLike | None = None) -> KickPlan:
+    def plan(
+        self,
+        ball_position: ArrayLike,
+        target: ArrayLike | None = None,
+        *,
+        contact_speed: float | None = None,
+    ) -> KickPlan:
         """Plan a kick of the ball at ``ball_position`` (base_footprint, m) that rests at
         ``target`` (base_footprint, m; None: straight ahead, ``default_distance``).
 
-        Raises :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball that must not be
-        kicked, :class:`TargetRefused` for a target that cannot be served, and
-        :class:`KickUnreachable` when the joints cannot follow the plan; the message says why.
+        ``contact_speed`` (m/s) replaces the speed the distance asks for (the calibration
+        itself plans so). Raises :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball
+        that must not be kicked, :class:`TargetRefused` for a target that cannot be served,
+        and :class:`KickUnreachable` when the joints cannot follow the plan; the message says
+        why.
         """
         started = time.perf_counter()
         request = self.request(ball_position, target)
-        plan = self._plan(np.asarray(ball_position, dtype=float), request)
+        if contact_speed is None:
+            speed = self.contact_speed(request.distance, ball_position)
+        elif not 0.0 < contact_speed < 5.0:
+            raise TargetRefused(f"contact speed {contact_speed} m/s is outside 0..5 m/s")
+        else:
+            speed = float(contact_speed)
+        plan = self._plan(np.asarray(ball_position, dtype=float), request, speed)
         plan.planning_time = time.perf_counter() - started
         return plan
 
-    def _plan(self, ball: Array, request: KickRequest) -> KickPlan:
+    def _plan(self, ball: Array, request: KickRequest, speed: float) -> KickPlan:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
-        speed = self.contact_speed(request.distance)
         strike = strike_geometry(request.direction, options.strike_height)
         foot_plan = plan_foot(
             self.primitive, request.ball_in_support, strike, speed, options.dt, options.time_scale
@@ -534,7 +548,9 @@ class KickPlanner:
                 correction = multibody - pelvis_plan.zmp
         joint_velocities = np.gradient(solution.positions, options.dt, axis=0)
         if (too_fast := velocity_excess(solution.joint_names, joint_velocities)) is not None:
-            raise KickUnreachable(f"{where}: {too_fast.describe()}{self._slower(speed, too_fast)}")
+            raise KickUnreachable(
+                f"{where}: {too_fast.describe()}{self._slower(ball, speed, too_fast)}"
+            )
 
         side = request.kick_side
         names, joints = solution.joint_names, solution.positions
@@ -542,7 +558,8 @@ class KickPlanner:
             names, joints = mirror_joints(names, joints)
         predicted = np.full(2, np.nan)
         if self.calibration is not None:
-            rest_in_support = request.ball_in_support + request.distance * strike.unit
+            distance = self.calibration.rest_distance(speed, (float(ball[0]), float(ball[1])))
+            rest_in_support = request.ball_in_support + distance * strike.unit
             predicted = support_to_footprint(mirror_if_left(rest_in_support, side), side)[:2]
         orientation = foot_plan.orientation if side == "right" else mirror(foot_plan.orientation)
         angular = foot_plan.angular_velocity * (
@@ -578,7 +595,7 @@ class KickPlanner:
             target=None if request.target is None else request.target.copy(),
         )
 
-    def _slower(self, speed: float, excess: VelocityExcess) -> str:
+    def _slower(self, ball: Array, speed: float, excess: VelocityExcess) -> str:
         """What a slower kick would reach, for a refusal that names a joint speed: the joint
         speeds of a swing scale about with its contact speed."""
         if self.calibration is None:
@@ -586,10 +603,8 @@ class KickPlanner:
         slower = speed * excess.limit / excess.needed
         if slower < self.calibration.min_speed:
             return ""
-        return (
-            f"; from this ball the kick reaches about "
-            f"{self.calibration.rest_distance(slower):.1f} m at most"
-        )
+        reach = self.calibration.rest_distance(slower, (float(ball[0]), float(ball[1])))
+        return f"; from this ball the kick reaches about {reach:.1f} m at most"
 
 
 def plan_kick(

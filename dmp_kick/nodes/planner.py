@@ -1,27 +1,30 @@
-"""``planner`` node: a ball pose in, the foot and pelvis plan of a balanced kick out.
+"""``planner`` node: a ball pose (and where it should rest) in, the plan of a balanced kick out.
 
-A thin adapter over :func:`dmp_kick.core.plan.plan_kick`; see msg_docs/planner.md for the
-interface and the rules (what is refused, what happens to a ball while a kick runs).
+A thin adapter over :class:`dmp_kick.core.plan.KickPlanner`, built once per primitive and
+parameter set and warmed by one plan; see msg_docs/planner.md for the interface and the rules
+(what is refused, what happens to a ball while a kick runs, how a target is used).
 """
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
 
 from dmp_kick.core.com_calibration import calibrated_com_model
+from dmp_kick.core.distance import CalibrationError, DistanceModel, load_calibration
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import KICK_FOOT_CHOICES, BallRefused, Workspace
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
-from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
+from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
 from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
@@ -42,7 +45,12 @@ from dmp_kick.nodes.parameters import (
 )
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
 from dmp_kick.nodes.spin import run_node
-from dmp_kick.resources import default_primitive_file
+from dmp_kick.resources import default_calibration_file, default_primitive_file
+
+#: Where the ball should come to rest (geometry_msgs/PointStamped, base_footprint).
+TARGET_TOPIC = "/kick/target"
+#: The ball of the warm-up plan: the middle of the workspace of a right kick.
+WARM_UP_BALL = np.array([0.17, -0.05, 0.05])
 
 # The core's defaults are the node's defaults: one source of truth.
 _DEFAULTS = PlanOptions()
@@ -121,9 +129,36 @@ PARAMETERS = ParameterTable(
             range=(-0.3, 0.0),
         ),
         ParameterSpec(
-            "contact_offset",
-            list(_DEFAULTS.contact_offset),
-            "Kicking-foot point E relative to the ball centre at contact (x, y, z), m.",
+            "strike_height",
+            _DEFAULTS.strike_height,
+            "Height above the sole of the point of the foot's front that meets the ball, m.",
+            range=(0.0, 0.034),
+        ),
+        ParameterSpec(
+            "default_distance",
+            _DEFAULTS.default_distance,
+            "Rest distance of a kick asked for without a (fresh) target: straight ahead, m.",
+            range=(0.05, 20.0),
+        ),
+        ParameterSpec(
+            "max_direction",
+            _DEFAULTS.max_direction,
+            "Largest angle from straight ahead that a target may ask for, rad.",
+            range=(0.0, 1.5707963267948966),
+        ),
+        ParameterSpec(
+            "target_timeout",
+            2.0,
+            "A /kick/target older than this (by its stamp) is ignored: the ball is then kicked"
+            " straight, default_distance far, s.",
+            range=(0.0, 3600.0),
+        ),
+        ParameterSpec(
+            "calibration_file",
+            "",
+            "Distance calibration YAML (dmp-kick calibrate); empty: the shipped one. One that"
+            " does not hold for the primitive is reported and targets are refused.",
+            read_only=True,
         ),
         ParameterSpec(
             "max_ball_age",
@@ -157,11 +192,6 @@ PARAMETERS = ParameterTable(
         Rule(
             ("workspace_y_min", "workspace_y_max"), lambda lo, hi: lo < hi, "y_min must be < y_max"
         ),
-        Rule(
-            ("contact_offset",),
-            lambda offset: len(offset) == 3 and all(abs(v) < 0.5 for v in offset),
-            "contact_offset must be three values, each within ±0.5 m",
-        ),
     ),
 )
 
@@ -171,10 +201,15 @@ class Planner(Node):
         super().__init__("planner", **node_options)
         self.params = PARAMETERS.declare(self)
         self.primitive: KickPrimitive | None = None
+        self.planner: KickPlanner | None = None
         self._busy_until_ns = 0
-        # Built once: the COM fit and the pinocchio model would otherwise cost the first kick.
+        # The latest /kick/target and why it cannot be used (None: it can).
+        self._target: PointStamped | None = None
+        self._target_problem: str | None = None
+        # Built once: the COM fit and the pinocchio models would otherwise cost the first kick.
         self.com_model = calibrated_com_model()[0]
         self.ik = KickIK("right")
+        self.calibration = self._load_calibration()
         file = self.params.get("primitive_file", str)
         self.foot_pub = self.create_publisher(PathMsg, "/planner/foot_path", LATCHED)
         self.pelvis_pub = self.create_publisher(PathMsg, "/planner/pelvis_path", LATCHED)
@@ -183,11 +218,13 @@ class Planner(Node):
         self.status_pub = self.create_publisher(DiagnosticStatus, "/planner/status", LATCHED)
         self.create_subscription(String, "/learner/primitive", self.on_primitive, LATCHED)
         self.create_subscription(PoseStamped, "/ball_pose", self.on_ball, RELIABLE_LATEST)
+        self.create_subscription(PointStamped, TARGET_TOPIC, self.on_target, RELIABLE_LATEST)
         # The executing bridge's control period (10 ms sim_bridge, 12 ms LoLA) is the plan's dt.
         self.bridge_period: float | None = None
         self.create_subscription(Float64, CONTROL_PERIOD_TOPIC, self.on_control_period, LATCHED)
+        self.params.on_change(lambda _: self._rebuild())
         try:
-            self.primitive = load_primitive(Path(file) if file else default_primitive_file())
+            self._use(load_primitive(Path(file) if file else default_primitive_file()))
             self.get_logger().info(f"loaded primitive {file or default_primitive_file()}")
         except ValueError as error:
             # Like a bad bag of the learner or player, a bad file is reported, not fatal: the
@@ -198,6 +235,18 @@ class Planner(Node):
                 state="refused",
             )
 
+    def _load_calibration(self) -> DistanceModel | None:
+        file = self.params.get("calibration_file", str)
+        path = Path(file) if file else default_calibration_file()
+        try:
+            return load_calibration(path)
+        except CalibrationError as error:
+            self.get_logger().warning(
+                f"no distance calibration ({error}): targets are refused, a ball is kicked at "
+                "the demonstrated contact speed"
+            )
+            return None
+
     def options(self) -> PlanOptions:
         p = self.params
         return PlanOptions(
@@ -205,7 +254,9 @@ class Planner(Node):
             kick_foot=p.get("kick_foot", str),
             dt=self.bridge_period or p.get("dt", float),
             zmp_margin=p.get("zmp_margin", float),
-            contact_offset=tuple(p.get("contact_offset", list)),
+            strike_height=p.get("strike_height", float),
+            default_distance=p.get("default_distance", float),
+            max_direction=p.get("max_direction", float),
             com_correction=p.get("com_correction", bool),
             time_scale=p.get("time_scale", float),
             workspace=Workspace(
@@ -215,6 +266,37 @@ class Planner(Node):
                 p.get("workspace_y_max", float),
             ),
         )
+
+    def _use(self, primitive: KickPrimitive) -> None:
+        """Plan with ``primitive`` from now on, and plan once for nothing (a warm start)."""
+        self.primitive = primitive
+        self._rebuild()
+
+    def _rebuild(self) -> None:
+        """A planner for the primitive and the current parameters, warmed by one plan: the
+        first plan of a process builds numpy's, scipy's and pinocchio's caches, which would
+        otherwise fall on the first ball."""
+        if self.primitive is None:
+            return
+        calibration = self.calibration
+        if calibration is not None and (why := calibration.holds_for(self.primitive)):
+            self.get_logger().warning(
+                f"the distance calibration does not hold for this primitive ({why}): targets "
+                "are refused, a ball is kicked at the demonstrated contact speed"
+            )
+            calibration = None
+        self.planner = KickPlanner(
+            self.primitive,
+            self.options(),
+            calibration=calibration,
+            com_model=self.com_model,
+            ik=self.ik,
+        )
+        with collection_paused():
+            try:
+                self.planner.plan(WARM_UP_BALL)
+            except BallRefused as error:
+                self.get_logger().info(f"warm-up plan refused ({error}); not warmed")
 
     def report(self, level: bytes, message: str, **values: object) -> None:
         # rclpy ties a severity to the calling line, so each severity gets its own call.
@@ -233,22 +315,57 @@ class Planner(Node):
             return
         self.bridge_period = msg.data
         self.get_logger().info(f"planning at the bridge's control period, {msg.data} s")
+        self._rebuild()
 
     def on_primitive(self, msg: String) -> None:
         try:
-            self.primitive = primitive_from_yaml(msg.data, "/learner/primitive")
+            primitive = primitive_from_yaml(msg.data, "/learner/primitive")
         except ValueError as error:
             self.report(
                 DiagnosticStatus.ERROR, f"primitive refused, keeping the previous one: {error}"
             )
             return
+        self._use(primitive)
         self.report(
             DiagnosticStatus.OK, "primitive received from /learner/primitive", state="ready"
         )
 
+    def on_target(self, msg: PointStamped) -> None:
+        """Keep the latest target; one that cannot be used is reported now and refuses the
+        balls planned while it is the latest."""
+        self._target = msg
+        p = msg.point
+        point = (p.x, p.y, p.z)
+        self._target_problem = None
+        if msg.header.frame_id != self.params.get("frame_id", str):
+            self._target_problem = (
+                f"target frame '{msg.header.frame_id}' is not '{self.params.get('frame_id', str)}'"
+            )
+        elif not all(math.isfinite(v) for v in point):
+            self._target_problem = f"target is not finite: {point}"
+        if self._target_problem is not None:
+            self.report(
+                DiagnosticStatus.WARN,
+                f"target refused: {self._target_problem}",
+                state="refused",
+                target_stamp_ns=time_to_ns(msg.header.stamp),
+            )
+
+    def current_target(self, now_ns: int) -> tuple[np.ndarray | None, str | None]:
+        """The target to plan with (None: none fresh) or why the latest cannot be used."""
+        msg = self._target
+        if msg is None:
+            return None, None
+        age = (now_ns - time_to_ns(msg.header.stamp)) * 1e-9
+        if age > self.params.get("target_timeout", float):
+            return None, None
+        if self._target_problem is not None:
+            return None, f"target refused: {self._target_problem}"
+        return np.array([msg.point.x, msg.point.y]), None
+
     def refusal(self, msg: PoseStamped, now_ns: int) -> str | None:
         """Why this ball pose is not kicked, or None."""
-        if self.primitive is None:
+        if self.planner is None:
             return "no primitive loaded or received yet"
         if msg.header.frame_id != self.params.get("frame_id", str):
             return (
@@ -270,7 +387,8 @@ class Planner(Node):
         now_ns = self.get_clock().now().nanoseconds
         # Every answer names the pose it is about, so that a sender can pair them up.
         ball_stamp_ns = time_to_ns(msg.header.stamp)
-        if (reason := self.refusal(msg, now_ns)) is not None:
+        target, problem = self.current_target(now_ns)
+        if (reason := self.refusal(msg, now_ns) or problem) is not None:
             self.report(
                 DiagnosticStatus.WARN,
                 f"ball refused: {reason}",
@@ -278,11 +396,12 @@ class Planner(Node):
                 ball_stamp_ns=ball_stamp_ns,
             )
             return
+        assert self.planner is not None
         ball = np.array([msg.pose.position.x, msg.pose.position.y, msg.pose.position.z])
         # From the ball pose to the published plan no garbage collection may start.
         with collection_paused():
             try:
-                plan = plan_kick(self.primitive, ball, self.options(), self.com_model, self.ik)
+                plan = self.planner.plan(ball, target)
             except (BallRefused, ValueError) as error:
                 self.report(
                     DiagnosticStatus.WARN,
@@ -296,10 +415,12 @@ class Planner(Node):
             start_ns = ball_stamp_ns + round(self.params.get("start_delay", float) * 1e9)
             self.publish_plan(plan, start_ns)
         self._busy_until_ns = start_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
+        rest = plan.predicted_rest
         self.report(
             DiagnosticStatus.OK,
             f"planned a {plan.kick_side} kick ({plan.method}) to ball "
-            f"({ball[0]:.3f}, {ball[1]:.3f}) in {1000 * plan.planning_time:.1f} ms",
+            f"({ball[0]:.3f}, {ball[1]:.3f}) at {plan.contact_speed:.2f} m/s in "
+            f"{1000 * plan.planning_time:.1f} ms",
             state="planned",
             kick_side=plan.kick_side,
             method=plan.method,
@@ -307,6 +428,11 @@ class Planner(Node):
             duration=f"{plan.times[-1]:.3f}",
             stamp_ns=start_ns,
             ball_stamp_ns=ball_stamp_ns,
+            contact_speed=f"{plan.contact_speed:.4f}",
+            direction=f"{plan.direction:.5f}",
+            predicted_rest_x=f"{rest[0]:.4f}",
+            predicted_rest_y=f"{rest[1]:.4f}",
+            target="none" if target is None else f"{target[0]:.4f},{target[1]:.4f}",
         )
 
     def publish_plan(self, plan: KickPlan, start_ns: int) -> None:
@@ -315,7 +441,9 @@ class Planner(Node):
         stamps = start_ns + np.round(plan.times * 1e9).astype(np.int64)
         # Serialised by numpy (see cdr.py): rclpy message objects would cost most of the
         # ball → trajectory latency.
-        self.foot_pub.publish(encode_path(frame, start_ns, stamps, plan.foot))
+        # ROS quaternions are x y z w; the plan's are w x y z.
+        orientation = np.roll(plan.foot_orientation, -1, axis=1)
+        self.foot_pub.publish(encode_path(frame, start_ns, stamps, plan.foot, orientation))
         self.pelvis_pub.publish(encode_path(frame, start_ns, stamps, plan.pelvis))
         zmp = np.column_stack([plan.zmp, np.zeros(len(plan.zmp))])
         self.zmp_pub.publish(encode_path(frame, start_ns, stamps, zmp))
