@@ -11,7 +11,7 @@
   <asset>
     <texture name="carpet" type="2d" builtin="checker" rgb1="0.20 0.45 0.20" rgb2="0.24 0.50 0.24" width="512" height="512" />
     <material name="carpet" texture="carpet" texrepeat="10 10" />
-    <material name="nao_shell" rgba="0.92 0.92 0.90 1" />
+    <material name="nao_shell" rgba="0.92 0.92 0.9 1.0" />
     <material name="nao_sole" rgba="0.25 0.25 0.28 1" />
     <material name="ball" rgba="0.95 0.95 0.95 1" />
     <mesh name="l_foot_shell" vertex="-0.05072 -0.02138 0.0 -0.04262 -0.030600000000000002 0.0 -0.03297 -0.03435 0.0 0.0577 -0.038770000000000006 0.0 0.07395 -0.03729 0.0 0.08765 -0.03148 0.0 0.09687 -0.0188 0.0 0.09942000000000001 -0.010150000000000001 0.0 0.09899 0.00869 0.0 0.094 0.02418 0.0 0.08454 0.0361 0.0 0.06568 0.04615 0.0 0.049909999999999996 0.04818 0.0 -0.03125 0.05002 0.0 -0.049049999999999996 0.0376 0.0 -0.05072 -0.02138 0.035 -0.04262 -0.030600000000000002 0.035 -0.03297 -0.03435 0.035 0.0577 -0.038770000000000006 0.035 0.07395 -0.03729 0.035 0.08765 -0.03148 0.035 0.09687 -0.0188 0.035 0.09942000000000001 -0.010150000000000001 0.035 0.09899 0.00869 0.035 0.094 0.02418 0.035 0.08454 0.0361 0.035 0.06568 0.04615 0.035 0.049909999999999996 0.04818 0.035 -0.03125 0.05002 0.035 -0.049049999999999996 0.0376 0.035" />
@@ -28,7 +28,7 @@
     <body name="torso" pos="0.0 0.0 0.33309">
       <freejoint name="root" />
       <inertial pos="-0.00413 0.0 0.04342" mass="1.04956" fullinertia="0.00308361 0.0028835 0.0015924 1.43116e-05 -3.30211e-05 -2.70793e-05" />
-      <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="box" pos="-0.005 0 0.025" size="0.045 0.055 0.085" />
+      <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="box" pos="-0.005 0.0 0.025" size="0.045 0.055 0.085" />
       <site name="torso" size="0.01" />
       <body name="Neck" pos="0.0 0.0 0.1265">
         <inertial pos="-1e-05 0.0 -0.027420000000000003" mass="0.07842" fullinertia="1.60324e-05 1.70394e-05 5.53372e-06 1.57e-09 3.16276e-09 -5.295e-08" />
@@ -36,7 +36,7 @@
         <body name="Head" pos="0.0 0.0 0.0">
           <inertial pos="0.00109 0.00146 0.05719" mass="0.65973" fullinertia="0.00077097 0.000680374 0.000714702 4.76784e-06 9.62477e-06 -1.85791e-05" />
           <joint name="HeadPitch" type="hinge" pos="0 0 0" axis="0.0 1.0 0.0" range="-0.671952 0.514872" armature="0.0015002584199999998" damping="0.01" frictionloss="0.03" />
-          <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="sphere" pos="0 0 0.055" size="0.065" />
+          <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="sphere" pos="0.0 0.0 0.055" size="0.065" />
         </body>
       </body>
       <body name="LShoulder" pos="0.0 0.098 0.1">
@@ -52,11 +52,11 @@
             <body name="LForeArm" pos="0.0 0.0 0.0">
               <inertial pos="0.02556 0.00281 0.00076" mass="0.07761" fullinertia="2.46746e-05 3.83837e-05 3.59708e-05 3.23152e-06 1.58221e-06 1.39194e-07" />
               <joint name="LElbowRoll" type="hinge" pos="0 0 0" axis="0.0 0.0 1.0" range="-1.54462 -0.0349066" armature="0.0015002584199999998" damping="0.01" frictionloss="0.03" />
-              <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.020" fromto="0.005 0 0 0.05 0 0" />
+              <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.02" fromto="0.005 0.0 0.0 0.05 0.0 0.0" />
               <body name="LWrist" pos="0.05595 0.0 0.0">
                 <inertial pos="0.03434 -0.00088 0.0030800000000000003" mass="0.18533" fullinertia="6.86477e-05 0.000135756 0.000133228 1.15465e-07 -2.87254e-06 2.67539e-06" />
                 <joint name="LWristYaw" type="hinge" pos="0 0 0" axis="1.0 0.0 0.0" range="-1.82387 1.82387" armature="0.000128068605" damping="0.01" frictionloss="0.03" />
-                <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.020" fromto="0.01 0 0 0.06 0 -0.008" />
+                <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.02" fromto="0.01 0.0 0.0 0.06 0.0 -0.008" />
                 <body name="LFingers" pos="0.05775 0.0 -0.01231">
                   <inertial pos="0.0 0.0 0.0" mass="2e-06" fullinertia="2e-11 2e-11 2e-11 0.0 0.0 0.0" />
                   <joint name="LHand" type="hinge" pos="0 0 0" axis="1.0 0.0 0.0" range="0.0 1.0" armature="6.566688e-05" damping="0.01" frictionloss="0.03" />
@@ -156,11 +156,11 @@
             <body name="RForeArm" pos="0.0 0.0 0.0">
               <inertial pos="0.02556 -0.00281 0.00076" mass="0.07761" fullinertia="2.47331e-05 3.84719e-05 3.59319e-05 -3.2418e-06 9.06451e-07 -1.38804e-07" />
               <joint name="RElbowRoll" type="hinge" pos="0 0 0" axis="0.0 0.0 1.0" range="0.0349066 1.54462" armature="0.0015002584199999998" damping="0.01" frictionloss="0.03" />
-              <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.020" fromto="0.005 0 0 0.05 0 0" />
+              <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.02" fromto="0.005 0.0 0.0 0.05 0.0 0.0" />
               <body name="RWrist" pos="0.05595 0.0 0.0">
                 <inertial pos="0.03434 0.00088 0.0030800000000000003" mass="0.18533" fullinertia="6.86477e-05 0.000135756 0.000133228 1.13165e-05 -2.87254e-06 3.68003e-06" />
                 <joint name="RWristYaw" type="hinge" pos="0 0 0" axis="1.0 0.0 0.0" range="-1.82387 1.82387" armature="0.000128068605" damping="0.01" frictionloss="0.03" />
-                <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.020" fromto="0.01 0 0 0.06 0 -0.008" />
+                <geom contype="0" conaffinity="0" group="1" material="nao_shell" type="capsule" size="0.02" fromto="0.01 0.0 0.0 0.06 0.0 -0.008" />
                 <body name="RFingers" pos="0.05775 0.0 -0.01231">
                   <inertial pos="0.0 0.0 0.0" mass="2e-06" fullinertia="2e-11 2e-11 2e-11 0.0 0.0 0.0" />
                   <joint name="RHand" type="hinge" pos="0 0 0" axis="1.0 0.0 0.0" range="0.0 1.0" armature="6.566688e-05" damping="0.01" frictionloss="0.03" />

@@ -324,3 +324,76 @@ def test_committed_models_equal_the_generator_output(tmp_path: Path) -> None:
     written = export_models(tmp_path / "out")
     assert [p.name for p in written] == ["nao.urdf", "nao.xml"]
     assert written[1].read_text(encoding="utf-8") == build_mjcf()
+
+
+def _urdf_visuals() -> dict[str, list[tuple[str, np.ndarray, np.ndarray, dict[str, str]]]]:
+    """link -> [(geometry, xyz, z axis of the origin, geometry attributes)]."""
+    import xml.etree.ElementTree as ET
+
+    visuals: dict[str, list] = {}
+    for link in ET.fromstring(build_urdf()).iter("link"):
+        for visual in link.iter("visual"):
+            origin = visual.find("origin")
+            roll, pitch, yaw = (float(v) for v in origin.get("rpy").split())
+            rotation = pin.rpy.rpyToMatrix(roll, pitch, yaw)
+            geometry = next(iter(visual.find("geometry")))
+            xyz = np.array([float(v) for v in origin.get("xyz").split()])
+            visuals.setdefault(link.get("name"), []).append(
+                (geometry.tag, xyz, rotation[:, 2], dict(geometry.attrib))
+            )
+    return visuals
+
+
+def test_urdf_draws_the_shapes_mujoco_draws(mujoco_model: mujoco.MjModel) -> None:
+    visuals = _urdf_visuals()
+    checked = 0
+    for geom in range(mujoco_model.ngeom):
+        body = mujoco_model.body(mujoco_model.geom_bodyid[geom]).name
+        kind = mujoco_model.geom_type[geom]
+        if mujoco_model.geom_group[geom] == 3 or body in ("world", "ball"):
+            continue  # sole contact points, the floor, the ball: not the robot's drawn shell
+        position, size = mujoco_model.geom_pos[geom], mujoco_model.geom_size[geom]
+        shapes = visuals[body]
+        if kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+            assert any(
+                tag == "sphere"
+                and np.allclose(xyz, position, atol=1e-12)
+                and float(attr["radius"]) == pytest.approx(size[0])
+                for tag, xyz, _, attr in shapes
+            ), body
+        elif kind == mujoco.mjtGeom.mjGEOM_BOX:
+            assert any(
+                tag == "box"
+                and np.allclose(xyz, position, atol=1e-12)
+                and np.allclose([float(v) for v in attr["size"].split()], 2 * size)
+                for tag, xyz, _, attr in shapes
+            ), body
+        elif kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
+            axis = np.zeros(9)
+            mujoco.mju_quat2Mat(axis, mujoco_model.geom_quat[geom])
+            along = axis.reshape(3, 3)[:, 2]
+            cylinders = [
+                (xyz, z, attr)
+                for tag, xyz, z, attr in shapes
+                if tag == "cylinder" and np.allclose(xyz, position, atol=1e-12)
+            ]
+            assert len(cylinders) == 1, body
+            xyz, z, attr = cylinders[0]
+            assert abs(float(z @ along)) == pytest.approx(1.0, abs=1e-12)
+            assert float(attr["radius"]) == pytest.approx(size[0])
+            assert float(attr["length"]) == pytest.approx(2 * size[1])
+            ends = [xyz for tag, xyz, _, _ in shapes if tag == "sphere"]
+            for end in (position + size[1] * along, position - size[1] * along):
+                assert any(np.allclose(e, end, atol=1e-12) for e in ends), body
+        else:
+            # The foot shell (a mesh): the URDF box spans the sole outline's bounding box.
+            assert kind == mujoco.mjtGeom.mjGEOM_MESH
+            side = "left" if body == "LFoot" else "right"
+            hull = np.array(sole_hull(side))
+            (_, xyz, _, attr), *_ = shapes
+            extent = [float(v) for v in attr["size"].split()]
+            np.testing.assert_allclose(extent[:2], np.ptp(hull, axis=0), atol=1e-12)
+            assert xyz[2] - extent[2] / 2 == pytest.approx(-FOOT_HEIGHT, abs=1e-12)
+            assert extent[2] == pytest.approx(FOOT_SHELL_HEIGHT)
+        checked += 1
+    assert checked == 14  # torso, head, 2 x (biceps, forearm, wrist, thigh, shin, foot)

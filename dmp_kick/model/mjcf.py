@@ -36,7 +36,6 @@ from dmp_kick.model.nao_table import (
     BALL_MASS,
     BALL_RADIUS,
     COUPLED_JOINTS,
-    FOOT_HEIGHT,
     FRAMES,
     JOINTS,
     LINKS,
@@ -48,6 +47,15 @@ from dmp_kick.model.nao_table import (
     sole_hull,
 )
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
+from dmp_kick.model.shapes import (
+    FOOT_SHELL_HEIGHT,
+    SHELL_RGBA,
+    Box,
+    Capsule,
+    SoleShell,
+    Sphere,
+    link_shapes,
+)
 from dmp_kick.model.urdf import format_numbers
 
 MODEL_NAME = "nao_h25_v6_scene"
@@ -63,17 +71,6 @@ STAND_INIT_KEY = "stand_init"
 #: Decimals of the keyframe's free-joint pose (m, quaternion): 1e-12 is far below any tolerance.
 KEYFRAME_DECIMALS = 12
 KICK_CAMERA = "kick_cam"
-
-# Height of the foot shell above the sole plane. The sources give no foot shape beyond the
-# outline; 35 mm ends the shell 10 mm below the ankle axis (FootHeight 45.19 mm), near the toe
-# bumpers (9.9 mm above the sole), and its top front edge meets a resting ball 15 mm below the
-# ball's centre, so a toe push drives the ball forward and down into the floor, not up.
-FOOT_SHELL_HEIGHT = 0.035
-THIGH_RADIUS = 0.030
-SHIN_RADIUS = 0.025
-# Capsule segments in the link frame, clear of the joints so the capsules of one leg never touch.
-THIGH_SEGMENT = ((0.0, 0.0, -0.015), (0.0, 0.0, -0.080))
-SHIN_SEGMENT = ((0.0, 0.0, -0.015), (0.0, 0.0, -0.085))
 
 # Far enough to the side that the ball never touches a standing robot.
 BALL_PARK_POSITION = (0.0, 1.0, BALL_RADIUS)
@@ -177,70 +174,74 @@ def _leg_collision(side: str, params: SimParameters, *, with_floor: bool) -> dic
     }
 
 
-def _visual(body: ET.Element, **attributes: str) -> None:
-    ET.SubElement(
-        body, "geom", contype="0", conaffinity="0", group="1", material="nao_shell", **attributes
-    )
+def _geometry(shape: Box | Sphere | Capsule) -> dict[str, str]:
+    if isinstance(shape, Box):
+        return {"type": "box", "pos": _numbers(shape.center), "size": _numbers(shape.half_size)}
+    if isinstance(shape, Sphere):
+        return {"type": "sphere", "pos": _numbers(shape.center), "size": _numbers([shape.radius])}
+    return {
+        "type": "capsule",
+        "size": _numbers([shape.radius]),
+        "fromto": _numbers([*shape.start, *shape.end]),
+    }
 
 
 def _add_link_geoms(body: ET.Element, link_name: str, params: SimParameters) -> None:
-    """Collision shapes for the legs (they kick and can collide), visual shapes elsewhere."""
+    """The link's shapes: collision for the legs (they kick and can collide), visual elsewhere."""
     side, part = link_name[0], link_name[1:]
-    if link_name == ROOT_LINK:
-        _visual(body, type="box", pos="-0.005 0 0.025", size="0.045 0.055 0.085")
-    elif link_name == "Head":
-        _visual(body, type="sphere", pos="0 0 0.055", size="0.065")
-    elif part == "Biceps":
-        y = 0.015 if side == "L" else -0.015
-        _visual(body, type="capsule", size="0.022", fromto=_numbers([0.01, 0, 0, 0.095, y, 0]))
-    elif part == "ForeArm":
-        _visual(body, type="capsule", size="0.020", fromto="0.005 0 0 0.05 0 0")
-    elif part == "Wrist":
-        _visual(body, type="capsule", size="0.020", fromto="0.01 0 0 0.06 0 -0.008")
-    elif part in ("Thigh", "Tibia"):
-        prefix = _LEG_GEOM_PREFIX[side]
-        radius, segment = (
-            (THIGH_RADIUS, THIGH_SEGMENT) if part == "Thigh" else (SHIN_RADIUS, SHIN_SEGMENT)
-        )
-        ET.SubElement(
-            body,
-            "geom",
-            name=f"{prefix}_{'thigh' if part == 'Thigh' else 'shin'}",
-            type="capsule",
-            size=_numbers([radius]),
-            fromto=_numbers([*segment[0], *segment[1]]),
-            material="nao_shell",
-            **_leg_collision(side, params, with_floor=True),
-        )
-    elif part == "Foot":
-        prefix = _LEG_GEOM_PREFIX[side]
-        ET.SubElement(
-            body,
-            "geom",
-            name=f"{prefix}_foot",
-            type="mesh",
-            mesh=f"{prefix}_foot_shell",
-            pos=_numbers([0.0, 0.0, -FOOT_HEIGHT]),
-            material="nao_shell",
-            **_leg_collision(side, params, with_floor=False),
-        )
-        # MuJoCo's plane-mesh collision keeps only 4 of the shell's corners, which would shrink
-        # the support polygon; small spheres at the sole hull's vertices make it the sole hull.
-        for index, (x, y) in enumerate(sole_contact_points("left" if side == "L" else "right")):
+    for shape in link_shapes(link_name):
+        if isinstance(shape, SoleShell):
+            _add_foot(body, side, shape, params)
+        elif part in ("Thigh", "Tibia"):
             ET.SubElement(
                 body,
                 "geom",
-                name=f"{prefix}_sole_{index}",
-                type="sphere",
-                size=_numbers([SOLE_CONTACT_RADIUS]),
-                pos=_numbers([x, y, SOLE_CONTACT_RADIUS - FOOT_HEIGHT]),
-                material="nao_sole",
-                contype=str(CONTACT_SOLE),
-                conaffinity="0",
-                condim="3",
-                friction=_numbers([params.floor_friction, FLOOR_TORSIONAL_FRICTION, 0.0]),
-                group="3",
+                name=f"{_LEG_GEOM_PREFIX[side]}_{'thigh' if part == 'Thigh' else 'shin'}",
+                **_geometry(shape),
+                material="nao_shell",
+                **_leg_collision(side, params, with_floor=True),
             )
+        else:
+            ET.SubElement(
+                body,
+                "geom",
+                contype="0",
+                conaffinity="0",
+                group="1",
+                material="nao_shell",
+                **_geometry(shape),
+            )
+
+
+def _add_foot(body: ET.Element, side: str, shell: SoleShell, params: SimParameters) -> None:
+    prefix = _LEG_GEOM_PREFIX[side]
+    ET.SubElement(
+        body,
+        "geom",
+        name=f"{prefix}_foot",
+        type="mesh",
+        mesh=f"{prefix}_foot_shell",
+        pos=_numbers([0.0, 0.0, -shell.depth]),
+        material="nao_shell",
+        **_leg_collision(side, params, with_floor=False),
+    )
+    # MuJoCo's plane-mesh collision keeps only 4 of the shell's corners, which would shrink
+    # the support polygon; small spheres at the sole hull's vertices make it the sole hull.
+    for index, (x, y) in enumerate(sole_contact_points(shell.side)):
+        ET.SubElement(
+            body,
+            "geom",
+            name=f"{prefix}_sole_{index}",
+            type="sphere",
+            size=_numbers([SOLE_CONTACT_RADIUS]),
+            pos=_numbers([x, y, SOLE_CONTACT_RADIUS - shell.depth]),
+            material="nao_sole",
+            contype=str(CONTACT_SOLE),
+            conaffinity="0",
+            condim="3",
+            friction=_numbers([params.floor_friction, FLOOR_TORSIONAL_FRICTION, 0.0]),
+            group="3",
+        )
 
 
 def _sole_shell_vertices(side: str) -> np.ndarray:
@@ -289,7 +290,7 @@ def _header(root: ET.Element, params: SimParameters) -> None:
         height="512",
     )
     ET.SubElement(asset, "material", name="carpet", texture="carpet", texrepeat="10 10")
-    ET.SubElement(asset, "material", name="nao_shell", rgba="0.92 0.92 0.90 1")
+    ET.SubElement(asset, "material", name="nao_shell", rgba=_numbers(SHELL_RGBA))
     ET.SubElement(asset, "material", name="nao_sole", rgba="0.25 0.25 0.28 1")
     ET.SubElement(asset, "material", name="ball", rgba="0.95 0.95 0.95 1")
     for side in ("left", "right"):

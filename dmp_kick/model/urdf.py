@@ -3,17 +3,41 @@
 Fixed base with root link ``torso``; 26 revolute joints (RHipYawPitch carries a ``<mimic>`` of
 LHipYawPitch, which parsers that ignore mimic tags, such as pinocchio by default, keep as an
 ordinary joint); massless fixed frames ``l_sole``, ``r_sole``, ``l_gripper``, ``r_gripper``.
-No meshes: the model stays free of third-party geometry.
+No meshes: the model stays free of third-party geometry. The ``<visual>`` shapes are those of
+:mod:`dmp_kick.model.shapes` (MuJoCo draws the same): URDF has no capsule, so a capsule is a
+cylinder with a sphere at each end, and a foot shell is the box around the sole outline.
 """
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 
-from dmp_kick.model.nao_table import COUPLED_JOINTS, FRAMES, JOINTS, LINKS, LinkSpec
+import numpy as np
+
+from dmp_kick.model.nao_table import (
+    COUPLED_JOINTS,
+    FRAMES,
+    JOINTS,
+    LINKS,
+    LinkSpec,
+    Vector3,
+    sole_hull,
+)
+from dmp_kick.model.shapes import (
+    FOOT_SHELL_HEIGHT,
+    SHELL_RGBA,
+    Box,
+    Capsule,
+    Shape,
+    SoleShell,
+    Sphere,
+    link_shapes,
+)
 
 ROBOT_NAME = "nao_h25_v6"
+SHELL_MATERIAL = "nao_shell"
 
 
 def format_numbers(values: Iterable[float]) -> str:
@@ -39,11 +63,48 @@ def _inertial(parent: ET.Element, spec: LinkSpec) -> None:
     )
 
 
+def _visual(
+    link: ET.Element, geometry: str, center: Vector3, rpy: Vector3 = (0, 0, 0), **size: str
+) -> None:
+    visual = ET.SubElement(link, "visual")
+    ET.SubElement(visual, "origin", xyz=format_numbers(center), rpy=format_numbers(rpy))
+    ET.SubElement(ET.SubElement(visual, "geometry"), geometry, **size)
+    ET.SubElement(visual, "material", name=SHELL_MATERIAL)
+
+
+def _add_visuals(link: ET.Element, shape: Shape) -> None:
+    if isinstance(shape, Box):
+        size = format_numbers(2.0 * np.asarray(shape.half_size))
+        _visual(link, "box", shape.center, size=size)
+    elif isinstance(shape, Sphere):
+        _visual(link, "sphere", shape.center, radius=format_numbers([shape.radius]))
+    elif isinstance(shape, Capsule):
+        start, end = np.asarray(shape.start), np.asarray(shape.end)
+        axis = end - start
+        # A URDF cylinder lies along its z axis: pitch it, then yaw it, onto the segment.
+        rpy = (0.0, math.atan2(math.hypot(axis[0], axis[1]), axis[2]), math.atan2(axis[1], axis[0]))
+        radius = format_numbers([shape.radius])
+        length = format_numbers([float(np.linalg.norm(axis))])
+        _visual(link, "cylinder", tuple(0.5 * (start + end)), rpy, radius=radius, length=length)
+        for point in (shape.start, shape.end):
+            _visual(link, "sphere", point, radius=radius)
+    elif isinstance(shape, SoleShell):
+        hull = np.array(sole_hull(shape.side))
+        low, high = hull.min(axis=0), hull.max(axis=0)
+        center = (*(0.5 * (low + high)), 0.5 * FOOT_SHELL_HEIGHT - shape.depth)
+        _visual(link, "box", center, size=format_numbers([*(high - low), FOOT_SHELL_HEIGHT]))
+
+
 def build_urdf() -> str:
     """The robot as a URDF document (str)."""
     robot = ET.Element("robot", name=ROBOT_NAME)
+    material = ET.SubElement(robot, "material", name=SHELL_MATERIAL)
+    ET.SubElement(material, "color", rgba=format_numbers(SHELL_RGBA))
     for spec in LINKS:
-        _inertial(ET.SubElement(robot, "link", name=spec.name), spec)
+        link = ET.SubElement(robot, "link", name=spec.name)
+        _inertial(link, spec)
+        for shape in link_shapes(spec.name):
+            _add_visuals(link, shape)
     for spec in JOINTS:
         joint = ET.SubElement(robot, "joint", name=spec.name, type="revolute")
         ET.SubElement(joint, "parent", link=spec.parent)
