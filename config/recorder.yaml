@@ -25,3 +25,14 @@ recorder:
     # Seconds between ~/status messages.
     # range [0.1, 60.0]; read-only
     status_period: 1.0
+    # Write /tf and /tf_static into the bag, derived from the URDF on /robot_description (when
+    #   recorded), the joint_states_topic and the pose_frames topics.
+    # read-only
+    derive_transforms: true
+    # The sensor_msgs/JointState topic whose positions move the URDF's joints.
+    # an absolute topic name; read-only
+    joint_states_topic: "/joint_states"
+    # TOPIC=FRAME: each geometry_msgs/PoseStamped on TOPIC places FRAME in the pose's header frame
+    #   (the URDF's root link among them, for a robot that is not fixed).
+    # TOPIC=FRAME pairs, absolute topic names, each topic listed once; read-only
+    pose_frames: ["/sim/torso_pose=torso", "/sim/ball_pose=ball"]

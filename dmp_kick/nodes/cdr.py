@@ -381,3 +381,48 @@ def decode_joint_trajectory(data: bytes) -> TrajectoryArrays:
         positions=positions,
         velocities=velocities,
     )
+
+
+def decode_pose_stamped(data: bytes) -> tuple[int, str, Array]:
+    """A ``geometry_msgs/PoseStamped``: stamp (ns), frame id, and position x y z with
+    orientation x y z w (7,); CdrError names what is wrong."""
+    body = _payload(data)
+    stamp_ns, frame_id, offset = _read_header(body)
+    offset += -offset % 8
+    return stamp_ns, frame_id, np.array(_read("<7d", body, offset, "pose"))
+
+
+def decode_joint_positions(
+    data: bytes, known_names: tuple[bytes, tuple[str, ...]] | None = None
+) -> tuple[int, tuple[str, ...], Array, tuple[bytes, tuple[str, ...]]]:
+    """A ``sensor_msgs/JointState``'s stamp (ns), names and positions (velocity and effort are
+    not read); CdrError names what is wrong. The last item pairs the names' bytes with the
+    names: given back as ``known_names`` for the next message of a stream, whose names are
+    then not decoded again while their bytes stay the same."""
+    body = _payload(data)
+    stamp_ns, _, offset = _read_header(body)
+    (count,) = _read("<I", body, offset, "joint name count")
+    start = offset = offset + 4
+    for index in range(count):
+        offset += -offset % 4
+        (length,) = _read("<I", body, offset, f"joint name {index} length")
+        offset += 4 + length
+    raw_names = bytes(body[start:offset])
+    if known_names is not None and known_names[0] == raw_names:
+        names = known_names[1]
+    else:
+        decoded, at = [], start
+        for index in range(count):
+            name, at = _read_string(body, at, f"joint name {index}")
+            decoded.append(name)
+        names = tuple(decoded)
+    offset += -offset % 4
+    (position_count,) = _read("<I", body, offset, "position count")
+    if position_count != count:
+        raise CdrError(f"{count} joint names but {position_count} positions")
+    offset += 4
+    offset += -offset % 8 if count else 0
+    if offset + 8 * count > len(body):
+        raise CdrError(f"truncated: {count} positions do not fit the message ({len(body)} bytes)")
+    positions = np.frombuffer(body, dtype="<f8", count=count, offset=offset).copy()
+    return stamp_ns, names, positions, (raw_names, names)

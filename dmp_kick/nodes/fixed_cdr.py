@@ -1,4 +1,5 @@
-"""CDR of messages whose layout never changes, written into a template: the sim's state.
+"""CDR of messages whose layout never changes, written into a template: the sim's state, and the
+transforms the recorder derives into a bag.
 
 Every control period the simulator publishes the same seven messages with new numbers: the
 joint names and frame ids, and so every byte offset, stay the same. Building them as rclpy
@@ -23,21 +24,26 @@ class FixedLayout:
     """A message's CDR with the offsets of its stamp and of its numeric fields."""
 
     def __init__(
-        self, template: bytes, stamp_offset: int | None, fields: Sequence[tuple[int, str, int]]
+        self,
+        template: bytes,
+        stamp_offsets: Sequence[int],
+        fields: Sequence[tuple[int, str, int]],
     ) -> None:
         self._template = template
-        self._stamp_offset = stamp_offset
+        self._stamp_offsets = tuple(stamp_offsets)  # every header of the message: one stamp
         self._fields = tuple(fields)  # (offset, numpy dtype, count) in the message's order
 
     def encode(self, *values: ArrayLike, stamp_ns: int | None = None) -> bytes:
         """The message with ``values`` (one array per numeric field, in order) and the stamp."""
-        if (stamp_ns is None) != (self._stamp_offset is None):
+        if (stamp_ns is None) != (not self._stamp_offsets):
             raise ValueError("a stamp goes with, and only with, a stamped message")
         if len(values) != len(self._fields):
             raise ValueError(f"{len(self._fields)} fields, {len(values)} values given")
         buffer = bytearray(self._template)
         if stamp_ns is not None:
-            struct.pack_into("<iI", buffer, self._stamp_offset, *divmod(stamp_ns, NS_PER_S))
+            stamp = divmod(stamp_ns, NS_PER_S)
+            for offset in self._stamp_offsets:
+                struct.pack_into("<iI", buffer, offset, *stamp)
         for (offset, dtype, count), value in zip(self._fields, values, strict=True):
             array = np.asarray(value, dtype=dtype)
             if array.size != count:
@@ -51,7 +57,7 @@ class _Builder:
 
     def __init__(self) -> None:
         self._payload = bytearray()
-        self._stamp: int | None = None
+        self._stamps: list[int] = []
         self._fields: list[tuple[int, str, int]] = []
 
     def _align(self, size: int) -> None:
@@ -63,7 +69,7 @@ class _Builder:
 
     def stamp(self) -> _Builder:
         self._align(4)
-        self._stamp = len(ENCAPSULATION) + len(self._payload)
+        self._stamps.append(len(ENCAPSULATION) + len(self._payload))
         self._payload += bytes(8)
         return self
 
@@ -90,6 +96,11 @@ class _Builder:
         self._payload += bytes(size * count)
         return self
 
+    def sequence(self, count: int) -> _Builder:
+        """The length of a sequence of ``count`` structures; their fields follow."""
+        self._u32(count)
+        return self
+
     def empty_sequence(self) -> _Builder:
         """A sequence with no elements: its length alone, not a field."""
         self._u32(0)
@@ -98,7 +109,7 @@ class _Builder:
     def layout(self) -> FixedLayout:
         # rmw_fastrtps pads a message to whole 4-byte words; so does this.
         self._align(4)
-        return FixedLayout(ENCAPSULATION + bytes(self._payload), self._stamp, self._fields)
+        return FixedLayout(ENCAPSULATION + bytes(self._payload), self._stamps, self._fields)
 
 
 def joint_state_layout(names: Sequence[str], positions_only: bool = False) -> FixedLayout:
@@ -122,6 +133,15 @@ def pose_stamped_layout(frame_id: str) -> FixedLayout:
 def point_stamped_layout(frame_id: str) -> FixedLayout:
     """``geometry_msgs/PointStamped``; value: x y z."""
     return _Builder().stamp().string(frame_id).numbers("<f8", 3).layout()
+
+
+def tf_message_layout(frames: Sequence[tuple[str, str]]) -> FixedLayout:
+    """``tf2_msgs/TFMessage`` of one transform per (parent, child) frame pair, all with the
+    stamp; values: per transform, translation x y z and rotation x y z w."""
+    builder = _Builder().sequence(len(frames))
+    for parent, child in frames:
+        builder.stamp().string(parent).string(child).numbers("<f8", 7)
+    return builder.layout()
 
 
 #: ``rosgraph_msgs/Clock``: the stamp alone.

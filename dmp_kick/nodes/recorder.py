@@ -14,6 +14,11 @@ topics latched. SIGINT and SIGTERM end the spin between two callbacks (``run_nod
 then closed in the main thread (never inside a handler, where a write could be half done), which
 writes metadata.yaml. ``~/status`` (diagnostic_msgs/msg/DiagnosticStatus, reliable,
 transient-local, depth 1) reports the bag and the count written, every ``status_period``.
+
+With ``derive_transforms``, a recorded URDF (``/robot_description``), joint states and poses
+also give ``/tf`` and ``/tf_static`` (tf2_msgs/TFMessage) in the bag, derived on the writer
+thread as the messages arrive (:mod:`dmp_kick.bag.transforms`): the PyPI ROS wheels cannot
+publish that type, but a viewer of the bag needs it to draw the robot.
 See msg_docs/recorder.md.
 """
 
@@ -34,6 +39,12 @@ from rclpy.topic_endpoint_info import TopicEndpointInfo
 
 from dmp_kick.bag.io import BagError, Storage
 from dmp_kick.bag.ros import bag_qos, message_class
+from dmp_kick.bag.transforms import (
+    DESCRIPTION_TOPIC,
+    TF_STATIC_TOPIC,
+    TF_TYPE,
+    TransformDerivation,
+)
 from dmp_kick.bag.writer import BagWriter
 from dmp_kick.nodes.parameters import (
     TOPIC_NAMES,
@@ -41,8 +52,21 @@ from dmp_kick.nodes.parameters import (
     ParameterSpec,
     ParameterTable,
     Rule,
+    Validator,
 )
 from dmp_kick.nodes.spin import run_node
+
+
+def _pose_frame(pair: str) -> tuple[str, str] | None:
+    topic, _, frame = pair.partition("=")
+    return (topic, frame) if topic.startswith("/") and frame else None
+
+
+def _pose_frames(pairs: list[str]) -> bool:
+    parsed = [_pose_frame(p) for p in pairs]
+    topics = [p[0] for p in parsed if p is not None]
+    return None not in parsed and len(set(topics)) == len(topics)
+
 
 PARAMETERS = ParameterTable(
     node="recorder",
@@ -98,6 +122,30 @@ PARAMETERS = ParameterTable(
             range=(0.1, 60.0),
             read_only=True,
         ),
+        ParameterSpec(
+            "derive_transforms",
+            True,
+            f"Write /tf and /tf_static into the bag, derived from the URDF on {DESCRIPTION_TOPIC}"
+            " (when recorded), the joint_states_topic and the pose_frames topics.",
+            read_only=True,
+        ),
+        ParameterSpec(
+            "joint_states_topic",
+            "/joint_states",
+            "The sensor_msgs/JointState topic whose positions move the URDF's joints.",
+            validator=Validator(lambda t: t.startswith("/"), "an absolute topic name"),
+            read_only=True,
+        ),
+        ParameterSpec(
+            "pose_frames",
+            ["/sim/torso_pose=torso", "/sim/ball_pose=ball"],
+            "TOPIC=FRAME: each geometry_msgs/PoseStamped on TOPIC places FRAME in the pose's"
+            " header frame (the URDF's root link among them, for a robot that is not fixed).",
+            validator=Validator(
+                _pose_frames, "TOPIC=FRAME pairs, absolute topic names, each topic listed once"
+            ),
+            read_only=True,
+        ),
     ),
     rules=(
         Rule(
@@ -128,6 +176,12 @@ STATUS_QOS = QoSProfile(
     reliability=ReliabilityPolicy.RELIABLE,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
+# What robot_state_publisher offers: /tf_static latched (a late reader still gets it), /tf a
+# stream. In the bag's metadata, so the player replays them so.
+DERIVED_QOS = {
+    TF_STATIC_TOPIC: bag_qos(STATUS_QOS),
+    "/tf": bag_qos(QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)),
+}
 
 
 #: The most messages of one topic taken in one callback, so that a burst on one topic does not
@@ -165,6 +219,14 @@ class Recorder(Node):
         # the bag's typestore): warned about once, not retried every discovery.
         self._skipped: set[str] = set()
         self._closed = False
+        self._derivation: TransformDerivation | None = None
+        if self._params.get("derive_transforms", bool):
+            poses = dict(_pose_frame(p) for p in self._params.get("pose_frames", list))
+            self._derivation = TransformDerivation(
+                self._params.get("joint_states_topic", str), poses
+            )
+        self._derived_counts: dict[str, int] = {}
+        self._derivation_problems: set[str] = set()
         self.get_logger().info(f"recording to {self._writer.path}")
         self._discover()
         self.create_timer(self._params.get("discovery_period", float), self._discover)
@@ -252,8 +314,34 @@ class Recorder(Node):
         self._counts[topic] += len(batch)
 
     def _write_batch(self, topic: str, batch: list[tuple[int, bytes]]) -> None:
+        derive = self._derivation is not None and topic in self._derivation.inputs
         for stamp, data in batch:
             self._writer.write(topic, stamp, data)
+            if derive:
+                self._derive(topic, stamp, data)
+
+    def _derive(self, topic: str, stamp: int, data: bytes) -> None:
+        """Write what ``data`` completes of the derived topics (on the writer thread)."""
+        assert self._derivation is not None
+        try:
+            derived = self._derivation.feed(topic, stamp, data)
+        except ValueError as error:
+            problem = f"no transforms from {topic}: {error}"
+            if problem not in self._derivation_problems:  # logged once, not every message
+                self._derivation_problems.add(problem)
+                self.get_logger().warning(problem)
+            return
+        for derived_topic, derived_stamp, derived_data in derived:
+            if derived_topic not in self._derived_counts:
+                if derived_topic in self._writer.topics:
+                    # Recorded from DDS as well (a tf2 install): that one is kept.
+                    continue
+                self._writer.add_topic(
+                    derived_topic, TF_TYPE, offered_qos=[DERIVED_QOS[derived_topic]]
+                )
+                self._derived_counts[derived_topic] = 0
+            self._writer.write(derived_topic, derived_stamp, derived_data)
+            self._derived_counts[derived_topic] += 1
 
     def _written(self, future: Future[None]) -> None:
         if (err := future.exception()) is not None and not self._write_failed:
@@ -272,6 +360,9 @@ class Recorder(Node):
             ),
         }
         values |= {f"count {topic}": str(n) for topic, n in sorted(self._counts.items())}
+        values |= {
+            f"derived {topic}": str(n) for topic, n in sorted(dict(self._derived_counts).items())
+        }
         self._status.publish(
             DiagnosticStatus(
                 level=DiagnosticStatus.OK,
