@@ -26,6 +26,7 @@ NODES = {
     "sim": "dmp_kick.nodes.sim:main",
     "player": "dmp_kick.nodes.player:main",
     "recorder": "dmp_kick.nodes.recorder:main",
+    "viz": "dmp_kick.nodes.viz:main",
 }
 
 setup(
