@@ -33,6 +33,7 @@ from dmp_kick.bench.report import (
     speed_reference_ms,
     write_report,
 )
+from dmp_kick.progress import progress_bar
 
 __all__ = ["BenchError", "BenchOptions", "run_benchmarks"]
 
@@ -73,14 +74,20 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
             for pool in threadpool_info()
             if pool["user_api"] == "blas"
         )
-        for index, (label, group) in enumerate(groups, start=1):
-            print(f"[bench {index}/{len(groups)}] {label}", file=options.progress, flush=True)
-            try:
-                sections.extend(group())
-            except Exception as error:
-                raise BenchError(
-                    f"{label}: {error} (node logs and bags kept in {workdir})"
-                ) from error
+        with progress_bar(len(groups), "bench", "group", options.progress) as bar:
+            for index, (label, group) in enumerate(groups, start=1):
+                bar.set_postfix_str(label)
+                if bar.disable:  # not a terminal: a line per group for the log
+                    print(
+                        f"[bench {index}/{len(groups)}] {label}", file=options.progress, flush=True
+                    )
+                try:
+                    sections.extend(group())
+                except Exception as error:
+                    raise BenchError(
+                        f"{label}: {error} (node logs and bags kept in {workdir})"
+                    ) from error
+                bar.update(1)
     rows = machine_rows(options.command, started)
     rows += [
         ["BLAS", f"{blas}; 1 thread for the in-process benchmarks"],

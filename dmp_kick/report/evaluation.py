@@ -16,8 +16,9 @@ What runs (the generated ``EVALUATION.md`` states the same for the reader):
   generated plans?
 
 Kicks run in a ``spawn`` process pool (each worker builds its own NaoWorld and KickIK; spawn
-rather than fork so no parent thread or GL state is inherited), with a text progress bar on
-stderr. Raw results go to ``evaluation.json`` next to the markdown.
+rather than fork so no parent thread or GL state is inherited), with a progress bar on stderr
+when it is a terminal (:mod:`dmp_kick.progress`). Raw results go to ``evaluation.json`` next to
+the markdown.
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
+from tqdm import tqdm
 
 from dmp_kick.bag.demonstration import read_demonstration_bag
 from dmp_kick.core.cart_table import ComFitReport, ComModel, fit_com_model
@@ -54,6 +56,7 @@ from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.model import center_of_mass, load_pinocchio_model
 from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Z, leg_joints
 from dmp_kick.model.servo import SimParameters
+from dmp_kick.progress import progress_bar
 from dmp_kick.report import figures, snapshots
 from dmp_kick.resources import SOURCE_ROOT, default_primitive_file, demonstration_bag
 from dmp_kick.sim import kick_run
@@ -272,46 +275,25 @@ def _run_task(indexed: tuple[int, KickTask]) -> tuple[int, dict[str, Any]]:
     return index, evaluate_kick(_worker["primitive"], task, world, ik)
 
 
-class ProgressBar:
-    """``label [#####-----] done/total elapsed`` on one line of ``stream``."""
-
-    def __init__(
-        self, total: int, label: str, stream: TextIO = sys.stderr, width: int = 30
-    ) -> None:
-        self.total, self.label, self.stream, self.width = total, label, stream, width
-        self.started = time.perf_counter()
-
-    def update(self, done: int) -> None:
-        filled = round(self.width * done / max(self.total, 1))
-        elapsed = time.perf_counter() - self.started
-        self.stream.write(
-            f"\r{self.label} [{'#' * filled}{'-' * (self.width - filled)}] "
-            f"{done}/{self.total} {elapsed:5.0f} s"
-        )
-        if done >= self.total:
-            self.stream.write("\n")
-        self.stream.flush()
-
-
 def run_tasks(
-    primitive: KickPrimitive, tasks: Sequence[KickTask], workers: int, progress: ProgressBar
+    primitive: KickPrimitive, tasks: Sequence[KickTask], workers: int, progress: tqdm
 ) -> list[dict[str, Any]]:
-    """All tasks' rows, in task order; ``workers`` ≤ 1 runs in this process."""
+    """All tasks' rows, in task order; ``workers`` ≤ 1 runs in this process. ``progress``
+    advances by one per task done."""
     results: list[dict[str, Any] | None] = [None] * len(tasks)
     indexed = list(enumerate(tasks))
-    progress.update(0)
     if workers <= 1:
         _init_worker(primitive.to_dict())
         rows: Iterable[tuple[int, dict[str, Any]]] = map(_run_task, indexed)
-        for done, (index, row) in enumerate(rows, start=1):
+        for index, row in rows:
             results[index] = row
-            progress.update(done)
+            progress.update(1)
     else:
         context = multiprocessing.get_context("spawn")
         with context.Pool(workers, _init_worker, (primitive.to_dict(),)) as pool:
-            for done, (index, row) in enumerate(pool.imap_unordered(_run_task, indexed), start=1):
+            for index, row in pool.imap_unordered(_run_task, indexed):
                 results[index] = row
-                progress.update(done)
+                progress.update(1)
     return [row for row in results if row is not None]
 
 
@@ -593,7 +575,8 @@ def run_evaluation(
     models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
     tasks = [KickTask(b, m, NOMINAL, models[NOMINAL.name]) for b in balls for m in METHODS]
     tasks += [KickTask(b, "qp", c, models[c.name]) for c in ROBUSTNESS for b in balls]
-    rows = run_tasks(primitive, tasks, workers, ProgressBar(len(tasks), "kicks", stream))
+    with progress_bar(len(tasks), "kicks", "kick", stream) as bar:
+        rows = run_tasks(primitive, tasks, workers, bar)
     kicks = [r for r in rows if r["condition"] == NOMINAL.name]
     robustness = [r for r in rows if r["condition"] != NOMINAL.name]
 
