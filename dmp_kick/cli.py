@@ -126,7 +126,13 @@ def _kick(args: argparse.Namespace) -> int:
     # Snapshots render offscreen; MuJoCo reads this once, at its first import.
     os.environ.setdefault("MUJOCO_GL", "egl")
 
-    from dmp_kick.kick_session import SessionError, SessionOptions, format_summary, run_session
+    from dmp_kick.kick_session import (
+        SessionError,
+        SessionInterrupted,
+        SessionOptions,
+        format_summary,
+        run_session,
+    )
 
     out = Path(args.out) if args.out else Path("out") / time.strftime("kick-%Y%m%d-%H%M%S")
     options = SessionOptions(
@@ -136,13 +142,37 @@ def _kick(args: argparse.Namespace) -> int:
         out=out,
         demonstration=args.demonstration,
         figures=not args.no_figures,
+        video=not args.no_video,
     )
     try:
         summary = run_session(options)
     except SessionError as error:
         raise CommandError(f"{error} (node logs in {out / 'logs'})") from error
+    except SessionInterrupted as interrupt:
+        print(f"dmp-kick kick: {interrupt}", file=sys.stderr)
+        return interrupt.exit_code
     print(json.dumps(summary, indent=2) if args.json else format_summary(summary))
     # A completed run exits 0 whatever the kick did: the summary says whether it succeeded.
+    return 0
+
+
+def _render(args: argparse.Namespace) -> int:
+    import os
+
+    # MuJoCo picks its GL backend at its first import: headless EGL must be chosen before.
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from dmp_kick.bag.io import BagError
+    from dmp_kick.report.video import VideoError, render_still, render_video
+
+    if not 1.0 <= args.fps <= 120.0:
+        raise CommandError(f"--fps must be within 1 .. 120, got {args.fps:g}")
+    try:
+        video = render_video(Path(args.bag), Path(args.out), args.fps)
+        if args.still:
+            print(f"{render_still(Path(args.bag), Path(args.still), args.still_at)}")
+    except (BagError, VideoError) as error:
+        raise CommandError(str(error)) from error
+    print(f"{video.path}: {video.frames} frames at {video.fps:g} fps")
     return 0
 
 
@@ -233,7 +263,20 @@ def build_parser() -> argparse.ArgumentParser:
     kick.add_argument("--out", metavar="DIR", help="output folder (default out/kick-<time>)")
     kick.add_argument("--json", action="store_true", help="print the summary as JSON")
     kick.add_argument("--no-figures", action="store_true", help="skip plots and snapshots")
+    kick.add_argument("--no-video", action="store_true", help="skip the MP4 of the run")
     kick.set_defaults(handler=_kick)
+
+    render = commands.add_parser(
+        "render", help="render a recorded run's bag to an MP4 (support polygon, ZMP and CoP drawn)"
+    )
+    render.add_argument("bag", metavar="BAG")
+    render.add_argument("--out", required=True, metavar="FILE", help="MP4 file to write")
+    render.add_argument("--fps", type=float, default=25.0, help="frames per simulated second")
+    render.add_argument("--still", metavar="PNG", help="also write one frame as a PNG")
+    render.add_argument(
+        "--still-at", type=float, default=1.5, metavar="S", help="its time, s into the video"
+    )
+    render.set_defaults(handler=_render)
 
     evaluate = commands.add_parser(
         "eval", help="kick a workspace grid in MuJoCo; write EVALUATION.md, JSON and figures"

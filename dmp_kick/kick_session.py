@@ -9,30 +9,76 @@ every topic, and the bag is read back to measure the kick.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import random
 import signal
 import subprocess
 import sys
+import threading
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import FrameType
 from typing import Any, TextIO
 
 import numpy as np
+import rclpy
 
+from dmp_kick.nodes.parent import PARENT_PID_ENV
 from dmp_kick.resources import config_file
+from dmp_kick.session_node import SessionError, drive_kick
 from dmp_kick.sim.kick_run import KickRecord
 
-NODES = ("sim", "sim_bridge", "ik", "planner", "learner", "recorder")
+NODES = ("sim", "sim_bridge", "ik", "planner", "learner", "recorder", "viz")
 #: Nodes that read the simulation time from /clock. Not sim_bridge: it takes time from the state
 #: stamps only, and a /clock subscription would add an executor wake to every lock-step period
 #: (docs/BENCHMARKS.md measures the loop both ways).
 SIM_TIME_NODES = ("planner",)
 
 
-class SessionError(RuntimeError):
-    """The pipeline did not get through a step; the message says which and why."""
+class SessionInterrupted(KeyboardInterrupt):
+    """SIGINT (Ctrl-C) or SIGTERM ended the session; its nodes were stopped first."""
+
+    def __init__(self, signum: int, bag: Path | None) -> None:
+        self.signum, self.bag = signum, bag
+        closed = f"the bag closed: {bag}" if bag is not None else "no bag had been recorded"
+        super().__init__(
+            f"interrupted ({signal.Signals(signum).name}): every node stopped, {closed}"
+        )
+
+    @property
+    def exit_code(self) -> int:
+        """What a shell reports for a process ended by the signal: 130 for SIGINT."""
+        return 128 + self.signum
+
+
+class _Signal(BaseException):
+    """Raised in the main thread by a SIGINT or SIGTERM handler while a session runs."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+@contextlib.contextmanager
+def _signals(handler: Callable[[int, FrameType | None], None]) -> Iterator[None]:
+    """SIGINT and SIGTERM go to ``handler`` while the block runs (if this is the main thread:
+    the only one Python runs signal handlers in)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for signum, old in previous.items():
+            signal.signal(signum, old)
+
+
+def _raise_signal(signum: int, _frame: FrameType | None) -> None:
+    raise _Signal(signum)
 
 
 @dataclass
@@ -46,6 +92,7 @@ class SessionOptions:
     step_timeout: float = 60.0  # wall s allowed for each step
     roll_time: float = 6.0  # sim s after the kick for the ball to stop
     figures: bool = True
+    video: bool = True
     progress: TextIO = sys.stderr
 
 
@@ -123,29 +170,52 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
         options.domain_id if options.domain_id is not None else session_domain_id()
     )
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    # Every node exits on its own if this process dies without stopping it (nodes/parent.py).
+    env[PARENT_PID_ENV] = str(os.getpid())
     # The orchestrating node below lives in this process: same domain as the nodes.
     os.environ.update({k: env[k] for k in ("ROS_DOMAIN_ID", "ROS_AUTOMATIC_DISCOVERY_RANGE")})
     session = Session(options, env)
-    total = 7
+    try:
+        with _signals(_raise_signal):
+            return _run(session, options)
+    except _Signal as stop:
+        bag = options.out / "bag"
+        raise SessionInterrupted(
+            stop.signum, bag if (bag / "metadata.yaml").is_file() else None
+        ) from None
+
+
+def _run(session: Session, options: SessionOptions) -> dict[str, Any]:
+    env, total = session.env, 7
+    interrupted = False
     try:
         _progress(options, 1, total, f"starting {', '.join(NODES)} (domain {env['ROS_DOMAIN_ID']})")
         session.start("recorder", f"bag_path:={options.out / 'bag'}")
+        session.start("viz")
         session.start("sim")
         session.start("sim_bridge")
         session.start("ik")
         session.start("planner", f"method:={options.method}", f"kick_foot:={options.kick_foot}")
         session.start("learner", f"output_file:={options.out / 'primitive.yaml'}")
-        from dmp_kick.session_node import drive_kick
-
         result = drive_kick(
             session, options, lambda step, text: _progress(options, step, total, text)
         )
+    except _Signal:
+        interrupted = True
+        raise
     finally:
-        session.stop("player")
-        _progress(options, 6, total, "closing the bag (recorder SIGINT) and stopping the nodes")
-        session.stop("recorder", timeout=30.0)
-        session.stop()
-    _progress(options, 7, total, "measuring the kick from the bag")
+        # A second Ctrl-C while the nodes stop is ignored: the stop runs to its end.
+        with _signals(lambda signum, _: None):
+            # If the signal came in the middle of drive_kick's own clean-up.
+            rclpy.try_shutdown()
+            session.stop("player")
+            if not interrupted:
+                text = "closing the bag (recorder SIGINT) and stopping the nodes"
+                _progress(options, 6, total, text)
+            session.stop("recorder", timeout=30.0)
+            session.stop()
+    video = ", rendering its video" if options.video else ""
+    _progress(options, 7, total, f"measuring the kick from the bag{video}")
     summary = summarise(options, result)
     (options.out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary
@@ -177,6 +247,10 @@ def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]
     }
     if options.figures:
         summary["figures"] = write_figures(options, result, record)
+    if options.video:
+        from dmp_kick.report.video import render_video
+
+        summary["video"] = str(render_video(options.out / "bag", options.out / "kick.mp4").path)
     return summary
 
 
@@ -226,5 +300,6 @@ def format_summary(summary: dict[str, Any]) -> str:
         f"planning time      {summary['planning_time_ms']:.1f} ms",
         f"success            {'yes' if summary['success'] else 'no'}",
         f"bag                {summary['bag']}",
+        *([f"video              {summary['video']}"] if "video" in summary else []),
     ]
     return "\n".join(lines)

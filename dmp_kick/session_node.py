@@ -1,4 +1,8 @@
-"""The node that drives one ``dmp-kick kick`` session: it talks to the node processes over DDS."""
+"""The node that drives one ``dmp-kick kick`` session: it talks to the node processes over DDS.
+
+:mod:`dmp_kick.kick_session` starts the processes and calls :func:`drive_kick`; this module does
+not import it back: what it needs of the session and its options is the two protocols below.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,7 @@ import os
 import re
 import time
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 import rclpy
@@ -15,6 +19,7 @@ from geometry_msgs.msg import PointStamped, PoseStamped
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -24,8 +29,28 @@ from dmp_kick.nodes.conversions import ns_to_time
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
 from dmp_kick.resources import demonstration_bag
 
-if TYPE_CHECKING:
-    from dmp_kick.kick_session import Session, SessionOptions
+
+class SessionError(RuntimeError):
+    """The pipeline did not get through a step; the message says which and why."""
+
+
+class NodeStarter(Protocol):
+    """Starts node processes and tells when one has died (``kick_session.Session``)."""
+
+    def start(self, name: str, *parameters: str, node_name: str | None = None) -> object: ...
+
+    def check_alive(self) -> None: ...
+
+
+class KickRequest(Protocol):
+    """What the session asks for (``kick_session.SessionOptions``)."""
+
+    ball: tuple[float, float]
+    method: str
+    kick_foot: str
+    demonstration: str
+    step_timeout: float
+    roll_time: float
 
 
 #: Sim time from the reset to the ball pose's stamp: the robot and the placed ball settle.
@@ -91,13 +116,11 @@ class SessionNode(Node):
 
 def _wait(
     executor: SingleThreadedExecutor,
-    session: Session,
+    session: NodeStarter,
     condition: Callable[[], bool],
     timeout: float,
     what: str,
 ) -> None:
-    from dmp_kick.kick_session import SessionError
-
     deadline = time.monotonic() + timeout
     while not condition():
         executor.spin_once(timeout_sec=0.05)
@@ -107,10 +130,11 @@ def _wait(
 
 
 def drive_kick(
-    session: Session, options: SessionOptions, progress: Callable[[int, str], None]
+    session: NodeStarter, options: KickRequest, progress: Callable[[int, str], None]
 ) -> dict[str, Any]:
-    """Steps 2–5 of the session; returns what the analysis needs."""
-    rclpy.init()
+    """Steps 2–5 of the session; returns what the analysis needs. Signals are the caller's:
+    rclpy's own SIGINT handler would shut the context down under the waits."""
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     node = SessionNode()
     executor = SingleThreadedExecutor()
     executor.add_node(node)
@@ -193,8 +217,6 @@ def drive_kick(
         )
         planner = node.status["/planner/status"]
         if planner["state"] == "refused":
-            from dmp_kick.kick_session import SessionError
-
             raise SessionError(f"the planner refused the ball: {planner['_message']}")
         _wait(
             executor,
@@ -208,8 +230,6 @@ def drive_kick(
         )
         bridge = node.status["/sim_bridge/status"]
         if bridge["state"] != "done":
-            from dmp_kick.kick_session import SessionError
-
             raise SessionError(f"sim_bridge {bridge['state']} the kick: {bridge['_message']}")
         kick_done_ns = node.now_ns()
         progress(5, "letting the ball roll")

@@ -4,7 +4,9 @@ and a clean stop on SIGINT/SIGTERM."""
 from __future__ import annotations
 
 import faulthandler
+import os
 import signal
+import sys
 import threading
 from collections.abc import Callable, Sequence
 
@@ -14,6 +16,8 @@ from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedE
 from rclpy.impl.rcutils_logger import RcutilsLogger
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
+
+from dmp_kick.nodes.parent import PARENT_PID_ENV
 
 # What pybind11 says when the PyPI rclpy wheels fail to convert a taken message under load.
 CONVERSION_GLITCH = "Unable to convert call argument"
@@ -54,7 +58,9 @@ def run_node(
     """The ``main`` of every dmp_kick node process; returns the process exit code.
 
     A node that cannot be built (bad parameter, unreadable file: one of ``startup_errors``) logs
-    the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0.
+    the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0. A
+    node that ``dmp-kick kick`` started also gets SIGTERM when the driver dies
+    (:mod:`dmp_kick.nodes.parent`).
 
     SIGINT and SIGTERM only ask the spin loop to stop. rclpy's own handlers would also raise
     KeyboardInterrupt wherever the main thread happens to be: inside a callback (a simulation
@@ -89,4 +95,13 @@ def run_node(
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
+    if PARENT_PID_ENV in os.environ:
+        # Started by a driver, which waits for it: once the node is stopped, the interpreter's
+        # teardown (DDS's static destructors, the finalisation of MuJoCo, pinocchio, numpy ...)
+        # has nothing left to do for anyone, and on the loaded 2-core machine here it took the
+        # sim, planner and viz processes 1.0, 3.0 and 1.1 s after run_node had stopped them in
+        # 0.02-0.04 s. The process ends here instead.
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
     return 0
