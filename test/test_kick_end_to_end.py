@@ -13,13 +13,13 @@ from dmp_kick.kick_session import SessionOptions, run_session
 
 
 def session(out: Path) -> dict:
-    options = SessionOptions(out=out, figures=False, progress=io.StringIO())
+    options = SessionOptions(out=out, figures=False, video=False, progress=io.StringIO())
     return run_session(options)
 
 
 @pytest.fixture(scope="module")
-def first_run(tmp_path_factory: pytest.TempPathFactory) -> dict:
-    return session(tmp_path_factory.mktemp("kick") / "run")
+def first_run(recorded_kick: dict) -> dict:
+    return recorded_kick
 
 
 def test_a_published_ball_pose_produces_a_kick_in_which_the_ball_moves(first_run: dict) -> None:

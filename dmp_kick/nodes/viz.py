@@ -184,6 +184,8 @@ class Viz(Node):
 
     def _on_ball(self, msg: PoseStamped) -> None:
         stamp = time_to_ns(msg.header.stamp)
+        # The first state at or after the period's end that arrives (a loaded machine may drop
+        # one from the subscription's queue: a display needs no more).
         if self._next_ns is not None and stamp < self._next_ns:
             return
         self._next_ns = stamp + self._period_ns
