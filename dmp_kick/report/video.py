@@ -47,12 +47,14 @@ LEAD = 0.5  # s of the run shown before the kick starts
 TAIL = 2.5  # s shown after it ends: the ball rolling away
 #: The kick camera moved back along its line of sight, so the rolling ball stays in view.
 CAMERA_DISTANCE_SCALE = 1.25
-#: The corner view from above: its size (pixels), height (m) and the legs' opacity in it; it
-#: hides the upper body (MJCF geom group 1), which would stand between the camera and the feet.
-INSET_SIZE = 208
+#: The corner view from above: its size (pixels), height (m) and the feet's opacity in it; it
+#: hides the upper body (MJCF geom group 1) and the leg capsules, which would stand between the
+#: camera and the feet.
+INSET_SIZE = 240
 INSET_VIEW_DISTANCE = 0.36
-INSET_ALPHA = 0.3
+INSET_ALPHA = 0.35
 UPPER_BODY_GROUP = 1
+LEG_GEOMS = ("l_thigh", "l_shin", "r_thigh", "r_shin")
 LINE_WIDTH = 3.0  # pixels
 POINT_RADIUS = 0.012
 FLOOR_CLEARANCE = 0.002
@@ -262,12 +264,19 @@ def balance_camera(plan: PlanView | None) -> mujoco.MjvCamera:
     return camera
 
 
+def _hide(scene: mujoco.MjvScene, geoms: set[int]) -> None:
+    """Make the model's ``geoms`` in ``scene`` fully transparent."""
+    for geom in scene.geoms[: scene.ngeom]:
+        if geom.objtype == mujoco.mjtObj.mjOBJ_GEOM and geom.objid in geoms:
+            geom.rgba[3] = 0.0
+
+
 def render_frames(
     scene: RecordedScene, model: mujoco.MjModel, stamps: NDArray[np.int64]
 ) -> Iterator[NDArray[np.uint8]]:
     """RGB frames (HEIGHT, WIDTH, 3) of the scene at ``stamps`` (ns), one at a time: the kick
-    camera's view, and in its lower left corner the support foot seen from above with the robot
-    see-through, where the ZMP and the CoP would otherwise be hidden under the foot."""
+    camera's view, and in its lower left corner the feet seen from above, see-through, where the
+    ZMP and the CoP would otherwise be hidden under the support foot."""
     data = mujoco.MjData(model)
     legs_only = mujoco.MjvOption()
     legs_only.geomgroup[UPPER_BODY_GROUP] = 0
@@ -276,6 +285,7 @@ def render_frames(
         (balance_camera(scene.plans[-1] if scene.plans else None), INSET_ALPHA, legs_only),
     )
     shell = model.material("nao_shell").id
+    legs = {model.geom(name).id for name in LEG_GEOMS}
     # No multisampling: the largest share of a software-rendered frame (module docstring).
     model.vis.quality.offsamples = 0
     with (
@@ -291,6 +301,8 @@ def render_frames(
                 model.mat_rgba[shell, 3] = alpha
                 renderer.update_scene(data, camera=camera, scene_option=options)
                 renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+                if renderer is inset:
+                    _hide(renderer.scene, legs)
                 _draw(_Overlay(renderer.scene), scene, int(stamp))
                 images.append(renderer.render())
             frame = images[0].copy()
