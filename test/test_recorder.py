@@ -255,3 +255,67 @@ def test_refuses_to_overwrite_an_existing_bag(tmp_path):
     assert f"bag {existing}: already exists; refusing to overwrite it" in done.stderr
     assert [p.name for p in existing.iterdir()] == ["keep.txt"]
     assert (existing / "keep.txt").read_text() == "precious"
+
+
+@pytest.mark.parametrize(
+    ("urdf", "derive", "expected_tf"),
+    [("nao", True, 5), ("<robot><joint", True, 0), ("nao", False, 0)],
+    ids=["derived", "bad-urdf", "off"],
+)
+def test_transforms_derived_into_the_bag_from_the_urdf_joints_and_poses(
+    tmp_path, urdf, derive, expected_tf
+):
+    from geometry_msgs.msg import PoseStamped
+
+    from dmp_kick.model.nao_table import joint_names
+    from dmp_kick.model.urdf import build_urdf
+
+    bag = tmp_path / "tf"
+    latched_qos = QoSProfile(
+        depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
+    )
+    with ros_context() as context:
+        talker = Node("robot", context=context)
+        description = talker.create_publisher(String, "/robot_description", latched_qos)
+        description.publish(String(data=build_urdf() if urdf == "nao" else urdf))
+        joints = talker.create_publisher(JointState, "/joint_states", 10)
+        poses = {
+            t: talker.create_publisher(PoseStamped, t, 10)
+            for t in ("/sim/torso_pose", "/sim/ball_pose")
+        }
+        recorder = make_recorder(context, bag, derive_transforms=derive)
+        status = StatusProbe(talker, "/recorder/status")
+        with spinning(context, recorder, talker):
+            wanted = {"/robot_description", "/joint_states", *poses}
+            wait_for(lambda: wanted <= set(recorder.recorded_topics), 10, "the topics")
+            wait_for(lambda: joints.get_subscription_count() >= 1, 10, "matching")
+            wait_for(lambda: recorder.message_count >= 1, 10, "the URDF")
+            for i in range(5):
+                state = JointState(name=list(joint_names()), position=[0.01 * i] * 26)
+                state.header.stamp.sec = 3 + i
+                joints.publish(state)
+                for publisher in poses.values():
+                    pose = PoseStamped()
+                    pose.header.stamp.sec, pose.header.frame_id = 3 + i, "base_footprint"
+                    pose.pose.orientation.w = 1.0
+                    publisher.publish(pose)
+            wait_for(
+                lambda: recorder.message_count >= 16 + expected_tf + (expected_tf > 0), 10, "all"
+            )
+            wait_for(lambda: int(status.values.get("messages_written", 0)) >= 16, 5, "the status")
+        recorder.close()
+        recorder.destroy_node()
+        talker.destroy_node()
+    with BagReader(bag) as reader:
+        topics = reader.topics
+        assert topics["/joint_states"].count == 5  # recorded whatever happened to the URDF
+        if expected_tf:
+            assert topics["/tf"].count == 5
+            assert topics["/tf_static"].count == 1
+            assert status.values["derived /tf"] == "5"
+            last = reader.deserialize(list(reader.messages(["/tf"]))[-1])
+            assert {t.header.stamp.sec for t in last.transforms} == {7}
+            assert len(last.transforms) == 2 + 26  # torso, ball, every moving joint
+        else:
+            assert not {"/tf", "/tf_static"} & topics.keys()
+            assert not [key for key in status.values if key.startswith("derived")]

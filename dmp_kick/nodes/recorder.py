@@ -42,6 +42,7 @@ from dmp_kick.bag.ros import bag_qos, message_class
 from dmp_kick.bag.transforms import (
     DESCRIPTION_TOPIC,
     TF_STATIC_TOPIC,
+    TF_TOPIC,
     TF_TYPE,
     TransformDerivation,
 )
@@ -180,7 +181,7 @@ STATUS_QOS = QoSProfile(
 # stream. In the bag's metadata, so the player replays them so.
 DERIVED_QOS = {
     TF_STATIC_TOPIC: bag_qos(STATUS_QOS),
-    "/tf": bag_qos(QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)),
+    TF_TOPIC: bag_qos(QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)),
 }
 
 
@@ -226,7 +227,7 @@ class Recorder(Node):
                 self._params.get("joint_states_topic", str), poses
             )
         self._derived_counts: dict[str, int] = {}
-        self._derivation_problems: set[str] = set()
+        self._derivation_failed: set[str] = set()  # input topics whose problem was logged
         self.get_logger().info(f"recording to {self._writer.path}")
         self._discover()
         self.create_timer(self._params.get("discovery_period", float), self._discover)
@@ -326,10 +327,9 @@ class Recorder(Node):
         try:
             derived = self._derivation.feed(topic, stamp, data)
         except ValueError as error:
-            problem = f"no transforms from {topic}: {error}"
-            if problem not in self._derivation_problems:  # logged once, not every message
-                self._derivation_problems.add(problem)
-                self.get_logger().warning(problem)
+            if topic not in self._derivation_failed:  # logged once, not every message
+                self._derivation_failed.add(topic)
+                self.get_logger().warning(f"no transforms from {topic}: {error}")
             return
         for derived_topic, derived_stamp, derived_data in derived:
             if derived_topic not in self._derived_counts:
