@@ -21,15 +21,16 @@ PR_SET_PDEATHSIG = 1
 
 def stop_with_parent() -> None:
     """If ``PARENT_PID_ENV`` names this process's parent: SIGTERM when it dies (now, if it
-    already has). Nothing otherwise: a node started by hand outlives its shell as usual."""
+    already has). Nothing otherwise: a node started by hand, or by a tool that means it to
+    outlive it, is left alone."""
     parent = os.environ.get(PARENT_PID_ENV, "")
     if not parent.isdigit():
         return
-    libc = ctypes.CDLL(None, use_errno=True)
-    if libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0) != 0:
-        error = os.strerror(ctypes.get_errno())
+    prctl = getattr(ctypes.CDLL(None, use_errno=True), "prctl", None)  # Linux only
+    if prctl is None or prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0) != 0:
+        reason = "no prctl here" if prctl is None else os.strerror(ctypes.get_errno())
         print(
-            f"prctl(PR_SET_PDEATHSIG) failed: {error}; this node outlives its parent",
+            f"prctl(PR_SET_PDEATHSIG) failed ({reason}): this node outlives its parent",
             file=sys.stderr,
         )
     if os.getppid() != int(parent):

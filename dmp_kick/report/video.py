@@ -17,6 +17,7 @@ The encoder is ffmpeg's libx264 from ``imageio-ffmpeg`` (which ships its ffmpeg)
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
 from collections.abc import Iterator
@@ -37,7 +38,12 @@ from dmp_kick.model.mjcf import (
     KICK_CAMERA_TARGET,
     ROOT_JOINT,
 )
-from dmp_kick.nodes.cdr import decode_joint_positions, decode_path, decode_pose_stamped
+from dmp_kick.nodes.cdr import (
+    PathArrays,
+    decode_joint_positions,
+    decode_path,
+    decode_pose_stamped,
+)
 
 Array = NDArray[np.float64]
 
@@ -156,21 +162,23 @@ def read_scene(bag: Path, model: mujoco.MjModel) -> RecordedScene:
 
 
 def _plans(reader: BagReader) -> list[PlanView]:
-    """Every plan of the bag: the three paths of one stamp with the bounds that follow them."""
-    paths: dict[str, dict[int, object]] = {t: {} for t in PLAN_TOPICS[:3]}
-    bounds: list[Array] = []
-    for message in reader.messages(PLAN_TOPICS):
-        if message.topic == "/planner/zmp_bounds":
-            bounds.append(np.asarray(reader.deserialize(message).data).reshape(-1, 4))
-        else:
-            path = decode_path(message.data)
-            paths[message.topic][path.stamp_ns] = path
+    """Every plan of the bag: the bounds (published last) with the three paths before them."""
+    latest: dict[str, PathArrays] = {}
     plans = []
-    for stamp, foot in sorted(paths["/planner/foot_path"].items()):
-        pelvis = paths["/planner/pelvis_path"].get(stamp)
-        zmp = paths["/planner/zmp"].get(stamp)
-        matching = [b for b in bounds if len(b) == len(foot.positions)]
-        if pelvis is None or zmp is None or not matching or foot.frame_id not in KICK_SIDE_OF_FRAME:
+    for message in reader.messages(PLAN_TOPICS):
+        if message.topic != "/planner/zmp_bounds":
+            latest[message.topic] = decode_path(message.data)
+            continue
+        bounds = np.asarray(reader.deserialize(message).data).reshape(-1, 4)
+        paths = [latest.get(topic) for topic in PLAN_TOPICS[:3]]
+        if None in paths:
+            continue
+        foot, pelvis, zmp = paths
+        if (
+            len({p.stamp_ns for p in paths}) > 1
+            or len(bounds) != len(foot.positions)
+            or foot.frame_id not in KICK_SIDE_OF_FRAME
+        ):
             continue
         plans.append(
             PlanView.from_support_frame(
@@ -179,7 +187,7 @@ def _plans(reader: BagReader) -> list[PlanView]:
                 foot.positions,
                 pelvis.positions,
                 zmp.positions,
-                matching[0],
+                bounds,
             )
         )
     return plans
@@ -339,8 +347,12 @@ def render_video(bag: Path, out: Path, fps: float = FPS) -> Video:
     try:
         for frame in render_frames(scene, model, stamps):
             writer.send(frame)
-    finally:
-        writer.close()
+    except BaseException:
+        # A Ctrl-C reaches ffmpeg too (one process group): its failing close must not hide why.
+        with contextlib.suppress(Exception):
+            writer.close()
+        raise
+    writer.close()
     return Video(out, len(stamps), fps, int(stamps[0]))
 
 
