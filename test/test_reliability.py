@@ -665,6 +665,12 @@ VALIDATOR_EXAMPLES: dict[tuple[str, str], list[object]] = {
     ("player", "topics"): [["relative"], ["/a", "/a"]],
     ("recorder", "topics"): [["relative"], ["/a", "/a"]],
     ("recorder", "exclude_topics"): [["relative"]],
+    ("recorder", "joint_states_topic"): ["joint_states"],
+    ("recorder", "pose_frames"): [
+        ["/sim/torso_pose"],
+        ["sim/torso_pose=torso"],
+        ["/sim/torso_pose=torso", "/sim/torso_pose=ball"],
+    ],
 }
 RULE_EXAMPLES: dict[tuple[str, str], list[dict[str, object]]] = {
     ("learner", "bag_paths may list at most max_demonstrations bags"): [

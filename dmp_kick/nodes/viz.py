@@ -34,7 +34,7 @@ from dmp_kick.model.urdf import build_urdf
 from dmp_kick.nodes.cdr import CdrError, PathArrays, decode_path
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
 from dmp_kick.nodes.parameters import ParameterError, ParameterSpec, ParameterTable
-from dmp_kick.nodes.qos import LATCHED, RELIABLE_10
+from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_100
 from dmp_kick.nodes.spin import run_node
 
 PARAMETERS = ParameterTable(
@@ -127,8 +127,10 @@ class Viz(Node):
                 PathMsg, topic, lambda data, kind=kind: self._on_path(kind, data), LATCHED, raw=True
             )
         self.create_subscription(Float64MultiArray, "/planner/zmp_bounds", self._on_bounds, LATCHED)
-        self.create_subscription(PointStamped, "/sim/zmp", self._on_cop, RELIABLE_10)
-        self.create_subscription(PoseStamped, "/sim/ball_pose", self._on_ball, RELIABLE_10)
+        # A second of the 100 Hz streams: a viz process the loaded machine leaves waiting for a
+        # moment (the lock-step loop runs at several times real time) still gets every state.
+        self.create_subscription(PointStamped, "/sim/zmp", self._on_cop, RELIABLE_100)
+        self.create_subscription(PoseStamped, "/sim/ball_pose", self._on_ball, RELIABLE_100)
 
     def _on_path(self, kind: str, data: bytes) -> None:
         try:
