@@ -6,8 +6,10 @@ planner:
     #   A primitive on /learner/primitive replaces it.
     # read-only
     primitive_file: ""
-    # Pelvis method (paper section 2.2).
-    # one of: qp, paper, none
+    # Pelvis method (paper section 2.2): qp, the horizon QP; paper, eq. 8-9 as printed (diverges);
+    #   paper-start, paper-backward, paper-nearest, per-sample readings of eq. 8-9 that stay bounded
+    #   (core/pelvis_readings.py); none, the demonstrated pelvis.
+    # one of: qp, paper, paper-start, paper-backward, paper-nearest, none
     method: "qp"
     # Kicking foot; auto kicks with the foot on the ball's side.
     # one of: auto, left, right
@@ -15,7 +17,8 @@ planner:
     # The frame ball poses must be given in.
     # a frame name, not empty
     frame_id: "base_footprint"
-    # Plan sample period, s (NAO motion cycle).
+    # Plan sample period, s, until the executing bridge announces its control period on
+    #   /kick/control_period (then that period).
     # range [0.002, 0.05]
     dt: 0.01
     # DMP temporal scaling of the kick: > 1 kicks slower than demonstrated.

@@ -33,7 +33,7 @@ def _make_demo(args: argparse.Namespace) -> int:
             raise CommandError(str(error)) from error
         path = Path(args.out) / style
         try:
-            write_demonstration_bag(path, demo.times, demo.foot, demo.pelvis)
+            write_demonstration_bag(path, demo)
         except BagError as error:
             raise CommandError(str(error)) from error
         print(f"{path}: {len(demo.times)} samples at {args.rate:g} Hz, {demo.times[-1]:.2f} s")
@@ -143,6 +143,7 @@ def _kick(args: argparse.Namespace) -> int:
         demonstration=args.demonstration,
         figures=not args.no_figures,
         video=not args.no_video,
+        bridge=args.bridge,
     )
     try:
         summary = run_session(options)
@@ -181,14 +182,16 @@ def _eval(args: argparse.Namespace) -> int:
 
     # MuJoCo picks its GL backend at its first import: headless EGL must be chosen before.
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from dmp_kick.report.evaluation import DEFAULT_WORKERS, run_evaluation
+    from dmp_kick.report.evaluation import DEFAULT_WORKERS, METHODS, run_evaluation
 
     if args.workers < 1:
         raise CommandError(f"--workers must be at least 1, got {args.workers}")
     command = "dmp-kick eval" + " --quick" * args.quick
     command += f" --out {args.out}" if args.out != "docs" else ""
     command += f" --workers {args.workers}" if args.workers != DEFAULT_WORKERS else ""
-    evaluation = run_evaluation(Path(args.out), args.quick, args.workers, command)
+    methods = args.method or list(METHODS)
+    command += "".join(f" --method {m}" for m in args.method or ())
+    evaluation = run_evaluation(Path(args.out), args.quick, args.workers, command, methods=methods)
     for method, rate in evaluation.method_rates.items():
         print(f"{method}: {rate['success']}/{rate['kicks']} successful kicks")
     print(f"{Path(args.out) / 'EVALUATION.md'} written in {evaluation.meta['runtime_s']:.0f} s")
@@ -210,7 +213,29 @@ def _bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _lola_sim(args: argparse.Namespace) -> int:
+    from dmp_kick.model.nao_table import LOLA_CYCLE
+    from dmp_kick.nodes.sim import main as sim_main
+
+    if args.speed < 0.0 or (args.speed == 0.0 and not args.lockstep):
+        raise CommandError("--speed must be > 0, or 0 (unpaced) with --lockstep")
+    # The sim node in mode lola; its other parameters keep their defaults (config/sim.yaml).
+    parameters = {
+        "mode": "lola",
+        "control_period": LOLA_CYCLE,
+        "lola_socket": args.socket,
+        "lola_speed": args.speed,
+        "lola_lockstep": "true" if args.lockstep else "false",
+    }
+    ros_args = ["--ros-args"]
+    for name, value in parameters.items():
+        ros_args += ["-p", f"{name}:={value}"]
+    return sim_main(ros_args)
+
+
 def build_parser() -> argparse.ArgumentParser:
+    from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
+
     parser = argparse.ArgumentParser(
         prog="dmp-kick",
         description="NAO kick from one demonstration: DMP foot, ZMP pelvis, IK, MuJoCo.",
@@ -247,7 +272,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     plan = commands.add_parser("plan", help="plan a kick for a ball (base_footprint, m)")
     plan.add_argument("--ball", nargs=2, type=float, required=True, metavar=("X", "Y"))
-    plan.add_argument("--method", default="qp", choices=("qp", "paper", "none"))
+    plan.add_argument("--method", default="qp", choices=PELVIS_METHODS, help="pelvis method")
     plan.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
     plan.add_argument("--primitive", metavar="FILE", help="primitive YAML (default: shipped)")
     plan.add_argument("--json", action="store_true", help="print the whole plan as JSON")
@@ -257,13 +282,19 @@ def build_parser() -> argparse.ArgumentParser:
         "kick", help="run the whole pipeline as node processes and kick a ball in MuJoCo"
     )
     kick.add_argument("--ball", nargs=2, type=float, default=(0.165, -0.05), metavar=("X", "Y"))
-    kick.add_argument("--method", default="qp", choices=("qp", "paper", "none"))
+    kick.add_argument("--method", default="qp", choices=PELVIS_METHODS, help="pelvis method")
     kick.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
     kick.add_argument("--demonstration", default="instep", help="shipped demonstration to learn")
     kick.add_argument("--out", metavar="DIR", help="output folder (default out/kick-<time>)")
     kick.add_argument("--json", action="store_true", help="print the summary as JSON")
     kick.add_argument("--no-figures", action="store_true", help="skip plots and snapshots")
     kick.add_argument("--no-video", action="store_true", help="skip the MP4 of the run")
+    kick.add_argument(
+        "--bridge",
+        default="sim",
+        choices=("sim", "lola"),
+        help="execute through sim_bridge, or through lola_bridge and the sim's LoLA socket",
+    )
     kick.set_defaults(handler=_kick)
 
     render = commands.add_parser(
@@ -278,12 +309,31 @@ def build_parser() -> argparse.ArgumentParser:
     )
     render.set_defaults(handler=_render)
 
+    lola = commands.add_parser(
+        "lola-sim",
+        help="serve the NAO's LoLA socket protocol from the MuJoCo NAO (for lola_bridge)",
+    )
+    lola.add_argument("--socket", default="/tmp/robocup", metavar="PATH", help="Unix socket path")
+    lola.add_argument(
+        "--speed", type=float, default=1.0, help="cycles per 12 ms of wall time (1: real time)"
+    )
+    lola.add_argument(
+        "--lockstep", action="store_true", help="wait for every command (reproducible runs)"
+    )
+    lola.set_defaults(handler=_lola_sim)
+
     evaluate = commands.add_parser(
         "eval", help="kick a workspace grid in MuJoCo; write EVALUATION.md, JSON and figures"
     )
     evaluate.add_argument("--quick", action="store_true", help="three balls only (for CI)")
     evaluate.add_argument("--out", default="docs", metavar="DIR", help="output folder")
     evaluate.add_argument("--workers", type=int, default=2, help="worker processes")
+    evaluate.add_argument(
+        "--method",
+        action="append",
+        choices=PELVIS_METHODS,
+        help="a pelvis method of the grid (repeat for more; default: all; qp always runs)",
+    )
     evaluate.set_defaults(handler=_eval)
 
     bench = commands.add_parser("bench", help="run the benchmarks; write docs/BENCHMARKS.md")

@@ -29,6 +29,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from dmp_kick.bag.kick_analysis import TRUTH_JOINT_TOPIC
 from dmp_kick.bag.reader import BagReader
 from dmp_kick.core.plan_view import COLORS, KICK_SIDE_OF_FRAME, PlanView
 from dmp_kick.model import load_mujoco_model
@@ -113,16 +114,20 @@ class RecordedScene:
 
 
 def read_scene(bag: Path, model: mujoco.MjModel) -> RecordedScene:
-    """The states, CoP and plans of ``bag``; VideoError if it holds no complete state."""
+    """The states, CoP and plans of ``bag``; VideoError if it holds no complete state. The
+    joints are the simulation's own (``/sim/joint_states``) where a bag has them beside a
+    bridge's ``/joint_states`` (a run through LoLA)."""
     with BagReader(bag) as reader:
         missing = [t for t in STATE_TOPICS if t not in reader.topics]
         if missing:
             raise VideoError(f"bag {bag} has no {', '.join(missing)}: nothing to render")
+        joint_topic = TRUTH_JOINT_TOPIC if TRUTH_JOINT_TOPIC in reader.topics else STATE_TOPICS[0]
+        topics = (joint_topic, *STATE_TOPICS[1:])
         joints: dict[int, tuple[tuple[str, ...], Array]] = {}
         poses: dict[str, dict[int, Array]] = {t: {} for t in STATE_TOPICS[1:]}
         names = None
-        for message in reader.messages(STATE_TOPICS):
-            if message.topic == "/joint_states":
+        for message in reader.messages(topics):
+            if message.topic == joint_topic:
                 stamp, joint_names, positions, names = decode_joint_positions(message.data, names)
                 joints[stamp] = (joint_names, positions)
             else:
