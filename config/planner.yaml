@@ -39,8 +39,23 @@ planner:
     # Reachable ball y (right kick), upper bound, m.
     # range [-0.3, 0.0]
     workspace_y_max: -0.025
-    # Kicking-foot point E relative to the ball centre at contact (x, y, z), m.
-    contact_offset: [-0.15, 0.0, -0.025]
+    # Height above the sole of the point of the foot's front that meets the ball, m.
+    # range [0.0, 0.034]
+    strike_height: 0.025
+    # Rest distance of a kick asked for without a (fresh) target: straight ahead, m.
+    # range [0.05, 20.0]
+    default_distance: 2.0
+    # Largest angle from straight ahead that a target may ask for, rad.
+    # range [0.0, 1.5707963267948966]
+    max_direction: 0.7853981633974483
+    # A /kick/target older than this (by its stamp) is ignored: the ball is then kicked straight,
+    #   default_distance far, s.
+    # range [0.0, 3600.0]
+    target_timeout: 2.0
+    # Distance calibration YAML (dmp-kick calibrate); empty: the shipped one. One that does not hold
+    #   for the primitive is reported and targets are refused.
+    # read-only
+    calibration_file: ""
     # A ball pose older (or further in the future) than this is stale, s.
     # range [0.01, 60.0]
     max_ball_age: 1.0

@@ -6,6 +6,10 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from dmp_kick.core.plan import KickPlan
 
 
 class CommandError(Exception):
@@ -76,36 +80,41 @@ def _plan(args: argparse.Namespace) -> int:
 
     import numpy as np
 
+    from dmp_kick.core.distance import CalibrationError, load_calibration
     from dmp_kick.core.kick_geometry import BallRefused
-    from dmp_kick.core.plan import PlanOptions, plan_kick
+    from dmp_kick.core.plan import KickPlanner, PlanOptions
     from dmp_kick.core.primitive_io import load_primitive
-    from dmp_kick.resources import default_primitive_file
+    from dmp_kick.resources import default_calibration_file, default_primitive_file
 
     try:
         primitive = load_primitive(
             Path(args.primitive) if args.primitive else default_primitive_file()
         )
+        calibration = None
+        try:
+            calibration = load_calibration(
+                Path(args.calibration) if args.calibration else default_calibration_file()
+            )
+        except CalibrationError as error:
+            print(f"no distance calibration: {error}", file=sys.stderr)
+        if calibration is not None and (why := calibration.holds_for(primitive)):
+            print(f"the distance calibration does not hold: {why}", file=sys.stderr)
+            calibration = None
         options = PlanOptions(method=args.method, kick_foot=args.kick_foot)
-        plan = plan_kick(primitive, np.array([args.ball[0], args.ball[1], 0.05]), options)
+        planner = KickPlanner(primitive, options, calibration=calibration)
+        plan = planner.plan(np.array([args.ball[0], args.ball[1], 0.05]), args.target)
     except (BallRefused, ValueError) as error:
         raise CommandError(str(error)) from error
-    summary = {
-        "kick_side": plan.kick_side,
-        "method": plan.method,
-        "ball": plan.ball.tolist(),
-        "contact_point": plan.contact_point.tolist(),
-        "duration": float(plan.times[-1]),
-        "samples": len(plan.times),
-        "zmp_violation": plan.zmp_violation,
-        "planning_time": plan.planning_time,
-    }
+    summary = plan_summary(plan)
     if args.json:
         summary |= {
             "times": plan.times.tolist(),
             "foot": plan.foot.tolist(),
+            "foot_orientation": plan.foot_orientation.tolist(),
             "pelvis": plan.pelvis.tolist(),
             "pelvis_pattern": plan.pelvis_pattern.tolist(),
             "zmp": plan.zmp.tolist(),
+            "zmp_correction": plan.zmp_correction.tolist(),
             "zmp_lower": plan.zmp_lower.tolist(),
             "zmp_upper": plan.zmp_upper.tolist(),
             "joint_names": list(plan.joint_names),
@@ -115,6 +124,61 @@ def _plan(args: argparse.Namespace) -> int:
     else:
         for key, value in summary.items():
             print(f"{key}: {value}")
+    return 0
+
+
+def plan_summary(plan: KickPlan) -> dict[str, object]:
+    """The scalar facts of a plan, for ``dmp-kick plan`` and ``dmp-kick kick``."""
+    target = None if plan.target is None else plan.target.tolist()
+    return {
+        "kick_side": plan.kick_side,
+        "method": plan.method,
+        "ball": plan.ball.tolist(),
+        "target": target,
+        "contact_point": plan.contact_point.tolist(),
+        "contact_velocity": plan.contact_velocity.tolist(),
+        "contact_speed": plan.contact_speed,
+        "direction": plan.direction,
+        "predicted_rest": plan.predicted_rest.tolist(),
+        "duration": float(plan.times[-1]),
+        "samples": len(plan.times),
+        "zmp_violation": plan.zmp_violation,
+        "planning_time": plan.planning_time,
+    }
+
+
+def _calibrate(args: argparse.Namespace) -> int:
+    from dmp_kick.core.distance import CalibrationError, save_calibration
+    from dmp_kick.core.primitive_io import load_primitive
+    from dmp_kick.progress import progress_bar
+    from dmp_kick.resources import default_calibration_file, default_primitive_file
+    from dmp_kick.sim.calibration import CALIBRATION_BALLS, CALIBRATION_SPEEDS, calibrate
+
+    try:
+        primitive = load_primitive(
+            Path(args.primitive) if args.primitive else default_primitive_file()
+        )
+    except ValueError as error:
+        raise CommandError(str(error)) from error
+    with progress_bar(len(CALIBRATION_BALLS) * len(CALIBRATION_SPEEDS), "calibrate") as bar:
+        try:
+            model, runs = calibrate(
+                primitive, workers=args.workers, progress=lambda _done, _total: bar.update(1)
+            )
+        except CalibrationError as error:
+            raise CommandError(str(error)) from error
+    out = Path(args.out) if args.out else default_calibration_file()
+    save_calibration(model, out)
+    for run in runs:
+        if run.left_out is not None:
+            print(f"left out: ball {run.ball} at {run.contact_speed} m/s: {run.left_out}")
+    data = model.to_dict()
+    print(
+        f"{out}: {len(model.kicks)} kicks, {model.min_speed}..{model.max_speed} m/s, "
+        f"{data['min_distance']:.2f}..{data['max_distance']:.2f} m at the reference ball, "
+        f"residual RMS {data['residual_rms']:.3f} m, max {data['residual_max']:.3f} m "
+        f"({100 * data['relative_residual_max']:.0f} % of its distance)"
+    )
     return 0
 
 
@@ -137,6 +201,7 @@ def _kick(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("out") / time.strftime("kick-%Y%m%d-%H%M%S")
     options = SessionOptions(
         ball=(args.ball[0], args.ball[1]),
+        target=None if args.target is None else (args.target[0], args.target[1]),
         method=args.method,
         kick_foot=args.kick_foot,
         out=out,
@@ -275,16 +340,33 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--method", default="qp", choices=PELVIS_METHODS, help="pelvis method")
     plan.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
     plan.add_argument("--primitive", metavar="FILE", help="primitive YAML (default: shipped)")
+    plan.add_argument(
+        "--target",
+        nargs=2,
+        type=float,
+        metavar=("TX", "TY"),
+        help="where the ball should come to rest (base_footprint, m; default: straight ahead)",
+    )
+    plan.add_argument(
+        "--calibration", metavar="FILE", help="distance calibration (default: shipped)"
+    )
     plan.add_argument("--json", action="store_true", help="print the whole plan as JSON")
     plan.set_defaults(handler=_plan)
 
     kick = commands.add_parser(
         "kick", help="run the whole pipeline as node processes and kick a ball in MuJoCo"
     )
-    kick.add_argument("--ball", nargs=2, type=float, default=(0.165, -0.05), metavar=("X", "Y"))
+    kick.add_argument("--ball", nargs=2, type=float, default=(0.17, -0.05), metavar=("X", "Y"))
+    kick.add_argument(
+        "--target",
+        nargs=2,
+        type=float,
+        metavar=("TX", "TY"),
+        help="where the ball should come to rest (base_footprint, m; default: straight ahead)",
+    )
     kick.add_argument("--method", default="qp", choices=PELVIS_METHODS, help="pelvis method")
     kick.add_argument("--kick-foot", default="auto", choices=("auto", "left", "right"))
-    kick.add_argument("--demonstration", default="instep", help="shipped demonstration to learn")
+    kick.add_argument("--demonstration", default="power", help="shipped demonstration to learn")
     kick.add_argument("--out", metavar="DIR", help="output folder (default out/kick-<time>)")
     kick.add_argument("--json", action="store_true", help="print the summary as JSON")
     kick.add_argument("--no-figures", action="store_true", help="skip plots and snapshots")
@@ -321,6 +403,17 @@ def build_parser() -> argparse.ArgumentParser:
         "--lockstep", action="store_true", help="wait for every command (reproducible runs)"
     )
     lola.set_defaults(handler=_lola_sim)
+
+    calibration = commands.add_parser(
+        "calibrate",
+        help="fit the kick distance model from simulated kicks (data/calibration/...)",
+    )
+    calibration.add_argument(
+        "--primitive", metavar="FILE", help="primitive YAML (default: shipped)"
+    )
+    calibration.add_argument("--out", metavar="FILE", help="calibration file (default: shipped)")
+    calibration.add_argument("--workers", type=int, default=2, help="worker processes")
+    calibration.set_defaults(handler=_calibrate)
 
     evaluate = commands.add_parser(
         "eval", help="kick a workspace grid in MuJoCo; write EVALUATION.md, JSON and figures"

@@ -87,18 +87,23 @@ def _raise_signal(signum: int, _frame: FrameType | None) -> None:
 
 @dataclass
 class SessionOptions:
-    ball: tuple[float, float] = (0.165, -0.05)
+    ball: tuple[float, float] = (0.17, -0.05)
+    #: Where the ball should come to rest (base_footprint); None: the planner's straight
+    #: default_distance.
+    target: tuple[float, float] | None = None
     method: str = "qp"
     kick_foot: str = "auto"
     out: Path = Path("out/kick")
-    demonstration: str = "instep"
+    demonstration: str = "power"
     domain_id: int | None = None
     step_timeout: float = 60.0  # wall s allowed for each step
-    roll_time: float = 6.0  # sim s after the kick for the ball to stop
+    roll_time: float = 12.0  # sim s after the kick for the ball to stop (5 m roll about 6 s)
     figures: bool = True
     video: bool = True
     progress: TextIO = sys.stderr
     bridge: str = "sim"
+    #: The distance calibration the planner uses: set by the session (``ensure_calibration``).
+    calibration_file: str = ""
 
     @property
     def bridge_node(self) -> str:
@@ -225,7 +230,13 @@ def _run(session: Session, options: SessionOptions) -> dict[str, Any]:
             session.start("sim")
             session.start("sim_bridge")
         session.start("ik")
-        session.start("planner", f"method:={options.method}", f"kick_foot:={options.kick_foot}")
+        options.calibration_file = str(ensure_calibration(options))
+        session.start(
+            "planner",
+            f"method:={options.method}",
+            f"kick_foot:={options.kick_foot}",
+            f"calibration_file:={options.calibration_file}",
+        )
         session.start("learner", f"output_file:={options.out / 'primitive.yaml'}")
         result = drive_kick(
             session, options, lambda step, text: _progress(options, step, total, text)
@@ -264,10 +275,22 @@ def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]
         joint_topic=_joint_topic(options),
     )
     outcome = kick_outcome(record, reference)
+    plan = result["plan"]
+    rest = record.ball[-1][:2]
+    requested = np.asarray(plan.predicted_rest) - np.asarray(options.ball)
     summary = {
         "ball_target": list(options.ball),
+        "target": None if options.target is None else list(options.target),
         "method": options.method,
         "kick_side": result["kick_side"],
+        "contact_velocity": plan.contact_velocity.tolist(),
+        "contact_speed_m_s": plan.contact_speed,
+        "predicted_rest": plan.predicted_rest.tolist(),
+        "requested_distance_m": float(np.hypot(*requested)),
+        "requested_direction_deg": float(np.degrees(plan.direction)),
+        "measured_rest": [float(rest[0]), float(rest[1])],
+        "distance_error_m": float(outcome.ball_travel - np.hypot(*requested)),
+        "direction_error_deg": float(np.degrees(outcome.ball_direction - plan.direction)),
         "foot_ball_error_mm": 1000 * outcome.foot_ball_error,
         "kick_distance_m": outcome.ball_travel,
         "kick_direction_deg": float(np.degrees(outcome.ball_direction)),
@@ -321,6 +344,34 @@ def write_figures(options: SessionOptions, result: dict[str, Any], record: KickR
     return [str(p) for p in paths]
 
 
+def ensure_calibration(options: SessionOptions) -> Path:
+    """The distance calibration the planner is to use: the shipped one if it holds for the
+    primitive of the session's demonstration and the simulator's floor, else one refitted
+    now (``dmp-kick calibrate``'s kicks) and written into the session's folder."""
+    from dmp_kick.bag.demonstration import read_demonstration_bag
+    from dmp_kick.core.distance import CalibrationError, load_calibration, save_calibration
+    from dmp_kick.core.primitive import learn_primitive
+    from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS
+    from dmp_kick.resources import default_calibration_file, demonstration_bag
+    from dmp_kick.sim.calibration import calibrate, floor_of
+
+    primitive = learn_primitive([read_demonstration_bag(demonstration_bag(options.demonstration))])
+    shipped = default_calibration_file()
+    try:
+        why = load_calibration(shipped).holds_for(primitive, floor_of(DEFAULT_SIM_PARAMETERS))
+    except CalibrationError as error:
+        why = str(error)
+    if why is None:
+        return shipped
+    print(
+        f"the shipped distance calibration does not hold ({why}); refitting it (about a minute)",
+        file=options.progress,
+        flush=True,
+    )
+    model, _ = calibrate(primitive, workers=2)
+    return save_calibration(model, options.out / "calibration.yaml")
+
+
 def _joint_topic(options: SessionOptions) -> str:
     """Where the bag has the simulation's joints: /joint_states, or its truth beside LoLA's."""
     from dmp_kick.bag.kick_analysis import TRUTH_JOINT_TOPIC
@@ -332,9 +383,14 @@ def format_summary(summary: dict[str, Any]) -> str:
     lines = [
         f"ball target        ({summary['ball_target'][0]:.3f}, {summary['ball_target'][1]:.3f}) m,"
         f" {summary['kick_side']} foot, method {summary['method']}",
+        f"requested          {summary['requested_distance_m']:.2f} m at"
+        f" {summary['requested_direction_deg']:+.1f}°"
+        f" ({'target' if summary['target'] else 'no target: the default distance'});"
+        f" contact at {summary['contact_speed_m_s']:.2f} m/s",
         f"foot–ball error    {summary['foot_ball_error_mm']:.1f} mm",
         f"kick distance      {summary['kick_distance_m']:.2f} m"
-        f" (direction {summary['kick_direction_deg']:+.1f}°)",
+        f" (direction {summary['kick_direction_deg']:+.1f}°); error"
+        f" {summary['distance_error_m']:+.2f} m, {summary['direction_error_deg']:+.1f}°",
         f"fell               {'yes' if summary['fell'] else 'no'}",
         f"min ZMP margin     {summary['min_zmp_margin_mm']:.1f} mm (measured CoP, single support;"
         f" {100 * summary['zmp_share_inside']:.1f} % of samples ≥ 5 mm inside)",

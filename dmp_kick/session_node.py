@@ -10,6 +10,7 @@ import os
 import re
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -23,6 +24,7 @@ from rclpy.signals import SignalHandlerOptions
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
+from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import primitive_from_yaml
 from dmp_kick.nodes.conversions import ns_to_time
@@ -46,11 +48,13 @@ class KickRequest(Protocol):
     """What the session asks for (``kick_session.SessionOptions``)."""
 
     ball: tuple[float, float]
+    target: tuple[float, float] | None
     method: str
     kick_foot: str
     demonstration: str
     step_timeout: float
     roll_time: float
+    calibration_file: str
 
     @property
     def bridge_node(self) -> str: ...
@@ -90,6 +94,7 @@ class SessionNode(Node):
             )
         self.create_subscription(PoseStamped, "/sim/ball_pose", self._on_ball, RELIABLE_10)
         self.ball_pub = self.create_publisher(PoseStamped, "/ball_pose", RELIABLE_LATEST)
+        self.target_pub = self.create_publisher(PointStamped, "/kick/target", RELIABLE_LATEST)
         self.place_pub = self.create_publisher(PointStamped, "/sim/place_ball", RELIABLE_10)
         self.reset_client = self.create_client(Trigger, "/sim/reset")
         self._last_ball: tuple[int, np.ndarray] | None = None
@@ -206,6 +211,19 @@ def drive_kick(
         )
 
         progress(4, "publishing the ball pose; planning and kicking")
+        if options.target is not None:
+            _wait(
+                executor,
+                session,
+                lambda: node.target_pub.get_subscription_count() > 0,
+                timeout,
+                "the planner to subscribe to /kick/target",
+            )
+            target = PointStamped()
+            target.header.frame_id = "base_footprint"
+            target.header.stamp = ns_to_time(ball_ns)
+            target.point.x, target.point.y = options.target
+            node.target_pub.publish(target)
         ball = PoseStamped()
         ball.header.frame_id = "base_footprint"
         ball.header.stamp = ns_to_time(ball_ns)
@@ -251,10 +269,13 @@ def drive_kick(
             "the ball to stop",
         )
         primitive = primitive_from_yaml(node.primitive_yaml, "/learner/primitive")
+        # The plan the planner made, made again here for the analysis and the figures.
         reference = plan_kick(
             primitive,
             np.array([*options.ball, 0.05]),
             PlanOptions(method=options.method, kick_foot=options.kick_foot),
+            target=options.target,
+            calibration=load_calibration(Path(options.calibration_file)),
         )
         return {
             "kick_side": planner["kick_side"],

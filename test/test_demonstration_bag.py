@@ -26,7 +26,7 @@ from dmp_kick.bag.writer import BagWriter
 from dmp_kick.core.demonstration import STYLES, make_demonstration
 from dmp_kick.resources import demonstration_bag
 
-SAMPLES = {"instep": 481, "quick": 401}
+SAMPLES = {"instep": 481, "quick": 401, "power": 295}
 
 
 def raw_messages(bag: Path) -> list[tuple[str, str, int, int, bytes]]:
@@ -46,6 +46,7 @@ def metadata(bag: Path) -> dict:
 @pytest.mark.parametrize("style", sorted(STYLES))
 def test_shipped_bag_read_by_the_mcap_library(style):
     bag = demonstration_bag(style)
+    demo = make_demonstration(style)
     stamps: dict[str, list[int]] = {topic: [] for topic in DEMONSTRATION_TOPICS}
     with (bag / f"{style}.mcap").open("rb") as stream:
         reader = make_reader(stream, decoder_factories=[DecoderFactory()])
@@ -58,7 +59,11 @@ def test_shipped_bag_read_by_the_mcap_library(style):
             # The bag time is the sample's stamp, as recording a replay would give.
             assert message.log_time == stamp
             q = pose.pose.orientation
-            assert (q.x, q.y, q.z, q.w) == (0.0, 0.0, 0.0, 1.0)
+            if channel.topic == PELVIS_TOPIC:
+                assert (q.x, q.y, q.z, q.w) == (0.0, 0.0, 0.0, 1.0)  # the erect torso
+            else:  # the kicking sole, as synthesised
+                wanted = demo.foot_orientation[len(stamps[FOOT_TOPIC])]
+                assert np.allclose([q.w, q.x, q.y, q.z], wanted, rtol=0.0, atol=1e-12)
             stamps[channel.topic].append(stamp)
     assert stamps[FOOT_TOPIC] == stamps[PELVIS_TOPIC]
     assert len(stamps[FOOT_TOPIC]) == SAMPLES[style]
@@ -111,12 +116,13 @@ def pose_values(messages: list[tuple[str, str, int, int, bytes]]) -> tuple[list[
 
 @pytest.mark.parametrize("storage", list(Storage))
 def test_written_bag_reads_back_exactly(tmp_path, storage):
-    demo = make_demonstration("quick")
-    bag = write_demonstration_bag(tmp_path / "quick", demo.times, demo.foot, demo.pelvis, storage)
-    times, foot, pelvis = read_demonstration_bag(bag)
+    demo = make_demonstration("power")
+    bag = write_demonstration_bag(tmp_path / "power", demo, storage)
+    times, foot, pelvis, orientation = read_demonstration_bag(bag)
     np.testing.assert_allclose(times, demo.times, rtol=0, atol=1e-12)
     assert np.array_equal(foot, demo.foot)
     assert np.array_equal(pelvis, demo.pelvis)
+    assert np.array_equal(orientation, demo.foot_orientation)
 
 
 def write_poses(path: Path, poses: dict[str, list[tuple[int, object]]], msgtype: str = POSE_TYPE):
@@ -137,9 +143,10 @@ def test_unpaired_stamps_are_dropped(tmp_path):
             PELVIS_TOPIC: [(s, pose_message(s, at)) for s in (20, 30, 40)],
         },
     )
-    times, foot, _ = read_demonstration_bag(bag)
+    times, foot, _, orientation = read_demonstration_bag(bag)
     assert times.tolist() == pytest.approx([0.0, 1e-8])
     assert foot.shape == (2, 3)
+    assert orientation.tolist() == [[1.0, 0.0, 0.0, 0.0]] * 2
 
 
 @pytest.mark.parametrize(

@@ -1,4 +1,5 @@
-"""plan_kick: the foot meets the ball, the pelvis keeps the model ZMP in, the CLI prints it."""
+"""KickPlanner: the foot meets the ball where and how it is asked, the pelvis keeps the model ZMP
+in, the power kick's limits, the CLI prints it."""
 
 from __future__ import annotations
 
@@ -9,39 +10,125 @@ import sys
 import numpy as np
 import pytest
 
+import pinocchio as pin
+
 from dmp_kick.core.com_calibration import calibrated_com_model
+from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.ik import KickIK
-from dmp_kick.core.kick_geometry import BallRefused
-from dmp_kick.core.plan import PlanOptions, plan_kick
+from dmp_kick.core.kick_geometry import BallRefused, strike_geometry
+from dmp_kick.core.plan import KickPlanner, PlanOptions, TargetRefused, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
-from dmp_kick.resources import default_primitive_file
+from dmp_kick.model import load_pinocchio_model
+from dmp_kick.model.nao_table import BALL_RADIUS, joint
+from dmp_kick.resources import default_calibration_file, default_primitive_file
 
 PRIMITIVE = load_primitive(default_primitive_file())
-BALLS = [(0.165, -0.05), (0.18, -0.035), (0.17, -0.06), (0.165, 0.05), (0.18, 0.04)]
+CALIBRATION = load_calibration(default_calibration_file())
+BALLS = [(0.165, -0.05), (0.18, -0.035), (0.17, -0.06), (0.165, 0.05), (0.175, 0.04)]
 
 
-@pytest.mark.parametrize("ball", BALLS)
-def test_foot_passes_through_the_ball_contact_point(ball) -> None:
-    options = PlanOptions()
-    plan = plan_kick(PRIMITIVE, np.array([*ball, 0.05]), options)
+def strike_point_by_kinematics(plan, strike_point: np.ndarray) -> np.ndarray:
+    """The strike point's path (T,3) in the executing support frame from the planned joint
+    angles through the robot model (pinocchio), not from the DMPs."""
+    model = load_pinocchio_model()
+    data = model.createData()
+    ik = KickIK("right")
+    support = "l_sole" if plan.kick_side == "right" else "r_sole"
+    kicking = "r_sole" if plan.kick_side == "right" else "l_sole"
+    point = strike_point * ([1.0, 1.0, 1.0] if plan.kick_side == "right" else [1.0, -1.0, 1.0])
+    path = []
+    for row in plan.joint_positions:
+        pin.framesForwardKinematics(model, data, ik.to_configuration(row))
+        sole = data.oMf[model.getFrameId(support)].inverse() * data.oMf[model.getFrameId(kicking)]
+        path.append(sole.act(point))
+    return np.array(path)
+
+
+@pytest.mark.parametrize(
+    ("ball", "distance", "direction"),
+    [
+        ((0.17, -0.05), 1.0, 0.0),
+        ((0.165, -0.035), 4.0, 0.0),
+        ((0.175, 0.04), 2.5, 0.0),
+        ((0.17, -0.09), 2.0, -20.0),
+        ((0.17, -0.03), 2.0, 20.0),
+    ],
+)
+def test_the_strike_meets_the_ball_at_the_planned_velocity(ball, distance, direction) -> None:
+    """Issue 12's unit test: the strike point passes the ball's contact point within 1 mm and
+    at the commanded contact velocity within 3 % in speed and 2° in direction, checked through
+    the planned joint angles and the robot's kinematics, not the DMPs' rollout."""
+    options = PlanOptions(workspace=PlanOptions().workspace.__class__(0.1, 0.25, -0.12, 0.0))
+    planner = KickPlanner(PRIMITIVE, options, calibration=CALIBRATION)
+    heading = np.radians(direction)
+    target = np.array(ball) + distance * np.array([np.cos(heading), np.sin(heading)])
+    plan = planner.plan(np.array([*ball, BALL_RADIUS]), target)
+    mirrored = -heading if plan.kick_side == "left" else heading
+    strike = strike_geometry(mirrored, options.strike_height, options.swing_share)
+    path = strike_point_by_kinematics(plan, strike.strike_point)
+    k, dt = plan.contact_index, options.dt
     ball_in_support = np.array([ball[0], ball[1] - (0.05 if plan.kick_side == "right" else -0.05)])
-    contact = plan.foot[plan.contact_index]
-    np.testing.assert_allclose(contact, plan.contact_point, atol=1e-9)
-    offset = np.array(options.contact_offset) * [
-        1.0,
-        1.0 if plan.kick_side == "right" else -1.0,
-        1.0,
-    ]
-    expected = np.array([*ball_in_support, 0.05]) + offset
-    # Fig. 4: the planned foot path reaches the ball to 1 mm (here exactly).
-    assert np.linalg.norm(contact - expected) < 1e-3
-    assert plan.kick_side == ("right" if ball[1] < 0 else "left")
+    normal = np.array([np.cos(heading), np.sin(heading), 0.0])
+    contact = np.append(ball_in_support, BALL_RADIUS) - BALL_RADIUS * normal
+    assert np.linalg.norm(path[k] - contact) < 1e-3
+    velocity = (path[k + 1] - path[k - 1]) / (2 * dt)  # central difference of the kinematics
+    wanted = plan.contact_velocity
+    speed = np.hypot(*wanted[:2])
+    assert abs(np.hypot(*velocity[:2]) - speed) < 0.03 * speed
+    cosine = velocity[:2] @ wanted[:2] / (np.hypot(*velocity[:2]) * speed)
+    assert np.degrees(np.arccos(min(cosine, 1.0))) < 2.0
+    # The speed is the one the calibration gives for the distance from this ball.
+    assert speed == pytest.approx(CALIBRATION.contact_speed(distance, ball), rel=1e-9)
+    assert plan.predicted_rest == pytest.approx(target, abs=1e-9)
+
+
+def test_the_power_kick_is_fast_and_within_the_motors() -> None:
+    """Issue 12: from the start of the weight shift to both soles flat and the weight back
+    in <= 1.5 s, every joint within its V6 speed at the fastest calibrated speed."""
+    planner = KickPlanner(PRIMITIVE, calibration=CALIBRATION)
+    plan = planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), contact_speed=1.45)
+    assert plan.times[-1] <= 1.5
+    limits = np.array([joint(name).velocity for name in plan.joint_names])
+    assert np.abs(plan.joint_velocities).max(axis=0) == pytest.approx(
+        np.minimum(np.abs(plan.joint_velocities).max(axis=0), limits)
+    )
+    # Both soles flat and the pelvis back at rest at the end.
+    assert plan.foot[-1] == pytest.approx([0.0, -0.1, 0.0], abs=1e-3)
+    assert np.abs(plan.pelvis[-1, :2] - plan.pelvis_pattern[-1, :2]).max() < 0.01
+
+
+@pytest.mark.parametrize(
+    ("target", "message"),
+    [
+        ((np.nan, 0.0), "target is not a finite point"),
+        ((9.0, -0.05), "outside the 0."),
+        ((0.2, -0.05), "outside the 0."),
+        ((1.0, 1.5), "beyond the ±45° the kick serves"),
+    ],
+)
+def test_targets_beyond_the_kick_are_refused_by_name(target, message) -> None:
+    planner = KickPlanner(PRIMITIVE, calibration=CALIBRATION)
+    with pytest.raises(TargetRefused, match=message):
+        planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), np.array(target))
+
+
+def test_without_a_calibration_a_target_is_refused_and_a_ball_is_kicked_as_shown() -> None:
+    planner = KickPlanner(PRIMITIVE)
+    with pytest.raises(TargetRefused, match="no distance calibration"):
+        planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), np.array([2.0, -0.05]))
+    plan = planner.plan(np.array([0.17, -0.05, BALL_RADIUS]))
+    assert plan.contact_speed == pytest.approx(1.52, abs=0.02)  # the demonstrated speed
+    assert np.all(np.isnan(plan.predicted_rest))
 
 
 @pytest.mark.parametrize("ball", BALLS)
 def test_qp_keeps_the_model_zmp_in_and_the_demonstrated_pelvis_does_not(ball) -> None:
-    qp = plan_kick(PRIMITIVE, np.array([*ball, 0.05]), PlanOptions(method="qp"))
-    demo = plan_kick(PRIMITIVE, np.array([*ball, 0.05]), PlanOptions(method="none"))
+    qp = plan_kick(
+        PRIMITIVE, np.array([*ball, 0.05]), PlanOptions(method="qp"), calibration=CALIBRATION
+    )
+    demo = plan_kick(
+        PRIMITIVE, np.array([*ball, 0.05]), PlanOptions(method="none"), calibration=CALIBRATION
+    )
     assert qp.zmp_violation <= 1e-9
     # The paper's point: the demonstration replayed leaves the bounds (by millimetres).
     assert demo.zmp_violation > 0.002
@@ -54,8 +141,20 @@ def test_com_correction_makes_the_whole_body_com_follow_the_planned_com() -> Non
     model = calibrated_com_model()[0]
     ik = KickIK("right")
     ball = np.array([0.165, -0.05, 0.05])
-    plain = plan_kick(PRIMITIVE, ball, PlanOptions(com_correction=False))
-    corrected = plan_kick(PRIMITIVE, ball, PlanOptions(com_correction=True))
+    # Without the momentum correction's second pelvis plan, which moves the pelvis for another
+    # reason (centroidal.py).
+    plain = plan_kick(
+        PRIMITIVE,
+        ball,
+        PlanOptions(com_correction=False, momentum_correction_iterations=0),
+        calibration=CALIBRATION,
+    )
+    corrected = plan_kick(
+        PRIMITIVE,
+        ball,
+        PlanOptions(com_correction=True, momentum_correction_iterations=0),
+        calibration=CALIBRATION,
+    )
     # The ZMP plan is exact for this eq. 4 COM of the uncorrected pelvis.
     planned = model.com(plain.pelvis[:, :2], plain.foot[:, :2])
     errors = {}

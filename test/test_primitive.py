@@ -256,12 +256,12 @@ def assert_same_document(made, shipped, where: str = "") -> None:
 
 
 def test_shipped_primitive_is_the_one_learned_from_the_shipped_bag():
-    learned = learn_primitive([read_demonstration_bag(demonstration_bag("instep"))])
+    learned = learn_primitive([read_demonstration_bag(demonstration_bag("power"))])
     shipped = yaml.safe_load(default_primitive_file().read_text(encoding="utf-8"))
     assert_same_document(yaml.safe_load(primitive_to_yaml(learned)), shipped)
     with pytest.raises(AssertionError, match="/foot_strike/duration"):
         assert_same_document(
-            yaml.safe_load(primitive_to_yaml(learned).replace("duration: 1.175", "duration: 1.18")),
+            yaml.safe_load(primitive_to_yaml(learned).replace("duration: 0.88", "duration: 0.89")),
             shipped,
         )
 
@@ -279,6 +279,11 @@ def test_yaml_round_trip_is_exact(instep, quick, tmp_path):
             assert np.array_equal(
                 mine.rollout(times=grid).position, reference.rollout(times=grid).position
             )
+        for part in ("foot_strike_orientation", "foot_retract_orientation"):
+            mine, reference = getattr(back, part), getattr(primitive, part)
+            assert np.array_equal(
+                mine.rollout(times=grid).quaternion, reference.rollout(times=grid).quaternion
+            )
         path = save_primitive(primitive, tmp_path / f"kick{primitive.demonstrations}.yaml")
         assert load_primitive(path).to_dict() == primitive.to_dict()
     assert list(yaml.safe_load(text)) == [
@@ -289,6 +294,8 @@ def test_yaml_round_trip_is_exact(instep, quick, tmp_path):
         "foot_strike",
         "foot_retract",
         "pelvis",
+        "foot_strike_orientation",
+        "foot_retract_orientation",
     ]
 
 
@@ -305,8 +312,8 @@ def edited(primitive: KickPrimitive, change) -> str:
         (lambda p: "- a\n- b\n", "kick.yaml: a kick primitive must be a mapping, got list"),
         (lambda p: "", "kick.yaml: a kick primitive must be a mapping, got NoneType"),
         (
-            lambda p: edited(p, lambda d: d.update(format_version=2)),
-            "kick.yaml: kick primitive format_version 2 is not supported (expected 1)",
+            lambda p: edited(p, lambda d: d.update(format_version=1)),
+            "kick.yaml: kick primitive format_version 1 is not supported (expected 2)",
         ),
         (
             lambda p: edited(p, lambda d: d.pop("format_version")),

@@ -65,12 +65,12 @@ class KickStyle:
 class KickDemonstration(NamedTuple):
     """One sampled kick demonstration, recorded or synthesised: times (T,) from its first
     sample (s), foot point E (T,3), pelvis point P (T,3) and the kicking sole's orientation
-    (T,4, unit quaternions w, x, y, z), all in S."""
+    (T,4, unit quaternions w, x, y, z; None: the sole flat and unturned throughout), all in S."""
 
     times: Array
     foot: Array
     pelvis: Array
-    foot_orientation: Array
+    foot_orientation: Array | None = None
 
 
 STYLES: dict[str, KickStyle] = {

@@ -140,11 +140,18 @@ class StrikeGeometry:
     foot_yaw: float
     edge: int
     strike_point: Array
+    #: The direction (S, rad) the foot moves in at contact.
+    swing_direction: float = 0.0
 
     @property
     def unit(self) -> Array:
         """The horizontal unit vector of ``direction``."""
         return np.array([np.cos(self.direction), np.sin(self.direction), 0.0])
+
+    @property
+    def swing_unit(self) -> Array:
+        """The horizontal unit vector of ``swing_direction``."""
+        return np.array([np.cos(self.swing_direction), np.sin(self.swing_direction), 0.0])
 
 
 def _front_edges() -> list[tuple[int, float, Array]]:
@@ -164,12 +171,16 @@ def _front_edges() -> list[tuple[int, float, Array]]:
 _FRONT_EDGES = _front_edges()
 
 
-def strike_geometry(direction: float, strike_height: float) -> StrikeGeometry:
-    """The edge, sole yaw and strike point for a ball sent along ``direction`` (module doc)."""
+def strike_geometry(
+    direction: float, strike_height: float, swing_share: float = 1.0
+) -> StrikeGeometry:
+    """The edge, sole yaw and strike point for a ball sent along ``direction`` (module doc),
+    the foot swinging along ``swing_share`` of that direction."""
     index, normal, middle = min(_FRONT_EDGES, key=lambda edge: abs(direction - edge[1]))
     return StrikeGeometry(
         direction=float(direction),
         foot_yaw=float(direction - normal),
         edge=index,
         strike_point=np.array([middle[0], middle[1], strike_height]),
+        swing_direction=float(swing_share * direction),
     )

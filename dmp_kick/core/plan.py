@@ -78,6 +78,9 @@ class PlanOptions:
     default_distance: float = 2.0
     #: Largest |direction| (rad) from straight ahead that a target may ask for.
     max_direction: float = math.radians(45.0)
+    #: Share of the ball's direction the foot's swing turns by; the rest is the sole's yaw
+    #: and the outline edge that meets the ball (kick_geometry.strike_geometry).
+    swing_share: float = 1.0
     #: Share of the support ankle's pitch and roll effort the single-support ZMP may ask for:
     #: beyond it the ankle servo saturates and the robot tips about its sole's edge. The power
     #: kick's plan put the ZMP 64 mm ahead of the ankle, which needs 3.3 of the AnklePitch's
@@ -240,7 +243,7 @@ def plan_foot(
     straight = demonstrated_strike_velocity(primitive, strike_geometry(0.0, height))
     ratio = contact_speed / float(np.hypot(*straight[:2]))
     # Rows of ``frame`` are the kick frame's axes in S: x along n, y to its left, z up.
-    turn = about_z(strike.direction)
+    turn = about_z(strike.swing_direction)
     frame = quaternion_to_matrix(turn).T
     into_frame = turn * np.array([1.0, -1.0, -1.0, -1.0])  # the conjugate turn
 
@@ -277,9 +280,8 @@ def plan_foot(
 
     # Position: the contact and E's velocity there in S, then the DMPs in the kick frame.
     lever = quaternion_to_matrix(orientation[strike_steps]) @ strike.strike_point
-    direction = strike.unit
-    contact = ball_in_support - BALL_RADIUS * direction - lever
-    strike_velocity = contact_speed * direction + np.array([0.0, 0.0, ratio * straight[2]])
+    contact = ball_in_support - BALL_RADIUS * strike.unit - lever
+    strike_velocity = contact_speed * strike.swing_unit + np.array([0.0, 0.0, ratio * straight[2]])
     velocity = strike_velocity - np.cross(angular_velocity[strike_steps], lever)
     start = np.array(FOOT_REST)
     scale = np.array([ratio, 1.0, ratio])
@@ -494,7 +496,7 @@ class KickPlanner:
     def _plan(self, ball: Array, request: KickRequest, speed: float) -> KickPlan:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
-        strike = strike_geometry(request.direction, options.strike_height)
+        strike = strike_geometry(request.direction, options.strike_height, options.swing_share)
         foot_plan = plan_foot(
             self.primitive, request.ball_in_support, strike, speed, options.dt, options.time_scale
         )

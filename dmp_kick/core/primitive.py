@@ -242,10 +242,11 @@ def _fit_orientation(times: Array, quaternions: Array, options: LearningOptions)
 
 
 def learn_primitive(
-    demonstrations: Sequence[KickDemonstration],
+    demonstrations: Sequence[KickDemonstration | tuple[Array, ...]],
     options: LearningOptions = LearningOptions(),
 ) -> KickPrimitive:
-    """Fit a :class:`KickPrimitive` to one or more demonstrations."""
+    """Fit a :class:`KickPrimitive` to one or more demonstrations ((times, foot, pelvis) and,
+    optionally, the foot's orientations)."""
     if not demonstrations:
         raise DemonstrationError("no demonstration given")
     demos = [_checked(demo) for demo in demonstrations]
@@ -268,9 +269,15 @@ def learn_primitive(
     )
 
 
-def _checked(demo: KickDemonstration) -> KickDemonstration:
-    """The demonstration as float arrays, its orientation the right shape and unit."""
-    times, foot, pelvis, orientation = (np.asarray(a, dtype=float) for a in demo)
+def _checked(demo: KickDemonstration | tuple[Array, ...]) -> KickDemonstration:
+    """The demonstration as float arrays, its orientation (identity if not given) the right
+    shape and unit."""
+    given = KickDemonstration(*demo)
+    times, foot, pelvis = (np.asarray(a, dtype=float) for a in given[:3])
+    if given.foot_orientation is None:
+        orientation = np.tile([1.0, 0.0, 0.0, 0.0], (len(times), 1))
+    else:
+        orientation = np.asarray(given.foot_orientation, dtype=float)
     if orientation.shape != (len(times), 4):
         raise DemonstrationError(
             f"expected foot orientations (T,4) for {len(times)} samples, got {orientation.shape}"
