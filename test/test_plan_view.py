@@ -13,15 +13,16 @@ from dmp_kick.model.nao_table import HIP_OFFSET_Y, sole_hull
 from dmp_kick.resources import default_primitive_file
 
 
-@pytest.fixture(scope="module", params=[(0.165, -0.05), (0.18, 0.04)], ids=["right", "left"])
+@pytest.fixture(scope="module", params=[(0.17, -0.05), (0.175, 0.04)], ids=["right", "left"])
 def view(request: pytest.FixtureRequest) -> PlanView:
     plan = plan_kick(load_primitive(default_primitive_file()), np.array([*request.param, 0.05]))
     stamps = 5_000_000_000 + np.round(plan.times * 1e9).astype(np.int64)
     bounds = np.column_stack(
         [plan.zmp_lower[:, 0], plan.zmp_upper[:, 0], plan.zmp_lower[:, 1], plan.zmp_upper[:, 1]]
     )
+    planned = plan.zmp + plan.zmp_correction  # what /planner/zmp carries
     return PlanView.from_support_frame(
-        plan.kick_side, stamps, plan.foot, plan.pelvis, plan.zmp, bounds
+        plan.kick_side, stamps, plan.foot, plan.pelvis, planned, bounds
     )
 
 

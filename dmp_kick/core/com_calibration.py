@@ -16,6 +16,7 @@ import numpy as np
 from dmp_kick.core.cart_table import ComFitReport, ComModel, fit_com_model
 from dmp_kick.core.demonstration import STYLES, make_demonstration
 from dmp_kick.core.ik import KickIK
+from dmp_kick.core.rotations import quaternion_to_matrix
 
 
 @dataclass(frozen=True)
@@ -54,7 +55,8 @@ def sample_postures(
                 * np.sin(np.pi * demo.times / demo.times[-1])[:, None]
             )
             pelvis[:, 2] += rng.uniform(-1, 1) * spread.pelvis_z
-            solution = ik.solve(pelvis, foot, verify=False)
+            rotation = quaternion_to_matrix(demo.foot_orientation)
+            solution = ik.solve(pelvis, foot, rotation, verify=False)
             usable = solution.report.out_of_reach == 0.0
             pelvis_rows.append(pelvis[usable])
             foot_rows.append(foot[usable])

@@ -445,7 +445,9 @@ class Planner(Node):
         orientation = np.roll(plan.foot_orientation, -1, axis=1)
         self.foot_pub.publish(encode_path(frame, start_ns, stamps, plan.foot, orientation))
         self.pelvis_pub.publish(encode_path(frame, start_ns, stamps, plan.pelvis))
-        zmp = np.column_stack([plan.zmp, np.zeros(len(plan.zmp))])
+        # The ZMP the plan predicts: eq. 5 with the momentum correction (core/centroidal.py).
+        planned = plan.zmp + plan.zmp_correction
+        zmp = np.column_stack([planned, np.zeros(len(planned))])
         self.zmp_pub.publish(encode_path(frame, start_ns, stamps, zmp))
         bounds = np.column_stack(
             [plan.zmp_lower[:, 0], plan.zmp_upper[:, 0], plan.zmp_lower[:, 1], plan.zmp_upper[:, 1]]
