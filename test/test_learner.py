@@ -28,7 +28,7 @@ from dmp_kick.bag.demonstration import (
 )
 from dmp_kick.bag.io import serialize, typestore
 from dmp_kick.bag.writer import BagWriter
-from dmp_kick.core.demonstration import make_demonstration
+from dmp_kick.core.demonstration import KickDemonstration, make_demonstration
 from dmp_kick.core.primitive import (
     DemonstrationError,
     KickPrimitive,
@@ -108,7 +108,7 @@ def make_learner(ros: Ros, **overrides) -> Learner:
 
 def reproduction_rms(primitive: KickPrimitive, bag: Path) -> tuple[float, float]:
     """RMS (m) of the primitive's rollouts against the recorded foot and pelvis in the kick span."""
-    times, foot, pelvis = read_demonstration_bag(bag)
+    times, foot, pelvis, _ = read_demonstration_bag(bag)
     seg = segment_kick(times, foot, pelvis, LearningOptions())
     strike = primitive.foot_strike.rollout(
         times=times[seg.start : seg.contact + 1] - times[seg.start]
@@ -293,7 +293,7 @@ def bad_bags(tmp_path: Path) -> dict[str, tuple[Path, str]]:
     corrupt = tmp_path / "corrupt.mcap"
     corrupt.write_bytes((INSTEP / "instep.mcap").read_bytes()[:50_000])
     short = write_demonstration_bag(
-        tmp_path / "short", demo.times[:40], demo.foot[:40], demo.pelvis[:40]
+        tmp_path / "short", KickDemonstration(demo.times[:40], demo.foot[:40], demo.pelvis[:40])
     )
     framed = write_bag(
         tmp_path / "framed",
@@ -302,7 +302,9 @@ def bad_bags(tmp_path: Path) -> dict[str, tuple[Path, str]]:
     )
     nan_foot = demo.foot.copy()
     nan_foot[200] = np.nan
-    nan = write_demonstration_bag(tmp_path / "nan", demo.times, nan_foot, demo.pelvis)
+    nan = write_demonstration_bag(
+        tmp_path / "nan", KickDemonstration(demo.times, nan_foot, demo.pelvis)
+    )
     return {
         "missing": (tmp_path / "nowhere", f"bag {tmp_path / 'nowhere'}: does not exist"),
         "empty": (empty, f"bag {empty}: holds no messages on {FOOT_TOPIC}, {PELVIS_TOPIC}"),

@@ -64,16 +64,16 @@ def pose_message(
 def write_demonstration_bag(
     path: Path, demonstration: KickDemonstration, storage: Storage = Storage.MCAP
 ) -> Path:
-    """Write one demonstration (times in s from its start) as a new bag at ``path``."""
+    """Write one demonstration (times in s from its start) as a new bag at ``path``; one
+    without foot orientations has the flat foot's (the identity)."""
+    orientations = demonstration.foot_orientation
+    if orientations is None:
+        orientations = np.tile(IDENTITY, (len(demonstration.times), 1))
     with BagWriter(path, storage=storage) as writer:
         for topic in DEMONSTRATION_TOPICS:
             writer.add_topic(topic, POSE_TYPE)
         for t, e, q, p in zip(
-            demonstration.times,
-            demonstration.foot,
-            demonstration.foot_orientation,
-            demonstration.pelvis,
-            strict=True,
+            demonstration.times, demonstration.foot, orientations, demonstration.pelvis, strict=True
         ):
             stamp = RECORDING_START_NS + round(float(t) * 1e9)
             foot = pose_message(stamp, e, orientation=q)
