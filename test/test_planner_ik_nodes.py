@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticStatus
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Path as PathMsg
 from rclpy.parameter import Parameter
 from ros_helpers import StatusProbe, ros_context, spinning, wait_for
@@ -16,6 +17,7 @@ from test_ik import rotation_y, rotation_z
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.bench.message_objects import path_arrays
+from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive, primitive_to_yaml
@@ -24,11 +26,12 @@ from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
 from dmp_kick.nodes.cdr import encode_path
 from dmp_kick.nodes.conversions import duration_to_seconds, time_to_ns
 from dmp_kick.nodes.ik import IKNode
-from dmp_kick.nodes.planner import Planner
+from dmp_kick.nodes.planner import TARGET_TOPIC, Planner
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
-from dmp_kick.resources import default_primitive_file
+from dmp_kick.resources import default_calibration_file, default_primitive_file
 
-DEFAULT_BALL = (0.165, -0.05)
+DEFAULT_BALL = (0.17, -0.05)
+CALIBRATION = load_calibration(default_calibration_file())
 
 
 class Listener:
@@ -110,7 +113,10 @@ def test_ball_pose_gives_plan_and_trajectory_equal_to_the_core(pipeline) -> None
     listener.send_ball(*DEFAULT_BALL)
     wait_for(lambda: listener.trajectories, 20, "a joint trajectory")
     primitive = load_primitive(default_primitive_file())
-    expected = plan_kick(primitive, np.array([*DEFAULT_BALL, 0.05]), PlanOptions())
+    # The planner node plans with the shipped calibration: the default distance, straight.
+    expected = plan_kick(
+        primitive, np.array([*DEFAULT_BALL, 0.05]), PlanOptions(), calibration=CALIBRATION
+    )
 
     times, foot = path_arrays(listener.foot[-1])
     _, pelvis = path_arrays(listener.pelvis[-1])
@@ -150,7 +156,7 @@ def test_the_plan_is_sampled_at_the_announced_control_period(pipeline, period) -
     np.testing.assert_allclose(np.diff(times), period, atol=1e-9)
     np.testing.assert_allclose(np.diff(point_times), period, atol=1e-9)
     # The DMP's duration is the demonstration's, rounded to whole periods.
-    assert abs(times[-1] - 2.3) < 2 * period
+    assert abs(times[-1] - 1.47) < 2 * period
 
 
 def test_left_ball_is_kicked_with_the_left_foot(pipeline) -> None:
@@ -253,10 +259,16 @@ def _plan_bytes(
     foot_orientations: np.ndarray | None = None,
 ):
     """The default ball's foot and pelvis paths as the planner publishes them (the foot's
-    orientations x y z w: None, the identity)."""
-    plan = plan_kick(load_primitive(default_primitive_file()), np.array([*DEFAULT_BALL, 0.05]))
+    orientations x y z w: None, the plan's)."""
+    plan = plan_kick(
+        load_primitive(default_primitive_file()),
+        np.array([*DEFAULT_BALL, 0.05]),
+        calibration=CALIBRATION,
+    )
     stamps = stamp_ns + np.round(plan.times * 1e9).astype(np.int64)
     pelvis = plan.pelvis + np.array([0.0, 0.0, pelvis_shift])
+    if foot_orientations is None:
+        foot_orientations = np.roll(plan.foot_orientation, -1, axis=1)
     return (
         encode_path(frame, stamp_ns, stamps, plan.foot, foot_orientations),
         encode_path(frame, stamp_ns, stamps, pelvis),
@@ -316,7 +328,11 @@ def test_a_turned_and_pitched_foot_path_is_solved_with_its_orientation(ik_alone)
     # The foot path's orientations are the kicking sole's rotation in the support sole frame:
     # toe out to 0.3 rad and pitched to 0.15 rad mid-kick, as quaternions R_z(yaw) R_y(pitch).
     paths, trajectories, status = ik_alone
-    plan = plan_kick(load_primitive(default_primitive_file()), np.array([*DEFAULT_BALL, 0.05]))
+    plan = plan_kick(
+        load_primitive(default_primitive_file()),
+        np.array([*DEFAULT_BALL, 0.05]),
+        calibration=CALIBRATION,
+    )
     bump = np.sin(np.pi * np.arange(len(plan.times)) / (len(plan.times) - 1))
     yaw, pitch = -0.3 * bump, 0.15 * bump
     quaternions = np.column_stack(
@@ -347,3 +363,62 @@ def test_a_turned_and_pitched_foot_path_is_solved_with_its_orientation(ik_alone)
         np.max(np.abs(expected.report.torso_yaw)), abs=1e-4
     )
     assert float(status.values["fk_rotation_error"]) < 1e-9
+
+
+def send_target(listener: Listener, x: float, y: float, frame: str = "base_footprint", age=0.0):
+    publisher = getattr(listener, "_target", None)
+    if publisher is None:
+        publisher = listener.node.create_publisher(PointStamped, TARGET_TOPIC, RELIABLE_LATEST)
+        listener._target = publisher
+        wait_for(lambda: publisher.get_subscription_count() > 0, 10, "the planner's /kick/target")
+    msg = PointStamped()
+    msg.header.frame_id = frame
+    stamp = listener.node.get_clock().now().nanoseconds - round(age * 1e9)
+    msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+    msg.point.x, msg.point.y = x, y
+    publisher.publish(msg)
+
+
+@pytest.mark.parametrize(
+    ("target", "frame", "reason"),
+    [
+        ((math.nan, 0.0), "base_footprint", "target is not finite"),
+        ((2.0, -0.05), "map", "target frame 'map' is not 'base_footprint'"),
+        ((9.0, -0.05), "base_footprint", "outside the 0."),
+        ((0.3, -0.05), "base_footprint", "outside the 0."),
+        ((1.0, 1.5), "base_footprint", "beyond the ±45° the kick serves"),
+    ],
+)
+def test_a_bad_target_is_refused_by_its_limit_and_the_next_good_one_is_served(
+    pipeline, target, frame, reason
+) -> None:
+    _, listener, status = pipeline
+    send_target(listener, *target, frame=frame)
+    # The target is the latest before the ball: a ball right after it is planned with it.
+    time.sleep(0.2)
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: reason in status.message, 10, f"the refusal ({reason})")
+    assert status.level == DiagnosticStatus.WARN
+    assert listener.trajectories == [] and listener.foot == []
+    # The node is up and serves the next good request: ball and target.
+    send_target(listener, 3.17, -0.05)
+    time.sleep(0.2)
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: listener.trajectories, 20, "the trajectory of the good request")
+    assert status.values["state"] == "planned"
+    rest = (float(status.values["predicted_rest_x"]), float(status.values["predicted_rest_y"]))
+    assert rest == pytest.approx((3.17, -0.05), abs=1e-3)
+    speed = float(status.values["contact_speed"])
+    assert speed == pytest.approx(CALIBRATION.contact_speed(3.0, DEFAULT_BALL), abs=1e-4)
+
+
+def test_a_stale_target_is_ignored_and_the_ball_kicked_the_default_distance(pipeline) -> None:
+    planner, listener, status = pipeline
+    send_target(listener, 3.17, -0.05, age=planner.params.get("target_timeout", float) + 1.0)
+    time.sleep(0.2)
+    listener.send_ball(*DEFAULT_BALL)
+    wait_for(lambda: listener.trajectories, 20, "a trajectory")
+    assert status.values["target"] == "none"
+    distance = planner.params.get("default_distance", float)
+    rest = float(status.values["predicted_rest_x"])
+    assert rest == pytest.approx(DEFAULT_BALL[0] + distance, abs=1e-3)
