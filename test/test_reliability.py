@@ -53,6 +53,7 @@ from dmp_kick.bag.reader import BagReader
 from dmp_kick.bag.recover import recover_bag
 from dmp_kick.bag.writer import BagWriter
 from dmp_kick.bench.message_objects import path_arrays
+from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.kick_geometry import Workspace
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive, learn_primitive
@@ -72,12 +73,12 @@ from dmp_kick.nodes.parameters import (
 )
 from dmp_kick.nodes.qos import RELIABLE_10, RELIABLE_LATEST
 from dmp_kick.nodes.sim import kick_stance
-from dmp_kick.resources import default_primitive_file, demonstration_bag
+from dmp_kick.resources import default_calibration_file, default_primitive_file, demonstration_bag
 
 NAMES = joint_names()
 LIMITS = joint_limits()
 STANCE = kick_stance()
-GOOD_BALL = (0.165, -0.05)
+GOOD_BALL = (0.17, -0.05)
 MS = 1_000_000
 # Deep reader queues: the probe must not be the one that loses messages.
 DEEP = QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE)
@@ -279,13 +280,24 @@ def planner_options() -> PlanOptions:
         kick_foot=p["kick_foot"],
         dt=p["dt"],
         zmp_margin=p["zmp_margin"],
-        contact_offset=tuple(p["contact_offset"]),
+        strike_height=p["strike_height"],
+        default_distance=p["default_distance"],
+        max_direction=p["max_direction"],
         com_correction=p["com_correction"],
         time_scale=p["time_scale"],
         workspace=Workspace(
             p["workspace_x_min"], p["workspace_x_max"], p["workspace_y_min"], p["workspace_y_max"]
         ),
     )
+
+
+def node_plan(primitive, ball: np.ndarray):
+    """The plan the planner process makes of ``ball``: with the shipped distance calibration
+    where it holds for the primitive, else at the demonstrated contact speed."""
+    calibration = load_calibration(default_calibration_file())
+    if calibration.holds_for(primitive) is not None:
+        calibration = None
+    return plan_kick(primitive, ball, planner_options(), calibration=calibration)
 
 
 def wait_out_the_kick(planned: dict[str, str]) -> None:
@@ -343,7 +355,7 @@ def bad_primitives(primitive: KickPrimitive) -> list[tuple[str, str]]:
     return [
         ("foot_strike: [unclosed", "not valid YAML"),
         ("", "a kick primitive must be a mapping"),
-        (edited(lambda d: d.update(format_version=2)), "format_version 2 is not supported"),
+        (edited(lambda d: d.update(format_version=1)), "format_version 1 is not supported"),
         (edited(two_dimensional), "'foot_retract' must have 3 dimensions"),
         (
             edited(lambda d: d["pelvis"]["weights"][0].__setitem__(7, float("nan"))),
@@ -522,7 +534,7 @@ class TestPlannerNode:
         # Still the shipped primitive: the next ball is planned with it.
         state, message, values = probe.answer(probe.send(*GOOD_BALL))
         assert state == "planned", message
-        expected = plan_kick(shipped, np.array([*GOOD_BALL, 0.05]), planner_options())
+        expected = node_plan(shipped, np.array([*GOOD_BALL, 0.05]))
         stamp = int(values["stamp_ns"])
         wait_for(
             lambda: any(time_to_ns(t.header.stamp) == stamp for t in probe.trajectories), 10, "ik"
@@ -594,8 +606,8 @@ class TestPlannerNode:
 def test_planner_killed_and_restarted_gets_the_latched_primitive_again(processes):
     quick = learn_primitive([read_demonstration_bag(demonstration_bag("quick"))])
     ball = np.array([*GOOD_BALL, 0.05])
-    expected = plan_kick(quick, ball, planner_options()).foot
-    shipped = plan_kick(load_primitive(default_primitive_file()), ball, planner_options()).foot
+    expected = node_plan(quick, ball).foot
+    shipped = node_plan(load_primitive(default_primitive_file()), ball).foot
     # The learner's primitive (from the quick kick) plans differently from the shipped file:
     # the foot path says which primitive the planner used.
     assert expected.shape != shipped.shape or np.abs(expected - shipped).max() > 0.01
@@ -678,10 +690,6 @@ RULE_EXAMPLES: dict[tuple[str, str], list[dict[str, object]]] = {
     ],
     ("planner", "x_min must be < x_max"): [{"workspace_x_min": 0.3}],
     ("planner", "y_min must be < y_max"): [{"workspace_y_min": -0.01}],
-    ("planner", "contact_offset must be three values, each within ±0.5 m"): [
-        {"contact_offset": [0.0, 0.0]},
-        {"contact_offset": [-0.6, 0.0, 0.0]},
-    ],
     ("recorder", "a topic cannot be both listed in topics and excluded"): [{"topics": ["/rosout"]}],
     ("sim", "control_period must be a whole number of physics steps (params_timestep)"): [
         {"control_period": 0.015}
