@@ -19,7 +19,7 @@ def test_fit_residual_is_below_3_mm_on_a_held_out_kick() -> None:
 
 
 def test_the_paper_x_model_without_offset_misses_the_com_by_centimetres() -> None:
-    pelvis, foot, com = sample_postures(kicks_per_style=2)
+    pelvis, foot, _, com = sample_postures(kicks_per_style=2)
     design = np.column_stack([pelvis[:, 0], foot[:, 0]])
     coefficients, *_ = np.linalg.lstsq(design, com[:, 0], rcond=None)
     rms_without_offset = float(np.sqrt(np.mean((design @ coefficients - com[:, 0]) ** 2)))

@@ -8,9 +8,8 @@ import subprocess
 import sys
 
 import numpy as np
-import pytest
-
 import pinocchio as pin
+import pytest
 
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.distance import load_calibration

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -28,16 +29,26 @@ class CalibrationSpread:
     pelvis_z: float = 0.01
 
 
+class Postures(NamedTuple):
+    """Kick postures in S (N samples): pelvis P, foot E (N,3), the kicking sole's rotation
+    (N,3,3) and pinocchio's whole-body COM (N,3)."""
+
+    pelvis: np.ndarray
+    foot: np.ndarray
+    foot_rotation: np.ndarray
+    com: np.ndarray
+
+
 def sample_postures(
     kicks_per_style: int = 6,
     rate_hz: float = 50.0,
     seed: int = 7,
     spread: CalibrationSpread = CalibrationSpread(),
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Pelvis, foot and whole-body COM (N,3 each, in S) of reachable kick postures."""
+) -> Postures:
+    """Reachable kick postures: pelvis, foot, the foot's rotation and the whole-body COM."""
     rng = np.random.default_rng(seed)
     ik = KickIK("right")
-    pelvis_rows, foot_rows, com_rows = [], [], []
+    pelvis_rows, foot_rows, rotation_rows, com_rows = [], [], [], []
     for _ in range(kicks_per_style):
         for style in STYLES:
             demo = make_demonstration(style, rate_hz)
@@ -60,14 +71,20 @@ def sample_postures(
             usable = solution.report.out_of_reach == 0.0
             pelvis_rows.append(pelvis[usable])
             foot_rows.append(foot[usable])
+            rotation_rows.append(rotation[usable])
             com_rows.append(ik.com_in_support_frame(solution.positions[usable], pelvis[usable]))
-    return np.concatenate(pelvis_rows), np.concatenate(foot_rows), np.concatenate(com_rows)
+    return Postures(
+        np.concatenate(pelvis_rows),
+        np.concatenate(foot_rows),
+        np.concatenate(rotation_rows),
+        np.concatenate(com_rows),
+    )
 
 
 @cache
 def calibrated_com_model() -> tuple[ComModel, ComFitReport]:
     """The eq. 4 model of this NAO (cached: the fit depends only on the model and the arms)."""
     kicks_per_style = 6
-    pelvis, foot, com = sample_postures(kicks_per_style)
+    pelvis, foot, _, com = sample_postures(kicks_per_style)
     # Hold out one whole kick (the last one): neighbouring samples of a kick are near copies.
     return fit_com_model(pelvis, foot, com, held_out_fraction=1.0 / (kicks_per_style * len(STYLES)))

@@ -518,17 +518,21 @@ class KickIK:
         com = (self._moving_mass * moving + self._root_mass * self._root_lever) / (
             self._moving_mass + self._root_mass
         )
-        # Turned into S (cos 0 = 1 and sin 0 = 0 leave an unturned row's bits as they were).
-        cos_yaw, sin_yaw = np.cos(torso_yaw), np.sin(torso_yaw)
-        com = np.column_stack(
-            [
-                cos_yaw * com[:, 0] - sin_yaw * com[:, 1],
-                sin_yaw * com[:, 0] + cos_yaw * com[:, 1],
-                com[:, 2],
-            ]
-        )
-        torso_offset = np.array([0.0, 0.0, HIP_OFFSET_Z])
-        return com + pelvis + torso_offset
+        return turn_into_support_frame(com, torso_yaw, pelvis)
+
+    def torso_yaws(self, joint_positions: Array) -> Array:
+        """The torso's yaw (T,) about z in S of rows of this solver's joint angles (as
+        ``com_in_support_frame`` reads it from the support leg's kinematics)."""
+        torso_yaw = np.zeros(len(joint_positions))
+        turned = joint_positions[:, self._index[leg_joint_names(self.support_side)[0]]] != 0.0
+        support_frame = self._sole_frame[self.support_side]
+        model, data = self._model, self._data
+        for i, q in enumerate(self._configurations(joint_positions)):
+            if turned[i]:
+                pin.forwardKinematics(model, data, q)
+                sole = pin.updateFramePlacement(model, data, support_frame).rotation
+                torso_yaw[i] = math.atan2(sole[0, 1], sole[0, 0])
+        return torso_yaw
 
     def _fk_errors(
         self,
@@ -591,6 +595,20 @@ class KickIK:
 
 #: How far a foot rotation may be from orthonormal (max |RᵀR − I| entry) before it is refused.
 ROTATION_TOLERANCE = 1e-9
+
+
+def turn_into_support_frame(com: Array, torso_yaw: Array, pelvis: Array) -> Array:
+    """COMs (T,3) in erect-torso axes (origin at the torso) to S, the torso turned by its yaw
+    about z (cos 0 = 1 and sin 0 = 0 leave an unturned row's bits as they were)."""
+    cos_yaw, sin_yaw = np.cos(torso_yaw), np.sin(torso_yaw)
+    turned = np.column_stack(
+        [
+            cos_yaw * com[:, 0] - sin_yaw * com[:, 1],
+            sin_yaw * com[:, 0] + cos_yaw * com[:, 1],
+            com[:, 2],
+        ]
+    )
+    return turned + pelvis + np.array([0.0, 0.0, HIP_OFFSET_Z])
 
 
 def _targets(

@@ -42,12 +42,14 @@ class BallRefused(ValueError):
 class Workspace:
     """Reachable ball centres for a right kick, in ``base_footprint`` (m); mirrored for the left.
 
-    The box is what the evaluation (docs/EVALUATION.md) shows the ``qp`` method kicks
-    successfully; outside it a ball is refused rather than kicked badly.
+    The box of the power kick: nearer than 0.155 m the ball touches the resting toe (the toe
+    is 99 mm ahead of the ankle), beyond 0.185 m the swing's knee cannot give a 2 m kick within
+    its 6.96 rad/s, outward of 0.06 m the kicking ankle's roll leaves its range; outside it a
+    ball is refused rather than kicked badly.
     """
 
-    x_min: float = 0.16
-    x_max: float = 0.20
+    x_min: float = 0.155
+    x_max: float = 0.185
     y_min: float = -0.06
     y_max: float = -0.025
 

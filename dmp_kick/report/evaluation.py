@@ -48,19 +48,25 @@ from tqdm import tqdm
 from dmp_kick.bag.demonstration import read_demonstration_bag
 from dmp_kick.core.cart_table import ComFitReport, ComModel, fit_com_model
 from dmp_kick.core.com_calibration import calibrated_com_model, sample_postures
-from dmp_kick.core.ik import KickIK
+from dmp_kick.core.distance import DistanceModel, load_calibration
+from dmp_kick.core.ik import KickIK, turn_into_support_frame
 from dmp_kick.core.kick_geometry import Workspace, choose_kick_side
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.pelvis_readings import READINGS
-from dmp_kick.core.plan import KickPlan, PlanOptions, plan_kick
+from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive, learn_primitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.model import center_of_mass, load_pinocchio_model
-from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Z, leg_joints
+from dmp_kick.model.nao_table import BALL_RADIUS, leg_joints
 from dmp_kick.model.servo import SimParameters
 from dmp_kick.progress import progress_bar
 from dmp_kick.report import figures, snapshots
-from dmp_kick.resources import SOURCE_ROOT, default_primitive_file, demonstration_bag
+from dmp_kick.resources import (
+    SOURCE_ROOT,
+    default_calibration_file,
+    default_primitive_file,
+    demonstration_bag,
+)
 from dmp_kick.sim import kick_run
 from dmp_kick.sim.kick_run import execute_plan, kick_outcome
 from dmp_kick.sim.world import NaoWorld
@@ -71,7 +77,7 @@ Array = NDArray[np.float64]
 METHODS: tuple[str, ...] = PELVIS_METHODS
 DEMONSTRATION_STYLES = ("instep", "quick")
 #: The paper's three kicks (a)-(c): the default ball, a far-outside right ball, a left ball.
-FIGURE_BALLS: tuple[tuple[float, float], ...] = ((0.165, -0.050), (0.190, -0.030), (0.175, 0.060))
+FIGURE_BALLS: tuple[tuple[float, float], ...] = ((0.170, -0.050), (0.185, -0.030), (0.165, 0.060))
 FIGURE_LABELS = ("a", "b", "c")
 #: Balls per workspace axis and foot in the full run (5 × 5 × 2 feet = 50 balls).
 GRID_PER_AXIS = 5
@@ -79,6 +85,13 @@ GRID_PER_AXIS = 5
 #: to ~1e-14 m, so 1 µm only separates real excursions from rounding.
 ZMP_OUTSIDE_TOLERANCE = 1e-6
 DEFAULT_WORKERS = 2
+#: Sim seconds allowed for the ball to stop after the kick: a 5 m kick rolls about 6 s.
+ROLL_TIME = 12.0
+#: The power section's requested distances besides the grid's default one (m); the largest
+#: each ball supports is added per ball.
+POWER_DISTANCES = (0.5, 1.0)
+#: A kick's distance counts as met within this share of the requested one, or this many m.
+DISTANCE_TOLERANCE = (0.15, 0.15)
 
 
 @dataclass(frozen=True)
@@ -149,8 +162,8 @@ class LegMassErrorIK(KickIK):
                 for row in joint_positions
             ]
         )
-        # As KickIK's: the torso upright, HIP_OFFSET_Z above the pelvis point.
-        return com + pelvis + np.array([0.0, 0.0, HIP_OFFSET_Z])
+        # As KickIK's: the torso erect, HIP_OFFSET_Z above the pelvis point, turned by its yaw.
+        return turn_into_support_frame(com, self.torso_yaws(joint_positions), pelvis)
 
 
 def planner_ik(leg_mass_scale: float) -> KickIK:
@@ -166,9 +179,9 @@ def leg_mass_model(scale: float) -> ComModel:
     swinging leg's share (its links from the hip to the foot). A left kick is planned mirrored
     as a right one, so this is its kicking leg too.
     """
-    pelvis, foot, _ = sample_postures()
+    pelvis, foot, rotation, _ = sample_postures()
     ik = LegMassErrorIK(scale)
-    positions = ik.solve(pelvis, foot, verify=False).positions
+    positions = ik.solve(pelvis, foot, rotation, verify=False).positions
     return fit_com_model(pelvis, foot, ik.com_in_support_frame(positions, pelvis))[0]
 
 
@@ -185,6 +198,8 @@ class KickTask:
     method: str
     condition: Condition
     com_model: ComModel
+    #: Rest distance asked for, straight ahead (m); None: the planner's default distance.
+    distance: float | None = None
 
 
 def _plain(value: Any) -> Any:
@@ -204,6 +219,48 @@ def _short_reason(error: Exception) -> str:
     return f"{type(error).__name__}: {text.split(';')[0]}"
 
 
+def largest_distance(
+    primitive: KickPrimitive,
+    calibration: DistanceModel,
+    ball: tuple[float, float],
+    model: ComModel,
+    ik: KickIK,
+    steps: int = 7,
+) -> float | None:
+    """The longest straight kick (m) the qp plan serves from ``ball``: the calibration's
+    largest, or the distance of the fastest contact speed the joints allow (bisection on the
+    speed, ``steps`` plans); None if not even the slowest calibrated kick is planned."""
+    planner = KickPlanner(primitive, PlanOptions(), calibration=calibration, com_model=model, ik=ik)
+    position = np.array([*ball, BALL_RADIUS])
+
+    def plans(speed: float) -> bool:
+        try:
+            planner.plan(position, contact_speed=speed)
+        except ValueError:
+            return False
+        return True
+
+    low, high = calibration.min_speed, calibration.max_speed
+    if not plans(low):
+        return None
+    if plans(high):
+        return calibration.rest_distance(high, ball)
+    for _ in range(steps):
+        middle = 0.5 * (low + high)
+        if plans(middle):
+            low = middle
+        else:
+            high = middle
+    return calibration.rest_distance(low, ball)
+
+
+def distance_met(requested: float, error: float) -> bool:
+    """Within ``DISTANCE_TOLERANCE`` of the requested distance: the share or the metres, the
+    larger."""
+    share, metres = DISTANCE_TOLERANCE
+    return abs(error) <= max(share * requested, metres)
+
+
 def pelvis_deviation(plan: KickPlan) -> tuple[float, float]:
     """RMS and max (m) of |pelvis − demonstrated pelvis pattern| in x, y over the kick."""
     distance = np.linalg.norm(plan.pelvis[:, :2] - plan.pelvis_pattern[:, :2], axis=1)
@@ -211,7 +268,11 @@ def pelvis_deviation(plan: KickPlan) -> tuple[float, float]:
 
 
 def evaluate_kick(
-    primitive: KickPrimitive, task: KickTask, world: NaoWorld, ik: KickIK
+    primitive: KickPrimitive,
+    calibration: DistanceModel,
+    task: KickTask,
+    world: NaoWorld,
+    ik: KickIK,
 ) -> dict[str, Any]:
     """Plan and kick one ball; the JSON row (see ``EVALUATION.md`` for the fields)."""
     ball = np.array([task.ball[0], task.ball[1], BALL_RADIUS])
@@ -230,15 +291,21 @@ def evaluate_kick(
         "outcome": None,
         "success": False,
     }
+    options = PlanOptions(method=task.method)
+    distance = options.default_distance if task.distance is None else task.distance
+    target = ball[:2] + np.array([distance, 0.0])
+    row["requested_distance"] = distance
     started = time.perf_counter()
     try:
-        plan = plan_kick(primitive, ball, PlanOptions(method=task.method), task.com_model, ik)
+        plan = plan_kick(
+            primitive, ball, options, task.com_model, ik, target=target, calibration=calibration
+        )
     except ValueError as error:
         row["reason"] = _short_reason(error)
         row["planning_time"] = time.perf_counter() - started
         return row
     rms, worst = pelvis_deviation(plan)
-    outcome = kick_outcome(execute_plan(world, plan), plan)
+    outcome = kick_outcome(execute_plan(world, plan, roll_time=ROLL_TIME), plan)
     measured = {k: _plain(v) for k, v in dataclasses.asdict(outcome).items()}
     row |= {
         "planned": True,
@@ -246,6 +313,9 @@ def evaluate_kick(
         "zmp_violation": plan.zmp_violation,
         "pelvis_deviation_rms": rms,
         "pelvis_deviation_max": worst,
+        "contact_speed": plan.contact_speed,
+        "distance_error": outcome.ball_travel - distance,
+        "direction_error": outcome.ball_direction - plan.direction,
         "outcome": measured,
         "success": bool(outcome.success),
     }
@@ -257,8 +327,9 @@ def evaluate_kick(
 _worker: dict[str, Any] = {}
 
 
-def _init_worker(primitive: dict[str, Any]) -> None:
+def _init_worker(primitive: dict[str, Any], calibration: dict[str, Any]) -> None:
     _worker["primitive"] = KickPrimitive.from_dict(primitive)
+    _worker["calibration"] = DistanceModel.from_dict(calibration)
     _worker["iks"] = {}
     _worker["worlds"] = {}
 
@@ -274,25 +345,30 @@ def _run_task(indexed: tuple[int, KickTask]) -> tuple[int, dict[str, Any]]:
     if condition.leg_mass_scale not in iks:
         iks[condition.leg_mass_scale] = planner_ik(condition.leg_mass_scale)
     world, ik = worlds[condition.actuator_delay], iks[condition.leg_mass_scale]
-    return index, evaluate_kick(_worker["primitive"], task, world, ik)
+    return index, evaluate_kick(_worker["primitive"], _worker["calibration"], task, world, ik)
 
 
 def run_tasks(
-    primitive: KickPrimitive, tasks: Sequence[KickTask], workers: int, progress: tqdm
+    primitive: KickPrimitive,
+    calibration: DistanceModel,
+    tasks: Sequence[KickTask],
+    workers: int,
+    progress: tqdm,
 ) -> list[dict[str, Any]]:
     """All tasks' rows, in task order; ``workers`` ≤ 1 runs in this process. ``progress``
     advances by one per task done."""
     results: list[dict[str, Any] | None] = [None] * len(tasks)
     indexed = list(enumerate(tasks))
+    setup = (primitive.to_dict(), calibration.to_dict())
     if workers <= 1:
-        _init_worker(primitive.to_dict())
+        _init_worker(*setup)
         rows: Iterable[tuple[int, dict[str, Any]]] = map(_run_task, indexed)
         for index, row in rows:
             results[index] = row
             progress.update(1)
     else:
         context = multiprocessing.get_context("spawn")
-        with context.Pool(workers, _init_worker, (primitive.to_dict(),)) as pool:
+        with context.Pool(workers, _init_worker, setup) as pool:
             for index, row in pool.imap_unordered(_run_task, indexed):
                 results[index] = row
                 progress.update(1)
@@ -303,8 +379,15 @@ def run_tasks(
 
 
 def _plan_or_reason(
-    primitive: KickPrimitive, ball: tuple[float, float], method: str, model: ComModel, ik: KickIK
+    primitive: KickPrimitive,
+    ball: tuple[float, float],
+    method: str,
+    model: ComModel,
+    ik: KickIK,
+    calibration: DistanceModel | None = None,
 ) -> KickPlan | str:
+    """The default kick of ``ball`` (without a calibration, as for the instep and quick
+    primitives, at the demonstrated contact speed)."""
     try:
         return plan_kick(
             primitive,
@@ -312,6 +395,7 @@ def _plan_or_reason(
             PlanOptions(method=method),
             model,
             ik,
+            calibration=calibration,
         )
     except ValueError as error:
         return _short_reason(error)
@@ -371,14 +455,25 @@ def demonstration_check(
 
 
 def _figure_outputs(
-    primitive: KickPrimitive, model: ComModel, kicks: Sequence[dict[str, Any]], image_dir: Path
+    primitive: KickPrimitive,
+    calibration: DistanceModel,
+    model: ComModel,
+    kicks: Sequence[dict[str, Any]],
+    image_dir: Path,
 ) -> dict[str, Any]:
     """Fig. 2, 3 (one strip per kick), 4, the ZMP/CoP plot of kick (a) and the workspace map of
     the nominal ``qp`` ``kicks``; measured outcomes and eq. 8 band statistics of (a)-(c). Fig. 2
     once more for the best per-sample reading of eq. 8-9 among ``kicks`` (planned only)."""
     ik = KickIK("right")
     plans = [
-        plan_kick(primitive, np.array([x, y, BALL_RADIUS]), PlanOptions(method="qp"), model, ik)
+        plan_kick(
+            primitive,
+            np.array([x, y, BALL_RADIUS]),
+            PlanOptions(method="qp"),
+            model,
+            ik,
+            calibration=calibration,
+        )
         for x, y in FIGURE_BALLS
     ]
     files = {
@@ -446,7 +541,7 @@ def _figure_outputs(
     if reading is not None:
         planned = []
         for label, ball in zip(FIGURE_LABELS, FIGURE_BALLS, strict=True):
-            plan = _plan_or_reason(primitive, ball, reading, model, ik)
+            plan = _plan_or_reason(primitive, ball, reading, model, ik, calibration)
             entry: dict[str, Any] = {"label": label, "ball": list(ball), "reason": ""}
             if isinstance(plan, str):
                 entry["reason"] = plan
@@ -572,6 +667,7 @@ class Evaluation:
     balls: list[tuple[float, float]]
     kicks: list[dict[str, Any]]
     robustness: list[dict[str, Any]]
+    power: list[dict[str, Any]]
     demonstrations: list[dict[str, Any]]
     figures: dict[str, Any]
     method_rates: dict[str, dict[str, int]] = field(init=False)
@@ -593,6 +689,7 @@ class Evaluation:
             "condition_rates": self.condition_rates,
             "kicks": self.kicks,
             "robustness": self.robustness,
+            "power": self.power,
             "demonstrations": self.demonstrations,
             "figures": self.figures,
         }
@@ -629,16 +726,36 @@ def run_evaluation(
     image_dir = out_dir / "img"
     image_dir.mkdir(parents=True, exist_ok=True)
     primitive = load_primitive(default_primitive_file())
+    calibration = load_calibration(default_calibration_file())
+    if (stale := calibration.holds_for(primitive)) is not None:
+        raise ValueError(
+            f"the shipped distance calibration does not hold ({stale}): run "
+            "dmp-kick calibrate first"
+        )
     nominal_model, fit = calibrated_com_model()
     balls = list(FIGURE_BALLS) if quick else workspace_grid(Workspace(), GRID_PER_AXIS)
 
     models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
-    tasks = [KickTask(b, m, NOMINAL, models[NOMINAL.name]) for b in balls for m in grid_methods]
+    nominal = models[NOMINAL.name]
+    largest = {
+        b: largest_distance(primitive, calibration, b, nominal, KickIK("right")) for b in balls
+    }
+    tasks = [KickTask(b, m, NOMINAL, nominal) for b in balls for m in grid_methods]
     tasks += [KickTask(b, "qp", c, models[c.name]) for c in ROBUSTNESS for b in balls]
-    with progress_bar(len(tasks), "kicks", "kick", stream) as bar:
-        rows = run_tasks(primitive, tasks, workers, bar)
-    kicks = [r for r in rows if r["condition"] == NOMINAL.name]
-    robustness = [r for r in rows if r["condition"] != NOMINAL.name]
+    power_tasks = [
+        KickTask(b, m, NOMINAL, nominal, d)
+        for b in balls
+        for d in (*POWER_DISTANCES, largest[b])
+        if d is not None
+        for m in grid_methods
+    ]
+    with progress_bar(len(tasks) + len(power_tasks), "kicks", "kick", stream) as bar:
+        rows = run_tasks(primitive, calibration, [*tasks, *power_tasks], workers, bar)
+    kicks = [r for r in rows[: len(tasks)] if r["condition"] == NOMINAL.name]
+    robustness = [r for r in rows[: len(tasks)] if r["condition"] != NOMINAL.name]
+    power = rows[len(tasks) :] + kicks
+    for row in power:
+        row["largest"] = row["requested_distance"] == largest[(row["ball_x"], row["ball_y"])]
 
     stream.write("demonstrations and figures ...\n")
     ik = KickIK("right")
@@ -646,7 +763,7 @@ def run_evaluation(
         demonstration_check(style, balls, nominal_model, ik, grid_methods)
         for style in DEMONSTRATION_STYLES
     ]
-    figure_data = _figure_outputs(primitive, nominal_model, kicks, image_dir)
+    figure_data = _figure_outputs(primitive, calibration, nominal_model, kicks, image_dir)
 
     meta = {
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
@@ -660,8 +777,10 @@ def run_evaluation(
         "conditions": [dataclasses.asdict(c) for c in (NOMINAL, *ROBUSTNESS)],
         "planner_models": {name: dataclasses.asdict(m) for name, m in models.items()},
     }
+    meta["calibration"] = calibration.to_dict() | {"kicks": len(calibration.kicks)}
+    meta["largest_distances"] = [[*b, d] for b, d in largest.items()]
     evaluation = Evaluation(
-        meta, nominal_model, fit, balls, kicks, robustness, demonstrations, figure_data
+        meta, nominal_model, fit, balls, kicks, robustness, power, demonstrations, figure_data
     )
     (out_dir / "evaluation.json").write_text(
         json.dumps(evaluation.to_json(), indent=1, default=_plain, allow_nan=False) + "\n",
@@ -939,6 +1058,7 @@ def render_markdown(evaluation: Evaluation) -> str:
         ],
         (_kick_cells(r) for r in evaluation.kicks),
     )
+    lines += _power_section(evaluation)
     lines += [
         "",
         "## Robustness (method `qp`, same balls)",
@@ -1055,6 +1175,178 @@ def render_markdown(evaluation: Evaluation) -> str:
             "and the readings tried and dropped, with their measurements).",
         ]
     return "\n".join(lines) + "\n"
+
+
+POWER_HEADING = "## Power: the distance asked for"
+
+
+def _power_section(evaluation: Evaluation) -> list[str]:
+    """Issue 12's section: every grid ball × requested distance × method, simulated."""
+    rows = evaluation.power
+    calibration = evaluation.meta["calibration"]
+    largest = [d for *_, d in evaluation.meta["largest_distances"] if d is not None]
+    methods = [m for m in METHODS if any(r["method"] == m for r in rows)]
+    distances = sorted({r["requested_distance"] for r in rows if not r.get("largest")})
+    share, metres = DISTANCE_TOLERANCE
+
+    def met(row: dict[str, Any]) -> bool:
+        return row["outcome"] is not None and distance_met(
+            row["requested_distance"], row["distance_error"]
+        )
+
+    def summary(group: list[dict[str, Any]]) -> list[str]:
+        kicked = [r for r in group if r["outcome"] is not None]
+        errors = [abs(r["distance_error"]) for r in kicked]
+        relative = [abs(r["distance_error"]) / r["requested_distance"] for r in kicked]
+        return [
+            str(len(group)),
+            _rate({"success": sum(r["success"] for r in group), "kicks": len(group)}),
+            str(len(group) - len(kicked)),
+            str(sum(r["outcome"]["fell"] for r in kicked)),
+            _rate({"success": sum(met(r) for r in group), "kicks": len(group)}),
+            _median(errors, 1.0, 2),
+            _number(max(relative, default=None), 100.0, 0),
+            _median([r["contact_speed"] for r in kicked], 1.0, 2),
+            _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
+        ]
+
+    header = [
+        "kicks",
+        "success",
+        "refused",
+        "fell",
+        f"distance within ±{100 * share:.0f} % (or ±{metres:.2f} m)",
+        "median |error| (m)",
+        "max |error| (% of asked)",
+        "median contact speed (m/s)",
+        "median min CoP margin (mm)",
+    ]
+    lines = [
+        "",
+        POWER_HEADING,
+        "",
+        f"Every grid ball kicked straight ahead to rest {', '.join(f'{d:g}' for d in distances)} m "
+        "away and as far as it supports (the largest distance: the calibration's longest, or the "
+        "fastest contact the joints allow from that ball, found by bisection of the planned "
+        "contact speed), each with every pelvis method, planned with the shipped distance "
+        "calibration (`data/calibration/kick_distance.yaml`, `dmp-kick calibrate`): the planner "
+        "turns the distance into a contact speed through the fitted v_roll = c0 + c1·v + c2·v² + "
+        "c3·(x − 0.17) + c4·(|y| − 0.045) and d = v_roll²/(2a), a = "
+        f"{calibration['floor']['rolling_deceleration']} m/s² (coefficients "
+        f"{', '.join(f'{c:.4g}' for c in calibration['coefficients'])}; "
+        f"{calibration['kicks']} simulated kicks at "
+        f"{calibration['min_speed']}..{calibration['max_speed']} m/s, residual RMS "
+        f"{calibration['residual_rms']:.2f} m, max {calibration['residual_max']:.2f} m = "
+        f"{100 * calibration['relative_residual_max']:.0f} % of its distance). Measured: the "
+        "ball's rest distance in MuJoCo; its error against the distance asked for; the contact "
+        "speed planned; success as in the grid.",
+        "",
+        f"Largest supported distance over the grid's balls: min {min(largest, default=0):.2f} m, "
+        f"median {float(np.median(largest)) if largest else 0:.2f} m, max "
+        f"{max(largest, default=0):.2f} m.",
+        "",
+        "### Per method",
+        "",
+    ]
+    lines += _table(
+        ["method", *header], ([m, *summary([r for r in rows if r["method"] == m])] for m in methods)
+    )
+    lines += ["", "### Per requested distance, method `qp`", ""]
+    labelled = [
+        (
+            f"{d:g} m",
+            [
+                r
+                for r in rows
+                if r["method"] == "qp" and r["requested_distance"] == d and not r.get("largest")
+            ],
+        )
+        for d in distances
+    ]
+    labelled.append(("largest", [r for r in rows if r["method"] == "qp" and r.get("largest")]))
+    lines += _table(["distance", *header], ([label, *summary(group)] for label, group in labelled))
+    by_kick: dict[tuple, dict[str, Any]] = {}
+    for row in rows:
+        key = (row["ball_x"], row["ball_y"], row["requested_distance"])
+        by_kick.setdefault(key, {})[row["method"]] = row
+    none_fell_qp_stood = sum(
+        1
+        for kick in by_kick.values()
+        if "none" in kick
+        and "qp" in kick
+        and kick["none"]["outcome"] is not None
+        and kick["none"]["outcome"]["fell"]
+        and kick["qp"]["outcome"] is not None
+        and not kick["qp"]["outcome"]["fell"]
+    )
+    differ = sum(
+        1
+        for kick in by_kick.values()
+        if "none" in kick and "qp" in kick and kick["none"]["success"] != kick["qp"]["success"]
+    )
+    lines += [
+        "",
+        f"`none` against `qp`, kick by kick: `none` fell where `qp` stood in {none_fell_qp_stood} "
+        f"of {len(by_kick)} kicks; their success differs in {differ}.",
+        "",
+        "### Every kick (power)",
+        "",
+    ]
+    lines += _table(
+        [
+            "foot",
+            "ball x (m)",
+            "ball y (m)",
+            "asked (m)",
+            "method",
+            "result",
+            "fell",
+            "rest distance (m)",
+            "error (m)",
+            "contact speed (m/s)",
+            "min CoP margin (mm)",
+            "CoP ≥ 5 mm inside (%)",
+            "success",
+        ],
+        (
+            _power_cells(r)
+            for r in sorted(
+                rows,
+                key=lambda r: (
+                    r["kick_side"],
+                    r["ball_x"],
+                    r["ball_y"],
+                    r["requested_distance"],
+                    METHODS.index(r["method"]),
+                ),
+            )
+        ),
+    )
+    return lines
+
+
+def _power_cells(row: dict[str, Any]) -> list[str]:
+    cells = [
+        row["kick_side"],
+        f"{row['ball_x']:.4f}",
+        f"{row['ball_y']:.4f}",
+        f"{row['requested_distance']:.2f}" + (" (largest)" if row.get("largest") else ""),
+        row["method"],
+    ]
+    outcome = row["outcome"]
+    if outcome is None:
+        return [*cells, "refused: " + row["reason"], *["–"] * 6, "no"]
+    return [
+        *cells,
+        "kicked",
+        "yes" if outcome["fell"] else "no",
+        _number(outcome["ball_travel"], 1.0, 2),
+        _number(row["distance_error"], 1.0, 2),
+        _number(row["contact_speed"], 1.0, 2),
+        _number(outcome["min_cop_margin"], 1000.0),
+        _number(outcome["cop_share_inside"], 100.0, 0),
+        "yes" if row["success"] else "no",
+    ]
 
 
 def _plan_quality(rows: Iterable[dict[str, Any]]) -> list[str]:

@@ -108,7 +108,7 @@ def execute_plan(
     gains: BalanceGains = DEFAULT_GAINS,
     settle_time: float = 0.3,
     after_time: float = 2.0,
-    roll_time: float = 6.0,
+    roll_time: float = 12.0,
 ) -> KickRecord:
     """Stream ``plan`` into ``world`` and record the run (see the module docstring)."""
     dt = float(plan.times[1] - plan.times[0])
