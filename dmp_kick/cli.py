@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -251,16 +252,88 @@ def _eval(args: argparse.Namespace) -> int:
 
     if args.workers < 1:
         raise CommandError(f"--workers must be at least 1, got {args.workers}")
+    if args.randomize is not None and args.randomize < 0:
+        raise CommandError(f"--randomize must be at least 0, got {args.randomize}")
+    if args.study:
+        return _robustness_study(args)
     command = "dmp-kick eval" + " --quick" * args.quick
     command += f" --out {args.out}" if args.out != "docs" else ""
     command += f" --workers {args.workers}" if args.workers != DEFAULT_WORKERS else ""
     methods = args.method or list(METHODS)
     command += "".join(f" --method {m}" for m in args.method or ())
-    evaluation = run_evaluation(Path(args.out), args.quick, args.workers, command, methods=methods)
+    command += f" --randomize {args.randomize}" if args.randomize is not None else ""
+    command += f" --seed {args.seed}" if args.seed != 1 else ""
+    evaluation = run_evaluation(
+        Path(args.out),
+        args.quick,
+        args.workers,
+        command,
+        methods=methods,
+        randomize=args.randomize,
+        seed=args.seed,
+        address=args.ray,
+    )
     for method, rate in evaluation.method_rates.items():
         print(f"{method}: {rate['success']}/{rate['kicks']} successful kicks")
     print(f"{Path(args.out) / 'EVALUATION.md'} written in {evaluation.meta['runtime_s']:.0f} s")
     return 0
+
+
+def _robustness_study(args: argparse.Namespace) -> int:
+    """``dmp-kick eval --study``: the robustness study alone, full size unless told."""
+    import dataclasses
+
+    from dmp_kick.report.evaluation import study_meta
+    from dmp_kick.report.robustness import FULL_STUDY, run_study, write_study
+
+    config = FULL_STUDY
+    if args.randomize is not None:
+        config = dataclasses.replace(config, randomized=args.randomize)
+    config = dataclasses.replace(config, seed=args.seed)
+    out = Path(args.out if args.out != "docs" else "docs/robustness")
+    stream = Path(args.stream or f"out/robustness/seed{config.seed}.jsonl")
+    command = f"dmp-kick eval --study --seed {config.seed}"
+    command += f" --randomize {args.randomize}" if args.randomize is not None else ""
+    meta = study_meta(command)
+    study = run_study(config, stream, workers=args.workers, address=args.ray, resume=args.resume)
+    study.meta |= meta
+    summary = write_study(study, out, "Robustness study", command)
+    for name, entry in summary["parts"].items():
+        print(f"{name}: {entry['success']}/{entry['kicks']} successful kicks")
+    print(f"{out / 'ROBUSTNESS.md'} written; kicks streamed to {stream}")
+    return 0
+
+
+def _rerun(args: argparse.Namespace) -> int:
+    from dmp_kick.report.robustness import find_row, read_stream, rerun
+
+    _, rows = read_stream(Path(args.file))
+    try:
+        row = find_row(rows, args.kick)
+    except ValueError as error:
+        raise CommandError(str(error)) from error
+    again = rerun(row)
+    same = again["success"] == row["success"] and again["outcome"] == row["outcome"]
+    result = {
+        "key": row["key"],
+        "trial": row["trial"],
+        "recorded": {"success": row["success"], "outcome": row["outcome"]},
+        "rerun": {"success": again["success"], "outcome": again["outcome"]},
+        "reproduced": same,
+    }
+    if args.json:
+        print(json.dumps(result, indent=1))
+    else:
+        print(f"{row['key']}: recorded success {row['success']}, rerun success {again['success']}")
+        print("missed: " + (", ".join(_missed(again)) or "nothing"))
+        print("reproduced exactly" if same else "NOT reproduced: the outcome differs")
+    return 0 if same else 1
+
+
+def _missed(row: dict) -> list[str]:
+    from dmp_kick.report.robustness import misses
+
+    return [] if row["success"] else misses(row)
 
 
 def _bench(args: argparse.Namespace) -> int:
@@ -427,7 +500,40 @@ def build_parser() -> argparse.ArgumentParser:
         choices=PELVIS_METHODS,
         help="a pelvis method of the grid (repeat for more; default: all; qp always runs)",
     )
+    evaluate.add_argument(
+        "--randomize",
+        type=int,
+        metavar="N",
+        help="randomised-robot kicks of the robustness section (default: 200; with --study "
+        "the full study's 2000)",
+    )
+    evaluate.add_argument("--seed", type=int, default=1, help="seed of every robustness sample")
+    evaluate.add_argument(
+        "--study",
+        action="store_true",
+        help="the full robustness study alone (docs/robustness/ROBUSTNESS.md)",
+    )
+    evaluate.add_argument(
+        "--ray",
+        metavar="ADDRESS",
+        help="run the robustness kicks on a Ray cluster (auto, host:port, ray://host:port, or "
+        "local to start one here); default: a local process pool",
+    )
+    evaluate.add_argument(
+        "--stream", metavar="FILE", help="the study's kick stream (default out/robustness/)"
+    )
+    evaluate.add_argument(
+        "--resume", action="store_true", help="continue an interrupted study's stream"
+    )
     evaluate.set_defaults(handler=_eval)
+
+    again = commands.add_parser(
+        "rerun", help="rerun one recorded robustness kick alone (from its stream or failures)"
+    )
+    again.add_argument("file", metavar="FILE", help="a study's stream or failures.jsonl")
+    again.add_argument("kick", metavar="KEY", help="the kick's key, or its index in the file")
+    again.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    again.set_defaults(handler=_rerun)
 
     bench = commands.add_parser("bench", help="run the benchmarks; write docs/BENCHMARKS.md")
     bench.add_argument("--smoke", action="store_true", help="one tiny iteration each (for CI)")

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,6 +31,7 @@ from dmp_kick.core.centroidal import CentroidalModel
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
 from dmp_kick.core.distance import CalibrationError, DistanceModel
+from dmp_kick.core.dmp import ContactGoal
 from dmp_kick.core.ik import IKReport, KickIK
 from dmp_kick.core.kick_geometry import (
     BallRefused,
@@ -166,6 +168,8 @@ class KickPlan:
     #: The requested rest point (base_footprint), None if the kick was asked without a target.
     target: Array | None = None
     planning_time: float = 0.0  # s
+    #: (T,3) the eq. 5 pelvis plan before the COM correction moved it (None: not recorded)
+    model_pelvis: Array | None = None
 
     @property
     def contact_speed(self) -> float:
@@ -203,6 +207,20 @@ class FootPlan:
     angular_velocity: Array
     contact: int
     strike_velocity: Array
+    settings: StrikeSettings | None = None
+
+
+class StrikeSettings(NamedTuple):
+    """The position DMPs of a planned foot, in the kick frame: what an online re-plan steps on
+    from (core/replan.py). ``frame``'s rows are the kick frame's axes in S."""
+
+    frame: Array
+    start: Array
+    goal: ContactGoal
+    scale: Array
+    duration: float
+    retract_duration: float
+    retract_scale: Array
 
 
 def plan_foot(
@@ -307,16 +325,17 @@ def plan_foot(
         duration=strike_duration,
         forcing_scale=scale,
     )
+    # Not scaled up: the follow-through's rise and the landing keep their demonstrated
+    # heights and times (scaled, the foot hovered 1-5 mm above the floor after its planned
+    # touch-down, unloaded, while the plan already counted on it).
+    retract_scale = scale * np.array([1.0, 1.0, 0.0]) + np.array([0.0, 0.0, 1.0])
     back = primitive.foot_retract.rollout(
         dt=dt,
         start=swing.position[-1],
         goal=frame @ start,
         duration=retract_duration,
         initial_velocity=swing.velocity[-1],
-        # Not scaled up: the follow-through's rise and the landing keep their demonstrated
-        # heights and times (scaled, the foot hovered 1-5 mm above the floor after its planned
-        # touch-down, unloaded, while the plan already counted on it).
-        forcing_scale=scale * np.array([1.0, 1.0, 0.0]) + np.array([0.0, 0.0, 1.0]),
+        forcing_scale=retract_scale,
     )
     position = np.vstack([swing.position, back.position[1:]]) @ frame
     # Once back at rest the foot is on the floor: never plan it below the floor.
@@ -329,6 +348,9 @@ def plan_foot(
         angular_velocity=angular_velocity,
         contact=strike_steps,
         strike_velocity=strike_velocity,
+        settings=StrikeSettings(
+            frame, frame @ start, meet, scale, strike_duration, retract_duration, retract_scale
+        ),
     )
 
 
@@ -595,6 +617,7 @@ class KickPlanner:
             contact_velocity=mirror_if_left(foot_plan.strike_velocity, side),
             predicted_rest=predicted,
             target=None if request.target is None else request.target.copy(),
+            model_pelvis=mirror_if_left(pelvis_plan.position, side),
         )
 
     def _slower(self, ball: Array, speed: float, excess: VelocityExcess) -> str:

@@ -61,6 +61,8 @@ from dmp_kick.model.nao_table import BALL_RADIUS, leg_joints
 from dmp_kick.model.servo import SimParameters
 from dmp_kick.progress import progress_bar
 from dmp_kick.report import figures, snapshots
+from dmp_kick.report.robustness import EVAL_STUDY, run_study, summarize
+from dmp_kick.report.robustness import render_markdown as render_markdown_robustness
 from dmp_kick.resources import (
     SOURCE_ROOT,
     default_calibration_file,
@@ -711,11 +713,16 @@ def run_evaluation(
     command: str = "dmp-kick eval",
     stream: TextIO = sys.stderr,
     methods: Sequence[str] = METHODS,
+    randomize: int | None = None,
+    seed: int = 1,
+    address: str | None = None,
 ) -> Evaluation:
     """Run the evaluation and write ``EVALUATION.md``, ``evaluation.json`` and ``img/`` into
     ``out_dir``. ``quick``: the three figure balls instead of the workspace grid (for CI).
     ``methods``: the grid's pelvis methods; ``qp`` always runs (the figures and the robustness
-    section are about it)."""
+    section are about it). ``randomize``, ``seed``: the robustness section's randomised kicks
+    (default ``EVAL_STUDY``'s) and the seed of its samples; ``address``: a Ray cluster to run
+    them on (robustness.py), None: the process pool of ``workers``."""
     unknown = sorted(set(methods) - set(METHODS))
     if unknown:
         raise ValueError(f"unknown method(s) {unknown}; choose from {', '.join(METHODS)}")
@@ -786,8 +793,58 @@ def run_evaluation(
         json.dumps(evaluation.to_json(), indent=1, default=_plain, allow_nan=False) + "\n",
         encoding="utf-8",
     )
-    (out_dir / "EVALUATION.md").write_text(render_markdown(evaluation), encoding="utf-8")
+    config = dataclasses.replace(
+        EVAL_STUDY,
+        seed=seed,
+        randomized=EVAL_STUDY.randomized if randomize is None else randomize,
+    )
+    if quick:
+        config = QUICK_STUDY
+    study = run_study(
+        config,
+        out_dir / ROBUSTNESS_STREAM,
+        workers=workers,
+        address=address,
+        progress_stream=stream,
+    )
+    evaluation.meta["robustness"] = study.meta
+    summary = summarize(study)
+    data = evaluation.to_json() | {"robustness_study": {"config": config.to_dict(), **summary}}
+    (out_dir / "evaluation.json").write_text(
+        json.dumps(data, indent=1, default=_plain, allow_nan=False) + "\n", encoding="utf-8"
+    )
+    with (out_dir / ROBUSTNESS_FAILURES).open("w", encoding="utf-8") as file:
+        for row in study.rows:
+            if not row["success"]:
+                file.write(json.dumps(row, default=_plain, allow_nan=False) + "\n")
+    section = render_markdown_robustness(study, summary, "##", ROBUSTNESS_FAILURES)
+    (out_dir / "EVALUATION.md").write_text(
+        render_markdown(evaluation) + "\n" + "\n".join(section) + "\n", encoding="utf-8"
+    )
     return evaluation
+
+
+#: The robustness section's kick stream and its failures, next to EVALUATION.md.
+ROBUSTNESS_STREAM = "robustness_eval.jsonl"
+ROBUSTNESS_FAILURES = "robustness_failures.jsonl"
+#: ``--quick``: a handful of robustness kicks, enough to show every part of the section.
+QUICK_STUDY = dataclasses.replace(
+    EVAL_STUDY, randomized=4, delay=2, moved=2, push_trials=2, push_steps=1
+)
+
+
+def study_meta(command: str) -> dict[str, Any]:
+    """Date, commit, machine and command of a robustness study, for its report."""
+    machine = machine_info()
+    return {
+        "date": datetime.now(UTC).isoformat(timespec="seconds"),
+        "commit": _git_commit(),
+        "machine": f"{machine['cpu']}, {machine['usable_cores']} usable of "
+        f"{machine['logical_cores']} logical cores, {machine['platform']}, MuJoCo "
+        f"{machine['mujoco']}; 1-min load average at the start "
+        f"{_number(machine['load_average_1min'], 1.0, 1)}",
+        "command": command,
+    }
 
 
 # --- markdown ------------------------------------------------------------------------------

@@ -13,12 +13,12 @@ support foot carries no load counts as outside: the robot is then off the ground
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
 
 import mujoco
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedule
 from dmp_kick.core.kick_geometry import support_to_footprint
@@ -48,6 +48,7 @@ def stand_in_posture(world: NaoWorld, joints: Mapping[str, float], support_side:
     for name, value in joints.items():
         data.qpos[model.joint(name).qposadr[0]] = value
     world.set_targets({k: v for k, v in joints.items() if k not in COUPLED_JOINTS})
+    world.hold_targets_in_history()
     root = model.joint(ROOT_JOINT).qposadr[0]
     data.qpos[root : root + 3] = 0.0
     data.qpos[root + 3 : root + 7] = (1.0, 0.0, 0.0, 0.0)
@@ -109,8 +110,17 @@ def execute_plan(
     settle_time: float = 0.3,
     after_time: float = 2.0,
     roll_time: float = 12.0,
+    *,
+    ball: ArrayLike | None = None,
+    on_period: Callable[[int], KickPlan | None] | None = None,
 ) -> KickRecord:
-    """Stream ``plan`` into ``world`` and record the run (see the module docstring)."""
+    """Stream ``plan`` into ``world`` and record the run (see the module docstring).
+
+    ``ball``: where the ball really lies (x, y or x, y, z; default the plan's ball), when the
+    planner was told otherwise. ``on_period(k)`` is called before the command of control
+    period k: it may disturb the world, and a plan it returns (of the same times, equal to
+    the running one up to its switch sample) is streamed from then on.
+    """
     dt = float(plan.times[1] - plan.times[0])
     if not np.isclose(dt, world.control_period, rtol=1e-6):
         raise ValueError(
@@ -121,21 +131,24 @@ def execute_plan(
     first = dict(zip(plan.joint_names, plan.joint_positions[0], strict=True))
     stand_in_posture(world, first, support_side)
     world.step(round(settle_time / world.control_period))
-    world.place_ball(plan.ball[:2])
+    world.place_ball(plan.ball[:2] if ball is None else ball)
     feedback = BalanceFeedback(support_side, gains, world.control_period)
     record = KickRecord()
     steps_kick = len(plan.times)
     steps_after = round(after_time / world.control_period)
     steps_roll = round(roll_time / world.control_period)
     for k in range(steps_kick + max(steps_after, steps_roll)):
+        if on_period is not None and (replanned := on_period(k)) is not None:
+            plan = replanned
+            weights = support_schedule(plan.foot[:, 2], dt, PlanOptions().lift_height)
         sample = min(k, steps_kick - 1)
         targets = dict(zip(plan.joint_names, plan.joint_positions[sample], strict=True))
         targets = feedback.apply(
             targets,
-            world.torso_pose().rotation,
+            world.attitude(world.torso_pose().rotation),
             joint_positions=world.joint_positions(),
             support_weight=float(weights[sample]),
-            sole_rotation=world.sole_pose(support_side).rotation,
+            sole_rotation=world.attitude(world.sole_pose(support_side).rotation),
         )
         world.set_targets({n: v for n, v in targets.items() if n not in COUPLED_JOINTS})
         _log(world, record, plan.kick_side, support_side)

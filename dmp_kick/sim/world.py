@@ -146,7 +146,19 @@ class NaoWorld:
         """Load a keyframe (state and servo targets) and release the torso hold."""
         mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key(keyframe).id)
         self.data.eq_active[self._hold_equality] = 0
+        self.hold_targets_in_history()
         self._stale = True
+
+    def hold_targets_in_history(self) -> None:
+        """Make delayed servos (``SimParameters.actuator_delay``) look back on the current
+        targets: after a reset MuJoCo's control history holds zeros, so for the length of the
+        delay every servo would pull towards the zero posture (knees straight)."""
+        model = self.model
+        for i in np.flatnonzero(model.actuator_history[:, 0]):
+            samples = int(model.actuator_history[i, 0])
+            mujoco.mj_initCtrlHistory(
+                model, self.data, int(i), None, np.full((samples, 1), self.data.ctrl[i])
+            )
 
     def set_targets(self, targets: Mapping[str, float]) -> None:
         """Set servo position targets by joint name (rad; LHand/RHand: open ratio).
@@ -287,6 +299,21 @@ class NaoWorld:
     def torso_pose(self) -> Pose:
         return self._site_pose(self._torso_site)
 
+    def attitude(self, rotation: np.ndarray) -> np.ndarray:
+        """A world rotation turned into the frame whose z axis points against gravity: what an
+        IMU's tilt refers to. The identity turn while gravity is -z (MuJoCo's default); a floor
+        tilt is simulated by tilting gravity (:mod:`dmp_kick.sim.randomize`)."""
+        up = -self.model.opt.gravity / np.linalg.norm(self.model.opt.gravity)
+        axis = np.cross((0.0, 0.0, 1.0), up)
+        sine = float(np.linalg.norm(axis))
+        if sine < 1e-15:
+            return rotation
+        # Rodrigues: the smallest turn that takes the world's z onto "up", applied inverted.
+        k = axis / sine
+        cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+        turn = np.eye(3) + sine * cross + (1.0 - up[2]) * cross @ cross
+        return turn.T @ rotation
+
     def sole_pose(self, side: str) -> Pose:
         return self._site_pose(self._sole_sites[side])
 
@@ -307,6 +334,7 @@ class NaoWorld:
             model, data, mujoco.mjtObj.mjOBJ_SITE, self._torso_site, acceleration, 1
         )
         omega, alpha = velocity[:3], acceleration[:3]
+        rotation = self.attitude(rotation)
         # The torso site is the torso frame's origin; the accelerometer sits off it, so its
         # rigid-body acceleration there is added (the gyrometer needs no lever: a rigid body
         # turns at one rate everywhere).
