@@ -29,10 +29,10 @@ planner:
     zmp_margin: 0.015
     # Reachable ball x, lower bound, m.
     # range [0.0, 0.5]
-    workspace_x_min: 0.16
+    workspace_x_min: 0.155
     # Reachable ball x, upper bound, m.
     # range [0.0, 0.5]
-    workspace_x_max: 0.2
+    workspace_x_max: 0.185
     # Reachable ball y (right kick), lower bound, m.
     # range [-0.3, 0.0]
     workspace_y_min: -0.06
@@ -66,5 +66,19 @@ planner:
     # After a plan, new balls are refused for the kick's duration plus this, s.
     # range [0.0, 30.0]
     busy_margin: 1.0
+    # A ball that moves during a kick is re-planned to switch this long after its pose's stamp, s:
+    #   time to plan, solve and deliver the new rest of the kick.
+    # range [0.01, 1.0]
+    replan_delay: 0.05
+    # Shortest time between the re-plan's switch and the planned contact, s; a later change is
+    #   refused and the running kick goes on.
+    # range [0.0, 1.0]
+    replan_min_lead: 0.05
+    # A ball pose during a kick this close (m) to the planned ball changes nothing.
+    # range [0.0, 0.1]
+    replan_min_shift: 0.005
+    # A ball that moved farther than this (m) during a kick is refused, not re-planned.
+    # range [0.001, 0.2]
+    replan_max_shift: 0.05
     # Re-solve the pelvis so the whole-body COM follows the planned COM.
     com_correction: true

@@ -19,6 +19,7 @@ the torso orientation; what the bridge adds is only its transport, its clock and
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -48,6 +49,10 @@ UPPER = np.array([BOUNDS[n].upper for n in NAMES])
 COUPLED_INDEX = [(INDEX[f], INDEX[leader]) for f, leader in COUPLED_JOINTS.items()]
 SUPPORT_SIDES = ("left", "right", "none")
 NS_PER_S = 1_000_000_000
+#: A re-plan's first point may differ from where the running trajectory is at that instant
+#: by this much (rad): it must continue the motion, not jump (core/replan.py continues it
+#: exactly, up to the IK's convergence).
+SWITCH_TOLERANCE = 1e-3
 
 
 def kick_stance() -> dict[str, float]:
@@ -96,6 +101,7 @@ class Execution:
     support_weights: Array | None  # per trajectory point, for the feedback's schedule
     clamped: str
     start_ns: int | None = None  # set by KickController.start
+    switched_at: float | None = None  # s on the trajectory's axis, of the last re-plan
     tracking: Array = field(default_factory=lambda: np.zeros(len(NAMES)))
 
     @property
@@ -130,10 +136,18 @@ class KickController:
         velocities: Sequence[Sequence[float]],
         bounds: Mapping[str, JointBounds],
         gains: BalanceGains,
+        now_ns: int | None = None,
     ) -> Execution:
         """Validate a trajectory against the current command and make it the execution (not yet
-        started); :class:`TrajectoryRefused` names what breaks a rule."""
+        started); :class:`TrajectoryRefused` names what breaks a rule.
+
+        One with the running execution's header stamp continues it (a re-plan): see
+        :meth:`switch`; ``now_ns`` is the instant of the last command."""
         assert self.hold is not None, "accept() before begin()"
+        if self.execution is not None and header_ns == self.execution.header_ns:
+            return self.switch(
+                number, support, joint_names, times, positions, velocities, bounds, now_ns
+            )
         if self.execution is not None:
             raise TrajectoryRefused(
                 f"trajectory {self.execution.number} is still executing; send the next one"
@@ -174,6 +188,103 @@ class KickController:
             clamped="; ".join(c.describe() for c in trajectory.clamps),
         )
         return self.execution
+
+    def switch(
+        self,
+        number: int,
+        support: str,
+        joint_names: Sequence[str],
+        times: Sequence[float],
+        positions: Sequence[Sequence[float]],
+        velocities: Sequence[Sequence[float]],
+        bounds: Mapping[str, JointBounds],
+        now_ns: int | None,
+    ) -> Execution:
+        """Continue the running execution with a re-planned rest (the same header stamp, times
+        on the same axis, the first point at the switch instant t_s): the running trajectory
+        up to t_s, the new points from there, the same feedback (its integrals carry on).
+
+        Refused (the running execution goes on unchanged) when the support side or the joints
+        differ, when t_s is not at least one control period after ``now_ns`` (the switch would
+        come too late), or when the first point is more than ``SWITCH_TOLERANCE`` from where
+        the running trajectory is at t_s (a jump); the new points must pass
+        :func:`prepare_trajectory` from there (finite, increasing, within the speed limits).
+        """
+        execution = self.execution
+        assert execution is not None
+        if support != execution.support:
+            raise TrajectoryRefused(
+                f"a re-plan of trajectory {execution.number} must keep its support side"
+                f" {execution.support}, got {support}"
+            )
+        running = execution.trajectory
+        names = tuple(joint_names)
+        if not times:
+            raise TrajectoryRefused("the trajectory has no points")
+        switch_at = float(times[0])
+        started = execution.start_ns if execution.start_ns is not None else now_ns
+        elapsed = 0.0 if started is None or now_ns is None else (now_ns - started) / NS_PER_S
+        if switch_at < elapsed + self.period * (1.0 - 1e-9):
+            raise TrajectoryRefused(
+                f"the re-plan of trajectory {execution.number} switches at {switch_at:.3f} s,"
+                f" but the trajectory is already at {elapsed:.3f} s: too late"
+            )
+        if switch_at >= running.duration:
+            raise TrajectoryRefused(
+                f"the re-plan switches at {switch_at:.3f} s, after trajectory"
+                f" {execution.number} ends ({running.duration:.3f} s)"
+            )
+        present = dict(zip(running.joint_names, running.sample(switch_at), strict=True))
+        if missing := [n for n in names if n not in present]:
+            raise TrajectoryRefused(
+                f"the re-plan names joints trajectory {execution.number} does not: {missing}"
+            )
+        rest = prepare_trajectory(
+            list(names),
+            [t - switch_at for t in times],
+            positions,
+            velocities,
+            present,
+            bounds,
+            self.period,
+        )
+        if rest.joint_names != running.joint_names or (rest.velocities is None) != (
+            running.velocities is None
+        ):
+            raise TrajectoryRefused(
+                f"the re-plan must list the joints of trajectory {execution.number} in its"
+                " order, with velocities if it had them"
+            )
+        jump = np.abs(rest.positions[0] - running.sample(switch_at))
+        if float(np.max(jump)) > SWITCH_TOLERANCE:
+            j = int(np.argmax(jump))
+            raise TrajectoryRefused(
+                f"the re-plan would jump {rest.joint_names[j]} by {jump[j]:.4f} rad at"
+                f" {switch_at:.3f} s (more than {SWITCH_TOLERANCE} rad)"
+            )
+        keep = running.times < switch_at
+        spliced = dataclasses.replace(
+            running,
+            times=np.concatenate([running.times[keep], rest.times + switch_at]),
+            positions=np.vstack([running.positions[keep], rest.positions]),
+            velocities=None
+            if running.velocities is None
+            else np.vstack([running.velocities[keep], rest.velocities]),
+            clamps=running.clamps + rest.clamps,
+        )
+        weights = execution.support_weights
+        if execution.feedback is not None:
+            kick_side = "right" if execution.support == "left" else "left"
+            heights = self._legs.kick_foot_heights(
+                spliced.joint_names, spliced.positions, kick_side
+            )
+            weights = support_schedule(heights, float(np.median(np.diff(spliced.times))))
+        execution.number = number
+        execution.trajectory = spliced
+        execution.support_weights = weights
+        execution.switched_at = switch_at
+        execution.clamped = "; ".join(c.describe() for c in spliced.clamps)
+        return execution
 
     def start(self, start_ns: int) -> None:
         """Schedule the accepted execution to start at ``start_ns``."""

@@ -8,14 +8,17 @@ plan up to the switch sample k and plans the rest from the plan's state there:
   which reproduces the planned foot to rounding, and from k on its goal g and goal velocity ġ
   change online. The strike is linear in (g, ġ) with one response per dimension, so three
   stepped copies (as planned, a unit goal, a unit goal velocity) give the change that meets the
-  new contact position and velocity exactly at the planned contact instant; the retraction
-  then starts from the new strike's end as in ``plan_foot``. The sole's orientation, the
-  kick's direction and its contact speed are kept (a 3 cm move changes a 2 m kick's direction
-  by < 1°), so the orientation DMP's trajectory is the running one;
+  new contact position at the planned contact instant with the running contact velocity,
+  exactly; the retraction then starts from the new strike's end as in ``plan_foot``. The
+  sole's orientation, the kick's direction and its contact speed are kept (a 3 cm move changes
+  a 2 m kick's direction by < 1°), so the orientation DMP's trajectory is the running one; the
+  predicted rest point is the calibration's for that speed from the moved ball (its place
+  term: a fresh plan for the moved ball would change the speed by up to ~4 % instead);
 * the pelvis: the plan's pelvis method over the remaining horizon, from the plan's eq. 5
   pelvis state at k (``KickPlan.model_pelvis``, its velocity), against the ZMP bounds of the
-  new foot, with the momentum correction of the running plan as its first estimate and the
-  COM correction, as ``KickPlanner`` plans;
+  new foot moved by the running plan's momentum correction (one pelvis plan: the swing's
+  momentum changes little for a move of a few cm), then the COM correction, as
+  ``KickPlanner`` plans;
 * the joints: the IK of the new part, spliced onto the running plan's joints.
 
 So the positions are continuous at the switch (the new part starts from the running state),
@@ -36,7 +39,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from dmp_kick.core.dmp import DMPStepper
-from dmp_kick.core.kick_geometry import BallRefused, mirror_if_left, strike_geometry
+from dmp_kick.core.kick_geometry import (
+    BallRefused,
+    mirror_if_left,
+    strike_geometry,
+    support_to_footprint,
+)
 from dmp_kick.core.pelvis import PelvisPlanRefused, plan_pelvis
 from dmp_kick.core.plan import (
     FootPlan,
@@ -139,8 +147,10 @@ class Replanner:
         if (too_fast := velocity_excess(names, joint_velocities)) is not None:
             raise ReplanRefused(f"the re-planned kick is too fast: {too_fast.describe()}")
         rest = plan.predicted_rest
-        if np.all(np.isfinite(rest)):
-            rest = rest + (ball[:2] - plan.ball[:2])
+        if planner.calibration is not None:
+            distance = planner.calibration.rest_distance(speed, (float(ball[0]), float(ball[1])))
+            resting = mirror_if_left(moved.ball_in_support + distance * strike.unit, side)
+            rest = support_to_footprint(resting, side)[:2]
         return dataclasses.replace(
             plan,
             ball=ball.copy(),
@@ -250,42 +260,36 @@ class Replanner:
         names, joints = plan.joint_names, plan.joint_positions
         if side == "left":
             names, joints = mirror_joints(names, joints)
-        rounds = 1 if options.method == "none" else 1 + options.momentum_correction_iterations
-        for round_ in range(rounds):
-            rest = plan_pelvis(
-                dt,
+        rest = plan_pelvis(
+            dt,
+            foot[k:],
+            foot_acceleration[k:],
+            pattern[k:],
+            plan.com_model,
+            lower[k:] - correction,
+            upper[k:] - correction,
+            start_position=model_pelvis[k],
+            start_velocity=start_velocity,
+            method=options.method,
+        )
+        new_pelvis = rest.position
+        if options.com_correction and options.method != "none":
+            new_pelvis = correct_pelvis_for_com(
+                planner.ik,
+                new_pelvis,
                 foot[k:],
-                foot_acceleration[k:],
-                pattern[k:],
                 plan.com_model,
-                lower[k:] - correction,
-                upper[k:] - correction,
-                start_position=model_pelvis[k],
-                start_velocity=start_velocity,
-                method=options.method,
+                options.com_correction_iterations,
+                foot_rotation[k:],
             )
-            new_pelvis = rest.position
-            if options.com_correction and options.method != "none":
-                new_pelvis = correct_pelvis_for_com(
-                    planner.ik,
-                    new_pelvis,
-                    foot[k:],
-                    plan.com_model,
-                    options.com_correction_iterations,
-                    foot_rotation[k:],
-                )
-            solution = planner.ik.solve(
-                new_pelvis, foot[k:], foot_rotation[k:], verify=options.verify_ik
-            )
-            if not solution.report.reachable:
-                raise BallRefused(solution.report.describe())
-            joints = np.vstack([joints[: k + 1], solution.positions[1:]])
-            pelvis = np.vstack([pelvis[: k + 1], new_pelvis[1:]])
-            model_pelvis = np.vstack([model_pelvis[: k + 1], rest.position[1:]])
-            if round_ + 1 < rounds:
-                yaws = planner.ik.torso_yaws(joints)
-                multibody, _ = planner.centroidal.zmp(dt, pelvis, yaws, joints)
-                correction = multibody[k:] - rest.zmp
+        solution = planner.ik.solve(
+            new_pelvis, foot[k:], foot_rotation[k:], verify=options.verify_ik
+        )
+        if not solution.report.reachable:
+            raise BallRefused(solution.report.describe())
+        joints = np.vstack([joints[: k + 1], solution.positions[1:]])
+        pelvis = np.vstack([pelvis[: k + 1], new_pelvis[1:]])
+        model_pelvis = np.vstack([model_pelvis[: k + 1], rest.position[1:]])
         if side == "left":
             names, joints = mirror_joints(names, joints)
         return pelvis, model_pelvis, names, joints

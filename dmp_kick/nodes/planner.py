@@ -27,6 +27,7 @@ from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
+from dmp_kick.core.replan import DEFAULT_MAX_SHIFT, DEFAULT_MIN_LEAD, Replanner, ReplanRefused
 from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
 from dmp_kick.nodes.cdr import encode_path
 from dmp_kick.nodes.collection import collection_paused
@@ -180,6 +181,32 @@ PARAMETERS = ParameterTable(
             range=(0.0, 30.0),
         ),
         ParameterSpec(
+            "replan_delay",
+            0.05,
+            "A ball that moves during a kick is re-planned to switch this long after its pose's"
+            " stamp, s: time to plan, solve and deliver the new rest of the kick.",
+            range=(0.01, 1.0),
+        ),
+        ParameterSpec(
+            "replan_min_lead",
+            DEFAULT_MIN_LEAD,
+            "Shortest time between the re-plan's switch and the planned contact, s; a later"
+            " change is refused and the running kick goes on.",
+            range=(0.0, 1.0),
+        ),
+        ParameterSpec(
+            "replan_min_shift",
+            0.005,
+            "A ball pose during a kick this close (m) to the planned ball changes nothing.",
+            range=(0.0, 0.1),
+        ),
+        ParameterSpec(
+            "replan_max_shift",
+            DEFAULT_MAX_SHIFT,
+            "A ball that moved farther than this (m) during a kick is refused, not re-planned.",
+            range=(0.001, 0.2),
+        ),
+        ParameterSpec(
             "com_correction",
             _DEFAULTS.com_correction,
             "Re-solve the pelvis so the whole-body COM follows the planned COM.",
@@ -203,6 +230,8 @@ class Planner(Node):
         self.primitive: KickPrimitive | None = None
         self.planner: KickPlanner | None = None
         self._busy_until_ns = 0
+        # The running kick (its plan and start stamp) while a moved ball can still re-plan it.
+        self._running: tuple[KickPlan, int] | None = None
         # The latest /kick/target and why it cannot be used (None: it can).
         self._target: PointStamped | None = None
         self._target_problem: str | None = None
@@ -365,6 +394,14 @@ class Planner(Node):
 
     def refusal(self, msg: PoseStamped, now_ns: int) -> str | None:
         """Why this ball pose is not kicked, or None."""
+        if (problem := self.refusal_of_pose(msg, now_ns)) is not None:
+            return problem
+        if now_ns < self._busy_until_ns:
+            return f"a kick is running for another {(self._busy_until_ns - now_ns) * 1e-9:.2f} s"
+        return None
+
+    def refusal_of_pose(self, msg: PoseStamped, now_ns: int) -> str | None:
+        """Why this ball pose cannot be used at all (planner, frame, values, age), or None."""
         if self.planner is None:
             return "no primitive loaded or received yet"
         if msg.header.frame_id != self.params.get("frame_id", str):
@@ -379,14 +416,59 @@ class Planner(Node):
             if age > 0:
                 return f"ball pose stamp is {age:.3f} s old (stale; limit {limit} s)"
             return f"ball pose stamp is {-age:.3f} s in the future (limit {limit} s)"
-        if now_ns < self._busy_until_ns:
-            return f"a kick is running for another {(self._busy_until_ns - now_ns) * 1e-9:.2f} s"
         return None
+
+    def moved_ball(self, msg: PoseStamped, now_ns: int) -> bool:
+        """Re-plan the running kick for a ball pose that moved (True: the pose is answered)."""
+        if self._running is None or now_ns >= self._busy_until_ns or self.planner is None:
+            return False
+        plan, start_ns = self._running
+        ball = np.array([msg.pose.position.x, msg.pose.position.y, msg.pose.position.z])
+        shift = float(np.hypot(*(ball[:2] - plan.ball[:2])))
+        if shift < self.params.get("replan_min_shift", float):
+            return False
+        ball_stamp_ns = time_to_ns(msg.header.stamp)
+        switch_ns = ball_stamp_ns + round(self.params.get("replan_delay", float) * 1e9)
+        dt = float(plan.times[1] - plan.times[0])
+        switch = max(1, math.ceil((switch_ns - start_ns) * 1e-9 / dt - 1e-9))
+        replanner = Replanner(
+            self.planner,
+            self.params.get("replan_min_lead", float),
+            self.params.get("replan_max_shift", float),
+        )
+        with collection_paused():
+            try:
+                replanned = replanner.replan(plan, ball, switch)
+            except ReplanRefused as error:
+                self.report(
+                    DiagnosticStatus.WARN,
+                    f"re-plan refused: {error}; the running kick goes on",
+                    state="refused",
+                    ball_stamp_ns=ball_stamp_ns,
+                )
+                return True
+            self.publish_plan(replanned, start_ns, first=switch)
+        self._running = (replanned, start_ns)
+        self.report(
+            DiagnosticStatus.OK,
+            f"re-planned the running {plan.kick_side} kick for the ball moved "
+            f"{1000 * shift:.1f} mm to ({ball[0]:.3f}, {ball[1]:.3f}): switch at "
+            f"{switch * dt:.3f} s, {1000 * (plan.contact_index - switch) * dt:.0f} ms before "
+            "the contact",
+            state="replanned",
+            ball_stamp_ns=ball_stamp_ns,
+            stamp_ns=start_ns,
+            switch_time=f"{switch * dt:.3f}",
+            shift=f"{shift:.4f}",
+        )
+        return True
 
     def on_ball(self, msg: PoseStamped) -> None:
         now_ns = self.get_clock().now().nanoseconds
         # Every answer names the pose it is about, so that a sender can pair them up.
         ball_stamp_ns = time_to_ns(msg.header.stamp)
+        if self.refusal_of_pose(msg, now_ns) is None and self.moved_ball(msg, now_ns):
+            return
         target, problem = self.current_target(now_ns)
         if (reason := self.refusal(msg, now_ns) or problem) is not None:
             self.report(
@@ -414,6 +496,7 @@ class Planner(Node):
             # the same ball stamp gives the same kick start, so lock-step runs are reproducible.
             start_ns = ball_stamp_ns + round(self.params.get("start_delay", float) * 1e9)
             self.publish_plan(plan, start_ns)
+        self._running = (plan, start_ns)
         self._busy_until_ns = start_ns + round((plan.times[-1] + self.params["busy_margin"]) * 1e9)
         rest = plan.predicted_rest
         self.report(
@@ -435,7 +518,9 @@ class Planner(Node):
             target="none" if target is None else f"{target[0]:.4f},{target[1]:.4f}",
         )
 
-    def publish_plan(self, plan: KickPlan, start_ns: int) -> None:
+    def publish_plan(self, plan: KickPlan, start_ns: int, first: int = 0) -> None:
+        """The plan's paths from sample ``first`` on (a re-plan: the rest of a running kick,
+        with the running kick's start stamp, so the bridge continues it)."""
         support = "left" if plan.kick_side == "right" else "right"
         frame = SUPPORT_FRAMES[support]
         stamps = start_ns + np.round(plan.times * 1e9).astype(np.int64)
@@ -443,8 +528,11 @@ class Planner(Node):
         # ball → trajectory latency.
         # ROS quaternions are x y z w; the plan's are w x y z.
         orientation = np.roll(plan.foot_orientation, -1, axis=1)
-        self.foot_pub.publish(encode_path(frame, start_ns, stamps, plan.foot, orientation))
-        self.pelvis_pub.publish(encode_path(frame, start_ns, stamps, plan.pelvis))
+        rest = slice(first, None)
+        self.foot_pub.publish(
+            encode_path(frame, start_ns, stamps[rest], plan.foot[rest], orientation[rest])
+        )
+        self.pelvis_pub.publish(encode_path(frame, start_ns, stamps[rest], plan.pelvis[rest]))
         # The ZMP the plan predicts: eq. 5 with the momentum correction (core/centroidal.py).
         planned = plan.zmp + plan.zmp_correction
         zmp = np.column_stack([planned, np.zeros(len(planned))])

@@ -299,6 +299,8 @@ class SimBridge(Node):
                 " (l_sole, r_sole, or empty for no balance feedback)",
             )
             return
+        running = self._control.execution
+        continued = running.number if running and running.header_ns == header_ns else None
         try:
             execution = self._control.accept(
                 number,
@@ -311,6 +313,7 @@ class SimBridge(Node):
                 message.velocities,
                 scaled_bounds(self._params.get("velocity_limit_factor", float)),
                 balance_gains(self._params),
+                now_ns=self._last_ns,
             )
         except TrajectoryRefused as err:
             self._refuse(number, header_ns, str(err))
@@ -323,6 +326,11 @@ class SimBridge(Node):
             f"trajectory {number} accepted: {len(trajectory.joint_names)} joints,"
             f" {trajectory.duration:.3f} s, support {support}"
         )
+        if continued is not None:
+            text = (
+                f"trajectory {number} continues trajectory {continued} from"
+                f" {execution.switched_at:.3f} s (re-plan)"
+            )
         if trajectory.clamps:
             text += f"; clamped: {execution.clamped}"
             self.get_logger().warning(text)
