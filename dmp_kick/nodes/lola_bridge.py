@@ -461,6 +461,7 @@ class LolaBridge(Node):
                 message.velocities,
                 scaled_bounds(self._params.get("velocity_limit_factor", float)),
                 balance_gains(self._params),
+                now_ns=self._robot_ns,
             )
         except TrajectoryRefused as error:
             self._refuse(number, header_ns, str(error))

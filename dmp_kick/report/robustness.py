@@ -25,9 +25,10 @@ plugins or globals), and Ray starts a local cluster in one call (``ray.init``), 
 needs. The engine only schedules: every kick is run by :func:`run_task` either way.
 
 Results stream to a JSON-lines file as they finish (a header line with the study's settings,
-then one line per kick: its key, the trial as run, the row); a run that finds the file with the
-same settings resumes it, running only the kicks that are not in it yet (the bisection replays
-its decisions from the recorded rows). ``dmp-kick rerun FILE INDEX`` reruns one recorded kick.
+then one line per kick: its key, the trial as run, the row); a run told to resume a file with
+the same seed (and push range) runs only the kicks that are not in it yet: after an
+interruption, or to extend a smaller study (the bisection replays its decisions from the
+recorded rows). ``dmp-kick rerun FILE INDEX`` reruns one recorded kick.
 """
 
 from __future__ import annotations
@@ -79,6 +80,8 @@ SURVIVAL_SHARE = 0.95
 #: One-sided confidence of the success rates' lower bounds.
 CONFIDENCE = 0.95
 STREAM_FORMAT = 1
+#: Kicks of each part run before the pushes (the rest after them).
+EARLY_KICKS = 150
 #: The planner's default workspace box, the one the balls are drawn from.
 WORKSPACE = Workspace()
 
@@ -89,11 +92,11 @@ class StudyConfig:
 
     seed: int = 1
     randomized: int = 2000
-    delay: int = 300
-    moved: int = 300
+    delay: int = 150
+    moved: int = 150
     push_trials: int = 20
-    push_steps: int = 5
-    push_max: float = 4.0  # N s: the bisection's upper end
+    push_steps: int = 3
+    push_max: float = 2.0  # N s: the bisection's upper end
     methods: tuple[str, ...] = ("qp",)  # randomized and delay
     moved_methods: tuple[str, ...] = ("qp",)
     push_methods: tuple[str, ...] = ("qp", "none")
@@ -483,8 +486,10 @@ def run_study(
     :class:`RayBackend`), None: a local process pool of ``workers``."""
     started = time.perf_counter()
     primitive = load_primitive(default_primitive_file())
-    settings = {"config": config.to_dict(), "format": STREAM_FORMAT}
-    stream = ResultStream(stream_path, {"settings": settings}, resume)
+    # What a recorded kick depends on: a stream of the same settings but other counts is
+    # resumed too (a larger study reuses the kicks of a smaller one).
+    settings = {"seed": config.seed, "push_max": config.push_max, "format": STREAM_FORMAT}
+    stream = ResultStream(stream_path, {"settings": settings, "config": config.to_dict()}, resume)
     contact_time = primitive.contact_time * PlanOptions().time_scale
     actuators = _actuators()
     tasks = [t for t in independent_tasks(config, actuators, contact_time)]
@@ -495,6 +500,10 @@ def run_study(
     )
     todo = [t for t in tasks if t.key not in stream.rows]
     resumed = len(stream.rows)
+    # Every part's first kicks, then the pushes, then the rest: a run cut short (a shared
+    # machine, a deadline) still has all parts.
+    early = [t for t in todo if t.index < EARLY_KICKS]
+    late = [t for t in todo if t.index >= EARLY_KICKS]
     setup = worker_setup(config.all_methods)
     if backend_factory is not None:
         backend = backend_factory(workers, setup)
@@ -507,10 +516,13 @@ def run_study(
             len(tasks) + push_total, "robustness kicks", "kick", progress_stream
         ) as bar:
             bar.update(min(resumed, len(tasks) + push_total))
-            for _, row in backend.run(todo):
+            for _, row in backend.run(early):
                 stream.add(row)
                 bar.update(1)
             pushes = _push_bisections(config, stream, backend, bar)
+            for _, row in backend.run(late):
+                stream.add(row)
+                bar.update(1)
     finally:
         backend.close()
         stream.close()

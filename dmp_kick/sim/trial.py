@@ -169,7 +169,10 @@ def run_trial(
 
 
 def _finite_or_none(value: float | bool | int) -> float | bool | int | None:
-    """JSON has no infinity: a CoP margin without single support is written as None."""
+    """Plain Python numbers (JSON has no infinity: a CoP margin without single support is
+    written as None)."""
+    if isinstance(value, np.generic):
+        value = value.item()
     if isinstance(value, float) and not np.isfinite(value):
         return None
     return value

@@ -1,0 +1,184 @@
+"""The robustness study: streamed to disk, resumed after an interruption, the same table on a
+Ray cluster as on the process pool, a recorded kick rerun alone, and the numbers of its
+summaries (confidence bounds, push bisection, failure attribution)."""
+
+from __future__ import annotations
+
+import json
+from typing import ClassVar
+
+import pytest
+
+from dmp_kick.cli import main
+from dmp_kick.report.robustness import (
+    PoolBackend,
+    RayBackend,
+    StudyConfig,
+    Task,
+    attribution,
+    lower_bound,
+    read_stream,
+    render_markdown,
+    run_study,
+    summarize,
+)
+from dmp_kick.sim.trial import PUSH_DIRECTIONS
+
+# Kicks only, no pushes: the parts that need no bisection.
+SMALL = StudyConfig(
+    seed=11, randomized=4, delay=1, moved=1, push_trials=0, methods=("qp",), push_methods=()
+)
+
+
+def table(rows: list[dict]) -> dict[str, tuple]:
+    """What a study's table is made of, per kick: success and the measured numbers."""
+    return {r["key"]: (r["success"], json.dumps(r["outcome"], sort_keys=True)) for r in rows}
+
+
+class Interrupted(Exception):
+    pass
+
+
+class CutShort(PoolBackend):
+    """The pool, interrupted (as by Ctrl-C or a killed machine) after ``after`` kicks."""
+
+    def __init__(self, workers, setup, after: int) -> None:
+        super().__init__(workers, setup)
+        self.after = after
+
+    def run(self, tasks):
+        for done, result in enumerate(super().run(tasks)):
+            if done == self.after:
+                raise Interrupted
+            yield result
+
+
+@pytest.fixture(scope="module")
+def straight(tmp_path_factory) -> list[dict]:
+    path = tmp_path_factory.mktemp("study") / "straight.jsonl"
+    return run_study(SMALL, path, workers=1).rows
+
+
+def test_an_interrupted_study_resumes_and_gives_the_same_table(straight, tmp_path) -> None:
+    path = tmp_path / "stream.jsonl"
+    with pytest.raises(Interrupted):
+        run_study(SMALL, path, workers=1, backend_factory=lambda w, s: CutShort(w, s, 3))
+    header, rows = read_stream(path)
+    assert len(rows) == 3 and header["settings"]["seed"] == SMALL.seed
+    # Each kick was on disk as soon as it finished; the rerun runs only the other three.
+    ran: list[str] = []
+
+    class Counting(PoolBackend):
+        def run(self, tasks):
+            ran.extend(t.key for t in tasks)
+            return super().run(tasks)
+
+    study = run_study(SMALL, path, workers=1, resume=True, backend_factory=Counting)
+    assert len(ran) == 3 and not set(ran) & {r["key"] for r in rows}
+    assert study.meta["resumed_kicks"] == 3
+    assert table(study.rows) == table(straight)
+    # Another seed is another study: not resumed into this one.
+    with pytest.raises(ValueError, match="other settings"):
+        run_study(StudyConfig(seed=12, randomized=1), path, resume=True)
+
+
+@pytest.mark.slow  # a local Ray cluster and 20 kicks on it, ~40 s
+def test_on_a_local_ray_cluster_the_seed_gives_the_same_table(straight, tmp_path) -> None:
+    config = StudyConfig(
+        seed=SMALL.seed, randomized=20, delay=0, moved=0, push_trials=0, methods=("qp",),
+        push_methods=(),
+    )  # fmt: skip
+    study = run_study(
+        config,
+        tmp_path / "ray.jsonl",
+        workers=2,
+        backend_factory=lambda w, s: RayBackend("local", w, s),
+    )
+    assert study.meta["backend"] == "Ray"
+    assert len(study.rows) == 20
+    randomized = {k: v for k, v in table(straight).items() if k.startswith("randomized")}
+    assert randomized and {k: table(study.rows)[k] for k in randomized} == randomized
+
+
+def test_a_recorded_kick_is_rerun_alone_with_the_same_outcome(straight, tmp_path, capsys):
+    path = tmp_path / "one.jsonl"
+    path.write_text(json.dumps(straight[0]) + "\n", encoding="utf-8")
+    assert main(["rerun", str(path), straight[0]["key"], "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["reproduced"] and result["rerun"]["outcome"] == straight[0]["outcome"]
+    assert main(["rerun", str(path), "no-such-kick"]) != 0
+    assert "no kick 'no-such-kick' in the file (1 kicks)" in capsys.readouterr().err
+
+
+def test_the_lower_bound_is_clopper_pearson() -> None:
+    assert lower_bound(98, 100) == pytest.approx(0.93838, abs=1e-5)
+    assert lower_bound(100, 100) == pytest.approx(0.05 ** (1 / 100), abs=1e-12)
+    assert lower_bound(0, 10) == 0.0
+
+
+def _push_row(task: Task, threshold: float) -> tuple[str, dict]:
+    """A kick that falls when the push exceeds ``threshold`` (kick 0 already a little below)."""
+    push = task.trial.push
+    limit = threshold * (0.8 if task.index == 0 else 1.0)
+    fell = push.impulse > limit
+    return task.key, {
+        "key": task.key, "part": "push", "index": task.index, "trial": task.trial.to_dict(),
+        "outcome": {"fell": fell}, "success": not fell,
+    }  # fmt: skip
+
+
+class Thresholds:
+    """A backend whose kicks fall beyond a known impulse per direction, to check the search."""
+
+    name = "thresholds"
+    workers = 1
+    limits: ClassVar[dict[str, float]] = {
+        "front": 1.3, "back": 0.6, "outward": 3.0, "inward": 0.05
+    }  # fmt: skip
+
+    def __init__(self, workers, setup) -> None:
+        pass
+
+    def run(self, tasks):
+        return (_push_row(t, self.limits[t.trial.push.direction]) for t in tasks)
+
+    def close(self) -> None:
+        pass
+
+
+def test_the_push_bisection_finds_the_largest_impulse_95_percent_survive(tmp_path) -> None:
+    config = StudyConfig(
+        seed=1, randomized=0, delay=0, moved=0, push_trials=20, push_steps=4, push_max=2.0,
+        methods=("qp",), push_methods=("qp",),
+    )  # fmt: skip
+    study = run_study(config, tmp_path / "p.jsonl", backend_factory=Thresholds)
+    found = {s["direction"]: s for s in study.pushes.values()}
+    assert set(found) == set(PUSH_DIRECTIONS)
+    # 19 of 20 survive up to the threshold (kick 0 falls from 0.8 of it): the largest level
+    # at or below it on the 2/16 N s grid.
+    assert found["front"]["survived"] == 1.25 and found["front"]["failed"] == 1.375
+    assert found["back"]["survived"] == 0.5 and found["back"]["failed"] == 0.625
+    assert found["outward"]["survived"] == 2.0 and found["outward"]["failed"] is None
+    assert found["inward"]["survived"] == 0.0 and found["inward"]["failed"] == 0.125
+    lines = "\n".join(render_markdown(study, summarize(study)))
+    assert "| `qp` | front | 1.25 | 1.38 |" in lines
+    assert "| side push survived (worse side) | 0.00 N·s | ≥ 0.5 N·s | **no** |" in lines
+
+
+def test_the_attribution_names_the_parameter_the_failures_share() -> None:
+    # 200 kicks with a delay spread evenly over 0..30 ms and a friction that does not matter:
+    # the kicks with more than 29 ms fail (the top 3 %).
+    rows = [
+        {
+            "success": 30.0 * i / 199 <= 29.0,
+            "features": {"delay": 30.0 * i / 199, "friction": (i * 37) % 200 / 100},
+        }
+        for i in range(200)
+    ]
+    ranked = attribution(rows)
+    failures = sum(not r["success"] for r in rows)
+    assert ranked[0]["feature"] == "delay"
+    assert ranked[0]["failures"] == failures == 7
+    assert ranked[0]["above"] == 7 and ranked[0]["share"] == 1.0
+    assert ranked[0]["lift"] == pytest.approx(10.0)
+    assert ranked[1]["feature"] == "friction" and ranked[1]["lift"] < 2.0
