@@ -163,3 +163,19 @@ def test_best_reading_has_the_most_successes_then_plans_then_least_deviation():
     assert evaluation.best_reading(rows) == "paper-backward"
     rows += [row("paper-nearest", False)]
     assert evaluation.best_reading(rows) == "paper-nearest"
+
+
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
+def test_the_robustness_section_is_its_study_s_numbers(quick):
+    out, data, markdown = quick
+    study = data["robustness_study"]
+    assert "## Robustness: randomised robots, pushes, a moved ball" in markdown
+    randomized = study["parts"]["randomized/qp"]
+    assert randomized["kicks"] == study["config"]["randomized"] == 2
+    rows = [json.loads(line) for line in (out / "robustness_eval.jsonl").open()][1:]
+    assert randomized["success"] == sum(
+        r["success"] for r in rows if r["part"] == "randomized"
+    )
+    failed = [json.loads(line) for line in (out / "robustness_failures.jsonl").open()]
+    assert len(failed) == sum(not r["success"] for r in rows)
+    assert set(study["pushes"]) == {f"qp/{d}" for d in ("front", "back", "outward", "inward")}

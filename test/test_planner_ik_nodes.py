@@ -197,7 +197,9 @@ def test_ball_during_a_running_kick_is_refused(pipeline) -> None:
     planner.set_parameters([Parameter("busy_margin", value=5.0)])
     listener.send_ball(*DEFAULT_BALL)
     wait_for(lambda: listener.foot, 20, "the first plan")
-    listener.send_ball(0.17, -0.04)
+    # 2 mm from the planned ball: below replan_min_shift, the running kick serves it (a ball
+    # that moved more re-plans the kick: test_replan.py).
+    listener.send_ball(0.17, -0.048)
     wait_for(lambda: "kick is running" in status.message, 10, "a busy refusal")
     assert len(listener.foot) == 1
 

@@ -11,6 +11,7 @@ import pytest
 
 from dmp_kick.cli import main
 from dmp_kick.report.robustness import (
+    KickWorker,
     PoolBackend,
     RayBackend,
     StudyConfig,
@@ -21,8 +22,9 @@ from dmp_kick.report.robustness import (
     render_markdown,
     run_study,
     summarize,
+    worker_setup,
 )
-from dmp_kick.sim.trial import PUSH_DIRECTIONS
+from dmp_kick.sim.trial import PUSH_DIRECTIONS, BallMove, KickTrial, Push
 
 # Kicks only, no pushes: the parts that need no bisection.
 SMALL = StudyConfig(
@@ -182,3 +184,20 @@ def test_the_attribution_names_the_parameter_the_failures_share() -> None:
     assert ranked[0]["above"] == 7 and ranked[0]["share"] == 1.0
     assert ranked[0]["lift"] == pytest.approx(10.0)
     assert ranked[1]["feature"] == "friction" and ranked[1]["lift"] < 2.0
+
+
+def test_a_push_and_a_moved_ball_happen_in_the_simulated_kick() -> None:
+    worker = KickWorker(worker_setup(("qp",)))
+    ball = (0.17, -0.05)
+
+    def run(name: str, trial: KickTrial) -> dict:
+        return worker.run(Task(name, "test", 0, trial))[1]
+
+    calm = run("calm", KickTrial(ball, "qp", push=Push("front", 0.0, 0.5)))
+    pushed = run("pushed", KickTrial(ball, "qp", push=Push("front", 2.0, 0.5)))
+    assert not calm["outcome"]["fell"] and pushed["outcome"]["fell"]
+    moved = run("moved", KickTrial(ball, "qp", move=BallMove((-0.005, 0.02), 0.3)))
+    assert moved["replan"] == "switched"
+    # The foot reached the re-planned contact and the ball went off.
+    assert moved["outcome"]["foot_ball_error"] < 0.015
+    assert moved["outcome"]["ball_travel"] > 0.3

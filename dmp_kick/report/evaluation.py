@@ -829,7 +829,7 @@ ROBUSTNESS_STREAM = "robustness_eval.jsonl"
 ROBUSTNESS_FAILURES = "robustness_failures.jsonl"
 #: ``--quick``: a handful of robustness kicks, enough to show every part of the section.
 QUICK_STUDY = dataclasses.replace(
-    EVAL_STUDY, randomized=4, delay=2, moved=2, push_trials=2, push_steps=1
+    EVAL_STUDY, randomized=2, delay=1, moved=1, push_trials=1, push_steps=0
 )
 
 
