@@ -15,6 +15,9 @@ the torso orientation; what the bridge adds is only its transport, its clock and
   kicking foot's planned height; every command is clamped to the joint limits and keeps the
   coupled HipYawPitch pair equal. Once t - t_start reaches the last point the trajectory is done
   and its last command holds.
+* A re-plan (a trajectory with the running one's header stamp, the planner's answer to a ball
+  that moved, core/replan.py) continues the execution from its first point's instant
+  (:meth:`KickController.switch`): no jump, the same feedback.
 """
 
 from __future__ import annotations

@@ -106,10 +106,6 @@ class StudyConfig:
             k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(self).items()
         }
 
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> StudyConfig:
-        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in data.items()})
-
     @property
     def all_methods(self) -> tuple[str, ...]:
         seen = (*self.methods, *self.moved_methods, *self.push_methods)
@@ -165,7 +161,7 @@ def draw_move(
     return ball, BallMove((float(offset[0]), float(offset[1])), float(instant))
 
 
-def part_trials(
+def part_trial(
     config: StudyConfig,
     part: str,
     index: int,
@@ -209,7 +205,7 @@ def independent_tasks(
         ("moved", config.moved, config.moved_methods),
     ):
         for index in range(count):
-            trial = part_trials(config, part, index, actuators, contact_time)
+            trial = part_trial(config, part, index, actuators, contact_time)
             for method in methods:
                 key = f"{part}:{method}:{index}"
                 tasks.append(Task(key, part, index, dataclasses.replace(trial, method=method)))
@@ -492,7 +488,7 @@ def run_study(
     stream = ResultStream(stream_path, {"settings": settings, "config": config.to_dict()}, resume)
     contact_time = primitive.contact_time * PlanOptions().time_scale
     actuators = _actuators()
-    tasks = [t for t in independent_tasks(config, actuators, contact_time)]
+    tasks = independent_tasks(config, actuators, contact_time)
     push_total = (
         4 * len(config.push_methods) * config.push_trials * (config.push_steps + 1)
         if config.push_trials

@@ -7,8 +7,10 @@ push on the torso (:class:`Push`) or a ball that moves after the plan (:class:`B
 :class:`~dmp_kick.sim.randomize.RandomizedWorld` (``execute_plan`` + ``kick_outcome``, the
 evaluation's success rule); MuJoCo is deterministic, so the same trial gives the same row.
 
-The run stops ``after_time`` (2 s) after the kick: the success rule needs the ball to have
-travelled 0.3 m, which a default 2 m kick does within 0.4 s, not the ball's rest point.
+The run stops 2 s after the kick (``execute_plan``'s ``after_time``): the success rule needs
+the ball to have travelled 0.3 m, which a default 2 m kick does within 0.4 s, not the ball's
+rest point. A moved ball's travel is counted from where it lay before the move (≤ 3 cm of the
+≥ 0.3 m asked for).
 """
 
 from __future__ import annotations
