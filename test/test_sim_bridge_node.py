@@ -308,7 +308,8 @@ def test_a_trajectory_during_another_is_refused(robot):
     robot.step(0)
     robot.trajectory.publish(trajectory(["HeadYaw"], [(1.0, [0.3])], frame=""))
     first = [robot.step(ns) for ns in range(10 * MS, 200 * MS, 10 * MS)]
-    robot.trajectory.publish(trajectory(["HeadYaw"], [(1.0, [-0.3])], frame=""))
+    # Another plan (another stamp; one with the running stamp would be a re-plan of it).
+    robot.trajectory.publish(trajectory(["HeadYaw"], [(1.0, [-0.3])], frame="", start_ns=MS))
     wait_for(lambda: any(robot.values(s)["state"] == "refused" for s in robot.status), 5, "refusal")
     rest = [robot.step(ns) for ns in range(200 * MS, 1100 * MS, 10 * MS)]
     yaw = [posture(c)["HeadYaw"] for c in first + rest]
