@@ -27,16 +27,16 @@ planner:
     # Distance kept between the model ZMP and the sole edge, m.
     # range [0.0, 0.04]
     zmp_margin: 0.015
-    # Reachable ball x, lower bound, m.
+    # Ball x, lower bound, m, where no workspace map holds.
     # range [0.0, 0.5]
-    workspace_x_min: 0.16
-    # Reachable ball x, upper bound, m.
+    workspace_x_min: 0.155
+    # Ball x, upper bound, m, where no workspace map holds.
     # range [0.0, 0.5]
-    workspace_x_max: 0.2
-    # Reachable ball y (right kick), lower bound, m.
+    workspace_x_max: 0.185
+    # Ball y (right kick), lower bound, m, where no workspace map holds.
     # range [-0.3, 0.0]
     workspace_y_min: -0.06
-    # Reachable ball y (right kick), upper bound, m.
+    # Ball y (right kick), upper bound, m, where no workspace map holds.
     # range [-0.3, 0.0]
     workspace_y_max: -0.025
     # Height above the sole of the point of the foot's front that meets the ball, m.
@@ -56,6 +56,11 @@ planner:
     #   for the primitive is reported and targets are refused.
     # read-only
     calibration_file: ""
+    # Workspace map YAML (dmp-kick workspace): where a ball is kicked in which direction; empty: the
+    #   shipped one. One that does not hold for the primitive and calibration is reported and the
+    #   workspace_* box bounds the balls instead.
+    # read-only
+    workspace_file: ""
     # A ball pose older (or further in the future) than this is stale, s.
     # range [0.01, 60.0]
     max_ball_age: 1.0

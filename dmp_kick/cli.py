@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -80,28 +81,27 @@ def _plan(args: argparse.Namespace) -> int:
 
     import numpy as np
 
-    from dmp_kick.core.distance import CalibrationError, load_calibration
     from dmp_kick.core.kick_geometry import BallRefused
     from dmp_kick.core.plan import KickPlanner, PlanOptions
     from dmp_kick.core.primitive_io import load_primitive
-    from dmp_kick.resources import default_calibration_file, default_primitive_file
+    from dmp_kick.kick_data import load_kick_data
+    from dmp_kick.resources import default_primitive_file
 
     try:
         primitive = load_primitive(
             Path(args.primitive) if args.primitive else default_primitive_file()
         )
-        calibration = None
-        try:
-            calibration = load_calibration(
-                Path(args.calibration) if args.calibration else default_calibration_file()
-            )
-        except CalibrationError as error:
-            print(f"no distance calibration: {error}", file=sys.stderr)
-        if calibration is not None and (why := calibration.holds_for(primitive)):
-            print(f"the distance calibration does not hold: {why}", file=sys.stderr)
-            calibration = None
+        data = load_kick_data(
+            primitive,
+            Path(args.calibration) if args.calibration else None,
+            Path(args.workspace) if args.workspace else None,
+        )
+        for problem in data.problems:
+            print(problem, file=sys.stderr)
         options = PlanOptions(method=args.method, kick_foot=args.kick_foot)
-        planner = KickPlanner(primitive, options, calibration=calibration)
+        planner = KickPlanner(
+            primitive, options, calibration=data.calibration, workspace_map=data.workspace_map
+        )
         plan = planner.plan(np.array([args.ball[0], args.ball[1], 0.05]), args.target)
     except (BallRefused, ValueError) as error:
         raise CommandError(str(error)) from error
@@ -139,6 +139,7 @@ def plan_summary(plan: KickPlan) -> dict[str, object]:
         "contact_velocity": plan.contact_velocity.tolist(),
         "contact_speed": plan.contact_speed,
         "direction": plan.direction,
+        "aim": plan.aim,
         "predicted_rest": plan.predicted_rest.tolist(),
         "duration": float(plan.times[-1]),
         "samples": len(plan.times),
@@ -152,7 +153,7 @@ def _calibrate(args: argparse.Namespace) -> int:
     from dmp_kick.core.primitive_io import load_primitive
     from dmp_kick.progress import progress_bar
     from dmp_kick.resources import default_calibration_file, default_primitive_file
-    from dmp_kick.sim.calibration import CALIBRATION_BALLS, CALIBRATION_SPEEDS, calibrate
+    from dmp_kick.sim.calibration import calibrate, calibration_tasks
 
     try:
         primitive = load_primitive(
@@ -160,7 +161,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         )
     except ValueError as error:
         raise CommandError(str(error)) from error
-    with progress_bar(len(CALIBRATION_BALLS) * len(CALIBRATION_SPEEDS), "calibrate") as bar:
+    with progress_bar(calibration_tasks(), "calibrate") as bar:
         try:
             model, runs = calibrate(
                 primitive, workers=args.workers, progress=lambda _done, _total: bar.update(1)
@@ -171,14 +172,73 @@ def _calibrate(args: argparse.Namespace) -> int:
     save_calibration(model, out)
     for run in runs:
         if run.left_out is not None:
-            print(f"left out: ball {run.ball} at {run.contact_speed} m/s: {run.left_out}")
+            print(
+                f"left out: ball {run.ball} aimed {math.degrees(run.case.aim):+.0f}° at "
+                f"{run.contact_speed} m/s: {run.left_out}"
+            )
     data = model.to_dict()
+    low, high = map(math.degrees, model.directions(1.0))
     print(
         f"{out}: {len(model.kicks)} kicks, {model.min_speed}..{model.max_speed} m/s, "
         f"{data['min_distance']:.2f}..{data['max_distance']:.2f} m at the reference ball, "
         f"residual RMS {data['residual_rms']:.3f} m, max {data['residual_max']:.3f} m "
-        f"({100 * data['relative_residual_max']:.0f} % of its distance)"
+        f"({100 * data['relative_residual_max']:.0f} % of its distance); directions "
+        f"{low:+.1f}..{high:+.1f}° at 1 m/s (right-kick frame), residual max "
+        f"{data['direction_residual_max_deg']:.1f}°; {len(model.glancing)} glancing kicks left "
+        "out"
     )
+    return 0
+
+
+def _workspace(args: argparse.Namespace) -> int:
+    from dmp_kick.core.distance import CalibrationError, load_calibration
+    from dmp_kick.core.primitive_io import load_primitive
+    from dmp_kick.core.workspace_map import REASONS, SERVED, save_workspace_map
+    from dmp_kick.progress import progress_bar
+    from dmp_kick.resources import (
+        default_calibration_file,
+        default_primitive_file,
+        default_workspace_file,
+    )
+    from dmp_kick.sim.workspace import map_workspace
+
+    try:
+        primitive = load_primitive(
+            Path(args.primitive) if args.primitive else default_primitive_file()
+        )
+        calibration = load_calibration(
+            Path(args.calibration) if args.calibration else default_calibration_file()
+        )
+    except (ValueError, CalibrationError) as error:
+        raise CommandError(str(error)) from error
+    if (why := calibration.holds_for(primitive)) is not None:
+        raise CommandError(f"the distance calibration does not hold: {why} (dmp-kick calibrate)")
+    bars: dict[str, object] = {}
+
+    def progress(stage: str, done: int, total: int) -> None:
+        if stage not in bars:
+            bars[stage] = progress_bar(total, f"workspace: {stage}")
+        bars[stage].update(1)  # type: ignore[attr-defined]
+        if done == total:
+            bars[stage].close()  # type: ignore[attr-defined]
+
+    workspace, runs = map_workspace(primitive, calibration, workers=args.workers, progress=progress)
+    out = Path(args.out) if args.out else default_workspace_file()
+    save_workspace_map(workspace, out)
+    failed = [run for run in runs if run.code != SERVED]
+    print(f"{out}: {len(runs)} simulated kicks, {len(failed)} not served")
+    for index, direction in enumerate(workspace.directions):
+        codes = "".join("".join(rows) for rows in workspace.codes[index])
+        why = ", ".join(
+            f"{codes.count(code)} {REASONS[code].split(' (')[0]}"
+            for code in REASONS
+            if codes.count(code)
+        )
+        print(
+            f"  {math.degrees(direction):+4.0f}°: {1e4 * workspace.served_area(index):5.0f} cm² "
+            f"served per foot; refused: {why}"
+        )
+    print(f"  any direction: {1e4 * workspace.served_anywhere_area():.0f} cm² per foot")
     return 0
 
 
@@ -350,6 +410,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument(
         "--calibration", metavar="FILE", help="distance calibration (default: shipped)"
     )
+    plan.add_argument("--workspace", metavar="FILE", help="workspace map (default: shipped)")
     plan.add_argument("--json", action="store_true", help="print the whole plan as JSON")
     plan.set_defaults(handler=_plan)
 
@@ -414,6 +475,18 @@ def build_parser() -> argparse.ArgumentParser:
     calibration.add_argument("--out", metavar="FILE", help="calibration file (default: shipped)")
     calibration.add_argument("--workers", type=int, default=2, help="worker processes")
     calibration.set_defaults(handler=_calibrate)
+
+    workspace = commands.add_parser(
+        "workspace",
+        help="map where the kick is served, by ball place and direction (data/workspace/...)",
+    )
+    workspace.add_argument("--primitive", metavar="FILE", help="primitive YAML (default: shipped)")
+    workspace.add_argument(
+        "--calibration", metavar="FILE", help="distance calibration (default: shipped)"
+    )
+    workspace.add_argument("--out", metavar="FILE", help="workspace map file (default: shipped)")
+    workspace.add_argument("--workers", type=int, default=2, help="worker processes")
+    workspace.set_defaults(handler=_workspace)
 
     evaluate = commands.add_parser(
         "eval", help="kick a workspace grid in MuJoCo; write EVALUATION.md, JSON and figures"

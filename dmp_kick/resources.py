@@ -30,5 +30,10 @@ def default_calibration_file() -> Path:
     return share_directory() / "data" / "calibration" / "kick_distance.yaml"
 
 
+def default_workspace_file() -> Path:
+    """The workspace map of the default primitive and calibration (``dmp-kick workspace``)."""
+    return share_directory() / "data" / "workspace" / "kick_workspace.yaml"
+
+
 def config_file(node: str) -> Path:
     return share_directory() / "config" / f"{node}.yaml"

@@ -83,3 +83,15 @@ def test_island_discovery_off_leaves_a_kick_as_it_was() -> None:
     without = kick_outcome(execute_plan(NaoWorld(), plan), plan).as_dict()
     print(f"\nwith island discovery {with_islands}\nwithout {without}")
     assert with_islands == pytest.approx(without, abs=1e-4)
+
+
+def test_the_ball_rolled_alone_rests_where_the_whole_scene_rolls_it() -> None:
+    """execute_plan hands the roll to the floor-and-ball scene once the ball is out of reach:
+    the rest point is the whole scene's to 1 mm, and the hand-off happened."""
+    plan = _plan(BALLS[0])
+    alone = execute_plan(NaoWorld(), plan)
+    whole = execute_plan(NaoWorld(), plan, ball_alone=False)
+    assert alone.ball_rest is not None and whole.ball_rest is None
+    assert len(alone.times) < len(whole.times)
+    np.testing.assert_allclose(alone.ball_rest, whole.ball[-1][:2], atol=1e-3)
+    assert np.linalg.norm(alone.ball_rest - whole.ball[0][:2]) > 1.0

@@ -62,12 +62,17 @@ def test_the_strike_meets_the_ball_at_the_planned_velocity(ball, distance, direc
     heading = np.radians(direction)
     target = np.array(ball) + distance * np.array([np.cos(heading), np.sin(heading)])
     plan = planner.plan(np.array([*ball, BALL_RADIUS]), target)
-    mirrored = -heading if plan.kick_side == "left" else heading
-    strike = strike_geometry(mirrored, options.strike_height, options.swing_share)
+    right = plan.kick_side == "right"
+    # The strike the calibration's laws choose for this distance and direction, as a right kick
+    # sees it: the edge struck along the aim, at the speed.
+    place = (ball[0], ball[1] if right else -ball[1])
+    aim, planned_speed = CALIBRATION.strike_for(distance, heading if right else -heading, place)
+    strike = strike_geometry(aim, options.strike_height, options.swing_share)
     path = strike_point_by_kinematics(plan, strike.strike_point)
     k, dt = plan.contact_index, options.dt
-    ball_in_support = np.array([ball[0], ball[1] - (0.05 if plan.kick_side == "right" else -0.05)])
-    normal = np.array([np.cos(heading), np.sin(heading), 0.0])
+    ball_in_support = np.array([ball[0], ball[1] - (0.05 if right else -0.05)])
+    struck = aim if right else -aim
+    normal = np.array([np.cos(struck), np.sin(struck), 0.0])
     contact = np.append(ball_in_support, BALL_RADIUS) - BALL_RADIUS * normal
     assert np.linalg.norm(path[k] - contact) < 1e-3
     velocity = (path[k + 1] - path[k - 1]) / (2 * dt)  # central difference of the kinematics
@@ -76,9 +81,9 @@ def test_the_strike_meets_the_ball_at_the_planned_velocity(ball, distance, direc
     assert abs(np.hypot(*velocity[:2]) - speed) < 0.03 * speed
     cosine = velocity[:2] @ wanted[:2] / (np.hypot(*velocity[:2]) * speed)
     assert np.degrees(np.arccos(min(cosine, 1.0))) < 2.0
-    # The speed is the one the calibration gives for the distance from this ball.
-    assert speed == pytest.approx(CALIBRATION.contact_speed(distance, ball), rel=1e-9)
-    assert plan.predicted_rest == pytest.approx(target, abs=1e-9)
+    assert speed == pytest.approx(planned_speed, rel=1e-9)
+    # The laws send the ball to the target.
+    assert plan.predicted_rest == pytest.approx(target, abs=1e-6)
 
 
 def test_the_power_kick_is_fast_and_within_the_motors() -> None:
@@ -100,9 +105,11 @@ def test_the_power_kick_is_fast_and_within_the_motors() -> None:
     ("target", "message"),
     [
         ((np.nan, 0.0), "target is not a finite point"),
-        ((9.0, -0.05), "outside the 0."),
-        ((0.2, -0.05), "outside the 0."),
+        ((9.0, -0.05), "distance 8.83 m is outside the calibrated 0."),
+        ((0.2, -0.05), "distance 0.03 m is outside the calibrated 0."),
         ((1.0, 1.5), "beyond the ±45° the kick serves"),
+        # Outward beyond the calibrated directions (-35° at the speed this distance asks).
+        ((1.0, -0.8), r"direction -42.1° is outside the calibrated -3\d\.\d°"),
     ],
 )
 def test_targets_beyond_the_kick_are_refused_by_name(target, message) -> None:
@@ -192,7 +199,7 @@ def test_cli_plan_prints_the_plan_as_json() -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (("--ball", "0.9", "0.0"), "outside the reachable workspace"),
+        (("--ball", "0.9", "0.0"), "out of reach: outside the mapped x"),
         (("--ball", "nan", "-0.05"), "not finite"),
         (("--ball", "0.165", "-0.05", "--primitive", "/nonexistent.yaml"), "does not exist"),
     ],

@@ -176,8 +176,8 @@ def test_left_ball_is_kicked_with_the_left_foot(pipeline) -> None:
         ((0.165, -0.05), {"frame": "map"}, "frame 'map'"),
         ((0.165, -0.05), {"age": 5.0}, "stale"),
         ((0.165, -0.05), {"quaternion": (0.0, 0.0, 0.0, 2.0)}, "not normalised"),
-        ((0.5, -0.05), {}, "outside the reachable workspace"),
-        ((0.05, 0.0), {}, "outside the reachable workspace"),
+        ((0.5, -0.05), {}, "out of reach: outside the mapped x"),
+        ((0.05, 0.0), {}, "overlaps the support foot"),
     ],
 )
 def test_bad_ball_is_refused_with_a_reason_and_nothing_is_planned(pipeline, ball, kwargs, reason):
@@ -384,9 +384,12 @@ def send_target(listener: Listener, x: float, y: float, frame: str = "base_footp
     [
         ((math.nan, 0.0), "base_footprint", "target is not finite"),
         ((2.0, -0.05), "map", "target frame 'map' is not 'base_footprint'"),
-        ((9.0, -0.05), "base_footprint", "outside the 0."),
-        ((0.3, -0.05), "base_footprint", "outside the 0."),
+        ((9.0, -0.05), "base_footprint", "distance 8.83 m is outside the calibrated 0."),
+        ((0.3, -0.05), "base_footprint", "distance 0.13 m is outside the calibrated 0."),
         ((1.0, 1.5), "base_footprint", "beyond the ±45° the kick serves"),
+        ((1.0, -0.8), "base_footprint", "the direction is outside the calibrated directions"),
+        # -28° from the default ball: its nearest workspace map cells missed the contact point.
+        ((1.0, -0.5), "base_footprint", "the simulated kick from there missed its contact"),
     ],
 )
 def test_a_bad_target_is_refused_by_its_limit_and_the_next_good_one_is_served(
@@ -409,7 +412,8 @@ def test_a_bad_target_is_refused_by_its_limit_and_the_next_good_one_is_served(
     rest = (float(status.values["predicted_rest_x"]), float(status.values["predicted_rest_y"]))
     assert rest == pytest.approx((3.17, -0.05), abs=1e-3)
     speed = float(status.values["contact_speed"])
-    assert speed == pytest.approx(CALIBRATION.contact_speed(3.0, DEFAULT_BALL), abs=1e-4)
+    _, planned = CALIBRATION.strike_for(3.0, 0.0, DEFAULT_BALL)
+    assert speed == pytest.approx(planned, abs=1e-4)
 
 
 def test_a_stale_target_is_ignored_and_the_ball_kicked_the_default_distance(pipeline) -> None:

@@ -53,11 +53,11 @@ from dmp_kick.bag.reader import BagReader
 from dmp_kick.bag.recover import recover_bag
 from dmp_kick.bag.writer import BagWriter
 from dmp_kick.bench.message_objects import path_arrays
-from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.kick_geometry import Workspace
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive, learn_primitive
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.kick_data import load_kick_data
 from dmp_kick.model.nao_table import joint, joint_limits, joint_names
 from dmp_kick.nodes.conversions import (
     duration_to_seconds,
@@ -73,7 +73,7 @@ from dmp_kick.nodes.parameters import (
 )
 from dmp_kick.nodes.qos import RELIABLE_10, RELIABLE_LATEST
 from dmp_kick.nodes.sim import kick_stance
-from dmp_kick.resources import default_calibration_file, default_primitive_file, demonstration_bag
+from dmp_kick.resources import default_primitive_file, demonstration_bag
 
 NAMES = joint_names()
 LIMITS = joint_limits()
@@ -293,11 +293,15 @@ def planner_options() -> PlanOptions:
 
 def node_plan(primitive, ball: np.ndarray):
     """The plan the planner process makes of ``ball``: with the shipped distance calibration
-    where it holds for the primitive, else at the demonstrated contact speed."""
-    calibration = load_calibration(default_calibration_file())
-    if calibration.holds_for(primitive) is not None:
-        calibration = None
-    return plan_kick(primitive, ball, planner_options(), calibration=calibration)
+    and workspace map where they hold for the primitive (kick_data, as the node loads them)."""
+    data = load_kick_data(primitive)
+    return plan_kick(
+        primitive,
+        ball,
+        planner_options(),
+        calibration=data.calibration,
+        workspace_map=data.workspace_map,
+    )
 
 
 def wait_out_the_kick(planned: dict[str, str]) -> None:
@@ -324,7 +328,7 @@ NAN, INF = math.nan, math.inf
 BAD_BALLS: dict[str, tuple[dict, str]] = {
     "nan-position": ({"x": NAN, "y": -0.05}, "ball pose position is not finite"),
     "inf-position": ({"x": 0.165, "y": INF}, "ball pose position is not finite"),
-    "huge-position": ({"x": 1e9, "y": -0.05}, "outside the reachable workspace"),
+    "huge-position": ({"x": 1e9, "y": -0.05}, "out of reach: outside the mapped x"),
     "unnormalised-quaternion": (
         {"x": 0.165, "y": -0.05, "quaternion": (0.0, 0.0, 0.0, 2.0)},
         "quaternion is not normalised (|q| = 2)",
@@ -337,9 +341,8 @@ BAD_BALLS: dict[str, tuple[dict, str]] = {
     "empty-frame": ({"x": 0.165, "y": -0.05, "frame": ""}, "frame '' is not 'base_footprint'"),
     "stale-stamp": ({"x": 0.165, "y": -0.05, "offset": -30.0}, "ball pose stamp is 30.0"),
     "future-stamp": ({"x": 0.165, "y": -0.05, "offset": 30.0}, "s in the future (limit 1.0 s)"),
-    "outside-workspace": ({"x": 0.5, "y": -0.05}, "outside the reachable workspace"),
-    # The default box keeps the support foot out of reach (the box rule comes first).
-    "inside-support-foot": ({"x": 0.03, "y": -0.005}, "outside the reachable workspace"),
+    "outside-workspace": ({"x": 0.5, "y": -0.05}, "out of reach: outside the mapped x"),
+    "inside-support-foot": ({"x": 0.03, "y": -0.005}, "overlaps the support foot"),
 }
 
 

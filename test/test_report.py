@@ -104,6 +104,22 @@ def test_demonstration_foot_follows_the_primitive_on_the_plan_grid(primitive, pl
     assert np.all(np.isfinite(acceleration))
 
 
+def test_demonstration_orientation_follows_the_primitive_on_the_plan_grid(primitive, plans):
+    """Fig. 2's blue yaw and pitch: the demonstrated sole turns from its start to the
+    demonstrated contact orientation by the contact sample, as unit quaternions."""
+    plan = plans["right", "qp"]
+    dt = float(plan.times[1] - plan.times[0])
+    turn = figures.demonstration_foot_orientation(primitive, dt, len(plan.times))
+    assert turn.shape == (len(plan.times), 4)
+    np.testing.assert_allclose(np.linalg.norm(turn, axis=1), 1.0, atol=1e-9)
+    contact = round(primitive.contact_time / dt)
+    # Either sign of a quaternion is one rotation.
+    assert abs(turn[contact] @ primitive.contact_orientation) > 1.0 - 1e-4
+    pitch = np.degrees(figures.sole_pitch(turn))
+    # The power demonstration: toe down on the backswing (+23°), up through the ball (-14°).
+    assert pitch.max() > 15.0 and pitch.min() < -10.0
+
+
 def test_fig2_and_fig4_png_sizes(primitive, plans, tmp_path):
     chosen = [plans["right", "qp"], plans["left", "qp"]]
     fig2 = figures.plot_fig2(chosen, primitive, tmp_path / "fig2.png", "ab", dpi=DPI)

@@ -85,14 +85,18 @@ def choose_kick_side(ball_y: float, kick_foot: str) -> str:
     return "right" if ball_y <= 0.0 else "left"
 
 
-def kick_target(ball_in_footprint: Array, kick_foot: str, workspace: Workspace) -> KickTarget:
-    """Validate a ball centre given in ``base_footprint`` and express it for planning."""
+def kick_target(
+    ball_in_footprint: Array, kick_foot: str, workspace: Workspace | None
+) -> KickTarget:
+    """Validate a ball centre given in ``base_footprint`` and express it for planning;
+    ``workspace`` None: no box (a workspace map bounds the balls instead)."""
     ball = np.asarray(ball_in_footprint, dtype=float).reshape(3)
     if not np.all(np.isfinite(ball)):
         raise BallRefused(f"ball position is not finite: {ball.tolist()}")
     side = choose_kick_side(float(ball[1]), kick_foot)
     mirrored = ball * np.array([1.0, -1.0, 1.0]) if side == "left" else ball.copy()
-    workspace.check(mirrored[:2])
+    if workspace is not None:
+        workspace.check(mirrored[:2])
     # The workspace parameters may be widened up to the feet: a ball the support foot stands
     # on (or touches) is refused by this rule, whatever the box says.
     clearance = -float(

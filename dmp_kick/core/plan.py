@@ -33,8 +33,10 @@ from dmp_kick.core.distance import CalibrationError, DistanceModel
 from dmp_kick.core.ik import IKReport, KickIK
 from dmp_kick.core.kick_geometry import (
     BallRefused,
+    KickTarget,
     StrikeGeometry,
     Workspace,
+    choose_kick_side,
     kick_target,
     mirror_if_left,
     strike_geometry,
@@ -45,6 +47,7 @@ from dmp_kick.core.pelvis import PelvisPlanRefused, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.rotations import about_z, mirror, multiply, quaternion_to_matrix, yaw
 from dmp_kick.core.support import zmp_bounds
+from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull, total_mass
 from dmp_kick.model.servo import GRAVITY
 
@@ -78,9 +81,12 @@ class PlanOptions:
     default_distance: float = 2.0
     #: Largest |direction| (rad) from straight ahead that a target may ask for.
     max_direction: float = math.radians(45.0)
-    #: Share of the ball's direction the foot's swing turns by; the rest is the sole's yaw
-    #: and the outline edge that meets the ball (kick_geometry.strike_geometry).
-    swing_share: float = 1.0
+    #: Share of the strike direction the foot's swing turns by; the rest is the sole's yaw
+    #: and the outline edge that meets the ball (kick_geometry.strike_geometry). 0.3, not 1:
+    #: at 1.1 m/s, balls aimed -30..+30° missed their contact points by 4.6-7.8 mm against
+    #: 7.2-9.7 mm with the whole turn in the swing, whose -30° kick the knee's speed refused
+    #: (one simulated ball per direction, both shares).
+    swing_share: float = 0.3
     #: Share of the support ankle's pitch and roll effort the single-support ZMP may ask for:
     #: beyond it the ankle servo saturates and the robot tips about its sole's edge. The power
     #: kick's plan put the ZMP 64 mm ahead of the ankle, which needs 3.3 of the AnklePitch's
@@ -159,8 +165,13 @@ class KickPlan:
     ik_report: IKReport
     com_model: ComModel
     #: Planned velocity (m/s, S) of the shell's strike point at contact; its horizontal part
-    #: is the contact speed along the ball's direction.
+    #: is the contact speed, along the swing (``PlanOptions.swing_share`` of the aim).
     contact_velocity: Array = field(default_factory=lambda: np.zeros(3))
+    #: The direction the ball is planned to leave along (rad, base_footprint: 0 straight
+    #: ahead, > 0 to the left): the target's, or the calibration's direction law for the aim.
+    direction: float = 0.0
+    #: The strike direction (rad, base_footprint): the struck edge's outward normal.
+    aim: float = 0.0
     #: Where the plan predicts the ball to rest (base_footprint, m); NaN without a calibration.
     predicted_rest: Array = field(default_factory=lambda: np.full(2, np.nan))
     #: The requested rest point (base_footprint), None if the kick was asked without a target.
@@ -171,11 +182,6 @@ class KickPlan:
     def contact_speed(self) -> float:
         """Horizontal speed (m/s) of the strike point at contact: what the distance needs."""
         return float(np.hypot(*self.contact_velocity[:2]))
-
-    @property
-    def direction(self) -> float:
-        """Planned ball direction (rad, base_footprint: 0 straight ahead, > 0 to the left)."""
-        return float(np.arctan2(self.contact_velocity[1], self.contact_velocity[0]))
 
     @property
     def zmp_violation(self) -> float:
@@ -381,19 +387,30 @@ def correct_pelvis_for_com(
 
 @dataclass(frozen=True)
 class KickRequest:
-    """A validated request for a right kick in S: the ball, its direction and distance."""
+    """A validated request for a right kick in S: the ball, its direction and distance, and
+    the strike that serves them."""
 
     kick_side: str
     ball_in_support: Array  # (3,) in the right-kick support frame S
     direction: float  # rad in that frame (mirrored for a left kick)
     distance: float  # requested rest distance, m
     target: Array | None  # (2,) base_footprint, as asked
+    #: The ball (base_footprint x, y, m) as a right kick sees it: the distance model's place.
+    place: tuple[float, float]
+    #: rad in S: the strike direction whose ball leaves along ``direction`` by the
+    #: calibration's direction law (``direction`` itself without a calibration).
+    aim: float
+    #: m/s: the contact speed whose ball rests ``distance`` away (the demonstrated one without
+    #: a calibration).
+    contact_speed: float
 
 
 class KickPlanner:
     """Plans kicks with one primitive; built once, then one ``plan`` call per ball (see the
     module docstring). ``calibration`` is the distance model (None: the demonstrated contact
-    speed, targets refused); one that does not hold for the primitive is refused here."""
+    speed, targets refused) and ``workspace_map`` where balls are served in which directions
+    (None: ``options.workspace``'s box); the caller checks that they hold for the primitive
+    (``DistanceModel.holds_for``, ``WorkspaceMap.holds_for``)."""
 
     def __init__(
         self,
@@ -401,69 +418,122 @@ class KickPlanner:
         options: PlanOptions = PlanOptions(),
         *,
         calibration: DistanceModel | None = None,
+        workspace_map: WorkspaceMap | None = None,
         com_model: ComModel | None = None,
         ik: KickIK | None = None,
     ) -> None:
         self.primitive = primitive
         self.options = options
         self.calibration = calibration
+        self.workspace_map = workspace_map
         self.com_model = com_model if com_model is not None else calibrated_com_model()[0]
         self.ik = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
         self.centroidal = CentroidalModel()
 
-    def request(self, ball_position: ArrayLike, target: ArrayLike | None = None) -> KickRequest:
-        """Validate a ball (base_footprint, m) and an optional rest point for it.
+    def request(
+        self,
+        ball_position: ArrayLike,
+        target: ArrayLike | None = None,
+        *,
+        contact_speed: float | None = None,
+        aim: float | None = None,
+    ) -> KickRequest:
+        """Validate a ball (base_footprint, m) and an optional rest point for it, and choose the
+        strike (aim and contact speed) that serves them; ``contact_speed`` (m/s) and ``aim``
+        (rad, base_footprint) fix either by hand (:meth:`plan`).
 
         Raises :class:`BallRefused` for a ball that must not be kicked and
         :class:`TargetRefused` for a target the kick cannot serve, naming the limit.
         """
         options = self.options
-        ball = np.asarray(ball_position, dtype=float)
-        where = kick_target(ball, options.kick_foot, options.workspace)
-        if target is None:
-            return KickRequest(
-                where.kick_side, where.ball_in_support, 0.0, options.default_distance, None
-            )
-        point = np.asarray(target, dtype=float).reshape(-1)[:2]
-        if point.shape != (2,) or not np.all(np.isfinite(point)):
-            raise TargetRefused(f"target is not a finite point: {np.asarray(target).tolist()}")
-        offset = point - ball[:2]
-        distance = float(np.hypot(*offset))
-        direction = float(np.arctan2(offset[1], offset[0]))
-        if abs(direction) > options.max_direction:
+        if contact_speed is not None and not 0.0 < contact_speed < 5.0:
+            raise TargetRefused(f"contact speed {contact_speed} m/s is outside 0..5 m/s")
+        if aim is not None and not abs(aim) <= options.max_direction:
             raise TargetRefused(
-                f"target ({point[0]:.2f}, {point[1]:.2f}) is {math.degrees(direction):.1f}° from "
-                "straight ahead of the ball, beyond the "
+                f"aim {math.degrees(aim):.1f}° is beyond the "
                 f"±{math.degrees(options.max_direction):.0f}° the kick serves"
             )
-        if self.calibration is None:
+        ball = np.asarray(ball_position, dtype=float)
+        if target is None:
+            point, distance, direction, asked = None, options.default_distance, 0.0, "straight"
+        else:
+            point = np.asarray(target, dtype=float).reshape(-1)[:2]
+            if point.shape != (2,) or not np.all(np.isfinite(point)):
+                raise TargetRefused(f"target is not a finite point: {np.asarray(target).tolist()}")
+            offset = point - ball[:2]
+            distance = float(np.hypot(*offset))
+            direction = float(np.arctan2(offset[1], offset[0]))
+            asked = f"target ({point[0]:.2f}, {point[1]:.2f})"
+            if abs(direction) > options.max_direction:
+                raise TargetRefused(
+                    f"{asked} is {math.degrees(direction):.1f}° from straight ahead of the "
+                    f"ball, beyond the ±{math.degrees(options.max_direction):.0f}° the kick serves"
+                )
+        where = self._kick_side(ball, direction if aim is None else aim)
+        side = where.kick_side
+        place = (float(ball[0]), float(ball[1]) if side == "right" else -float(ball[1]))
+        mirrored = -direction if side == "left" else direction
+        model = self.calibration
+        if model is None and point is not None:
             raise TargetRefused(
                 "no distance calibration holds for this kick primitive (dmp-kick calibrate): "
                 "only a ball without a target is kicked, at the demonstrated contact speed"
             )
-        model, place = self.calibration, (float(ball[0]), float(ball[1]))
-        low, high = model.min_distance(place), model.max_distance(place)
-        if not low <= distance <= high:
-            raise TargetRefused(
-                f"target ({point[0]:.2f}, {point[1]:.2f}) is {distance:.2f} m from the ball, "
-                f"outside the {low:.2f}..{high:.2f} m the distance calibration supports from "
-                "this ball"
-            )
-        mirrored = -direction if where.kick_side == "left" else direction
-        return KickRequest(where.kick_side, where.ball_in_support, mirrored, distance, point)
-
-    def contact_speed(self, distance: float, ball: ArrayLike) -> float:
-        """The planned contact speed (m/s) for a rest ``distance`` (m) from ``ball``
-        (base_footprint); without a calibration the demonstrated one."""
-        if self.calibration is None:
-            straight = strike_geometry(0.0, self.options.strike_height)
-            velocity = demonstrated_strike_velocity(self.primitive, straight)
-            return float(np.hypot(*velocity[:2]))
-        place = np.asarray(ball, dtype=float)
+        struck = None if aim is None else (-aim if side == "left" else aim)
         try:
-            return self.calibration.contact_speed(distance, (float(place[0]), float(place[1])))
+            if model is None:
+                straight = strike_geometry(0.0, options.strike_height)
+                demonstrated = demonstrated_strike_velocity(self.primitive, straight)
+                speed = (
+                    float(np.hypot(*demonstrated[:2])) if contact_speed is None else contact_speed
+                )
+                struck = mirrored if struck is None else struck
+            elif contact_speed is None and struck is None:
+                struck, speed = model.strike_for(distance, mirrored, place)
+            elif contact_speed is None:
+                speed = model.contact_speed(distance, place, struck)
+            else:
+                speed = contact_speed
+                struck = model.aim_for(mirrored, speed) if struck is None else struck
         except CalibrationError as error:
-            raise TargetRefused(f"default_distance {distance:.2f} m: {error}") from error
+            what = "default_distance" if point is None else asked
+            raise TargetRefused(
+                f"{what}: {distance:.2f} m at {math.degrees(direction):+.1f}° from this ball: "
+                f"{error}"
+            ) from error
+        if aim is not None:
+            mirrored = struck if model is None else model.direction(struck, speed)
+        return KickRequest(
+            side, where.ball_in_support, mirrored, distance, point, place, struck, float(speed)
+        )
+
+    def _kick_side(self, ball: Array, direction: float) -> KickTarget:
+        """The foot that kicks ``ball`` towards ``direction`` (rad, base_footprint): the one the
+        options name, or with ``auto`` the foot on the ball's side, else the other foot if the
+        workspace map serves the ball only from there (an inward kick of a ball between the
+        feet). BallRefused names the reason of the first foot tried."""
+        options, workspace = self.options, self.workspace_map
+        if workspace is None:
+            return kick_target(ball, options.kick_foot, options.workspace)
+        first = choose_kick_side(float(ball[1]) if np.isfinite(ball[1]) else 0.0, options.kick_foot)
+        sides = (
+            [first]
+            if options.kick_foot != "auto"
+            else [first, "left" if first == "right" else "right"]
+        )
+        refusals = []
+        for side in sides:
+            try:
+                where = kick_target(ball, side, None)
+            except BallRefused as error:
+                refusals.append(str(error))
+                continue
+            place = (float(ball[0]), float(ball[1]) if side == "right" else -float(ball[1]))
+            why = workspace.refusal(place, direction if side == "right" else -direction)
+            if why is None:
+                return where
+            refusals.append(f"ball at x={ball[0]:.3f} y={ball[1]:.3f} m, {side} foot: {why}")
+        raise BallRefused(refusals[0])
 
     def plan(
         self,
@@ -471,32 +541,28 @@ class KickPlanner:
         target: ArrayLike | None = None,
         *,
         contact_speed: float | None = None,
+        aim: float | None = None,
     ) -> KickPlan:
         """Plan a kick of the ball at ``ball_position`` (base_footprint, m) that rests at
         ``target`` (base_footprint, m; None: straight ahead, ``default_distance``).
 
-        ``contact_speed`` (m/s) replaces the speed the distance asks for (the calibration
-        itself plans so). Raises :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball
-        that must not be kicked, :class:`TargetRefused` for a target that cannot be served,
-        and :class:`KickUnreachable` when the joints cannot follow the plan; the message says
-        why.
+        ``contact_speed`` (m/s) replaces the speed the distance asks for and ``aim`` (rad from
+        base_footprint's +x) the direction the target asks to strike along (the calibration itself
+        plans so: no distance or direction law is needed for them). Raises
+        :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball that must not be kicked,
+        :class:`TargetRefused` for a target that cannot be served, and :class:`KickUnreachable` when
+        the joints cannot follow the plan; the message says why.
         """
         started = time.perf_counter()
-        request = self.request(ball_position, target)
-        if contact_speed is None:
-            speed = self.contact_speed(request.distance, ball_position)
-        elif not 0.0 < contact_speed < 5.0:
-            raise TargetRefused(f"contact speed {contact_speed} m/s is outside 0..5 m/s")
-        else:
-            speed = float(contact_speed)
-        plan = self._plan(np.asarray(ball_position, dtype=float), request, speed)
+        request = self.request(ball_position, target, contact_speed=contact_speed, aim=aim)
+        plan = self._plan(np.asarray(ball_position, dtype=float), request, request.contact_speed)
         plan.planning_time = time.perf_counter() - started
         return plan
 
     def _plan(self, ball: Array, request: KickRequest, speed: float) -> KickPlan:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
-        strike = strike_geometry(request.direction, options.strike_height, options.swing_share)
+        strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
         foot_plan = plan_foot(
             self.primitive, request.ball_in_support, strike, speed, options.dt, options.time_scale
         )
@@ -551,7 +617,7 @@ class KickPlanner:
         joint_velocities = np.gradient(solution.positions, options.dt, axis=0)
         if (too_fast := velocity_excess(solution.joint_names, joint_velocities)) is not None:
             raise KickUnreachable(
-                f"{where}: {too_fast.describe()}{self._slower(ball, speed, too_fast)}"
+                f"{where}: {too_fast.describe()}{self._slower(request, speed, too_fast)}"
             )
 
         side = request.kick_side
@@ -560,8 +626,11 @@ class KickPlanner:
             names, joints = mirror_joints(names, joints)
         predicted = np.full(2, np.nan)
         if self.calibration is not None:
-            distance = self.calibration.rest_distance(speed, (float(ball[0]), float(ball[1])))
-            rest_in_support = request.ball_in_support + distance * strike.unit
+            distance = self.calibration.rest_distance(speed, request.place, request.aim)
+            leaves = self.calibration.direction(request.aim, speed)
+            rest_in_support = request.ball_in_support + distance * np.array(
+                [math.cos(leaves), math.sin(leaves), 0.0]
+            )
             predicted = support_to_footprint(mirror_if_left(rest_in_support, side), side)[:2]
         orientation = foot_plan.orientation if side == "right" else mirror(foot_plan.orientation)
         angular = foot_plan.angular_velocity * (
@@ -593,11 +662,13 @@ class KickPlanner:
             ik_report=solution.report,
             com_model=model,
             contact_velocity=mirror_if_left(foot_plan.strike_velocity, side),
+            direction=request.direction if side == "right" else -request.direction,
+            aim=request.aim if side == "right" else -request.aim,
             predicted_rest=predicted,
             target=None if request.target is None else request.target.copy(),
         )
 
-    def _slower(self, ball: Array, speed: float, excess: VelocityExcess) -> str:
+    def _slower(self, request: KickRequest, speed: float, excess: VelocityExcess) -> str:
         """What a slower kick would reach, for a refusal that names a joint speed: the joint
         speeds of a swing scale about with its contact speed."""
         if self.calibration is None:
@@ -605,7 +676,7 @@ class KickPlanner:
         slower = speed * excess.limit / excess.needed
         if slower < self.calibration.min_speed:
             return ""
-        reach = self.calibration.rest_distance(slower, (float(ball[0]), float(ball[1])))
+        reach = self.calibration.rest_distance(slower, request.place, request.aim)
         return f"; from this ball the kick reaches about {reach:.1f} m at most"
 
 
@@ -618,10 +689,18 @@ def plan_kick(
     *,
     target: ArrayLike | None = None,
     calibration: DistanceModel | None = None,
+    workspace_map: WorkspaceMap | None = None,
 ) -> KickPlan:
     """One plan with a planner built for it: a convenience for one-off calls (a
     :class:`KickPlanner` built once plans every further ball without rebuilding)."""
-    planner = KickPlanner(primitive, options, calibration=calibration, com_model=com_model, ik=ik)
+    planner = KickPlanner(
+        primitive,
+        options,
+        calibration=calibration,
+        workspace_map=workspace_map,
+        com_model=com_model,
+        ik=ik,
+    )
     return planner.plan(ball_position, target)
 
 

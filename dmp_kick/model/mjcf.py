@@ -357,6 +357,23 @@ def _ball(worldbody: ET.Element, params: SimParameters) -> None:
     )
 
 
+def _floor(worldbody: ET.Element, params: SimParameters) -> None:
+    ET.SubElement(
+        worldbody,
+        "geom",
+        name=FLOOR_GEOM,
+        type="plane",
+        size="5 5 0.05",
+        material="carpet",
+        contype=str(CONTACT_WORLD),
+        conaffinity=str(CONTACT_WORLD | CONTACT_SOLE),
+        condim="3",
+        friction=_numbers(
+            [params.floor_friction, FLOOR_TORSIONAL_FRICTION, FLOOR_ROLLING_FRICTION]
+        ),
+    )
+
+
 def _world(root: ET.Element, params: SimParameters) -> None:
     worldbody = ET.SubElement(root, "worldbody")
     ET.SubElement(
@@ -379,20 +396,7 @@ def _world(root: ET.Element, params: SimParameters) -> None:
         castshadow="false",
         diffuse="0.3 0.3 0.3",
     )
-    ET.SubElement(
-        worldbody,
-        "geom",
-        name=FLOOR_GEOM,
-        type="plane",
-        size="5 5 0.05",
-        material="carpet",
-        contype=str(CONTACT_WORLD),
-        conaffinity=str(CONTACT_WORLD | CONTACT_SOLE),
-        condim="3",
-        friction=_numbers(
-            [params.floor_friction, FLOOR_TORSIONAL_FRICTION, FLOOR_ROLLING_FRICTION]
-        ),
-    )
+    _floor(worldbody, params)
     ET.SubElement(
         worldbody,
         "camera",
@@ -490,6 +494,18 @@ def _stand_init_keyframe(root: ET.Element) -> None:
     ctrl = [STAND_INIT[model.actuator(i).name] for i in range(model.nu)]
     keyframe = ET.SubElement(root, "keyframe")
     ET.SubElement(keyframe, "key", name=STAND_INIT_KEY, qpos=_numbers(qpos), ctrl=_numbers(ctrl))
+
+
+def build_ball_mjcf(params: SimParameters = DEFAULT_SIM_PARAMETERS) -> str:
+    """The floor and the ball alone, with the scene's options and their contact: the ball's
+    roll once it has left the robot (``NaoWorld.roll_ball_alone``)."""
+    root = ET.Element("mujoco", model=f"{MODEL_NAME}_ball")
+    _header(root, params)
+    worldbody = ET.SubElement(root, "worldbody")
+    _floor(worldbody, params)
+    _ball(worldbody, params)
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode") + "\n"
 
 
 def build_mjcf(params: SimParameters = DEFAULT_SIM_PARAMETERS) -> str:

@@ -20,13 +20,13 @@ from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
 
 from dmp_kick.core.com_calibration import calibrated_com_model
-from dmp_kick.core.distance import CalibrationError, DistanceModel, load_calibration
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import KICK_FOOT_CHOICES, BallRefused, Workspace
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive, primitive_from_yaml
+from dmp_kick.kick_data import load_kick_data
 from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
 from dmp_kick.nodes.cdr import encode_path
 from dmp_kick.nodes.collection import collection_paused
@@ -45,7 +45,7 @@ from dmp_kick.nodes.parameters import (
 )
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_LATEST
 from dmp_kick.nodes.spin import run_node
-from dmp_kick.resources import default_calibration_file, default_primitive_file
+from dmp_kick.resources import default_primitive_file
 
 #: Where the ball should come to rest (geometry_msgs/PointStamped, base_footprint).
 TARGET_TOPIC = "/kick/target"
@@ -107,25 +107,25 @@ PARAMETERS = ParameterTable(
         ParameterSpec(
             "workspace_x_min",
             _DEFAULTS.workspace.x_min,
-            "Reachable ball x, lower bound, m.",
+            "Ball x, lower bound, m, where no workspace map holds.",
             range=(0.0, 0.5),
         ),
         ParameterSpec(
             "workspace_x_max",
             _DEFAULTS.workspace.x_max,
-            "Reachable ball x, upper bound, m.",
+            "Ball x, upper bound, m, where no workspace map holds.",
             range=(0.0, 0.5),
         ),
         ParameterSpec(
             "workspace_y_min",
             _DEFAULTS.workspace.y_min,
-            "Reachable ball y (right kick), lower bound, m.",
+            "Ball y (right kick), lower bound, m, where no workspace map holds.",
             range=(-0.3, 0.0),
         ),
         ParameterSpec(
             "workspace_y_max",
             _DEFAULTS.workspace.y_max,
-            "Reachable ball y (right kick), upper bound, m.",
+            "Ball y (right kick), upper bound, m, where no workspace map holds.",
             range=(-0.3, 0.0),
         ),
         ParameterSpec(
@@ -158,6 +158,14 @@ PARAMETERS = ParameterTable(
             "",
             "Distance calibration YAML (dmp-kick calibrate); empty: the shipped one. One that"
             " does not hold for the primitive is reported and targets are refused.",
+            read_only=True,
+        ),
+        ParameterSpec(
+            "workspace_file",
+            "",
+            "Workspace map YAML (dmp-kick workspace): where a ball is kicked in which"
+            " direction; empty: the shipped one. One that does not hold for the primitive and"
+            " calibration is reported and the workspace_* box bounds the balls instead.",
             read_only=True,
         ),
         ParameterSpec(
@@ -209,7 +217,6 @@ class Planner(Node):
         # Built once: the COM fit and the pinocchio models would otherwise cost the first kick.
         self.com_model = calibrated_com_model()[0]
         self.ik = KickIK("right")
-        self.calibration = self._load_calibration()
         file = self.params.get("primitive_file", str)
         self.foot_pub = self.create_publisher(PathMsg, "/planner/foot_path", LATCHED)
         self.pelvis_pub = self.create_publisher(PathMsg, "/planner/pelvis_path", LATCHED)
@@ -234,18 +241,6 @@ class Planner(Node):
                 f"primitive_file refused: {error}; no primitive yet",
                 state="refused",
             )
-
-    def _load_calibration(self) -> DistanceModel | None:
-        file = self.params.get("calibration_file", str)
-        path = Path(file) if file else default_calibration_file()
-        try:
-            return load_calibration(path)
-        except CalibrationError as error:
-            self.get_logger().warning(
-                f"no distance calibration ({error}): targets are refused, a ball is kicked at "
-                "the demonstrated contact speed"
-            )
-            return None
 
     def options(self) -> PlanOptions:
         p = self.params
@@ -278,17 +273,15 @@ class Planner(Node):
         otherwise fall on the first ball."""
         if self.primitive is None:
             return
-        calibration = self.calibration
-        if calibration is not None and (why := calibration.holds_for(self.primitive)):
-            self.get_logger().warning(
-                f"the distance calibration does not hold for this primitive ({why}): targets "
-                "are refused, a ball is kicked at the demonstrated contact speed"
-            )
-            calibration = None
+        files = (self.params.get(name, str) for name in ("calibration_file", "workspace_file"))
+        data = load_kick_data(self.primitive, *(Path(f) if f else None for f in files))
+        for problem in data.problems:
+            self.get_logger().warning(problem)
         self.planner = KickPlanner(
             self.primitive,
             self.options(),
-            calibration=calibration,
+            calibration=data.calibration,
+            workspace_map=data.workspace_map,
             com_model=self.com_model,
             ik=self.ik,
         )
@@ -430,6 +423,7 @@ class Planner(Node):
             ball_stamp_ns=ball_stamp_ns,
             contact_speed=f"{plan.contact_speed:.4f}",
             direction=f"{plan.direction:.5f}",
+            aim=f"{plan.aim:.5f}",
             predicted_rest_x=f"{rest[0]:.4f}",
             predicted_rest_y=f"{rest[1]:.4f}",
             target="none" if target is None else f"{target[0]:.4f},{target[1]:.4f}",

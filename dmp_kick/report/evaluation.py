@@ -243,15 +243,16 @@ def largest_distance(
     low, high = calibration.min_speed, calibration.max_speed
     if not plans(low):
         return None
+    place = planner.request(position).place
     if plans(high):
-        return calibration.rest_distance(high, ball)
+        return calibration.rest_distance(high, place)
     for _ in range(steps):
         middle = 0.5 * (low + high)
         if plans(middle):
             low = middle
         else:
             high = middle
-    return calibration.rest_distance(low, ball)
+    return calibration.rest_distance(low, place)
 
 
 def distance_met(requested: float, error: float) -> bool:

@@ -20,14 +20,16 @@ from matplotlib.axes import Axes
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Polygon, Rectangle
+from matplotlib.patches import Circle, Patch, Polygon, Rectangle
 from numpy.typing import NDArray
 
 from dmp_kick.core.demonstration import FOOT_REST
-from dmp_kick.core.kick_geometry import mirror_if_left, support_to_footprint
+from dmp_kick.core.kick_geometry import Workspace, mirror_if_left, support_to_footprint
 from dmp_kick.core.pelvis import central_differences
 from dmp_kick.core.plan import KickPlan
 from dmp_kick.core.primitive import KickPrimitive
+from dmp_kick.core.rotations import mirror, quaternion_to_matrix, yaw
+from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.model.nao_table import BALL_RADIUS, sole_hull
 from dmp_kick.sim.kick_run import KickRecord
 
@@ -36,14 +38,46 @@ Array = NDArray[np.float64]
 GENERATED = "tab:red"
 DEMONSTRATED = "tab:blue"
 BOUND = "black"
-#: Inches of one Fig. 2 column (6 rows: x_E, y_E, x_P, y_P, model ZMP x and y).
-FIG2_COLUMN_SIZE = (4.2, 14.0)
+#: Inches of one Fig. 2 column (8 rows: x_E, y_E, the sole's yaw and pitch, x_P, y_P, model
+#: ZMP x and y).
+FIG2_COLUMN_SIZE = (4.2, 18.0)
+#: Every how many samples Fig. 4 draws the kicking sole's heading on its path, and how long
+#: (m, to scale).
+HEADING_EVERY = 10
+HEADING_LENGTH = 0.02
 FIG4_SIZE = (7.0, 6.0)
 ZMP_SIZE = (8.0, 6.0)
 WORKSPACE_MAP_SIZE = (9.5, 8.0)
+#: Inches of the measured workspace map: one panel per mapped direction, three per row.
+WORKSPACE_CODES_SIZE = (12.0, 11.0)
+#: Colours of the map's cell codes (core/workspace_map.py).
+CODE_COLOURS = {
+    "o": "tab:green",
+    "s": "black",
+    "l": "lightgrey",
+    "v": "darkgrey",
+    "p": "tab:purple",
+    "d": "white",
+    "f": "tab:red",
+    "m": "tab:orange",
+    "a": "gold",
+}
+CODE_NAMES = {
+    "o": "served",
+    "s": "hits the support foot",
+    "l": "out of the leg's reach",
+    "v": "joint speed",
+    "p": "no ZMP-feasible pelvis",
+    "d": "direction not calibrated",
+    "f": "fell (sim)",
+    "m": "missed the contact point (sim)",
+    "a": "ball > 5° off (sim)",
+}
 #: Smallest y range of a Fig. 2 panel (m), so a trajectory that barely moves looks flat instead
 #: of showing its rounding noise magnified.
 MIN_PANEL_SPAN = 0.005
+#: The same for an angle panel (degrees).
+MIN_ANGLE_SPAN = 2.0
 
 
 def support_side(kick_side: str) -> str:
@@ -83,6 +117,32 @@ def demonstration_foot(primitive: KickPrimitive, dt: float, samples: int) -> Arr
         path = np.vstack([path, np.repeat(path[-1:], samples - len(path), axis=0)])
     path[:, 2] = np.maximum(path[:, 2], 0.0)  # as planned feet: never below the floor
     return path
+
+
+def demonstration_foot_orientation(primitive: KickPrimitive, dt: float, samples: int) -> Array:
+    """The demonstrated kicking-sole orientation (samples,4; w, x, y, z) in the right-kick S,
+    on the plans' grid as :func:`demonstration_foot`: the orientation DMPs rolled out with the
+    demonstration's own start and goals. Past its end the sole keeps its last orientation."""
+    strike_steps = max(round(primitive.contact_time / dt), 2)
+    turning = primitive.foot_strike_orientation.rollout(dt=dt, duration=strike_steps * dt)
+    retract_steps = max(round(primitive.foot_retract_orientation.duration / dt), 2)
+    untwist = primitive.foot_retract_orientation.rollout(
+        dt=dt,
+        start=turning.quaternion[-1],
+        duration=retract_steps * dt,
+        initial_angular_velocity=turning.angular_velocity[-1],
+    )
+    path = np.vstack([turning.quaternion, untwist.quaternion[1:]])[:samples]
+    if len(path) < samples:
+        path = np.vstack([path, np.repeat(path[-1:], samples - len(path), axis=0)])
+    return path
+
+
+def sole_pitch(quaternion: Array) -> Array:
+    """Pitch (rad) of the rotated x axis above the horizontal, toe down positive (the sole's
+    rotation about its y axis, as AnklePitch)."""
+    matrix = quaternion_to_matrix(quaternion)
+    return np.arcsin(np.clip(-matrix[..., 2, 0], -1.0, 1.0))
 
 
 def pattern_zmp(plan: KickPlan) -> Array:
@@ -154,29 +214,49 @@ def plot_fig2(
     labels: Sequence[str] | None = None,
     dpi: int = 100,
 ) -> Path:
-    """Paper Fig. 2: per plan a column x_E, y_E, x_P, y_P and the model ZMP x, y over time.
+    """Paper Fig. 2: per plan a column x_E, y_E, the kicking sole's yaw and pitch (the
+    orientation the paper left out), x_P, y_P and the model ZMP x, y over time.
 
-    Red: the plan. Blue: the demonstration, i.e. the foot of :func:`demonstration_foot` and the
-    pelvis pattern (mirrored for a left kick), and in the ZMP rows the ZMP of that pattern with
-    the planned foot (:func:`pattern_zmp`, what method ``none`` would replay). Dotted: on x_P,
-    y_P the eq. 8 bounds of the plan (:func:`eq8_pelvis_bounds`); on the ZMP rows the eq. 6
-    bounds. All in the plan's support frame S.
+    Red: the plan. Blue: the demonstration, i.e. the foot of :func:`demonstration_foot` and
+    :func:`demonstration_foot_orientation`, and the pelvis pattern (mirrored for a left kick),
+    and in the ZMP rows the ZMP of that pattern with the planned foot (:func:`pattern_zmp`, what
+    method ``none`` would replay). Dotted: on x_P, y_P the eq. 8 bounds of the plan
+    (:func:`eq8_pelvis_bounds`); on the ZMP rows the eq. 6 bounds. All in the plan's support
+    frame S.
     """
     columns = len(plans)
     width, height = FIG2_COLUMN_SIZE
     figure = Figure(figsize=(width * columns, height), layout="constrained")
-    axes = figure.subplots(6, columns, sharex="col", squeeze=False)
-    names = ("x_E", "y_E", "x_P", "y_P", "x_ZMP (model)", "y_ZMP (model)")
+    axes = figure.subplots(8, columns, sharex="col", squeeze=False)
+    names = (
+        "x_E (m)",
+        "y_E (m)",
+        "yaw_E (°)",
+        "pitch_E (°)",
+        "x_P (m)",
+        "y_P (m)",
+        "x_ZMP, model (m)",
+        "y_ZMP, model (m)",
+    )
     for column, plan in enumerate(plans):
         dt = float(plan.times[1] - plan.times[0])
         demo_foot = mirror_if_left(
             demonstration_foot(primitive, dt, len(plan.times)), plan.kick_side
         )
+        demo_turn = demonstration_foot_orientation(primitive, dt, len(plan.times))
+        if plan.kick_side == "left":
+            demo_turn = mirror(demo_turn)
         lower, upper = eq8_pelvis_bounds(plan)
         demo_zmp = pattern_zmp(plan)
         series = (
             (plan.foot[:, 0], demo_foot[:, 0], None),
             (plan.foot[:, 1], demo_foot[:, 1], None),
+            (np.degrees(yaw(plan.foot_orientation)), np.degrees(yaw(demo_turn)), None),
+            (
+                np.degrees(sole_pitch(plan.foot_orientation)),
+                np.degrees(sole_pitch(demo_turn)),
+                None,
+            ),
             (plan.pelvis[:, 0], plan.pelvis_pattern[:, 0], (lower[:, 0], upper[:, 0])),
             (plan.pelvis[:, 1], plan.pelvis_pattern[:, 1], (lower[:, 1], upper[:, 1])),
             (plan.zmp[:, 0], demo_zmp[:, 0], (plan.zmp_lower[:, 0], plan.zmp_upper[:, 0])),
@@ -190,19 +270,20 @@ def plot_fig2(
                 for bound in bounds:
                     ax.plot(plan.times, bound, color=BOUND, linestyle=":", linewidth=1.0)
             low, high = ax.get_ylim()
-            if high - low < MIN_PANEL_SPAN:
+            span = MIN_PANEL_SPAN if names[row].endswith("(m)") else MIN_ANGLE_SPAN
+            if high - low < span:
                 centre = 0.5 * (low + high)
-                ax.set_ylim(centre - MIN_PANEL_SPAN / 2, centre + MIN_PANEL_SPAN / 2)
+                ax.set_ylim(centre - span / 2, centre + span / 2)
             ax.ticklabel_format(axis="y", useOffset=False)
-            ax.set_ylabel(f"{names[row]} (m)")
+            ax.set_ylabel(names[row])
             ax.grid(alpha=0.3)
         label = f"({labels[column]}) " if labels is not None else ""
         axes[0, column].set_title(_ball_title(plan, label), fontsize=9)
         axes[-1, column].set_xlabel("time from kick start (s)")
     axes[0, 0].legend(fontsize=8, loc="best")
     figure.suptitle(
-        "Fig. 2: foot E and pelvis P in the support frame S; dotted: eq. 8 pelvis bounds "
-        "(rows 3-4) and eq. 6 ZMP bounds (rows 5-6)",
+        "Fig. 2: foot E, its sole's yaw and pitch, and pelvis P in the support frame S; dotted: "
+        "eq. 8 pelvis bounds (rows 5-6) and eq. 6 ZMP bounds (rows 7-8)",
         fontsize=10,
     )
     return _save(figure, path, dpi)
@@ -221,8 +302,9 @@ def plot_fig4(
     """Paper Fig. 4: kicking-foot paths E in the x-y plane of ``base_footprint``.
 
     Each plan's ball is a filled circle of the ball's radius (axes to scale), the kicking sole
-    at contact a dotted outline in the plan's colour, the support sole a black outline and the
-    kicking sole at rest a grey dashed outline.
+    at contact a dotted outline in the plan's colour (turned by its yaw), the sole's heading an
+    arrow every :data:`HEADING_EVERY` samples of the path, the support sole a black outline and
+    the kicking sole at rest a grey dashed outline.
     """
     figure = Figure(figsize=FIG4_SIZE, layout="constrained")
     ax = figure.subplots()
@@ -240,8 +322,24 @@ def plot_fig4(
             label=f"{label}ball ({plan.ball[0]:.3f}, {plan.ball[1]:.3f})",
         )
         ax.add_patch(Circle(tuple(plan.ball[:2]), BALL_RADIUS, color=colour, alpha=0.6))
+        heading = yaw(plan.foot_orientation)
+        shown = slice(0, len(foot), HEADING_EVERY)
+        ax.quiver(
+            foot[shown, 0],
+            foot[shown, 1],
+            np.cos(heading[shown]),
+            np.sin(heading[shown]),
+            color=colour,
+            angles="xy",
+            scale_units="xy",
+            scale=1.0 / HEADING_LENGTH,
+            width=0.003,
+        )
         contact = foot[plan.contact_index, :2]
-        _outline(ax, np.array(sole_hull(side)) + contact, edgecolor=colour, linestyle=":")
+        turn = heading[plan.contact_index]
+        rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+        outline = np.array(sole_hull(side)) @ rotation.T + contact
+        _outline(ax, outline, edgecolor=colour, linestyle=":")
         if side not in drawn_supports:
             drawn_supports.add(side)
             origin = support_to_footprint(np.zeros(3), side)[:2]
@@ -354,4 +452,84 @@ def plot_workspace_map(
     for ax in axes[-1]:
         ax.set_xlabel("ball x, base_footprint (m)")
     figure.colorbar(ScalarMappable(norm, cmap), ax=axes[:, 1].tolist(), label="mm")
+    return _save(figure, path, dpi)
+
+
+def plot_workspace_codes(workspace: WorkspaceMap, path: Path, dpi: int = 100) -> Path:
+    """The measured workspace map of a right kick: per mapped direction the ball places
+    (base_footprint; the left foot's map is the mirror image), each cell coloured by its code
+    (green served, the others the reason it is not: :data:`CODE_COLOURS`), with the support
+    sole, the kicking sole at rest and the old hand-set box (dashed) to scale."""
+    columns = 3
+    rows = -(-len(workspace.directions) // columns)
+    figure = Figure(figsize=WORKSPACE_CODES_SIZE, layout="constrained")
+    axes = figure.subplots(rows, columns, squeeze=False, sharex=True, sharey=True)
+    dx = workspace.xs[1] - workspace.xs[0]
+    dy = workspace.ys[1] - workspace.ys[0]
+    support = np.array(sole_hull("left")) + np.array([0.0, 0.05])
+    rest = np.array(sole_hull("right")) + np.array([FOOT_REST[0], FOOT_REST[1] + 0.05])
+    old = Workspace()
+    for index, direction in enumerate(workspace.directions):
+        ax = axes[index // columns, index % columns]
+        for i, x in enumerate(workspace.xs):
+            for j, y in enumerate(workspace.ys):
+                code = workspace.codes[index][i][j]
+                # Drawn with x up and y to the left, as the robot sees the field.
+                ax.add_patch(
+                    Rectangle(
+                        (-y - dy / 2, x - dx / 2),
+                        dy,
+                        dx,
+                        facecolor=CODE_COLOURS[code],
+                        edgecolor="white",
+                        linewidth=0.5,
+                    )
+                )
+        for outline, style in ((support, "-"), (rest, "--")):
+            ax.add_patch(
+                Polygon(outline[:, ::-1] * [-1.0, 1.0], closed=True, fill=False, linestyle=style)
+            )
+        ax.add_patch(
+            Rectangle(
+                (-old.y_max, old.x_min),
+                old.y_max - old.y_min,
+                old.x_max - old.x_min,
+                fill=False,
+                linestyle=":",
+                edgecolor="blue",
+            )
+        )
+        heading = float(direction)
+        ax.annotate(  # the direction, from below the grid
+            "",
+            xy=(0.1 - 0.05 * np.sin(heading), -0.08 + 0.05 * np.cos(heading)),
+            xytext=(0.1, -0.08),
+            arrowprops={"arrowstyle": "->", "linewidth": 1.5},
+        )
+        ax.set_title(
+            f"{np.degrees(direction):+.0f}°: {1e4 * workspace.served_area(index):.0f} cm²",
+            fontsize=10,
+        )
+        ax.set_aspect("equal")
+        ax.set_xlim(-max(workspace.ys[-1], 0.1) - dy, -workspace.ys[0] + dy)
+        ax.set_ylim(-0.1, workspace.xs[-1] + dx)
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("−ball y, base_footprint (m): the robot's left to the left")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("ball x (m)")
+    figure.legend(
+        handles=[
+            Patch(facecolor=colour, edgecolor="grey", label=CODE_NAMES[code])
+            for code, colour in CODE_COLOURS.items()
+        ],
+        loc="outside lower center",
+        ncol=5,
+        fontsize=8,
+    )
+    figure.suptitle(
+        "Measured workspace of a right kick (dmp-kick workspace), per ball direction; "
+        "solid: support sole, dashed: kicking sole at rest, dotted blue: the old box",
+        fontsize=10,
+    )
     return _save(figure, path, dpi)

@@ -1,15 +1,19 @@
-"""``dmp-kick calibrate``: the distance model fitted from simulated kicks (core/distance.py).
+"""``dmp-kick calibrate``: the distance and direction model fitted from simulated kicks
+(core/distance.py).
 
 Every kick of the fit is planned by :class:`~dmp_kick.core.plan.KickPlanner` at a set contact
-speed and run in the MuJoCo world (:func:`~dmp_kick.sim.kick_run.execute_plan`, the joint
-trajectory with the balance feedback, until the ball rests), over a few balls of both feet and
-speeds from slow to the fastest the joints allow. A kick that falls, misses its contact point
-(the success rule's foot–ball error) or is refused by the planner is left out and reported;
-the others' rest distances are fitted.
+speed and strike direction (aim) and run in the MuJoCo world
+(:func:`~dmp_kick.sim.kick_run.execute_plan`, the joint trajectory with the balance feedback,
+until the ball rests), over a few balls of both feet and speeds from slow to the fastest the
+joints allow: straight kicks from the middle and corners of the straight workspace, and kicks
+aimed inwards and outwards from balls where the legs serve those directions. A kick that falls,
+misses its contact point (the success rule's foot–ball error) or is refused by the planner is
+left out and reported; the others' rest distances and directions are fitted.
 """
 
 from __future__ import annotations
 
+import math
 import multiprocessing
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -22,19 +26,66 @@ from dmp_kick.core.distance import (
     FloorParameters,
     fit_distance_model,
 )
-from dmp_kick.core.kick_geometry import BallRefused
-from dmp_kick.core.plan import KickPlanner, PlanOptions
+from dmp_kick.core.kick_geometry import BallRefused, Workspace
+from dmp_kick.core.plan import KickPlanner, KickUnreachable, PlanOptions, TargetRefused
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.model.nao_table import BALL_RADIUS
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
 from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, execute_plan, kick_outcome
 from dmp_kick.sim.world import NaoWorld
 
-#: Balls of the fit (base_footprint): the middle and two corners of the straight power kick's
-#: workspace of each foot.
-CALIBRATION_BALLS = ((0.17, -0.05), (0.165, -0.035), (0.18, -0.06), (0.17, 0.05), (0.175, 0.04))
-#: Planned contact speeds of the fit (m/s); the fastest the joints refuse are left out.
-CALIBRATION_SPEEDS = (0.4, 0.6, 0.8, 1.0, 1.2, 1.35, 1.5)
+
+@dataclass(frozen=True)
+class CalibrationCase:
+    """A ball (base_footprint, m) kicked by ``foot`` along ``aim`` (rad, base_footprint) at
+    each speed."""
+
+    ball: tuple[float, float]
+    foot: str
+    aim: float
+    speeds: tuple[float, ...]
+
+    def right_kick(self, angle: float) -> float:
+        """``angle`` (rad, base_footprint) in the frame of a right kick: a left kick's is
+        mirrored."""
+        return -angle if self.foot == "left" else angle
+
+    @property
+    def right_kick_ball(self) -> tuple[float, float]:
+        """``ball`` as a right kick sees it: a left kick's y mirrored."""
+        return (self.ball[0], -self.ball[1] if self.foot == "left" else self.ball[1])
+
+
+#: Planned contact speeds of the straight kicks (m/s); the fastest the joints refuse are left
+#: out.
+STRAIGHT_SPEEDS = (0.4, 0.6, 0.8, 1.0, 1.2, 1.35, 1.5)
+#: Speeds of the aimed kicks: a turned swing reaches the joints' speed limits sooner.
+AIMED_SPEEDS = (0.5, 0.7, 0.9, 1.1, 1.3)
+_STRAIGHT_BALLS = ((0.17, -0.05), (0.165, -0.035), (0.18, -0.06), (0.17, 0.05), (0.175, 0.04))
+#: (ball, foot, aim in degrees) of the aimed kicks: outward from balls further out, inward from
+#: balls in front of the support foot, where the legs serve those directions; three mirrored on
+#: the left foot.
+_AIMED_BALLS = (
+    ((0.17, -0.10), "right", -55.0),
+    ((0.17, -0.10), "right", -40.0),
+    ((0.17, -0.10), "right", -30.0),
+    ((0.17, -0.08), "right", -20.0),
+    ((0.17, -0.035), "right", 20.0),
+    ((0.16, 0.02), "right", 40.0),
+    ((0.15, 0.03), "right", 55.0),
+    ((0.17, 0.10), "left", 40.0),
+    ((0.17, 0.08), "left", 20.0),
+    ((0.16, -0.02), "left", -40.0),
+)
+CALIBRATION_CASES = tuple(
+    CalibrationCase(ball, "right" if ball[1] < 0.0 else "left", 0.0, STRAIGHT_SPEEDS)
+    for ball in _STRAIGHT_BALLS
+) + tuple(
+    CalibrationCase(ball, foot, math.radians(aim), AIMED_SPEEDS) for ball, foot, aim in _AIMED_BALLS
+)
+#: The aimed kicks' balls lie beyond the straight kick's workspace: the planner is asked only
+#: whether the legs can kick them.
+CALIBRATION_WORKSPACE = Workspace(0.12, 0.24, -0.12, 0.12)
 #: Rolling time allowed for a kick (s): a 5 m kick rolls for about 6 s on the default floor.
 ROLL_TIME = 12.0
 
@@ -53,53 +104,70 @@ def floor_of(params: SimParameters) -> FloorParameters:
 class CalibrationRun:
     """One kick of the fit: what was asked and, if it was kicked, what it did."""
 
-    ball: tuple[float, float]
+    case: CalibrationCase
     contact_speed: float
     distance: float | None  # rest distance, m; None when left out
+    direction: float | None  # the ball's direction, rad, right-kick frame; None when left out
     left_out: str | None  # why it was left out
+
+    @property
+    def ball(self) -> tuple[float, float]:
+        return self.case.ball
 
 
 def calibration_kick(
     primitive: KickPrimitive,
     params: SimParameters,
-    ball: tuple[float, float],
+    case: CalibrationCase,
     contact_speed: float,
 ) -> CalibrationRun:
     """Plan and simulate one kick of the fit."""
-    planner = KickPlanner(primitive, PlanOptions())
+    options = PlanOptions(
+        kick_foot=case.foot, workspace=CALIBRATION_WORKSPACE, max_direction=math.radians(70.0)
+    )
+    planner = KickPlanner(primitive, options)
     try:
-        plan = planner.plan(np.array([*ball, BALL_RADIUS]), contact_speed=contact_speed)
-    except BallRefused as error:
-        return CalibrationRun(ball, contact_speed, None, f"refused: {error}")
+        plan = planner.plan(
+            np.array([*case.ball, BALL_RADIUS]), contact_speed=contact_speed, aim=case.aim
+        )
+    except (BallRefused, TargetRefused, KickUnreachable) as error:
+        return CalibrationRun(case, contact_speed, None, None, f"refused: {error}")
     world = NaoWorld(params)
     outcome = kick_outcome(execute_plan(world, plan, roll_time=ROLL_TIME), plan)
     if outcome.fell:
-        return CalibrationRun(ball, contact_speed, None, "fell")
+        return CalibrationRun(case, contact_speed, None, None, "fell")
     if outcome.foot_ball_error > MAX_FOOT_BALL_ERROR:
         return CalibrationRun(
-            ball,
+            case,
             contact_speed,
+            None,
             None,
             f"missed its contact point by {1000 * outcome.foot_ball_error:.1f} mm",
         )
-    return CalibrationRun(ball, contact_speed, outcome.ball_travel, None)
+    direction = case.right_kick(outcome.ball_direction)
+    return CalibrationRun(case, contact_speed, outcome.ball_travel, direction, None)
 
 
-def _run(task: tuple[dict, SimParameters, tuple[float, float], float]) -> CalibrationRun:
-    data, params, ball, speed = task
-    return calibration_kick(KickPrimitive.from_dict(data), params, ball, speed)
+def _run(task: tuple[dict, SimParameters, CalibrationCase, float]) -> CalibrationRun:
+    data, params, case, speed = task
+    return calibration_kick(KickPrimitive.from_dict(data), params, case, speed)
+
+
+def calibration_tasks(cases: Sequence[CalibrationCase] = CALIBRATION_CASES) -> int:
+    """How many kicks ``calibrate`` simulates for ``cases``."""
+    return sum(len(case.speeds) for case in cases)
 
 
 def calibrate(
     primitive: KickPrimitive,
     params: SimParameters = DEFAULT_SIM_PARAMETERS,
-    balls: Sequence[tuple[float, float]] = CALIBRATION_BALLS,
-    speeds: Sequence[float] = CALIBRATION_SPEEDS,
+    cases: Sequence[CalibrationCase] = CALIBRATION_CASES,
     workers: int = 1,
     progress: Callable[[int, int], None] | None = None,
 ) -> tuple[DistanceModel, list[CalibrationRun]]:
-    """Simulate every ball × speed and fit the distance model to the kicks that count."""
-    tasks = [(primitive.to_dict(), params, ball, speed) for ball in balls for speed in speeds]
+    """Simulate every case at each of its speeds and fit the distance model to the kicks that
+    count."""
+    tasks = [(primitive.to_dict(), params, case, speed) for case in cases for speed in case.speeds]
     runs: list[CalibrationRun] = []
     if workers <= 1:
         results = map(_run, tasks)
@@ -114,8 +182,14 @@ def calibrate(
                 if progress is not None:
                     progress(done, len(tasks))
     kicks = [
-        CalibrationKick(run.contact_speed, run.distance, run.ball)
+        CalibrationKick(
+            run.contact_speed,
+            run.distance,
+            run.case.right_kick_ball,
+            run.case.right_kick(run.case.aim),
+            run.direction,
+        )
         for run in runs
-        if run.distance is not None
+        if run.distance is not None and run.direction is not None
     ]
     return fit_distance_model(kicks, floor_of(params), primitive), runs

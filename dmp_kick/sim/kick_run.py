@@ -4,7 +4,11 @@ The world frame is ``base_footprint``: the robot is put into the plan's first po
 soles flat on the floor at y = ±0.05 m, the ball at the planned ball position, and the joint
 trajectory is streamed at the control rate with the balance feedback of
 :mod:`dmp_kick.core.balance` (fed the measured joint angles and the plan's single-support
-schedule). The run continues until the ball has stopped (or ``roll_time``).
+schedule). The run continues until the ball has stopped (or ``roll_time``). Once the ball is
+out of the robot's reach and rolling away (``HAND_OFF_DISTANCE`` from the torso, after the kick
+and ``after_time``), the rest of its roll is simulated in a scene of the floor and the ball alone
+(``NaoWorld.roll_ball_alone``: the same contact and timestep), which costs microseconds a step
+instead of the whole scene's millisecond; test_kick_sim compares it with the whole scene's roll.
 
 The CoP margin is measured against the support sole where it actually is (the swing yaws the
 support foot by up to ~1.6 deg and slides it by ~1 mm), and a single-support sample in which the
@@ -37,6 +41,9 @@ MIN_COP_MARGIN = 0.005  # m inside the support polygon edge
 MIN_COP_SHARE = 0.99  # of single-support samples
 MAX_FOOT_BALL_ERROR = 0.015  # m, closest approach of the kicking sole to its contact point
 BALL_STOPPED_SPEED = 0.01  # m/s
+#: Horizontal distance (m) from the torso beyond which a ball rolling away is out of the robot's
+#: reach, fallen or not (the NAO is 0.57 m tall).
+HAND_OFF_DISTANCE = 0.6
 
 DEFAULT_GAINS = BalanceGains()
 
@@ -73,6 +80,9 @@ class KickRecord:
     ball: list[Array] = field(default_factory=list)
     support_sole: list[Array] = field(default_factory=list)
     kick_end_index: int = 0
+    #: Where the ball came to rest (world x, y) when its roll was simulated without the robot;
+    #: None: the last ``ball`` sample is where it stopped.
+    ball_rest: Array | None = None
 
 
 @dataclass(frozen=True)
@@ -109,8 +119,10 @@ def execute_plan(
     settle_time: float = 0.3,
     after_time: float = 2.0,
     roll_time: float = 12.0,
+    ball_alone: bool = True,
 ) -> KickRecord:
-    """Stream ``plan`` into ``world`` and record the run (see the module docstring)."""
+    """Stream ``plan`` into ``world`` and record the run (see the module docstring);
+    ``ball_alone`` False keeps the whole scene until the ball stops."""
     dt = float(plan.times[1] - plan.times[0])
     if not np.isclose(dt, world.control_period, rtol=1e-6):
         raise ValueError(
@@ -140,10 +152,15 @@ def execute_plan(
         world.set_targets({n: v for n, v in targets.items() if n not in COUPLED_JOINTS})
         _log(world, record, plan.kick_side, support_side)
         world.step()
-        if (
-            k >= steps_kick + steps_after
-            and np.linalg.norm(world.ball_velocity()[:2]) < BALL_STOPPED_SPEED
-        ):
+        if k < steps_kick + steps_after:
+            continue
+        velocity = world.ball_velocity()[:2]
+        if np.linalg.norm(velocity) < BALL_STOPPED_SPEED:
+            break
+        away = world.ball_position()[:2] - world.torso_pose().position[:2]
+        if ball_alone and np.linalg.norm(away) > HAND_OFF_DISTANCE and away @ velocity > 0.0:
+            remaining = (steps_kick + max(steps_after, steps_roll) - k - 1) * world.control_period
+            record.ball_rest = world.roll_ball_alone(remaining, BALL_STOPPED_SPEED)
             break
     record.kick_end_index = steps_kick
     return record
@@ -176,7 +193,7 @@ def kick_outcome(record: KickRecord, plan: KickPlan, fall_window: float = 2.0) -
     single = [k for k in kick if not record.kick_foot_down[k]]
     margins = np.array([_cop_margin(record, k, hull, nominal) for k in single])
     ball_start = record.ball[0][:2]
-    ball_end = record.ball[-1][:2]
+    ball_end = record.ball[-1][:2] if record.ball_rest is None else record.ball_rest
     contact = support_to_footprint(plan.contact_point, plan.kick_side)
     reach = np.linalg.norm(np.array(record.kick_sole[: record.kick_end_index]) - contact, axis=1)
     travel = ball_end - ball_start

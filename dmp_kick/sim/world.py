@@ -27,6 +27,7 @@ from dmp_kick.model.mjcf import (
     TORSO_HOLD,
     TORSO_HOLD_ANCHOR,
     TORSO_SITE,
+    build_ball_mjcf,
 )
 from dmp_kick.model.nao_table import (
     ACCELEROMETER_POSITION,
@@ -137,6 +138,7 @@ class NaoWorld:
         self._kp = model.actuator_gainprm[:, 0].copy()
         self._bias = model.actuator_biasprm[:, 1:3].copy()
         self._fsr_basis = {side: _fsr_basis(FSR_POSITIONS[side]) for side in ("left", "right")}
+        self._ball_alone: tuple[mujoco.MjModel, mujoco.MjData] | None = None
         self._stale = True
         self.reset()
 
@@ -347,6 +349,25 @@ class NaoWorld:
     def ball_velocity(self) -> np.ndarray:
         """Linear velocity of the ball centre, world frame."""
         return self.data.qvel[self._ball_dof : self._ball_dof + 3].copy()
+
+    def roll_ball_alone(self, max_time: float, stopped_speed: float) -> np.ndarray:
+        """Where the ball comes to rest (world x, y) if nothing touches it again: its present
+        state rolled on in a scene of the floor and the ball alone (``build_ball_mjcf``: the
+        same options, contact and timestep), until its speed is below ``stopped_speed`` (m/s) or
+        ``max_time`` (s) has passed. The robot's state is left as it is. Microseconds a step,
+        where the whole scene costs about a millisecond."""
+        if self._ball_alone is None:
+            model = mujoco.MjModel.from_xml_string(build_ball_mjcf(self.params))
+            self._ball_alone = (model, mujoco.MjData(model))
+        model, data = self._ball_alone
+        mujoco.mj_resetData(model, data)
+        data.qpos[:7] = self.data.qpos[self._ball_qpos : self._ball_qpos + 7]
+        data.qvel[:6] = self.data.qvel[self._ball_dof : self._ball_dof + 6]
+        for _ in range(round(max_time / self.control_period)):
+            mujoco.mj_step(model, data, nstep=self.physics_steps_per_period)
+            if np.linalg.norm(data.qvel[:2]) < stopped_speed:
+                break
+        return data.qpos[:2].copy()
 
     def ball_contacts(self) -> frozenset[str]:
         """Names of the robot geoms touching the ball now."""

@@ -1,0 +1,246 @@
+format_version: 1
+kind: dmp_kick/WorkspaceMap
+legend:
+  o: served
+  s: the ball would hit the support foot
+  l: out of reach of the kicking leg (its joint limits)
+  v: out of reach at the kick's speed (a joint's speed limit)
+  p: the pelvis cannot keep the ZMP in the support polygon for it
+  d: the direction is outside the calibrated directions
+  f: the simulated kick from there fell
+  m: the simulated kick from there missed its contact point
+  a: "the simulated ball from there left more than 5\xB0 off its direction"
+xs:
+- 0.15
+- 0.16
+- 0.17
+- 0.18
+- 0.19
+- 0.2
+- 0.21
+- 0.22
+- 0.23
+- 0.24
+ys:
+- -0.12
+- -0.11
+- -0.1
+- -0.09
+- -0.08
+- -0.07
+- -0.06
+- -0.05
+- -0.04
+- -0.03
+- -0.02
+- -0.01
+- 0.0
+- 0.01
+- 0.02
+- 0.03
+- 0.04
+- 0.05
+- 0.06
+directions_deg:
+- -45.0
+- -30.0
+- -20.0
+- -10.0
+- 0.0
+- 10.0
+- 20.0
+- 30.0
+- 45.0
+served_area_cm2:
+  '-45': 0.0
+  '-30': 26.0
+  '-20': 58.0
+  '-10': 40.0
+  '+0': 60.0
+  '+10': 45.0
+  '+20': 49.0
+  '+30': 52.0
+  '+45': 36.0
+codes:
+  '-45':
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  - ddddddddddddddddddd
+  '-30':
+  - ooommmmmmmfvlllllll
+  - ooommmmmmmfvlllllll
+  - ooommmmmmmfvlllllll
+  - ooommmmmmmfvlllllll
+  - ooommmmmmmmvlllllll
+  - ooommmmmmmmvlllllll
+  - ooooommmmmmvlllllll
+  - aaaaommmmmmvlllllll
+  - aaaaommmmmmvlllllll
+  - vvaaommmmmmvlllllll
+  '-20':
+  - loooooommmmmvllllll
+  - loooooommmmmvllllll
+  - loooooommmmmvllllll
+  - loooommmmmmmvllllll
+  - ooooommmmmmvvllllll
+  - ooooommmmmmvlllllll
+  - ooooooommmmvlllllll
+  - ooooooommmmvlllllll
+  - ooooooommmmvlllllll
+  - vvooooommmvvlllllll
+  '-10':
+  - llloooommmfffffllll
+  - llloooommmfffffllll
+  - llloooommmmmmmfllll
+  - llloooommmmmmmfllll
+  - llllooooommmmmmllll
+  - llllooommmmmmmmllll
+  - llllooommmmmmmfllll
+  - llllooommmmmmmfvlll
+  - llllooooommmmmmvlll
+  - llllooooommmmmmvlll
+  '+0':
+  - lllllooooooffffffvl
+  - lllllooooooffffffll
+  - llllloooooommmmmfll
+  - llllloooooommmmmfll
+  - llllloooooommmmmmll
+  - llllloooooommmmmmll
+  - llllloooooommmmmmll
+  - llllloooooommmmmvll
+  - llllloooooommmmmvll
+  - llllloooooommmmmvll
+  '+10':
+  - llllllllooooofffffm
+  - llllllllooooofffffm
+  - llllllllooooommmmmm
+  - llllllllooooommmmmm
+  - llllllllooooommmmmm
+  - llllllllloooommmmmm
+  - llllllllloooommmmmm
+  - llllllllloooommmmmm
+  - llllllllloooommmmmm
+  - llllllllloooommmmmm
+  '+20':
+  - llllllllaaooommmmmm
+  - llllllllaaooommmmmm
+  - llllllloooooommmmmm
+  - llllllloooooommmmmm
+  - llllllloooooommmmmv
+  - llllllloooooommmmmv
+  - llllllooooooommmmmv
+  - lllllloooooaammmmvv
+  - llllllvooooaaammmvv
+  - llllllvvoooaaammmvl
+  '+30':
+  - llllllllllooooooomm
+  - lllllllllloooooaamm
+  - lllllllllloooooaaam
+  - lllllllllloooooaaam
+  - llllllllllooooooomm
+  - lllllllllloooooaamm
+  - lllllllllloooooaaam
+  - lllllllllloooooaaam
+  - lllllllllloooooaaam
+  - llllllllllvvoooaaam
+  '+45':
+  - llllllllllooooommmm
+  - llllllllllooooommmm
+  - llllllllllooooommmm
+  - llllllllloooooommmm
+  - llllllllloooooommmm
+  - lllllllllaaaooommmm
+  - lllllllllaaaooommmm
+  - llllllllllvaooommmm
+  - lllllllllllvvvvvvvv
+  - lllllllllllllllvvll
+strike:
+- 0.0
+- -0.1
+- 0.0
+- 1.0
+- 0.0
+- -0.0
+- 0.0
+- -3.794e-06
+- -0.1
+- -7.05e-07
+- 1.0
+- -3.0e-09
+- 1.481e-06
+- -2.78e-07
+- -7.445e-06
+- -0.1
+- -1.286e-06
+- 1.0
+- -1.0e-08
+- 2.988e-06
+- -5.85e-07
+- 2.2115e-05
+- -0.1
+- 3.768e-06
+- 1.0
+- 1.0e-08
+- -8.885e-06
+- 1.758e-06
+- -8.2615e-05
+- -0.1
+- -1.4428e-05
+- 0.999999999
+- -4.1e-08
+- 3.2347e-05
+- -6.39e-06
+- 0.000919363
+- -0.1
+- 0.00029217
+- 0.999999999
+- 1.36e-07
+- -3.4009e-05
+- 6.725e-06
+- -0.019593231
+- -0.1
+- 0.013005443
+- 0.998951458
+- 0.00031241
+- 0.044911823
+- -0.008877752
+- -0.052421257
+- -0.1
+- 0.053139958
+- 0.989839901
+- 0.003600679
+- 0.139465865
+- -0.027445924
+- -0.059401989
+- -0.1
+- 0.08629336
+- 0.978964371
+- 0.007956692
+- 0.200108218
+- -0.03901478
+- -0.060759013
+- -0.1
+- 0.087424688
+- 0.978515117
+- 0.008173374
+- 0.202223701
+- -0.039331108
+- 0.022701113
+- -0.1
+- 0.02440207
+- 0.99987523
+- -0.00123512
+- 0.013621051
+- -0.007903503
+direction_law:
+- 0.029903261876032722
+- 0.866463740224615
+- -0.016366863978433704
+- -0.04669556526870766

@@ -1,0 +1,143 @@
+"""The distance and direction model: the fit recovers the laws it is given, inverts them, and
+refuses what it cannot serve; the shipped calibration holds for the shipped kick."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from dmp_kick.core.distance import (
+    REFERENCE_BALL,
+    CalibrationError,
+    CalibrationKick,
+    DistanceModel,
+    FloorParameters,
+    fit_distance_model,
+    load_calibration,
+    save_calibration,
+)
+from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS
+from dmp_kick.resources import default_calibration_file, default_primitive_file
+from dmp_kick.sim.calibration import floor_of
+
+PRIMITIVE = load_primitive(default_primitive_file())
+FLOOR = FloorParameters(0.3, 0.8, 0.55, 0.01)
+ROLLING = (0.05, 0.9, -0.12, -1.5, 2.0, -0.4, 0.1, 0.05, -0.08)  # c0..c8
+TURNING = (-0.02, 0.8, 0.1, -0.03)  # g0, g1, g3, g4
+
+
+def synthetic_kicks(rng: np.random.Generator, count: int = 40) -> list[CalibrationKick]:
+    """Kicks that follow ROLLING and TURNING exactly, over random speeds, balls and aims."""
+    c0, c1, c2, c3, c4, c5, c6, c7, c8 = ROLLING
+    g0, g1, g3, g4 = TURNING
+    kicks = []
+    for _ in range(count):
+        v = rng.uniform(0.4, 1.5)
+        ball = (rng.uniform(0.14, 0.2), rng.uniform(-0.1, 0.03))
+        a = rng.uniform(-0.7, 0.8)
+        rolling = (
+            c0
+            + c1 * v
+            + c2 * v**2
+            + c3 * (ball[0] - REFERENCE_BALL[0])
+            + c4 * (ball[1] - REFERENCE_BALL[1])
+            + a * a * (c5 + c6 * v)
+            + a * (c7 + c8 * v)
+        )
+        distance = rolling**2 / (2 * FLOOR.rolling_deceleration)
+        kicks.append(CalibrationKick(v, distance, ball, a, g0 + g1 * a + g3 * a**3 + g4 * v))
+    return kicks
+
+
+def test_the_fit_recovers_the_rolling_and_direction_laws_and_inverts_them() -> None:
+    kicks = synthetic_kicks(np.random.default_rng(7))
+    model = fit_distance_model(kicks, FLOOR, PRIMITIVE)
+    np.testing.assert_allclose(model.coefficients, ROLLING, atol=1e-9)
+    np.testing.assert_allclose(model.direction_coefficients, TURNING, atol=1e-9)
+    assert np.max(np.abs(model.residuals())) < 1e-9
+    assert np.max(np.abs(model.direction_residuals())) < 1e-9
+    assert model.glancing == ()
+    # The strike asked for a kick's distance and direction is that kick's aim and speed (a
+    # kick inside the calibration: at its edge the other law's rounding may put it outside).
+    inside = [
+        k
+        for k in kicks
+        if model.min_speed < k.contact_speed < model.max_speed
+        and model.aims[0] < k.aim < model.aims[1]
+    ]
+    for kick in inside[:10]:
+        aim, speed = model.strike_for(kick.distance, kick.direction, kick.ball)
+        assert aim == pytest.approx(kick.aim, abs=1e-9)
+        assert speed == pytest.approx(kick.contact_speed, abs=1e-9)
+
+
+def test_a_glancing_kick_is_left_out_of_both_fits() -> None:
+    """One kick whose ball left 12° off the law of the others: the laws are those of the
+    others, and the kick is listed."""
+    kicks = synthetic_kicks(np.random.default_rng(9))
+    odd = kicks[4]
+    kicks[4] = CalibrationKick(
+        odd.contact_speed, 0.5 * odd.distance, odd.ball, odd.aim, odd.direction + 0.21
+    )
+    model = fit_distance_model(kicks, FLOOR, PRIMITIVE)
+    assert model.glancing == (kicks[4],)
+    assert len(model.kicks) == len(kicks) - 1
+    np.testing.assert_allclose(model.coefficients, ROLLING, atol=1e-9)
+    np.testing.assert_allclose(model.direction_coefficients, TURNING, atol=1e-9)
+
+
+def test_directions_and_distances_beyond_the_calibration_are_refused_by_their_limit() -> None:
+    model = fit_distance_model(synthetic_kicks(np.random.default_rng(3)), FLOOR, PRIMITIVE)
+    low, high = model.directions(1.0)
+    with pytest.raises(CalibrationError, match=r"direction \+\d+\.\d° is outside the calibrated"):
+        model.aim_for(high + math.radians(1.0), 1.0)
+    with pytest.raises(CalibrationError, match="is outside the calibrated"):
+        model.aim_for(low - math.radians(1.0), 1.0)
+    reach = model.max_distance(REFERENCE_BALL)
+    with pytest.raises(CalibrationError, match=r"distance .* m is outside the calibrated"):
+        model.contact_speed(reach + 0.1, REFERENCE_BALL)
+
+
+def test_a_direction_law_that_folds_back_is_refused() -> None:
+    """A law whose direction falls as the aim rises has no inverse: the planner could not
+    choose an aim from it."""
+    model = fit_distance_model(synthetic_kicks(np.random.default_rng(5)), FLOOR, PRIMITIVE)
+    with pytest.raises(CalibrationError, match="does not rise over the calibrated aims"):
+        DistanceModel(
+            coefficients=model.coefficients,
+            direction_coefficients=(0.0, -0.5, 0.0, 0.0),
+            aims=model.aims,
+            min_speed=model.min_speed,
+            max_speed=model.max_speed,
+            floor=FLOOR,
+            strike=model.strike,
+        )
+
+
+def test_a_calibration_file_round_trips_and_an_old_format_is_refused(tmp_path) -> None:
+    model = fit_distance_model(synthetic_kicks(np.random.default_rng(11)), FLOOR, PRIMITIVE)
+    path = save_calibration(model, tmp_path / "calibration.yaml")
+    again = load_calibration(path)
+    assert again.coefficients == model.coefficients
+    assert again.direction_coefficients == model.direction_coefficients
+    assert again.aims == model.aims
+    assert again.kicks == model.kicks
+    assert again.glancing == model.glancing
+    old = path.read_text().replace("format_version: 2", "format_version: 1")
+    path.write_text(old)
+    with pytest.raises(CalibrationError, match="format_version 1 is not supported"):
+        load_calibration(path)
+
+
+def test_the_shipped_calibration_holds_for_the_shipped_kick_and_floor() -> None:
+    """The planner's default: fitted with this primitive on this floor, to 0.25 m RMS in
+    distance and 5° in every direction, over directions both ways."""
+    model = load_calibration(default_calibration_file())
+    assert model.holds_for(PRIMITIVE, floor_of(DEFAULT_SIM_PARAMETERS)) is None
+    assert np.sqrt(np.mean(model.residuals() ** 2)) < 0.25
+    assert np.degrees(np.max(np.abs(model.direction_residuals()))) < 5.0
+    low, high = np.degrees(model.directions(1.0))
+    assert low < -30.0 and high > 40.0

@@ -1,0 +1,148 @@
+"""The workspace map: where a ball is served in which direction, why not elsewhere, which foot
+kicks it; the shipped map holds for the shipped kick and a served ball is kicked as asked."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from dmp_kick.core.distance import load_calibration
+from dmp_kick.core.kick_geometry import BallRefused
+from dmp_kick.core.plan import KickPlanner, PlanOptions
+from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.core.workspace_map import (
+    WorkspaceMap,
+    WorkspaceMapError,
+    load_workspace_map,
+    save_workspace_map,
+)
+from dmp_kick.model.nao_table import BALL_RADIUS
+from dmp_kick.resources import (
+    default_calibration_file,
+    default_primitive_file,
+    default_workspace_file,
+)
+from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, execute_plan, kick_outcome
+from dmp_kick.sim.world import NaoWorld
+
+PRIMITIVE = load_primitive(default_primitive_file())
+CALIBRATION = load_calibration(default_calibration_file())
+SHIPPED = load_workspace_map(default_workspace_file())
+
+
+def small_map(**changes) -> WorkspaceMap:
+    """3 x 4 places (x 0.15..0.17, y -0.06..-0.03), directions -20, 0, +20 degrees."""
+    fields = dict(
+        xs=(0.15, 0.16, 0.17),
+        ys=(-0.06, -0.05, -0.04, -0.03),
+        directions=tuple(math.radians(d) for d in (-20, 0, 20)),
+        codes=(
+            ("ffoo", "oooo", "oool"),
+            ("oooo", "oooo", "oooo"),
+            ("oooo", "oooa", "oooo"),
+        ),
+        strike=(0.0,),
+        direction_law=(0.0, 1.0, 0.0, 0.0),
+    )
+    return WorkspaceMap(**(fields | changes))
+
+
+def test_a_ball_is_served_where_both_directions_around_it_are():
+    workspace = small_map()
+    assert workspace.refusal((0.16, -0.05), math.radians(10)) is None
+    # Nearest cell (0.17, -0.03): served at 0 and +20°, not at -20° (joint limits).
+    assert workspace.refusal((0.168, -0.032), math.radians(5)) is None
+    why = workspace.refusal((0.168, -0.032), math.radians(-5))
+    assert "out of reach of the kicking leg" in why and "-20°" in why
+    # The -20° cell of (0.15, -0.06) fell in simulation.
+    assert "fell" in workspace.refusal((0.15, -0.06), math.radians(-20))
+    assert "off its direction" in workspace.refusal((0.16, -0.03), math.radians(20))
+
+
+def test_outside_the_grid_and_the_directions_is_refused_by_name():
+    workspace = small_map()
+    assert "outside the mapped x 0.150..0.170" in workspace.refusal((0.2, -0.05), 0.0)
+    assert "outside the mapped -20°..+20°" in workspace.refusal((0.16, -0.05), math.radians(30))
+
+
+def test_areas_count_the_served_cells():
+    workspace = small_map()
+    assert workspace.cell_area == pytest.approx(1e-4)
+    assert workspace.served_area(0) == pytest.approx(9e-4)
+    assert workspace.served_area(1) == pytest.approx(12e-4)
+    assert workspace.served_anywhere_area() == pytest.approx(12e-4)
+    assert len(workspace.served_places(2)) == 11
+
+
+def test_a_map_file_round_trips_and_bad_ones_are_refused(tmp_path):
+    workspace = small_map()
+    path = save_workspace_map(workspace, tmp_path / "map.yaml")
+    assert load_workspace_map(path) == workspace
+    with pytest.raises(WorkspaceMapError, match="unknown cell codes"):
+        small_map(codes=(("ffoo", "oooo", "oooX"), ("oooo",) * 3, ("oooo",) * 3))
+    with pytest.raises(WorkspaceMapError, match="3 directions × 3 x rows of 4 y cells"):
+        small_map(codes=(("ffoo",),) * 3)
+    with pytest.raises(WorkspaceMapError, match="does not exist"):
+        load_workspace_map(tmp_path / "missing.yaml")
+
+
+def test_the_shipped_map_holds_for_the_shipped_kick_and_says_why_not_for_another():
+    assert SHIPPED.holds_for(PRIMITIVE, CALIBRATION) is None
+    assert "none holds" in SHIPPED.holds_for(PRIMITIVE, None)
+    other = small_map()
+    assert "another kick primitive" in other.holds_for(PRIMITIVE, CALIBRATION)
+
+
+def test_the_shipped_map_serves_a_wider_region_than_the_old_box():
+    """Issue 13: the hand-set box was 4 x 3.5 = 14 cm² per foot; the measured region is wider
+    straight ahead and serves turned kicks both ways."""
+    straight = SHIPPED.directions.index(0.0)
+    assert 1e4 * SHIPPED.served_area(straight) > 20.0
+    assert 1e4 * SHIPPED.served_anywhere_area() > 40.0
+    for degrees in (-20, 20):
+        index = int(np.argmin(np.abs(np.degrees(SHIPPED.directions) - degrees)))
+        assert SHIPPED.served_area(index) > 0.0
+
+
+def planner() -> KickPlanner:
+    return KickPlanner(PRIMITIVE, PlanOptions(), calibration=CALIBRATION, workspace_map=SHIPPED)
+
+
+def test_a_ball_outside_the_map_is_refused_with_its_reason():
+    with pytest.raises(BallRefused, match=r"would hit the support foot|out of reach|not served"):
+        planner().plan(np.array([0.20, 0.0, BALL_RADIUS]))
+    with pytest.raises(BallRefused, match="outside the mapped x"):
+        planner().plan(np.array([0.40, -0.05, BALL_RADIUS]))
+
+
+def test_an_inward_kick_between_the_feet_takes_the_foot_that_serves_it():
+    """A ball just left of the middle sent 30° to the left: the right foot kicks it inward when
+    the map serves that and not the left foot's outward kick."""
+    index = int(np.argmin(np.abs(np.degrees(SHIPPED.directions) - 30)))
+    places = SHIPPED.served_places(index)
+    inward = places[places[:, 1] > 0.0]
+    assert len(inward), "the shipped map serves no right-foot inward kick of a ball at y > 0"
+    x, y = inward[0]
+    ball = np.array([x, y, BALL_RADIUS])
+    target = ball[:2] + 1.0 * np.array([math.cos(math.radians(30)), math.sin(math.radians(30))])
+    left_serves = SHIPPED.refusal((x, -y), math.radians(-30)) is None
+    plan = planner().plan(ball, target)
+    assert plan.kick_side == ("left" if left_serves else "right")
+
+
+def test_a_served_ball_is_kicked_as_asked_in_the_simulator():
+    """One served cell 20° inward of a right kick, far from the straight box: it stands,
+    meets the ball and sends it within 5° of the direction asked."""
+    index = int(np.argmin(np.abs(np.degrees(SHIPPED.directions) - 20)))
+    places = SHIPPED.served_places(index)
+    x, y = places[np.argmax(places[:, 1])]  # the nearest the support foot
+    ball = np.array([x, y, BALL_RADIUS])
+    heading = SHIPPED.directions[index]
+    target = ball[:2] + 1.5 * np.array([math.cos(heading), math.sin(heading)])
+    plan = planner().plan(ball, target)
+    outcome = kick_outcome(execute_plan(NaoWorld(), plan, roll_time=1.0), plan)
+    assert not outcome.fell
+    assert outcome.foot_ball_error <= MAX_FOOT_BALL_ERROR
+    assert abs(math.degrees(outcome.ball_direction - heading)) <= 5.0
