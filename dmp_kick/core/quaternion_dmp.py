@@ -55,6 +55,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from dmp_kick.core.basis import DEFAULT_OVERLAP, DEFAULT_PHASE_DECAY, PhaseBasis
+from dmp_kick.core.compiled import kernel
 from dmp_kick.core.dmp import (
     _GRID_RTOL,
     DEFAULT_DAMPING,
@@ -553,51 +554,87 @@ def _integrate_chart(
 ) -> np.ndarray:
     """Classic RK4 of the chart system from the interleaved drive (2n + 1, 3); rows (x, η), n + 1.
 
-    Written on Python floats: a rollout is ~100 sequential steps of 3-vectors, where numpy's
-    per-call overhead would dominate.
+    A rollout is ~100 sequential steps of 3-vectors, where numpy's per-call overhead would
+    dominate: the steps run compiled (``_chart_rk4``).
     """
     n_steps = drive.shape[0] // 2
-    sizes = [float(steps)] * n_steps if np.isscalar(steps) else np.asarray(steps).tolist()
-    inputs = drive.tolist()
+    sizes = np.full(n_steps, float(steps)) if np.isscalar(steps) else np.asarray(steps, float)
+    return _chart_rk4(
+        np.asarray(x0, dtype=float),
+        np.asarray(eta0, dtype=float),
+        np.ascontiguousarray(drive, dtype=float),
+        sizes,
+        float(tau),
+        float(stiffness),
+        float(damping),
+    )
+
+
+@kernel
+def _chart_rates(
+    x1: float,
+    x2: float,
+    x3: float,
+    e1: float,
+    e2: float,
+    e3: float,
+    u: np.ndarray,
+    spring: float,
+    damper: float,
+    inv_tau: float,
+) -> tuple[float, float, float, float, float, float]:
+    """(ẋ, η̇) of the chart system at (x, η) with the drive u."""
+    a2 = x1 * x1 + x2 * x2 + x3 * x3
+    k = spring
+    if a2 < _SERIES_BELOW:
+        c = 1.0 / 12.0 + a2 * (1.0 / 720.0 + a2 / 30240.0)
+        b = 1.0 - a2 * c
+    else:
+        a = math.sqrt(a2)
+        b = 0.5 * a / math.tan(0.5 * a)
+        c = (1.0 - b) / a2
+        if a2 > math.pi**2:  # Log(g ∗ q̄) is the shorter twin's −x
+            k = spring * (a - 2.0 * math.pi) / a
+    # J⁻¹(x) η = b η − ½ x × η + c (x·η) x, with b = 1 − c a² = (a/2) cot(a/2)
+    cxe = c * (x1 * e1 + x2 * e2 + x3 * e3)
+    return (
+        (b * e1 - 0.5 * (x2 * e3 - x3 * e2) + cxe * x1) * inv_tau,
+        (b * e2 - 0.5 * (x3 * e1 - x1 * e3) + cxe * x2) * inv_tau,
+        (b * e3 - 0.5 * (x1 * e2 - x2 * e1) + cxe * x3) * inv_tau,
+        u[0] - k * x1 - damper * e1,
+        u[1] - k * x2 - damper * e2,
+        u[2] - k * x3 - damper * e3,
+    )
+
+
+@kernel
+def _chart_rk4(
+    x0: np.ndarray,
+    eta0: np.ndarray,
+    drive: np.ndarray,
+    sizes: np.ndarray,
+    tau: float,
+    stiffness: float,
+    damping: float,
+) -> np.ndarray:
+    """The RK4 steps of ``_integrate_chart``, one per entry of ``sizes`` (s)."""
     inv_tau = 1.0 / tau
     spring = stiffness / tau
     damper = damping / tau
     two_pi = 2.0 * math.pi
     pi_squared = math.pi**2
-
-    def rates(
-        x1: float, x2: float, x3: float, e1: float, e2: float, e3: float, u: list[float]
-    ) -> tuple[float, float, float, float, float, float]:
-        a2 = x1 * x1 + x2 * x2 + x3 * x3
-        k = spring
-        if a2 < _SERIES_BELOW:
-            c = 1.0 / 12.0 + a2 * (1.0 / 720.0 + a2 / 30240.0)
-            b = 1.0 - a2 * c
-        else:
-            a = math.sqrt(a2)
-            b = 0.5 * a / math.tan(0.5 * a)
-            c = (1.0 - b) / a2
-            if a2 > pi_squared:  # Log(g ∗ q̄) is the shorter twin's −x
-                k = spring * (a - two_pi) / a
-        # J⁻¹(x) η = b η − ½ x × η + c (x·η) x, with b = 1 − c a² = (a/2) cot(a/2)
-        cxe = c * (x1 * e1 + x2 * e2 + x3 * e3)
-        return (
-            (b * e1 - 0.5 * (x2 * e3 - x3 * e2) + cxe * x1) * inv_tau,
-            (b * e2 - 0.5 * (x3 * e1 - x1 * e3) + cxe * x2) * inv_tau,
-            (b * e3 - 0.5 * (x1 * e2 - x2 * e1) + cxe * x3) * inv_tau,
-            u[0] - k * x1 - damper * e1,
-            u[1] - k * x2 - damper * e2,
-            u[2] - k * x3 - damper * e3,
-        )
-
-    x1, x2, x3 = (float(v) for v in x0)
-    e1, e2, e3 = (float(v) for v in eta0)
-    rows = [(x1, x2, x3, e1, e2, e3)]
-    for i, h in enumerate(sizes):
+    rows = np.empty((sizes.size + 1, 6))
+    x1, x2, x3 = x0[0], x0[1], x0[2]
+    e1, e2, e3 = eta0[0], eta0[1], eta0[2]
+    rows[0] = (x1, x2, x3, e1, e2, e3)
+    for i in range(sizes.size):
+        h = sizes[i]
         half = 0.5 * h
-        u_mid = inputs[2 * i + 1]
-        a1, a2, a3, a4, a5, a6 = rates(x1, x2, x3, e1, e2, e3, inputs[2 * i])
-        b1, b2, b3, b4, b5, b6 = rates(
+        u_mid = drive[2 * i + 1]
+        a1, a2, a3, a4, a5, a6 = _chart_rates(
+            x1, x2, x3, e1, e2, e3, drive[2 * i], spring, damper, inv_tau
+        )
+        b1, b2, b3, b4, b5, b6 = _chart_rates(
             x1 + half * a1,
             x2 + half * a2,
             x3 + half * a3,
@@ -605,8 +642,11 @@ def _integrate_chart(
             e2 + half * a5,
             e3 + half * a6,
             u_mid,
+            spring,
+            damper,
+            inv_tau,
         )
-        c1, c2, c3, c4, c5, c6 = rates(
+        c1, c2, c3, c4, c5, c6 = _chart_rates(
             x1 + half * b1,
             x2 + half * b2,
             x3 + half * b3,
@@ -614,15 +654,21 @@ def _integrate_chart(
             e2 + half * b5,
             e3 + half * b6,
             u_mid,
+            spring,
+            damper,
+            inv_tau,
         )
-        d1, d2, d3, d4, d5, d6 = rates(
+        d1, d2, d3, d4, d5, d6 = _chart_rates(
             x1 + h * c1,
             x2 + h * c2,
             x3 + h * c3,
             e1 + h * c4,
             e2 + h * c5,
             e3 + h * c6,
-            inputs[2 * i + 2],
+            drive[2 * i + 2],
+            spring,
+            damper,
+            inv_tau,
         )
         sixth = h / 6.0
         x1 += sixth * (a1 + 2.0 * (b1 + c1) + d1)
@@ -636,8 +682,8 @@ def _integrate_chart(
             norm = math.sqrt(norm2)
             shorter = (norm - two_pi) / norm
             x1, x2, x3 = x1 * shorter, x2 * shorter, x3 * shorter
-        rows.append((x1, x2, x3, e1, e2, e3))
-    return np.array(rows)
+        rows[i + 1] = (x1, x2, x3, e1, e2, e3)
+    return rows
 
 
 # --- quaternion algebra on (..., 4) arrays, (w, x, y, z) ---------------------------------------

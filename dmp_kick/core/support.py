@@ -13,15 +13,20 @@ polygon with at least the margin to every edge.
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from dmp_kick.core.compiled import kernel
+
 Array = NDArray[np.float64]
 
 #: Relative tolerance (to the polygon size) for collinearity and convexity decisions.
 _GEOMETRY_TOLERANCE = 1e-12
+#: The smallest positive normal float: the size of a polygon of one point.
+_TINY = float(np.finfo(float).tiny)
 
 
 def _cross(o: Array, a: Array, b: Array) -> Array:
@@ -32,7 +37,7 @@ def _cross(o: Array, a: Array, b: Array) -> Array:
 
 
 def _size(points: Array) -> float:
-    return float(max(np.ptp(points, axis=0).max(), np.finfo(float).tiny))
+    return float(max(np.ptp(points, axis=0).max(), _TINY))
 
 
 def convex_hull(points: ArrayLike) -> Array:
@@ -45,23 +50,45 @@ def convex_hull(points: ArrayLike) -> Array:
     p = np.asarray(points, dtype=float)
     if p.ndim != 2 or p.shape[1] != 2 or len(p) < 3 or not np.all(np.isfinite(p)):
         raise ValueError(f"need at least three finite 2-D points, got shape {p.shape}")
-    p = np.unique(p, axis=0)  # sorts by x, then y
-    tolerance = _GEOMETRY_TOLERANCE * _size(p) ** 2
-
-    def chain(sorted_points: Array) -> list[Array]:
-        out: list[Array] = []
-        for q in sorted_points:
-            while len(out) >= 2 and _cross(out[-2], out[-1], q) <= tolerance:
-                out.pop()
-            out.append(q)
-        return out
-
-    lower = chain(p)
-    upper = chain(p[::-1])
-    hull = np.array(lower[:-1] + upper[:-1])
+    hull = _hull(np.ascontiguousarray(p))
     if len(hull) < 3:
         raise ValueError("points are collinear: the hull has no area")
     return hull
+
+
+@kernel
+def _hull(points: Array) -> Array:
+    """``convex_hull`` of finite points (N,2) without its checks: fewer than three rows when
+    the points are collinear."""
+    # Sorted by x, then y (two stable sorts), and exact duplicates dropped, as np.unique does.
+    by_y = np.argsort(points[:, 1], kind="mergesort")
+    order = by_y[np.argsort(points[by_y, 0], kind="mergesort")]
+    p = np.empty((len(points), 2))
+    count = 0
+    for i in order:
+        if count == 0 or points[i, 0] != p[count - 1, 0] or points[i, 1] != p[count - 1, 1]:
+            p[count] = points[i]
+            count += 1
+    spread = max(p[count - 1, 0] - p[0, 0], np.max(p[:count, 1]) - np.min(p[:count, 1]))
+    tolerance = _GEOMETRY_TOLERANCE * max(spread, _TINY) ** 2
+    chain = np.empty((2 * count, 2))
+    length = 0
+    # The lower chain left to right, then the upper one right to left; each drops its last
+    # point (the other chain's first).
+    for direction in range(2):
+        start = length
+        for k in range(count):
+            q = p[k] if direction == 0 else p[count - 1 - k]
+            while length - start >= 2 and (
+                (chain[length - 1, 0] - chain[length - 2, 0]) * (q[1] - chain[length - 2, 1])
+                - (chain[length - 1, 1] - chain[length - 2, 1]) * (q[0] - chain[length - 2, 0])
+                <= tolerance
+            ):
+                length -= 1
+            chain[length] = q
+            length += 1
+        length -= 1
+    return chain[:length].copy()
 
 
 def ccw_polygon(vertices: ArrayLike) -> Array:
@@ -80,12 +107,23 @@ def ccw_polygon(vertices: ArrayLike) -> Array:
 
 def edge_halfplanes(polygon: ArrayLike) -> tuple[Array, Array]:
     """Unit outward edge normals n (N,2) and offsets d (N,): inside is n·p ≤ d for all edges."""
-    v = ccw_polygon(polygon)
-    edge = np.roll(v, -1, axis=0) - v
-    # For a CCW polygon the interior is on the left of each edge, so (ey, −ex) points out.
-    normals = np.column_stack([edge[:, 1], -edge[:, 0]])
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-    return normals, np.einsum("ij,ij->i", normals, v)
+    return _halfplanes(ccw_polygon(polygon))
+
+
+@kernel
+def _halfplanes(v: Array) -> tuple[Array, Array]:
+    """``edge_halfplanes`` of a CCW polygon, unchecked."""
+    count = len(v)
+    normals = np.empty((count, 2))
+    offsets = np.empty(count)
+    for i in range(count):
+        following = v[(i + 1) % count]
+        # For a CCW polygon the interior is on the left of each edge, so (ey, −ex) points out.
+        nx, ny = following[1] - v[i, 1], -(following[0] - v[i, 0])
+        length = math.sqrt(nx * nx + ny * ny)
+        normals[i, 0], normals[i, 1] = nx / length, ny / length
+        offsets[i] = normals[i, 0] * v[i, 0] + normals[i, 1] * v[i, 1]
+    return normals, offsets
 
 
 def edge_distances(points: ArrayLike, polygon: ArrayLike) -> Array:
@@ -138,23 +176,45 @@ def shrink(polygon: ArrayLike, margin: float) -> Array:
     v = ccw_polygon(polygon)
     if margin == 0.0:
         return v
-    normals, offsets = edge_halfplanes(v)
-    offsets = offsets - margin
-    i, j = np.triu_indices(len(normals), k=1)
-    det = normals[i, 0] * normals[j, 1] - normals[i, 1] * normals[j, 0]
-    keep = np.abs(det) > 1e-12  # parallel lines do not intersect
-    i, j, det = i[keep], j[keep], det[keep]
-    x = (offsets[i] * normals[j, 1] - offsets[j] * normals[i, 1]) / det
-    y = (normals[i, 0] * offsets[j] - normals[j, 0] * offsets[i]) / det
-    corners = np.column_stack([x, y])
-    slack = offsets[None, :] - corners @ normals.T
-    corners = corners[np.all(slack >= -1e-9 * _size(v), axis=1)]
-    if len(corners) < 3:
+    return _shrunk(v, margin)
+
+
+def _shrunk(v: Array, margin: float) -> Array:
+    """``shrink`` of a CCW polygon by a positive margin, unchecked."""
+    shrunk = _shrink_hull(v, float(margin))
+    if len(shrunk) < 3:
         raise ValueError(f"margin {margin} m leaves no area inside the polygon")
-    try:
-        return convex_hull(corners)
-    except ValueError as error:
-        raise ValueError(f"margin {margin} m leaves no area inside the polygon") from error
+    return shrunk
+
+
+@kernel
+def _shrink_hull(v: Array, margin: float) -> Array:
+    """The hull of the shifted half-planes' corners (fewer than three rows: no area left)."""
+    normals, offsets = _halfplanes(v)
+    offsets = offsets - margin
+    count = len(offsets)
+    spread = max(np.max(v[:, 0]) - np.min(v[:, 0]), np.max(v[:, 1]) - np.min(v[:, 1]))
+    allowance = -1e-9 * max(spread, _TINY)
+    corners = np.empty((count * (count - 1) // 2, 2))
+    found = 0
+    for i in range(count):
+        for j in range(i + 1, count):
+            det = normals[i, 0] * normals[j, 1] - normals[i, 1] * normals[j, 0]
+            if not abs(det) > 1e-12:  # parallel lines do not intersect
+                continue
+            x = (offsets[i] * normals[j, 1] - offsets[j] * normals[i, 1]) / det
+            y = (normals[i, 0] * offsets[j] - normals[j, 0] * offsets[i]) / det
+            inside = True
+            for k in range(count):
+                if offsets[k] - (x * normals[k, 0] + y * normals[k, 1]) < allowance:
+                    inside = False
+                    break
+            if inside:
+                corners[found, 0], corners[found, 1] = x, y
+                found += 1
+    if found < 3:
+        return corners[:0]
+    return _hull(corners[:found])
 
 
 def inscribed_box(polygon: ArrayLike) -> tuple[Array, Array]:
@@ -168,59 +228,160 @@ def inscribed_box(polygon: ArrayLike) -> tuple[Array, Array]:
     inside, so the box is inside the polygon by construction, not only to a solver tolerance.
     The duality gap at exit bounds the area loss to a relative 1e-10.
     """
-    normals, offsets = edge_halfplanes(polygon)
-    g = np.column_stack([normals, np.maximum(normals, 0.0)])
-    vertices = ccw_polygon(polygon)
-    centre = vertices.mean(axis=0)
-    depth = float(np.min(offsets - normals @ centre))  # > 0: a convex polygon holds its centroid
+    lower, upper = _box(ccw_polygon(polygon))
+    return lower, upper
+
+
+def _box(v: Array) -> tuple[Array, Array]:
+    """``inscribed_box`` of a CCW polygon, unchecked."""
+    box, inside = _box_interior_point(v)
+    if not inside:
+        raise RuntimeError("inscribed_box left the polygon; the polygon is degenerate")
+    return box[:2].copy(), box[:2] + box[2:]
+
+
+@kernel
+def _box_interior_point(vertices: Array) -> tuple[Array, bool]:
+    """The interior point of ``inscribed_box``: the box (x0, y0, w, h) and whether it ends
+    strictly inside. Written in scalar loops: the 4 × 4 systems and the few-dozen-row
+    products are too small for BLAS and LAPACK calls to pay."""
+    normals, offsets = _halfplanes(vertices)
+    m = len(offsets)
+    g = np.empty((m, 4))
+    for i in range(m):
+        g[i, 0], g[i, 1] = normals[i, 0], normals[i, 1]
+        g[i, 2], g[i, 3] = max(normals[i, 0], 0.0), max(normals[i, 1], 0.0)
+    cx, cy = 0.0, 0.0
+    for vertex in vertices:
+        cx += vertex[0]
+        cy += vertex[1]
+    cx /= len(vertices)
+    cy /= len(vertices)
+    # > 0: a convex polygon holds its centroid.
+    depth = np.inf
+    for i in range(m):
+        depth = min(depth, offsets[i] - (normals[i, 0] * cx + normals[i, 1] * cy))
     # A square of side depth/2 around the centroid reaches at most depth/√2 < depth along any
     # unit normal, so this start is strictly feasible.
-    v = np.array([centre[0] - depth / 4, centre[1] - depth / 4, depth / 2, depth / 2])
-    m = len(offsets)
-    slack = offsets - g @ v
-    dual = 1.0 / (m * slack)
+    v = np.array([cx - depth / 4, cy - depth / 4, depth / 2, depth / 2])
+    slack = np.empty(m)
+    dual = np.empty(m)
+    for i in range(m):
+        slack[i] = offsets[i] - _row_times(g, i, v)
+        dual[i] = 1.0 / (m * slack[i])
+    target = np.zeros(m)
+    kkt = np.empty((4, 4))
+    residual = np.empty(4)
+    dv, ds, dd = np.empty(4), np.empty(m), np.empty(m)
     for _ in range(100):
-        gap = float(slack @ dual)
+        gap = 0.0
+        for i in range(m):
+            gap += slack[i] * dual[i]
         if gap < 1e-10:
             break
-        inverse_size = 1.0 / v[2:]
         # Objective −log w − log h: gradient and (diagonal) Hessian in (w, h).
-        residual = g.T @ dual
-        residual[2:] -= inverse_size
-        kkt = (g.T * (dual / slack)) @ g
-        kkt[2, 2] += inverse_size[0] ** 2
-        kkt[3, 3] += inverse_size[1] ** 2
-        state = (g, kkt, residual, slack, dual)
-        dv, ds, dd = _box_newton(state, np.zeros(m))
+        for a in range(4):
+            residual[a] = 0.0
+            for b in range(4):
+                kkt[a, b] = 0.0
+        for i in range(m):
+            weight = dual[i] / slack[i]
+            for a in range(4):
+                residual[a] += g[i, a] * dual[i]
+                for b in range(4):
+                    kkt[a, b] += g[i, a] * weight * g[i, b]
+        for a in (2, 3):
+            residual[a] -= 1.0 / v[a]
+            kkt[a, a] += (1.0 / v[a]) ** 2
+        target[:] = 0.0
+        _box_newton(g, kkt, residual, slack, dual, target, dv, ds, dd)
         alpha = _box_step_length(v, slack, dual, dv, ds, dd)
-        affine_gap = float((slack + alpha * ds) @ (dual + alpha * dd))
+        affine_gap = 0.0
+        for i in range(m):
+            affine_gap += (slack[i] + alpha * ds[i]) * (dual[i] + alpha * dd[i])
         # Mehrotra: centre by (affine gap / gap)³ and correct the second-order term.
-        dv, ds, dd = _box_newton(state, (affine_gap / gap) ** 3 * gap / m - ds * dd)
+        centring = (affine_gap / gap) ** 3 * gap / m
+        for i in range(m):
+            target[i] = centring - ds[i] * dd[i]
+        _box_newton(g, kkt, residual, slack, dual, target, dv, ds, dd)
         alpha = 0.99 * _box_step_length(v, slack, dual, dv, ds, dd)
-        v = v + alpha * dv
-        dual = dual + alpha * dd
-        slack = offsets - g @ v
-    if np.any(slack <= 0.0):
-        raise RuntimeError("inscribed_box left the polygon; the polygon is degenerate")
-    return v[:2].copy(), v[:2] + v[2:]
+        for a in range(4):
+            v[a] += alpha * dv[a]
+        for i in range(m):
+            dual[i] += alpha * dd[i]
+            slack[i] = offsets[i] - _row_times(g, i, v)
+    return v, bool(np.all(slack > 0.0))
 
 
+@kernel
+def _row_times(g: Array, row: int, v: Array) -> float:
+    return g[row, 0] * v[0] + g[row, 1] * v[1] + g[row, 2] * v[2] + g[row, 3] * v[3]
+
+
+@kernel
 def _box_newton(
-    state: tuple[Array, Array, Array, Array, Array], target: Array
-) -> tuple[Array, Array, Array]:
+    g: Array,
+    kkt: Array,
+    residual: Array,
+    slack: Array,
+    dual: Array,
+    target: Array,
+    dv: Array,
+    ds: Array,
+    dd: Array,
+) -> None:
     """Newton step (dv, dslack, ddual) towards slack∘dual = target, slack = d − g·v kept."""
-    g, kkt, residual, slack, dual = state
-    dv = np.linalg.solve(kkt, g.T @ (dual - target / slack) - residual)
-    ds = -g @ dv
-    return dv, ds, (target - slack * dual - dual * ds) / slack
+    rhs = -residual
+    for i in range(len(slack)):
+        pull = dual[i] - target[i] / slack[i]
+        for a in range(4):
+            rhs[a] += g[i, a] * pull
+    dv[:] = _solve_small(kkt, rhs)
+    for i in range(len(slack)):
+        ds[i] = -_row_times(g, i, dv)
+        dd[i] = (target[i] - slack[i] * dual[i] - dual[i] * ds[i]) / slack[i]
 
 
+@kernel
+def _solve_small(matrix: Array, rhs: Array) -> Array:
+    """x of matrix · x = rhs: Gaussian elimination with partial pivoting (LAPACK's gesv)."""
+    n = len(rhs)
+    a = matrix.copy()
+    x = rhs.copy()
+    for column in range(n):
+        pivot = column
+        for row in range(column + 1, n):
+            if abs(a[row, column]) > abs(a[pivot, column]):
+                pivot = row
+        if pivot != column:
+            for k in range(n):
+                a[column, k], a[pivot, k] = a[pivot, k], a[column, k]
+            x[column], x[pivot] = x[pivot], x[column]
+        for row in range(column + 1, n):
+            factor = a[row, column] / a[column, column]
+            for k in range(column, n):
+                a[row, k] -= factor * a[column, k]
+            x[row] -= factor * x[column]
+    for row in range(n - 1, -1, -1):
+        for k in range(row + 1, n):
+            x[row] -= a[row, k] * x[k]
+        x[row] /= a[row, row]
+    return x
+
+
+@kernel
 def _box_step_length(v: Array, slack: Array, dual: Array, dv: Array, ds: Array, dd: Array) -> float:
     """Largest step in (0, 1] that keeps slack, dual, w and h non-negative."""
-    x = np.concatenate([slack, dual, v[2:]])
-    dx = np.concatenate([ds, dd, dv[2:]])
-    shrinking = dx < 0.0
-    return min(1.0, float(np.min(-x[shrinking] / dx[shrinking], initial=np.inf)))
+    return _shortest_step(_shortest_step(_shortest_step(1.0, slack, ds), dual, dd), v[2:], dv[2:])
+
+
+@kernel
+def _shortest_step(step: float, x: Array, dx: Array) -> float:
+    """``step``, or the shortest step that takes an entry of x along dx to zero if shorter."""
+    for i in range(len(x)):
+        if dx[i] < 0.0:
+            step = min(step, -x[i] / dx[i])
+    return step
 
 
 def support_box(polygon: ArrayLike, margin: float) -> tuple[Array, Array]:
@@ -233,7 +394,7 @@ Polygon = tuple[tuple[float, float], ...]
 Box = tuple[tuple[float, float], tuple[float, float]]
 
 #: Grid (m) to which a double-support placement is rounded, conservatively, so that plans
-#: share cached boxes: one box costs ~2 ms (hull, erosion, interior point), a hit ~10 µs.
+#: share cached boxes.
 _PLACEMENT_GRID = 1e-3
 
 
@@ -253,11 +414,15 @@ def _double_box(
 ) -> Box | None:
     """Double-support box with the kicking sole eroded by ``creep`` and placed at ``centre``;
     None if the erosion leaves no sole."""
-    try:
-        sole = shrink(kick, creep)
-    except ValueError:
-        return None
-    lower, upper = support_box(double_support_polygon(support, sole, centre), margin)
+    # support_box's steps on polygons that are CCW already: no checks, compiled throughout.
+    sole = np.array(kick)
+    if creep > 0.0:
+        try:
+            sole = _shrunk(sole, creep)
+        except ValueError:
+            return None
+    hull = _hull(np.vstack([np.array(support), sole + np.array(centre)]))
+    lower, upper = _box(_shrunk(hull, margin) if margin > 0.0 else hull)
     return (float(lower[0]), float(lower[1])), (float(upper[0]), float(upper[1]))
 
 
