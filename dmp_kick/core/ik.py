@@ -58,6 +58,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
+from dmp_kick.core.compiled import kernel
 from dmp_kick.model import load_pinocchio_model
 from dmp_kick.model.nao_table import (
     AXIS_LEFT_HIP_YAW_PITCH,
@@ -202,32 +203,86 @@ def solve_leg_pose(hip_to_ankle: Array, sole_rotation: Array, side: str) -> tupl
     beyond reach, the knee then clipped straight or folded). The branch is NAO's: knee bent
     forward (≥ 0), hip above the ankle along the sole normal, |HipRoll − φ| < 90°.
     """
-    sign = side_sign(side)
-    tilt = hip_axis_tilt(side)
-    p, rotation = hip_to_ankle, sole_rotation
-    # The hip seen from the ankle, in sole axes: only the knee and the two ankle joints move it.
-    hip = -np.einsum("nji,nj->ni", rotation, p)
-    reach = np.linalg.norm(p, axis=1)
-    longest = THIGH_LENGTH + TIBIA_LENGTH
-    shortest = abs(THIGH_LENGTH - TIBIA_LENGTH)
-    out_of_reach = np.maximum(reach - longest, 0.0) + np.maximum(shortest - reach, 0.0)
-    cos_knee = (reach**2 - THIGH_LENGTH**2 - TIBIA_LENGTH**2) / (2.0 * THIGH_LENGTH * TIBIA_LENGTH)
-    knee = np.arccos(np.clip(cos_knee, -1.0, 1.0))
+    return _legs_pose(
+        np.ascontiguousarray(hip_to_ankle, dtype=float),
+        np.ascontiguousarray(sole_rotation, dtype=float),
+        side_sign(side),
+        hip_axis_tilt(side),
+        THIGH_LENGTH,
+        TIBIA_LENGTH,
+    )
+
+
+@kernel
+def _legs_pose(
+    hip_to_ankle: Array, rotation: Array, sign: float, tilt: float, thigh: float, tibia: float
+) -> tuple[Array, Array]:
+    """``solve_leg_pose``, sample by sample, with the leg's side sign and axis tilt and the
+    thigh and tibia lengths given."""
+    count = len(hip_to_ankle)
+    angles = np.empty((count, 6))
+    out_of_reach = np.empty(count)
+    for row in range(count):
+        out_of_reach[row] = _leg_pose(
+            hip_to_ankle[row], rotation[row], sign, tilt, thigh, tibia, angles[row]
+        )
+    return angles, out_of_reach
+
+
+@kernel
+def _leg_pose(
+    p: Array,
+    rotation: Array,
+    sign: float,
+    tilt: float,
+    thigh: float,
+    tibia: float,
+    angles: Array,
+) -> float:
+    """One sample of ``solve_leg_pose``: the six angles into ``angles``; the distance beyond
+    reach returned."""
+    r = rotation
+    # The hip seen from the ankle, in sole axes (−Rᵀp): only the knee and the two ankle joints
+    # move it.
+    hx = -(r[0, 0] * p[0] + r[1, 0] * p[1] + r[2, 0] * p[2])
+    hy = -(r[0, 1] * p[0] + r[1, 1] * p[1] + r[2, 1] * p[2])
+    hz = -(r[0, 2] * p[0] + r[1, 2] * p[1] + r[2, 2] * p[2])
+    reach = math.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])
+    longest = thigh + tibia
+    shortest = abs(thigh - tibia)
+    out_of_reach = max(reach - longest, 0.0) + max(shortest - reach, 0.0)
+    cos_knee = (reach * reach - thigh * thigh - tibia * tibia) / (2.0 * thigh * tibia)
+    knee = math.acos(min(max(cos_knee, -1.0), 1.0))
     # hip = R_x(−roll) R_y(−pitch) (−L1 sin k, 0, L2 + L1 cos k): roll, then pitch in that plane.
-    ankle_roll = np.arctan2(hip[:, 1], hip[:, 2])
-    ankle_pitch = np.arctan2(
-        -THIGH_LENGTH * np.sin(knee), TIBIA_LENGTH + THIGH_LENGTH * np.cos(knee)
-    ) - np.arctan2(hip[:, 0], np.hypot(hip[:, 1], hip[:, 2]))
+    ankle_roll = math.atan2(hy, hz)
+    ankle_pitch = math.atan2(-thigh * math.sin(knee), tibia + thigh * math.cos(knee)) - math.atan2(
+        hx, math.hypot(hy, hz)
+    )
     # What the three hip joints must turn: R_x(−φ) R R_x(−roll) R_y(−(knee + pitch)), which is
     # R_z(−σ·HipYawPitch) R_x(HipRoll − φ) R_y(HipPitch), a z-x-y Euler sequence.
-    hip_turn = (
-        _rotation_x(np.array([-tilt])) @ rotation @ _rotation_xy(-ankle_roll, -(knee + ankle_pitch))
-    )
-    yaw = np.arctan2(-hip_turn[:, 0, 1], hip_turn[:, 1, 1])
-    roll = np.arctan2(hip_turn[:, 2, 1], np.hypot(hip_turn[:, 0, 1], hip_turn[:, 1, 1]))
-    pitch = np.arctan2(-hip_turn[:, 2, 0], hip_turn[:, 2, 2])
-    angles = np.column_stack([-sign * yaw, roll + tilt, pitch, knee, ankle_pitch, ankle_roll])
-    return angles, out_of_reach
+    ct, st = math.cos(-tilt), math.sin(-tilt)
+    # Rows of R_x(−φ) R.
+    m0 = (r[0, 0], r[0, 1], r[0, 2])
+    m1 = (ct * r[1, 0] - st * r[2, 0], ct * r[1, 1] - st * r[2, 1], ct * r[1, 2] - st * r[2, 2])
+    m2 = (st * r[1, 0] + ct * r[2, 0], st * r[1, 1] + ct * r[2, 1], st * r[1, 2] + ct * r[2, 2])
+    # R_x(a) R_y(b), a = −roll, b = −(knee + pitch): columns 0, 1 and 2.
+    cx, sx = math.cos(-ankle_roll), math.sin(-ankle_roll)
+    cy, sy = math.cos(-(knee + ankle_pitch)), math.sin(-(knee + ankle_pitch))
+    c0 = (cy, sx * sy, -cx * sy)
+    c1 = (0.0, cx, sx)
+    c2 = (sy, -sx * cy, cx * cy)
+    t01 = m0[0] * c1[0] + m0[1] * c1[1] + m0[2] * c1[2]
+    t11 = m1[0] * c1[0] + m1[1] * c1[1] + m1[2] * c1[2]
+    t21 = m2[0] * c1[0] + m2[1] * c1[1] + m2[2] * c1[2]
+    t20 = m2[0] * c0[0] + m2[1] * c0[1] + m2[2] * c0[2]
+    t22 = m2[0] * c2[0] + m2[1] * c2[1] + m2[2] * c2[2]
+    angles[0] = -sign * math.atan2(-t01, t11)
+    angles[1] = math.atan2(t21, math.hypot(t01, t11)) + tilt
+    angles[2] = math.atan2(-t20, t22)
+    angles[3] = knee
+    angles[4] = ankle_pitch
+    angles[5] = ankle_roll
+    return out_of_reach
 
 
 #: Torso-yaw Newton iterations: they stop when every sample's two HipYawPitch angles agree to
@@ -250,27 +305,36 @@ def hip_yaw_pitch_phasor(ankle_from_pelvis: Array, sole_rotation: Array, side: s
     (cos ψ, sin ψ): R_z(−ψ) turns rows x and y of R, which leaves their 2×2 minors unchanged,
     so the products of two turned rows lose their ψ. The knee plays no part.
     """
-    sign = side_sign(side)
-    tilt = hip_axis_tilt(side)
+    return _phasors(
+        np.ascontiguousarray(ankle_from_pelvis, dtype=float),
+        np.ascontiguousarray(sole_rotation, dtype=float),
+        side_sign(side) * HIP_OFFSET_Y,
+        hip_axis_tilt(side),
+    ).T.copy()
+
+
+@kernel
+def _phasors(ankle_from_pelvis: Array, rotation: Array, hip: float, tilt: float) -> NDArray:
+    """``hip_yaw_pitch_phasor`` as rows (T,3), the hip's lateral offset σ y_hip given."""
     cos_tilt, sin_tilt = math.cos(tilt), math.sin(tilt)
-    hip = sign * HIP_OFFSET_Y
-    r = sole_rotation
-    # The ψ-free part of h: −Rᵀd, components y and z.
-    a_y = -np.einsum("ni,ni->n", r[:, :, 1], ankle_from_pelvis)
-    a_z = -np.einsum("ni,ni->n", r[:, :, 2], ankle_from_pelvis)
-    r01, r02, r11, r12 = r[:, 0, 1], r[:, 0, 2], r[:, 1, 1], r[:, 1, 2]
-    r21, r22 = r[:, 2, 1], r[:, 2, 2]
-    n = (
-        hip * (r11 * r02 - r12 * r01),
-        a_y * r02 - a_z * r01,
-        a_y * r12 - a_z * r11,
-    )
-    d = (
-        sin_tilt * (a_z * r21 - a_y * r22),
-        cos_tilt * (a_z * r11 - a_y * r12) + hip * sin_tilt * (r12 * r21 - r11 * r22),
-        -cos_tilt * (a_z * r01 - a_y * r02) - hip * sin_tilt * (r02 * r21 - r01 * r22),
-    )
-    return np.array([d[i] + 1j * n[i] for i in range(3)])
+    out = np.empty((len(ankle_from_pelvis), 3), dtype=np.complex128)
+    for row in range(len(ankle_from_pelvis)):
+        d, r = ankle_from_pelvis[row], rotation[row]
+        # The ψ-free part of h: −Rᵀd, components y and z.
+        a_y = -(r[0, 1] * d[0] + r[1, 1] * d[1] + r[2, 1] * d[2])
+        a_z = -(r[0, 2] * d[0] + r[1, 2] * d[1] + r[2, 2] * d[2])
+        r01, r02, r11, r12 = r[0, 1], r[0, 2], r[1, 1], r[1, 2]
+        r21, r22 = r[2, 1], r[2, 2]
+        out[row, 0] = complex(sin_tilt * (a_z * r21 - a_y * r22), hip * (r11 * r02 - r12 * r01))
+        out[row, 1] = complex(
+            cos_tilt * (a_z * r11 - a_y * r12) + hip * sin_tilt * (r12 * r21 - r11 * r22),
+            a_y * r02 - a_z * r01,
+        )
+        out[row, 2] = complex(
+            -cos_tilt * (a_z * r01 - a_y * r02) - hip * sin_tilt * (r02 * r21 - r01 * r22),
+            a_y * r12 - a_z * r11,
+        )
+    return out
 
 
 def _solve_torso_yaw(legs: tuple[tuple[str, Array, Array], ...]) -> Array:
@@ -285,23 +349,43 @@ def _solve_torso_yaw(legs: tuple[tuple[str, Array, Array], ...]) -> Array:
     (kick_side, kick_ankle, kick_rotation), (support_side, support_ankle, support_rotation) = legs
     kick = hip_yaw_pitch_phasor(kick_ankle, kick_rotation, kick_side)
     support = hip_yaw_pitch_phasor(support_ankle, support_rotation, support_side)
+    return _torso_yaw(kick.T.copy(), support.T.copy())
+
+
+@kernel
+def _torso_yaw(kick: NDArray, support: NDArray) -> Array:
+    """``_solve_torso_yaw`` from the two legs' phasor rows (T,3): every sample iterates until
+    all agree to ``TORSO_YAW_TOLERANCE``, as one vectorised Newton would."""
+    count = len(kick)
     model_slope = -2.0 * math.sqrt(2.0)
-    yaw = np.zeros(len(kick_ankle))
+    yaw = np.zeros(count)
+    mismatch = np.empty(count)
+    turn = np.empty((count, 2))
+    z = np.empty((count, 2), dtype=np.complex128)
     for _ in range(TORSO_YAW_ITERATIONS):
-        cos_yaw, sin_yaw = np.cos(yaw), np.sin(yaw)
-        z_kick = kick[0] + kick[1] * cos_yaw + kick[2] * sin_yaw
-        z_support = support[0] + support[1] * cos_yaw + support[2] * sin_yaw
-        mismatch = np.angle(z_kick * z_support)
-        if float(np.max(np.abs(mismatch), initial=0.0)) <= TORSO_YAW_TOLERANCE:
+        worst = 0.0
+        for n in range(count):
+            cos_yaw, sin_yaw = math.cos(yaw[n]), math.sin(yaw[n])
+            z_kick = kick[n, 0] + kick[n, 1] * cos_yaw + kick[n, 2] * sin_yaw
+            z_support = support[n, 0] + support[n, 1] * cos_yaw + support[n, 2] * sin_yaw
+            both = z_kick * z_support
+            mismatch[n] = math.atan2(both.imag, both.real)
+            worst = max(worst, abs(mismatch[n]))
+            turn[n, 0], turn[n, 1] = cos_yaw, sin_yaw
+            z[n, 0], z[n, 1] = z_kick, z_support
+        if worst <= TORSO_YAW_TOLERANCE:
             break
-        # d arg z / dψ = Im(z′/z), z′ = a₂ cos ψ − a₁ sin ψ.
-        slope = (
-            (kick[2] * cos_yaw - kick[1] * sin_yaw) / z_kick
-            + (support[2] * cos_yaw - support[1] * sin_yaw) / z_support
-        ).imag
-        # A slope of the wrong sign (far beyond the joint ranges) steps with the model's.
-        slope = np.where(slope < 0.0, slope, model_slope)
-        yaw = yaw - np.clip(mismatch / slope, -_TORSO_YAW_STEP, _TORSO_YAW_STEP)
+        for n in range(count):
+            cos_yaw, sin_yaw = turn[n, 0], turn[n, 1]
+            # d arg z / dψ = Im(z′/z), z′ = a₂ cos ψ − a₁ sin ψ.
+            slope = (
+                (kick[n, 2] * cos_yaw - kick[n, 1] * sin_yaw) / z[n, 0]
+                + (support[n, 2] * cos_yaw - support[n, 1] * sin_yaw) / z[n, 1]
+            ).imag
+            # A slope of the wrong sign (far beyond the joint ranges) steps with the model's.
+            if not slope < 0.0:
+                slope = model_slope
+            yaw[n] -= min(max(mismatch[n] / slope, -_TORSO_YAW_STEP), _TORSO_YAW_STEP)
     return yaw
 
 
@@ -316,6 +400,9 @@ class KickIK:
         self._lower = np.array([self._limits[name][0] for name in self.joint_names])
         self._upper = np.array([self._limits[name][1] for name in self.joint_names])
         self._index = {name: i for i, name in enumerate(self.joint_names)}
+        self._leg_index = {
+            side: np.array([self._index[name] for name in leg_joint_names(side)]) for side in SIDES
+        }
         self._posture = np.array([STAND_INIT.get(name, 0.0) for name in self.joint_names])
         full = load_pinocchio_model()
         full_q_index = {full.names[j]: full.joints[j].idx_q for j in range(1, full.njoints)}
@@ -353,6 +440,7 @@ class KickIK:
         self._sole_frame = {
             side: self._model.getFrameId("l_sole" if side == "left" else "r_sole") for side in SIDES
         }
+        self._tree = _KinematicTree.of(self._model, self._sole_frame, self._index)
 
     def hip_positions(self, pelvis: Array, side: str) -> Array:
         """The leg's HipYawPitch origins (T,3) in S under the unturned torso."""
@@ -428,33 +516,18 @@ class KickIK:
     ) -> tuple[Array, Array, Array]:
         """The kicking sole in any pose: the torso yaw that makes the two legs' HipYawPitch one
         angle, then each leg's 6-joint closed form under that torso."""
-        count = len(pelvis)
-        support_rotation = np.broadcast_to(np.eye(3), (count, 3, 3))
-        # The ankle sits FootHeight above the sole origin along the sole's normal.
-        legs = (
-            (self.kick_side, foot + FOOT_HEIGHT * foot_rotation[:, :, 2] - pelvis, foot_rotation),
-            (self.support_side, np.array([0.0, 0.0, FOOT_HEIGHT]) - pelvis, support_rotation),
+        kick, support = side_sign(self.kick_side), side_sign(self.support_side)
+        kick_angles, support_angles, out_of_reach, torso_yaw = _pose_legs(
+            np.ascontiguousarray(pelvis),
+            np.ascontiguousarray(foot),
+            np.ascontiguousarray(foot_rotation),
+            (kick, hip_axis_tilt(self.kick_side)),
+            (support, hip_axis_tilt(self.support_side)),
+            (FOOT_HEIGHT, HIP_OFFSET_Y, THIGH_LENGTH, TIBIA_LENGTH),
         )
-        torso_yaw = _solve_torso_yaw(legs)
-        turn_back = _rotation_z(-torso_yaw)
-        positions = np.tile(self._posture, (count, 1))
-        out_of_reach = np.zeros(count)
-        shared = np.zeros(count)
-        for side, ankle_from_pelvis, rotation in legs:
-            # In torso axes from the hip: the torso turned by ψ carries the hip offset with it.
-            hip_to_ankle = np.einsum("nij,nj->ni", turn_back, ankle_from_pelvis) - np.array(
-                [0.0, side_sign(side) * HIP_OFFSET_Y, 0.0]
-            )
-            # The support sole's rotation is the identity: no product needed for it.
-            in_torso = turn_back if rotation is support_rotation else turn_back @ rotation
-            angles, beyond = solve_leg_pose(hip_to_ankle, in_torso, side)
-            for column, name in enumerate(leg_joint_names(side)):
-                positions[:, self._index[name]] = angles[:, column]
-            shared += 0.5 * angles[:, 0]
-            out_of_reach = np.maximum(out_of_reach, beyond)
-        # One motor: both legs get the mean of their (converged, equal to ~1e-13) angles.
-        for side in SIDES:
-            positions[:, self._index[leg_joint_names(side)[0]]] = shared
+        positions = np.tile(self._posture, (len(pelvis), 1))
+        positions[:, self._leg_index[self.kick_side]] = kick_angles
+        positions[:, self._leg_index[self.support_side]] = support_angles
         return positions, out_of_reach, torso_yaw
 
     def _limit_violations(self, positions: Array) -> list[LimitViolation]:
@@ -491,33 +564,34 @@ class KickIK:
         return q
 
     def com_in_support_frame(self, joint_positions: Array, pelvis: Array) -> Array:
-        """Whole-body COM (T,3) in S with pinocchio, the torso erect above ``pelvis``.
+        """Whole-body COM (T,3) in S of the pinocchio model, the torso erect above ``pelvis``.
 
-        The torso's yaw about z is the one pinocchio's FK of the support leg gives (the support
-        sole's placement after the COM pass); where HipYawPitch is exactly 0 it is exactly 0, as
-        a roll-pitch-pitch-pitch-roll leg with a flat sole cannot turn the torso. The rows must
-        be solutions of this solver: the support sole flat, the upper body in StandInit.
+        The leg model's kinematic tree and inertias, read from pinocchio once, are evaluated
+        compiled (``_tree_com``; pinocchio's own ``centerOfMass`` per sample cost ~4 µs, most of
+        it the Python call): pinocchio's COM to 1e-16 m (test_ik.py). The torso's yaw about z is
+        the one the support leg's forward kinematics gives (the support sole's placement); where
+        HipYawPitch is exactly 0 it is exactly 0, as a roll-pitch-pitch-pitch-roll leg with a
+        flat sole cannot turn the torso. The rows must be solutions of this solver: the support
+        sole flat, the upper body in StandInit.
         """
         upper = joint_positions[:, self._upper_columns]
         if not np.array_equal(
             upper, np.broadcast_to(self._posture[self._upper_columns], upper.shape)
         ):
             raise ValueError("com_in_support_frame needs the arms and head in StandInit")
-        moving = np.empty((len(joint_positions), 3))
-        torso_yaw = np.zeros(len(joint_positions))
         turned = joint_positions[:, self._index[leg_joint_names(self.support_side)[0]]] != 0.0
-        support_frame = self._sole_frame[self.support_side]
-        model, data = self._model, self._data
-        for i, q in enumerate(self._configurations(joint_positions)):
-            moving[i] = pin.centerOfMass(model, data, q, False)
-            if turned[i]:
-                # The sole in torso axes is R_z(−ψ): its first row is (cos ψ, sin ψ, 0).
-                sole = pin.updateFramePlacement(model, data, support_frame).rotation
-                torso_yaw[i] = math.atan2(sole[0, 1], sole[0, 0])
-        # dmp_kick.model.center_of_mass per sample, with its constant root terms hoisted out.
-        com = (self._moving_mass * moving + self._root_mass * self._root_lever) / (
-            self._moving_mass + self._root_mass
+        moving, torso_yaw = _tree_com(
+            np.ascontiguousarray(joint_positions[:, self._tree.columns]),
+            turned,
+            self._tree.parents,
+            self._tree.kinds,
+            self._tree.axes,
+            self._tree.placements,
+            self._tree.inertias,
+            self._tree.sole[self.support_side],
         )
+        # dmp_kick.model.center_of_mass per sample, with its constant root terms hoisted out.
+        com = (moving + self._root_mass * self._root_lever) / (self._moving_mass + self._root_mass)
         # Turned into S (cos 0 = 1 and sin 0 = 0 leave an unturned row's bits as they were).
         cos_yaw, sin_yaw = np.cos(torso_yaw), np.sin(torso_yaw)
         com = np.column_stack(
@@ -587,6 +661,216 @@ class KickIK:
             float(np.max(tilt, initial=0.0)),
             float(np.max(yaw_error, initial=0.0)),
         )
+
+
+@kernel
+def _pose_legs(
+    pelvis: Array,
+    foot: Array,
+    foot_rotation: Array,
+    kick: tuple[float, float],
+    support: tuple[float, float],
+    lengths: tuple[float, float, float, float],
+) -> tuple[Array, Array, Array, Array]:
+    """``KickIK._pose_angles`` compiled: the kicking and support legs' angles (T,6) each, the
+    distance beyond reach (T,) and the torso yaw (T,). ``kick`` and ``support`` are each leg's
+    side sign and axis tilt; ``lengths`` FootHeight, HipOffsetY, thigh and tibia."""
+    (kick_sign, kick_tilt), (support_sign, support_tilt) = kick, support
+    foot_height, hip_offset_y, thigh, tibia = lengths
+    count = len(pelvis)
+    # The ankles from P in S: the ankle sits FootHeight above the sole origin along its normal.
+    kick_ankle = np.empty((count, 3))
+    support_ankle = np.empty((count, 3))
+    for n in range(count):
+        for i in range(3):
+            kick_ankle[n, i] = foot[n, i] + foot_height * foot_rotation[n, i, 2] - pelvis[n, i]
+        support_ankle[n, 0] = 0.0 - pelvis[n, 0]
+        support_ankle[n, 1] = 0.0 - pelvis[n, 1]
+        support_ankle[n, 2] = foot_height - pelvis[n, 2]
+    flat = np.zeros((count, 3, 3))
+    for n in range(count):
+        flat[n, 0, 0] = flat[n, 1, 1] = flat[n, 2, 2] = 1.0
+    torso_yaw = _torso_yaw(
+        _phasors(kick_ankle, foot_rotation, kick_sign * hip_offset_y, kick_tilt),
+        _phasors(support_ankle, flat, support_sign * hip_offset_y, support_tilt),
+    )
+    kick_angles = np.empty((count, 6))
+    support_angles = np.empty((count, 6))
+    out_of_reach = np.empty(count)
+    hip_to_ankle = np.empty(3)
+    in_torso = np.empty((3, 3))
+    for n in range(count):
+        # In torso axes from the hip: the torso turned by ψ carries the hip offset with it.
+        # R_z(−ψ) has the rows (c, −s, 0), (s, c, 0), (0, 0, 1).
+        c, s = math.cos(-torso_yaw[n]), math.sin(-torso_yaw[n])
+        beyond = 0.0
+        for leg in range(2):
+            sign, tilt, ankle, angles = (
+                (kick_sign, kick_tilt, kick_ankle, kick_angles)
+                if leg == 0
+                else (support_sign, support_tilt, support_ankle, support_angles)
+            )
+            hip_to_ankle[0] = c * ankle[n, 0] - s * ankle[n, 1]
+            hip_to_ankle[1] = s * ankle[n, 0] + c * ankle[n, 1] - sign * hip_offset_y
+            hip_to_ankle[2] = ankle[n, 2]
+            for j in range(3):
+                if leg == 0:
+                    rotation = foot_rotation[n]
+                    column = (rotation[0, j], rotation[1, j], rotation[2, j])
+                else:  # the support sole's rotation is the identity
+                    column = (
+                        1.0 if j == 0 else 0.0,
+                        1.0 if j == 1 else 0.0,
+                        1.0 if j == 2 else 0.0,
+                    )
+                in_torso[0, j] = c * column[0] - s * column[1]
+                in_torso[1, j] = s * column[0] + c * column[1]
+                in_torso[2, j] = column[2]
+            beyond = max(
+                beyond, _leg_pose(hip_to_ankle, in_torso, sign, tilt, thigh, tibia, angles[n])
+            )
+        out_of_reach[n] = beyond
+        # One motor: both legs get the mean of their (converged, equal to ~1e-13) angles.
+        shared = 0.5 * kick_angles[n, 0] + 0.5 * support_angles[n, 0]
+        kick_angles[n, 0] = support_angles[n, 0] = shared
+    return kick_angles, support_angles, out_of_reach, torso_yaw
+
+
+@dataclass(frozen=True)
+class _KinematicTree:
+    """The leg model's joints in pinocchio's order (parents first), as arrays a kernel reads:
+    parent (−1: the torso), axis kind (0, 1, 2: x, y, z; 3: unaligned) and axis, placement in
+    the parent (3,4: rotation, translation), inertia (mass, lever), and per side the joint
+    carrying the sole frame with the frame's placement in it."""
+
+    columns: NDArray  # (J,) column of each joint in a (T, 26) row of angles
+    parents: NDArray
+    kinds: NDArray
+    axes: Array
+    placements: Array
+    inertias: Array
+    sole: dict[str, tuple[int, Array]]
+
+    @classmethod
+    def of(
+        cls, model: pin.Model, sole_frames: dict[str, int], index: dict[str, int]
+    ) -> _KinematicTree:
+        joints = range(1, model.njoints)
+        kinds, axes = [], []
+        for j in joints:
+            shortname = model.joints[j].shortname()
+            kind = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}.get(shortname, 3)
+            if kind == 3 and shortname != "JointModelRevoluteUnaligned":
+                raise ValueError(f"joint {model.names[j]} is a {shortname}, not a revolute joint")
+            kinds.append(kind)
+            axes.append(np.eye(3)[kind] if kind < 3 else model.joints[j].extract().axis)
+        placements = np.array(
+            [
+                np.column_stack(
+                    [model.jointPlacements[j].rotation, model.jointPlacements[j].translation]
+                )
+                for j in joints
+            ]
+        )
+        inertias = np.array([[model.inertias[j].mass, *model.inertias[j].lever] for j in joints])
+        sole = {}
+        for side, frame in sole_frames.items():
+            placement = model.frames[frame].placement
+            sole[side] = (int(model.frames[frame].parentJoint) - 1, np.array(placement.rotation))
+        return cls(
+            columns=np.array([index[model.names[j]] for j in joints]),
+            parents=np.array([model.parents[j] - 1 for j in joints]),
+            kinds=np.array(kinds),
+            axes=np.array(axes, dtype=float),
+            placements=placements,
+            inertias=inertias,
+            sole=sole,
+        )
+
+
+@kernel
+def _tree_com(
+    angles: Array,
+    turned: NDArray,
+    parents: NDArray,
+    kinds: NDArray,
+    axes: Array,
+    placements: Array,
+    inertias: Array,
+    sole: tuple[int, Array],
+) -> tuple[Array, Array]:
+    """Σ m_i c_i (T,3) over the moving bodies in the torso frame, and the torso yaw ψ (T,) the
+    support sole's placement gives where ``turned`` (0 elsewhere): forward kinematics of the
+    tree for each row of joint ``angles`` (T, J)."""
+    count, joints = angles.shape
+    sole_joint, sole_rotation = sole
+    weighted = np.zeros((count, 3))
+    torso_yaw = np.zeros(count)
+    rotation = np.empty((joints, 3, 3))
+    position = np.empty((joints, 3))
+    turn = np.empty((3, 3))
+    placed = np.empty((3, 3))
+    for n in range(count):
+        for j in range(joints):
+            parent = parents[j]
+            # The placement in the parent, in the torso frame: R_p R_pl, p_p + R_p t_pl.
+            for a in range(3):
+                for b in range(3):
+                    if parent < 0:
+                        placed[a, b] = placements[j, a, b]
+                    else:
+                        placed[a, b] = (
+                            rotation[parent, a, 0] * placements[j, 0, b]
+                            + rotation[parent, a, 1] * placements[j, 1, b]
+                            + rotation[parent, a, 2] * placements[j, 2, b]
+                        )
+                if parent < 0:
+                    position[j, a] = placements[j, a, 3]
+                else:
+                    position[j, a] = position[parent, a] + (
+                        rotation[parent, a, 0] * placements[j, 0, 3]
+                        + rotation[parent, a, 1] * placements[j, 1, 3]
+                        + rotation[parent, a, 2] * placements[j, 2, 3]
+                    )
+            # The joint's turn about its axis (pinocchio's toRotationMatrix for an unaligned one).
+            c, s = math.cos(angles[n, j]), math.sin(angles[n, j])
+            if kinds[j] < 3:
+                k = kinds[j]
+                u, v = (k + 1) % 3, (k + 2) % 3
+                turn[:] = 0.0
+                turn[k, k] = 1.0
+                turn[u, u], turn[u, v], turn[v, u], turn[v, v] = c, -s, s, c
+            else:
+                x, y, z = axes[j, 0], axes[j, 1], axes[j, 2]
+                t = 1.0 - c
+                tx, ty, tz = t * x, t * y, t * z
+                turn[0, 0], turn[0, 1], turn[0, 2] = c + tx * x, tx * y - s * z, tx * z + s * y
+                turn[1, 0], turn[1, 1], turn[1, 2] = tx * y + s * z, c + ty * y, ty * z - s * x
+                turn[2, 0], turn[2, 1], turn[2, 2] = tx * z - s * y, ty * z + s * x, c + tz * z
+            for a in range(3):
+                for b in range(3):
+                    rotation[j, a, b] = (
+                        placed[a, 0] * turn[0, b]
+                        + placed[a, 1] * turn[1, b]
+                        + placed[a, 2] * turn[2, b]
+                    )
+            mass = inertias[j, 0]
+            for a in range(3):
+                weighted[n, a] += mass * (
+                    rotation[j, a, 0] * inertias[j, 1]
+                    + rotation[j, a, 1] * inertias[j, 2]
+                    + rotation[j, a, 2] * inertias[j, 3]
+                    + position[j, a]
+                )
+        if turned[n]:
+            # The sole in torso axes is R_z(−ψ): its first row is (cos ψ, sin ψ, 0).
+            row = rotation[sole_joint, 0]
+            cos_yaw = row[0] * sole_rotation[0, 0] + row[1] * sole_rotation[1, 0]
+            sin_yaw = row[0] * sole_rotation[0, 1] + row[1] * sole_rotation[1, 1]
+            torso_yaw[n] = math.atan2(
+                sin_yaw + row[2] * sole_rotation[2, 1], cos_yaw + row[2] * sole_rotation[2, 0]
+            )
+    return weighted, torso_yaw
 
 
 #: How far a foot rotation may be from orthonormal (max |RᵀR − I| entry) before it is refused.

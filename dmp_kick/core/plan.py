@@ -408,6 +408,8 @@ class KickPlanner:
         self.com_model = com_model if com_model is not None else calibrated_com_model()[0]
         self.ik = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
         self.centroidal = CentroidalModel()
+        #: The pelvis DMP's rollout by sample count: the same for every ball.
+        self._patterns: dict[int, Array] = {}
 
     def request(self, ball_position: ArrayLike, target: ArrayLike | None = None) -> KickRequest:
         """Validate a ball (base_footprint, m) and an optional rest point for it.
@@ -502,7 +504,9 @@ class KickPlanner:
         foot_rotation = quaternion_to_matrix(foot_plan.orientation)
         samples = len(foot)
         times = np.arange(samples) * options.dt
-        pattern = _pelvis_pattern(self.primitive, samples, options.dt)
+        if samples not in self._patterns:
+            self._patterns[samples] = _pelvis_pattern(self.primitive, samples, options.dt)
+        pattern = self._patterns[samples].copy()
         lower, upper = zmp_bounds(
             foot[:, 2],
             np.array(sole_hull("left")),
@@ -536,7 +540,9 @@ class KickPlanner:
                 pelvis = correct_pelvis_for_com(
                     solver, pelvis, foot, model, options.com_correction_iterations, foot_rotation
                 )
-            solution = solver.solve(pelvis, foot, foot_rotation, verify=options.verify_ik)
+            # Only the last round's solution is the plan's: the others skip the pinocchio check.
+            last = round_ + 1 == rounds
+            solution = solver.solve(pelvis, foot, foot_rotation, verify=options.verify_ik and last)
             if not solution.report.reachable:
                 raise KickUnreachable(f"{where}: {solution.report.describe()}")
             if round_ + 1 < rounds:
