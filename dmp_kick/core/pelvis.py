@@ -67,12 +67,13 @@ replanning budget of a few ms, so the structure-exploiting solver above is used 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
-from scipy.linalg import cho_solve_banded, cholesky_banded, solve_banded
+from scipy.linalg import cho_solve_banded, cholesky_banded, get_lapack_funcs
 from scipy.optimize import linprog
 
 from dmp_kick.core.cart_table import ComModel
@@ -90,8 +91,9 @@ FEASIBILITY_TOLERANCE = 1e-9
 #: PDAS iteration cap; it converges in ≤ 6 iterations on kick-like problems.
 _PDAS_ITERATIONS = 25
 _IPM_ITERATIONS = 150
-#: KKT half-bandwidth with the multipliers interleaved (see _Qp.kkt_base).
+#: KKT half-bandwidth with the multipliers interleaved (see _QpStructure.kkt).
 _BAND = 4
+_gbsv = get_lapack_funcs("gbsv", dtype=np.float64)
 
 
 class PelvisPlanRefused(ValueError):
@@ -187,6 +189,7 @@ def plan_pelvis(
     start_velocity: ArrayLike,
     method: PelvisMethod = "qp",
     smoothing_time: float = 0.05,
+    warm_start: PelvisPlan | None = None,
 ) -> PelvisPlan:
     """Plan the pelvis for a kick sampled every ``dt`` s (see the module docstring).
 
@@ -196,6 +199,9 @@ def plan_pelvis(
     ``start_position``/``start_velocity`` (3,): the current pelvis state (x, y planned from it;
     z follows the demonstration, the z velocity only enters its reported derivative).
     ``smoothing_time`` τ (s) weighs the deviation-acceleration penalty of the QP.
+    ``warm_start``, a ``qp`` plan of a similar kick (the planner's previous round, with its
+    bounds moved a little), starts the QP's active-set iterations from the samples whose ZMP it
+    held at a bound: the same plan in fewer iterations (3 instead of 5 on the power kick).
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
@@ -229,7 +235,10 @@ def plan_pelvis(
             method, dt, foot, foot_acc, pattern_zmp, model, lower, upper, p0[:2], v0[:2]
         )
     else:
-        xy = _qp_plan(dt, foot, foot_acc, demo, model, lower, upper, p0[:2], v0[:2], smoothing_time)
+        qp, xy = _build_qp(
+            dt, foot, foot_acc, demo, model, lower, upper, p0[:2], v0[:2], smoothing_time
+        )
+        xy[1:] += _solve_qp(qp, dt, _held_at_bounds(warm_start)).reshape(2, qp.n).T
     position = np.column_stack([xy, demo[:, 2]])
     velocity, acceleration = central_differences(position, v0, dt)
     zmp = model.zmp(position[:, :2], acceleration[:, :2], foot[:, :2], foot_acc[:, :2])
@@ -333,6 +342,7 @@ class _Qp:
     hi: Array
     beta: Array  # (2,)
     row_scale: Array  # (2T,) m per scaled ZMP unit
+    structure: _QpStructure
 
     @property
     def n(self) -> int:
@@ -346,8 +356,7 @@ class _Qp:
 
     def e_cols(self) -> Array:
         """Columns of the two equality rows ε_{n−1} − ε_{n−2} (per axis): (2, 2)."""
-        n = self.n
-        return np.array([[n - 2, n - 1], [2 * n - 2, 2 * n - 1]])
+        return _equality_columns(self.n)
 
 
 def _build_qp(
@@ -363,7 +372,69 @@ def _build_qp(
     smoothing_time: float,
 ) -> tuple[_Qp, Array]:
     """The QP and the start-corrected demonstration d (T,2) it is relative to."""
-    t_count = len(demo)
+    structure = _qp_structure(len(demo), float(dt), model, float(smoothing_time))
+    d = demo[:, :2].copy()
+    start_error = p0 - d[0]
+    d[0] = p0
+    _, acceleration = central_differences(d, v0, dt)
+    z_demo = model.zmp(d, acceleration, foot[:, :2], foot_acc[:, :2])
+    # W[1:, 0]·e_0: the fixed start error enters the cost linearly.
+    g = np.concatenate([structure.coupling * start_error[axis] for axis in range(2)])
+    qp = _Qp(
+        samples=structure.samples,
+        h=structure.h,
+        g=g,
+        a_rows=structure.a_rows,
+        a_cols=structure.a_cols,
+        a_vals=structure.a_vals,
+        lo=(lower - z_demo).T.ravel() / structure.row_scale,
+        hi=(upper - z_demo).T.ravel() / structure.row_scale,
+        beta=d[-2] - d[-1],
+        row_scale=structure.row_scale,
+        structure=structure,
+    )
+    return qp, d
+
+
+def _kkt_positions(t_count: int) -> tuple[Array, Array, Array]:
+    """Positions of ε, of the ZMP multipliers and of the 2 equality multipliers in the
+    interleaved KKT ordering: per axis λ_0, ε_0, λ_1, ε_1, …, λ_{T-1}, μ (2T unknowns)."""
+    n = t_count - 1
+    j = np.arange(2 * n)
+    r = np.arange(2 * t_count)
+    eps_pos = (j // n) * 2 * t_count + 2 * (j % n) + 1
+    lam_pos = (r // t_count) * 2 * t_count + 2 * (r % t_count)
+    mu_pos = np.array([2 * t_count - 1, 4 * t_count - 1])
+    return eps_pos, lam_pos, mu_pos
+
+
+def _equality_columns(n: int) -> Array:
+    """Columns of the two equality rows ε_{n−1} − ε_{n−2} (per axis): (2, 2)."""
+    return np.array([[n - 2, n - 1], [2 * n - 2, 2 * n - 1]])
+
+
+@dataclass(frozen=True, eq=False)
+class _QpStructure:
+    """The parts of ``_Qp`` that a kick's samples, Δt, τ and COM model fix, whatever the ball:
+    H, A, the rows' scales, the start error's cost coupling, and the banded KKT matrix of
+    ``_pdas`` with every multiplier in (its active rows are set per iteration)."""
+
+    samples: int
+    h: tuple[Array, Array, Array]
+    a_rows: Array
+    a_cols: Array
+    a_vals: Array
+    row_scale: Array
+    coupling: Array  # (n,) W[1:, 0] scaled: times the start error of an axis, its g
+    kkt: Array  # gbsv's layout: 3·_BAND + 1 rows, the top _BAND its workspace
+    eps_pos: Array
+    lam_pos: Array
+    mu_pos: Array
+    a_entries: tuple[Array, Array]  # where A's entries sit in ``kkt`` (λ rows)
+
+
+@lru_cache(maxsize=8)
+def _qp_structure(t_count: int, dt: float, model: ComModel, smoothing_time: float) -> _QpStructure:
     n = t_count - 1
     c = model.l / (model.gravity * dt**2)
     w = (smoothing_time / dt) ** 4
@@ -378,13 +449,7 @@ def _build_qp(
     h1 = np.r_[w1[1:], 0.0] * cost_scale  # length n, last entry unused
     h2 = np.r_[w2[1:], 0.0, 0.0] * cost_scale
 
-    d = demo[:, :2].copy()
-    start_error = p0 - d[0]
-    d[0] = p0
-    _, acceleration = central_differences(d, v0, dt)
-    z_demo = model.zmp(d, acceleration, foot[:, :2], foot_acc[:, :2])
-
-    rows, cols, vals, g, scales = [], [], [], [], []
+    rows, cols, vals, scales = [], [], [], []
     k = np.arange(1, t_count - 1)
     for axis, (kp, _, _) in enumerate(model.axis_terms):
         scale = kp * (1.0 + 2.0 * c)
@@ -403,48 +468,77 @@ def _build_qp(
         rows.append(r + axis * t_count)
         cols.append(x_index - 1 + axis * n)
         vals.append(v / scale)
-        coupling = np.zeros(n)  # W[1:, 0]·e_0: the fixed start error enters the cost linearly
-        coupling[0], coupling[1] = w1[0], w2[0]
-        g.append(coupling * start_error[axis] * cost_scale)
         scales.append(np.full(t_count, scale))
+    coupling = np.zeros(n)
+    coupling[0], coupling[1] = w1[0], w2[0]
+    h = (np.tile(h0, 2), np.tile(h1, 2), np.tile(h2, 2))
+    a_rows, a_cols, a_vals = np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
+    # The KKT matrix of _pdas, interleaved (_kkt_positions), in the banded layout, below the
+    # _BAND workspace rows LAPACK's gbsv takes.
+    eps_pos, lam_pos, mu_pos = _kkt_positions(t_count)
+    base = np.zeros((2 * _BAND + 1, 4 * t_count))
+
+    def put(i: Array, jj: Array, value: Array) -> None:
+        np.add.at(base, (_BAND + i - jj, jj), value)
+
+    put(eps_pos, eps_pos, h[0])
+    for offset, band in ((1, h[1]), (2, h[2])):
+        inside = (np.arange(2 * n) % n) < n - offset  # no coupling across the two axes
+        put(
+            eps_pos[:-offset][inside[:-offset]],
+            eps_pos[offset:][inside[:-offset]],
+            band[:-offset][inside[:-offset]],
+        )
+        put(
+            eps_pos[offset:][inside[:-offset]],
+            eps_pos[:-offset][inside[:-offset]],
+            band[:-offset][inside[:-offset]],
+        )
+    e_cols = _equality_columns(n)
+    for axis in range(2):
+        for col, sign in zip(e_cols[axis], (-1.0, 1.0), strict=True):
+            put(mu_pos[axis : axis + 1], eps_pos[col : col + 1], np.array([sign]))
+            put(eps_pos[col : col + 1], mu_pos[axis : axis + 1], np.array([sign]))
+    a_lam, a_eps = lam_pos[a_rows], eps_pos[a_cols]
+    put(a_eps, a_lam, a_vals)  # Aᵀλ in the ε rows: always there (λ = 0 when inactive)
+    kkt = np.zeros((3 * _BAND + 1, 4 * t_count))
+    kkt[_BAND:] = base
     row_scale = np.concatenate(scales)
-    qp = _Qp(
+    for array in (*h, a_rows, a_cols, a_vals, row_scale, coupling, kkt, eps_pos, lam_pos, mu_pos):
+        array.flags.writeable = False
+    return _QpStructure(
         samples=t_count,
-        h=(np.tile(h0, 2), np.tile(h1, 2), np.tile(h2, 2)),
-        g=np.concatenate(g),
-        a_rows=np.concatenate(rows),
-        a_cols=np.concatenate(cols),
-        a_vals=np.concatenate(vals),
-        lo=(lower - z_demo).T.ravel() / row_scale,
-        hi=(upper - z_demo).T.ravel() / row_scale,
-        beta=d[-2] - d[-1],
+        h=h,
+        a_rows=a_rows,
+        a_cols=a_cols,
+        a_vals=a_vals,
         row_scale=row_scale,
+        coupling=coupling * cost_scale,
+        kkt=kkt,
+        eps_pos=eps_pos,
+        lam_pos=lam_pos,
+        mu_pos=mu_pos,
+        a_entries=(2 * _BAND + a_lam - a_eps, a_eps),
     )
-    return qp, d
 
 
-def _qp_plan(
-    dt: float,
-    foot: Array,
-    foot_acc: Array,
-    demo: Array,
-    model: ComModel,
-    lower: Array,
-    upper: Array,
-    p0: Array,
-    v0: Array,
-    smoothing_time: float,
-) -> Array:
-    qp, d = _build_qp(dt, foot, foot_acc, demo, model, lower, upper, p0, v0, smoothing_time)
-    eps = _solve_qp(qp, dt)
-    xy = d.copy()
-    xy[1:] += eps.reshape(2, qp.n).T
-    return xy
+def _held_at_bounds(plan: PelvisPlan | None) -> tuple[BoolArray, BoolArray] | None:
+    """The ZMP rows a plan holds at its lower and its upper bounds (2T,), in ``_Qp``'s order
+    (x samples, then y), as PDAS takes its active sets."""
+    if plan is None:
+        return None
+    held = FEASIBILITY_TOLERANCE
+    at_lower = plan.zmp <= plan.zmp_lower + held
+    at_upper = (plan.zmp >= plan.zmp_upper - held) & ~at_lower
+    return at_lower.T.ravel(), at_upper.T.ravel()
 
 
-def _solve_qp(qp: _Qp, dt: float) -> Array:
-    """ε of the QP: PDAS, else interior point + PDAS, else diagnose infeasibility."""
+def _solve_qp(qp: _Qp, dt: float, active: tuple[BoolArray, BoolArray] | None = None) -> Array:
+    """ε of the QP: PDAS (from ``active``, the lower and upper active sets of a similar QP,
+    first if given), else interior point + PDAS, else diagnose infeasibility."""
     tolerance = FEASIBILITY_TOLERANCE / qp.row_scale
+    if active is not None and (eps := _pdas(qp, *active)) is not None:
+        return eps
     eps = _pdas(qp, qp.lo > 0.0, qp.hi < 0.0)
     if eps is not None:
         return eps
@@ -461,53 +555,13 @@ def _solve_qp(qp: _Qp, dt: float) -> Array:
     raise RuntimeError("QP solvers failed although an LP finds the bounds feasible")
 
 
-def _kkt_positions(qp: _Qp) -> tuple[Array, Array, Array]:
-    """Positions of ε, of the ZMP multipliers and of the 2 equality multipliers in the
-    interleaved KKT ordering: per axis λ_0, ε_0, λ_1, ε_1, …, λ_{T-1}, μ (2T unknowns)."""
-    t_count, n = qp.samples, qp.n
-    j = np.arange(2 * n)
-    r = np.arange(2 * t_count)
-    eps_pos = (j // n) * 2 * t_count + 2 * (j % n) + 1
-    lam_pos = (r // t_count) * 2 * t_count + 2 * (r % t_count)
-    mu_pos = np.array([2 * t_count - 1, 4 * t_count - 1])
-    return eps_pos, lam_pos, mu_pos
-
-
 def _pdas(qp: _Qp, lower_active: BoolArray, upper_active: BoolArray) -> Array | None:
     """Primal-dual active set from the given active sets; ε, or None if it does not converge
     or meets a singular active set. Converged means the sets repeat, then the KKT conditions
     hold up to the solve's rounding (bounds to 1e-12 m, multiplier signs)."""
-    t_count, n = qp.samples, qp.n
-    size = 4 * t_count
-    eps_pos, lam_pos, mu_pos = _kkt_positions(qp)
-    base = np.zeros((2 * _BAND + 1, size))
-
-    def put(i: Array, j: Array, v: Array) -> None:
-        np.add.at(base, (_BAND + i - j, j), v)
-
-    h0, h1, h2 = qp.h
-    put(eps_pos, eps_pos, h0)
-    for offset, band in ((1, h1), (2, h2)):
-        inside = (np.arange(2 * n) % n) < n - offset  # no coupling across the two axes
-        put(
-            eps_pos[:-offset][inside[:-offset]],
-            eps_pos[offset:][inside[:-offset]],
-            band[:-offset][inside[:-offset]],
-        )
-        put(
-            eps_pos[offset:][inside[:-offset]],
-            eps_pos[:-offset][inside[:-offset]],
-            band[:-offset][inside[:-offset]],
-        )
-    e_cols = qp.e_cols()
-    for axis in range(2):
-        for col, sign in zip(e_cols[axis], (-1.0, 1.0), strict=True):
-            put(mu_pos[axis : axis + 1], eps_pos[col : col + 1], np.array([sign]))
-            put(eps_pos[col : col + 1], mu_pos[axis : axis + 1], np.array([sign]))
-    a_lam, a_eps = lam_pos[qp.a_rows], eps_pos[qp.a_cols]
-    put(a_eps, a_lam, qp.a_vals)  # Aᵀλ in the ε rows: always there (λ = 0 when inactive)
-    row_entries = (_BAND + a_lam - a_eps, a_eps)
-    rhs_base = np.zeros(size)
+    structure = qp.structure
+    eps_pos, lam_pos, mu_pos = structure.eps_pos, structure.lam_pos, structure.mu_pos
+    rhs_base = np.zeros(4 * qp.samples)
     rhs_base[eps_pos] = -qp.g
     rhs_base[mu_pos] = qp.beta
     tolerance = 1e-12 / qp.row_scale
@@ -515,19 +569,20 @@ def _pdas(qp: _Qp, lower_active: BoolArray, upper_active: BoolArray) -> Array | 
 
     for _ in range(_PDAS_ITERATIONS):
         inactive = ~(lower_active | upper_active)
-        ab = base.copy()
+        ab = structure.kkt.copy()
         active_entry = ~inactive[qp.a_rows]
-        ab[row_entries[0][active_entry], row_entries[1][active_entry]] = qp.a_vals[active_entry]
-        ab[_BAND, lam_pos[inactive]] = 1.0  # inactive rows read λ = 0
+        entries = structure.a_entries
+        ab[entries[0][active_entry], entries[1][active_entry]] = qp.a_vals[active_entry]
+        ab[2 * _BAND, lam_pos[inactive]] = 1.0  # inactive rows read λ = 0
         rhs = rhs_base.copy()
         rhs[lam_pos[upper_active]] = qp.hi[upper_active]
         rhs[lam_pos[lower_active]] = qp.lo[lower_active]
-        try:
-            solution = solve_banded(
-                (_BAND, _BAND), ab, rhs, overwrite_ab=True, overwrite_b=True, check_finite=False
-            )
-        except np.linalg.LinAlgError:
+        # LAPACK's banded LU as solve_banded calls it, without its argument checks.
+        _, _, solution, info = _gbsv(_BAND, _BAND, ab, rhs, overwrite_ab=True, overwrite_b=True)
+        if info > 0:
             return None  # an over-determined active set; the interior point takes over
+        if info < 0:
+            raise ValueError(f"illegal value in argument {-info} of the internal gbsv")
         if not np.all(np.isfinite(solution)):
             return None
         eps = solution[eps_pos]

@@ -519,6 +519,7 @@ class KickPlanner:
         )
         correction = np.zeros((samples, 2))
         rounds = 1 if options.method == "none" else 1 + options.momentum_correction_iterations
+        previous = None  # the last round's pelvis plan: the QP starts from its active set
         for round_ in range(rounds):
             try:
                 pelvis_plan = plan_pelvis(
@@ -532,10 +533,11 @@ class KickPlanner:
                     start_position=np.array(PELVIS_REST),
                     start_velocity=np.zeros(3),
                     method=options.method,
+                    warm_start=previous,
                 )
             except PelvisPlanRefused as error:
                 raise KickUnreachable(f"{where}: {error}") from error
-            pelvis = pelvis_plan.position
+            previous, pelvis = pelvis_plan, pelvis_plan.position
             if options.com_correction and options.method != "none":
                 pelvis = correct_pelvis_for_com(
                     solver, pelvis, foot, model, options.com_correction_iterations, foot_rotation
