@@ -29,6 +29,9 @@ DEFAULT_PHASE_DECAY = math.log(100.0)
 DEFAULT_OVERLAP = 0.8
 """Value of each Gaussian at its neighbour's centre."""
 
+_PHASES_KEPT = 8
+"""Phase arrays whose activations a basis keeps (the oldest goes first)."""
+
 
 class PhaseBasis:
     """Phase function and normalised Gaussian basis in phase space.
@@ -67,6 +70,9 @@ class PhaseBasis:
         widths.flags.writeable = False
         self.centers = centers
         self.widths = widths
+        # The activations and their normaliser s/Σφ by phase array: a planner evaluates the
+        # forcing term at the same stage phases on every plan (one dt and duration).
+        self._normalised: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
 
     @property
     def final_phase(self) -> float:
@@ -97,6 +103,14 @@ class PhaseBasis:
     def forcing(self, phase: ArrayLike, weights: np.ndarray) -> np.ndarray:
         """f(s) for weights of shape (n_dims, n_bases); returns shape (n_phases, n_dims)."""
         s = np.atleast_1d(np.asarray(phase, dtype=float))
-        act = self._activations(s)
+        key = s.tobytes()
+        if (cached := self._normalised.get(key)) is None:
+            act = self._activations(s)
+            norm = s / act.sum(axis=0)
+            act.flags.writeable = norm.flags.writeable = False
+            if len(self._normalised) >= _PHASES_KEPT:
+                del self._normalised[next(iter(self._normalised))]
+            self._normalised[key] = cached = (act, norm)
+        act, norm = cached
         # Normalising the (n_dims × n_phases) product is cheaper than the activation matrix.
-        return ((weights @ act) * (s / act.sum(axis=0))).T
+        return ((weights @ act) * norm).T

@@ -80,6 +80,7 @@ given ``goal`` solves (Δ, ġ) exactly, as it solves (g, ġ) without one. The sh
 
 import math
 from collections.abc import Mapping
+from functools import lru_cache
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -947,6 +948,16 @@ def _rk4_coefficients(
     return propagator, inputs[..., 1]
 
 
+@lru_cache(maxsize=32)
+def _uniform_rk4_coefficients(
+    step: float, duration: float, stiffness: float, damping: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """``_rk4_coefficients`` of one step size, kept: a planner integrates with one dt."""
+    propagator, inputs = _rk4_coefficients(np.array([step]), duration, stiffness, damping)
+    propagator.flags.writeable = inputs.flags.writeable = False
+    return propagator, inputs
+
+
 def _integrate(
     drive: np.ndarray,
     steps: float | np.ndarray,
@@ -958,8 +969,10 @@ def _integrate(
 ) -> tuple[np.ndarray, np.ndarray]:
     """RK4 positions and scaled velocities (n + 1, c) from the interleaved drive (2n + 1, c)."""
     uniform = np.isscalar(steps)
-    step_array = np.array([steps], dtype=float) if uniform else np.asarray(steps)
-    propagator, inputs = _rk4_coefficients(step_array, duration, stiffness, damping)
+    if uniform:
+        propagator, inputs = _uniform_rk4_coefficients(float(steps), duration, stiffness, damping)
+    else:
+        propagator, inputs = _rk4_coefficients(np.asarray(steps), duration, stiffness, damping)
     stages = np.stack([drive[0:-2:2], drive[1::2], drive[2::2]])  # (3, n, c)
     if not uniform:
         forced = np.einsum("njr,jnc->nrc", inputs, stages)

@@ -345,30 +345,24 @@ class QuaternionDMP:
         )
         jacobian = float(response[-1, 0]) * np.eye(3)
 
-        def residual(offset: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            goal = _multiply(_exp(offset), wanted)
-            x0 = _log(_multiply(q0, _conjugate(goal)))
-            drive = (self.stiffness / tau) * (phase[:, np.newaxis] * x0 + forcing)
-            end = _integrate_chart(x0, eta0, drive, steps, tau, self.stiffness, self.damping)
-            reached = _multiply(_exp(end[-1, :3]), goal)
-            return goal, _log(_multiply(reached, _conjugate(wanted)))
-
-        offset = np.zeros(3)
-        goal, r = residual(offset)
-        for _ in range(limit - 1):
-            if np.linalg.norm(r) <= tol:
-                return goal
-            step = -np.linalg.solve(jacobian, r)
-            offset = offset + step
-            goal, r_next = residual(offset)
-            # Broyden's rank-one update: the Jacobian now explains the step just taken.
-            jacobian += np.outer(r_next - r - jacobian @ step, step) / (step @ step)
-            r = r_next
-        if np.linalg.norm(r) <= tol:
+        sizes = np.full(phase.size // 2, float(steps)) if np.isscalar(steps) else steps
+        goal, error = _broyden_goal(
+            wanted,
+            q0,
+            np.asarray(eta0, dtype=float),
+            phase,
+            forcing,
+            sizes,
+            (tau, self.stiffness, self.damping),
+            jacobian,
+            tol,
+            limit,
+        )
+        if error <= tol:
             return goal
         raise ValueError(
             f"goal_for_endpoint did not converge: the end orientation is "
-            f"{np.linalg.norm(r):.3g} rad from the target after {limit} rollouts "
+            f"{error:.3g} rad from the target after {limit} rollouts "
             f"(tolerance {tol:.3g} rad)"
         )
 
@@ -684,6 +678,87 @@ def _chart_rk4(
             x1, x2, x3 = x1 * shorter, x2 * shorter, x3 * shorter
         rows[i + 1] = (x1, x2, x3, e1, e2, e3)
     return rows
+
+
+@kernel
+def _broyden_goal(
+    wanted: np.ndarray,
+    q0: np.ndarray,
+    eta0: np.ndarray,
+    phase: np.ndarray,
+    forcing: np.ndarray,
+    sizes: np.ndarray,
+    system: tuple[float, float, float],
+    jacobian: np.ndarray,
+    tolerance: float,
+    limit: int,
+) -> tuple[np.ndarray, float]:
+    """``QuaternionDMP.goal_for_endpoint``'s Broyden iterations, at most ``limit`` rollouts: the
+    last goal and the angle (rad) its rollout's end is from ``wanted``. ``forcing`` is η f(s)
+    at the stage ``phase``s, ``system`` (τ, K, D)."""
+    tau, stiffness, damping = system
+    jacobian = jacobian.copy()
+
+    def residual(offset: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        goal = _quaternion_product(_rotation_exp(offset), wanted)
+        x0 = _rotation_log(_quaternion_product(q0, _conjugate_one(goal)))
+        drive = np.empty((len(phase), 3))
+        for i in range(len(phase)):
+            for j in range(3):
+                drive[i, j] = (stiffness / tau) * (phase[i] * x0[j] + forcing[i, j])
+        end = _chart_rk4(x0, eta0, drive, sizes, tau, stiffness, damping)[-1]
+        reached = _quaternion_product(_rotation_exp(end[:3]), goal)
+        return goal, _rotation_log(_quaternion_product(reached, _conjugate_one(wanted)))
+
+    offset = np.zeros(3)
+    goal, r = residual(offset)
+    for _ in range(limit - 1):
+        if math.sqrt(r @ r) <= tolerance:
+            break
+        step = -np.linalg.solve(jacobian, r)
+        offset = offset + step
+        goal, r_next = residual(offset)
+        # Broyden's rank-one update: the Jacobian now explains the step just taken.
+        jacobian += np.outer(r_next - r - jacobian @ step, step) / (step @ step)
+        r = r_next
+    return goal, math.sqrt(r @ r)
+
+
+@kernel
+def _quaternion_product(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """p ∗ q of two quaternions (w, x, y, z): ``_multiply`` for one pair."""
+    return np.array(
+        [
+            p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
+            p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],
+            p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1],
+            p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0],
+        ]
+    )
+
+
+@kernel
+def _conjugate_one(q: np.ndarray) -> np.ndarray:
+    return np.array([q[0], -q[1], -q[2], -q[3]])
+
+
+@kernel
+def _rotation_exp(rotation: np.ndarray) -> np.ndarray:
+    """``_exp`` of one rotation vector."""
+    angle = math.sqrt(rotation @ rotation)
+    half = 0.5 * angle
+    scale = math.sin(half) / angle if angle > 1e-8 else 0.5
+    return np.array([math.cos(half), scale * rotation[0], scale * rotation[1], scale * rotation[2]])
+
+
+@kernel
+def _rotation_log(q: np.ndarray) -> np.ndarray:
+    """``_log`` of one quaternion."""
+    sign = -1.0 if q[0] < 0.0 else 1.0
+    w, x, y, z = sign * q[0], sign * q[1], sign * q[2], sign * q[3]
+    s = math.sqrt(x * x + y * y + z * z)
+    factor = 2.0 * math.atan2(s, w) / s if s > 1e-8 else 2.0
+    return np.array([factor * x, factor * y, factor * z])
 
 
 # --- quaternion algebra on (..., 4) arrays, (w, x, y, z) ---------------------------------------
