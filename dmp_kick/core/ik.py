@@ -441,6 +441,15 @@ class KickIK:
             side: self._model.getFrameId("l_sole" if side == "left" else "r_sole") for side in SIDES
         }
         self._tree = _KinematicTree.of(self._model, self._sole_frame, self._index)
+        # Each tree joint's leg (0 kicking, 1 support) and place in ``leg_joint_names``.
+        self._tree_legs = np.array(
+            [
+                [leg, list(self._leg_index[side]).index(column)]
+                for column in self._tree.columns
+                for leg, side in enumerate((self.kick_side, self.support_side))
+                if column in self._leg_index[side]
+            ]
+        )
 
     def hip_positions(self, pelvis: Array, side: str) -> Array:
         """The leg's HipYawPitch origins (T,3) in S under the unturned torso."""
@@ -485,6 +494,30 @@ class KickIK:
         hundreds of limit violations per solve, and listing them dominated such a loop.
         """
         return self._angles(*_targets(pelvis, foot, foot_rotation))[0]
+
+    def com(
+        self, pelvis: ArrayLike, foot: ArrayLike, foot_rotation: ArrayLike | None = None
+    ) -> Array:
+        """Whole-body COM (T,3) in S of the posture ``solve`` gives for these targets:
+        ``com_in_support_frame(joint_angles(...), pelvis)``, for a posed sole in one compiled
+        pass (the COM correction's loop evaluates it three times per round)."""
+        pelvis, foot, foot_rotation = _targets(pelvis, foot, foot_rotation)
+        if foot_rotation is None:
+            return self.com_in_support_frame(self._flat_angles(pelvis, foot)[0], pelvis)
+        tree = self._tree
+        return _pose_com(
+            np.ascontiguousarray(pelvis),
+            np.ascontiguousarray(foot),
+            np.ascontiguousarray(foot_rotation),
+            (side_sign(self.kick_side), hip_axis_tilt(self.kick_side)),
+            (side_sign(self.support_side), hip_axis_tilt(self.support_side)),
+            (FOOT_HEIGHT, HIP_OFFSET_Y, THIGH_LENGTH, TIBIA_LENGTH),
+            self._tree_legs,
+            (tree.parents, tree.kinds, tree.axes, tree.placements, tree.inertias),
+            tree.sole[self.support_side],
+            (self._moving_mass, self._root_mass, HIP_OFFSET_Z),
+            self._root_lever,
+        )
 
     def _angles(
         self, pelvis: Array, foot: Array, foot_rotation: Array | None
@@ -789,6 +822,47 @@ class _KinematicTree:
 
 
 @kernel
+def _pose_com(
+    pelvis: Array,
+    foot: Array,
+    foot_rotation: Array,
+    kick: tuple[float, float],
+    support: tuple[float, float],
+    lengths: tuple[float, float, float, float],
+    tree_legs: NDArray,
+    tree: tuple[NDArray, NDArray, Array, Array, Array],
+    sole: tuple[int, Array],
+    masses: tuple[float, float, float],
+    root_lever: Array,
+) -> Array:
+    """``KickIK.com`` of a posed sole: ``_pose_legs``, then ``_tree_com`` and what
+    ``com_in_support_frame`` does with it. ``masses`` are the moving bodies' and the root's
+    mass and HipOffsetZ."""
+    kick_angles, support_angles, _, _ = _pose_legs(
+        pelvis, foot, foot_rotation, kick, support, lengths
+    )
+    count = len(pelvis)
+    angles = np.empty((count, len(tree_legs)))
+    for j in range(len(tree_legs)):
+        source = kick_angles if tree_legs[j, 0] == 0 else support_angles
+        angles[:, j] = source[:, tree_legs[j, 1]]
+    parents, kinds, axes, placements, inertias = tree
+    turned = support_angles[:, 0] != 0.0
+    weighted, torso_yaw = _tree_com(
+        angles, turned, parents, kinds, axes, placements, inertias, sole
+    )
+    moving_mass, root_mass, hip_offset_z = masses
+    com = np.empty((count, 3))
+    for n in range(count):
+        c = (weighted[n] + root_mass * root_lever) / (moving_mass + root_mass)
+        cos_yaw, sin_yaw = math.cos(torso_yaw[n]), math.sin(torso_yaw[n])
+        com[n, 0] = cos_yaw * c[0] - sin_yaw * c[1] + pelvis[n, 0]
+        com[n, 1] = sin_yaw * c[0] + cos_yaw * c[1] + pelvis[n, 1]
+        com[n, 2] = c[2] + pelvis[n, 2] + hip_offset_z
+    return com
+
+
+@kernel
 def _tree_com(
     angles: Array,
     turned: NDArray,
@@ -832,14 +906,16 @@ def _tree_com(
                         + rotation[parent, a, 1] * placements[j, 1, 3]
                         + rotation[parent, a, 2] * placements[j, 2, 3]
                     )
-            # The joint's turn about its axis (pinocchio's toRotationMatrix for an unaligned one).
+            # The joint's turn about its axis: about a frame axis k it mixes the other two
+            # columns; about any other axis, pinocchio's toRotationMatrix.
             c, s = math.cos(angles[n, j]), math.sin(angles[n, j])
             if kinds[j] < 3:
                 k = kinds[j]
                 u, v = (k + 1) % 3, (k + 2) % 3
-                turn[:] = 0.0
-                turn[k, k] = 1.0
-                turn[u, u], turn[u, v], turn[v, u], turn[v, v] = c, -s, s, c
+                for a in range(3):
+                    rotation[j, a, k] = placed[a, k]
+                    rotation[j, a, u] = placed[a, u] * c + placed[a, v] * s
+                    rotation[j, a, v] = placed[a, u] * -s + placed[a, v] * c
             else:
                 x, y, z = axes[j, 0], axes[j, 1], axes[j, 2]
                 t = 1.0 - c
@@ -847,13 +923,13 @@ def _tree_com(
                 turn[0, 0], turn[0, 1], turn[0, 2] = c + tx * x, tx * y - s * z, tx * z + s * y
                 turn[1, 0], turn[1, 1], turn[1, 2] = tx * y + s * z, c + ty * y, ty * z - s * x
                 turn[2, 0], turn[2, 1], turn[2, 2] = tx * z - s * y, ty * z + s * x, c + tz * z
-            for a in range(3):
-                for b in range(3):
-                    rotation[j, a, b] = (
-                        placed[a, 0] * turn[0, b]
-                        + placed[a, 1] * turn[1, b]
-                        + placed[a, 2] * turn[2, b]
-                    )
+                for a in range(3):
+                    for b in range(3):
+                        rotation[j, a, b] = (
+                            placed[a, 0] * turn[0, b]
+                            + placed[a, 1] * turn[1, b]
+                            + placed[a, 2] * turn[2, b]
+                        )
             mass = inertias[j, 0]
             for a in range(3):
                 weighted[n, a] += mass * (
@@ -897,12 +973,13 @@ def _targets(
         raise ValueError(f"foot_rotation {rotation.shape} must be (T, 3, 3), T = {len(foot)}")
     if not np.all(np.isfinite(rotation)):
         raise ValueError("foot_rotation must be finite")
-    if np.array_equal(rotation, np.broadcast_to(np.eye(3), rotation.shape)):
+    identity, gram_error, least_determinant = _rotation_check(np.ascontiguousarray(rotation))
+    if identity:
         return pelvis, foot, None
-    # One global test first (cheap); the failing sample is looked for only when it fails.
-    gram = np.ascontiguousarray(np.swapaxes(rotation, 1, 2)) @ rotation - np.eye(3)
-    determinant = np.linalg.det(rotation)
-    if np.max(np.abs(gram)) > ROTATION_TOLERANCE or np.min(determinant) < 0.0:
+    # One compiled pass first; the failing sample is looked for only when it fails.
+    if gram_error > ROTATION_TOLERANCE or least_determinant < 0.0:
+        gram = np.ascontiguousarray(np.swapaxes(rotation, 1, 2)) @ rotation - np.eye(3)
+        determinant = np.linalg.det(rotation)
         error = np.max(np.abs(gram), axis=(1, 2))
         bad = int(np.argmax((error > ROTATION_TOLERANCE) | (determinant < 0.0)))
         raise ValueError(
@@ -910,6 +987,28 @@ def _targets(
             f"{error[bad]:.1e}, det = {determinant[bad]:.3f})"
         )
     return pelvis, foot, rotation
+
+
+@kernel
+def _rotation_check(rotation: Array) -> tuple[bool, float, float]:
+    """Whether every matrix (T,3,3) is the identity, the largest |RᵀR − I| entry and the
+    smallest determinant."""
+    identity = True
+    gram_error = 0.0
+    least_determinant = np.inf
+    for r in rotation:
+        for i in range(3):
+            for j in range(3):
+                identity = identity and r[i, j] == (1.0 if i == j else 0.0)
+                product = r[0, i] * r[0, j] + r[1, i] * r[1, j] + r[2, i] * r[2, j]
+                gram_error = max(gram_error, abs(product - (1.0 if i == j else 0.0)))
+        determinant = (
+            r[0, 0] * (r[1, 1] * r[2, 2] - r[1, 2] * r[2, 1])
+            - r[0, 1] * (r[1, 0] * r[2, 2] - r[1, 2] * r[2, 0])
+            + r[0, 2] * (r[1, 0] * r[2, 1] - r[1, 1] * r[2, 0])
+        )
+        least_determinant = min(least_determinant, determinant)
+    return identity, gram_error, least_determinant
 
 
 def _rotation_angle(rotation: Array) -> Array:

@@ -371,8 +371,7 @@ def correct_pelvis_for_com(
     corrected = pelvis.copy()
     gains = np.array([com_model.k1, com_model.k3])
     for _ in range(iterations):
-        positions = ik.joint_angles(corrected, foot, foot_rotation)
-        actual = ik.com_in_support_frame(positions, corrected)[:, :2]
+        actual = ik.com(corrected, foot, foot_rotation)[:, :2]
         corrected[:, :2] -= (actual - target) / gains
     return corrected
 
