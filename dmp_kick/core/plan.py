@@ -18,6 +18,7 @@ ball at the demonstrated contact speed and a target is refused.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -390,7 +391,8 @@ class KickRequest:
 class KickPlanner:
     """Plans kicks with one primitive; built once, then one ``plan`` call per ball (see the
     module docstring). ``calibration`` is the distance model (None: the demonstrated contact
-    speed, targets refused); one that does not hold for the primitive is refused here."""
+    speed, targets refused); one that does not hold for the primitive is refused here. With
+    ``warm_up`` it plans the workspace's middle ball once while it is built."""
 
     def __init__(
         self,
@@ -400,6 +402,7 @@ class KickPlanner:
         calibration: DistanceModel | None = None,
         com_model: ComModel | None = None,
         ik: KickIK | None = None,
+        warm_up: bool = True,
     ) -> None:
         self.primitive = primitive
         self.options = options
@@ -409,6 +412,16 @@ class KickPlanner:
         self.centroidal = CentroidalModel()
         #: The pelvis DMP's rollout by sample count: the same for every ball.
         self._patterns: dict[int, Array] = {}
+        if warm_up:
+            # The first plan of a process loads the compiled kernels and fills numpy's, scipy's
+            # and pinocchio's caches (0.2-0.3 s here): planned now, it does not fall on a ball.
+            workspace = options.workspace
+            middle = (
+                0.5 * (workspace.x_min + workspace.x_max),
+                0.5 * (workspace.y_min + workspace.y_max),
+            )
+            with contextlib.suppress(BallRefused):
+                self.plan(np.array([*middle, BALL_RADIUS]))
 
     def request(self, ball_position: ArrayLike, target: ArrayLike | None = None) -> KickRequest:
         """Validate a ball (base_footprint, m) and an optional rest point for it.
@@ -626,7 +639,9 @@ def plan_kick(
 ) -> KickPlan:
     """One plan with a planner built for it: a convenience for one-off calls (a
     :class:`KickPlanner` built once plans every further ball without rebuilding)."""
-    planner = KickPlanner(primitive, options, calibration=calibration, com_model=com_model, ik=ik)
+    planner = KickPlanner(
+        primitive, options, calibration=calibration, com_model=com_model, ik=ik, warm_up=False
+    )
     return planner.plan(ball_position, target)
 
 

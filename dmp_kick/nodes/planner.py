@@ -291,6 +291,7 @@ class Planner(Node):
             calibration=calibration,
             com_model=self.com_model,
             ik=self.ik,
+            warm_up=False,  # warmed here, a refusal logged
         )
         with collection_paused():
             try:
