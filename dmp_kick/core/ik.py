@@ -649,8 +649,9 @@ class KickIK:
         of the torso's roll/pitch and of its yaw, from pinocchio FK in the FK's own S.
 
         pinocchio computes the joint placements of every sample and the two sole frames; the
-        rest (poses in the support sole frame, errors, rotation angles) is vectorised over the
-        samples, which is what makes checking every sample affordable in the planning budget.
+        rest (poses in the support sole frame, errors, rotation angles) runs compiled
+        (``_fk_check``), which is what makes checking every sample affordable in the planning
+        budget.
         """
         support_frame = self._sole_frame[self.support_side]
         kick_frame = self._sole_frame[self.kick_side]
@@ -662,37 +663,15 @@ class KickIK:
             pin.forwardKinematics(model, data, q)
             support[i] = pin.updateFramePlacement(model, data, support_frame).homogeneous
             kick[i] = pin.updateFramePlacement(model, data, kick_frame).homogeneous
-        support_rotation, support_translation = support[:, :3, :3], support[:, :3, 3]
-        kick_rotation, kick_translation = kick[:, :3, :3], kick[:, :3, 3]
-        # Express everything in the support sole frame: torso pose = support⁻¹.
-        torso_rotation = np.swapaxes(support_rotation, 1, 2)
-        torso_translation = -np.einsum("nij,nj->ni", torso_rotation, support_translation)
-        kick_in_s_rotation = torso_rotation @ kick_rotation
-        kick_in_s_translation = torso_translation + np.einsum(
-            "nij,nj->ni", torso_rotation, kick_translation
-        )
-        pelvis_fk = torso_translation - torso_rotation[:, :, 2] * HIP_OFFSET_Z
-        position_error = max(
-            float(np.max(np.linalg.norm(kick_in_s_translation - foot, axis=1), initial=0.0)),
-            float(np.max(np.linalg.norm(pelvis_fk - pelvis, axis=1), initial=0.0)),
-        )
-        rotation_error = (
-            kick_in_s_rotation
-            if foot_rotation is None
-            else np.swapaxes(foot_rotation, 1, 2) @ kick_in_s_rotation
-        )
-        orientation_error = float(np.max(_rotation_angle(rotation_error), initial=0.0))
-        # The torso's z axis against S's vertical (atan2 keeps the digits of tiny angles).
-        tilt = np.arctan2(
-            np.hypot(torso_rotation[:, 0, 2], torso_rotation[:, 1, 2]), torso_rotation[:, 2, 2]
-        )
-        yaw_difference = np.arctan2(torso_rotation[:, 1, 0], torso_rotation[:, 0, 0]) - torso_yaw
-        yaw_error = np.abs(np.arctan2(np.sin(yaw_difference), np.cos(yaw_difference)))
-        return (
-            position_error,
-            orientation_error,
-            float(np.max(tilt, initial=0.0)),
-            float(np.max(yaw_error, initial=0.0)),
+        rotation = np.broadcast_to(np.eye(3), (len(kick), 3, 3))
+        return _fk_check(
+            support,
+            kick,
+            np.ascontiguousarray(pelvis),
+            np.ascontiguousarray(foot),
+            np.ascontiguousarray(rotation if foot_rotation is None else foot_rotation),
+            np.ascontiguousarray(torso_yaw, dtype=float),
+            HIP_OFFSET_Z,
         )
 
 
@@ -987,6 +966,77 @@ def _targets(
             f"{error[bad]:.1e}, det = {determinant[bad]:.3f})"
         )
     return pelvis, foot, rotation
+
+
+@kernel
+def _fk_check(
+    support: Array,
+    kick: Array,
+    pelvis: Array,
+    foot: Array,
+    foot_rotation: Array,
+    torso_yaw: Array,
+    hip_offset_z: float,
+) -> tuple[float, float, float, float]:
+    """``KickIK._fk_errors`` from the sole placements (T,4,4) pinocchio gave in the torso
+    frame: everything is expressed in the support sole frame (the torso's pose there is the
+    support sole's inverse)."""
+    position_error = 0.0
+    orientation_error = 0.0
+    tilt = 0.0
+    yaw_error = 0.0
+    torso = np.empty((3, 3))
+    torso_at = np.empty(3)
+    kick_rotation = np.empty((3, 3))
+    error = np.empty((3, 3))
+    for n in range(len(kick)):
+        for i in range(3):
+            for j in range(3):
+                torso[i, j] = support[n, j, i]
+        for i in range(3):
+            torso_at[i] = -(
+                torso[i, 0] * support[n, 0, 3]
+                + torso[i, 1] * support[n, 1, 3]
+                + torso[i, 2] * support[n, 2, 3]
+            )
+        kick_error = 0.0
+        pelvis_error = 0.0
+        for i in range(3):
+            kick_at = torso_at[i] + (
+                torso[i, 0] * kick[n, 0, 3]
+                + torso[i, 1] * kick[n, 1, 3]
+                + torso[i, 2] * kick[n, 2, 3]
+            )
+            kick_error += (kick_at - foot[n, i]) ** 2
+            pelvis_at = torso_at[i] - torso[i, 2] * hip_offset_z
+            pelvis_error += (pelvis_at - pelvis[n, i]) ** 2
+            for j in range(3):
+                kick_rotation[i, j] = (
+                    torso[i, 0] * kick[n, 0, j]
+                    + torso[i, 1] * kick[n, 1, j]
+                    + torso[i, 2] * kick[n, 2, j]
+                )
+        position_error = max(position_error, math.sqrt(kick_error), math.sqrt(pelvis_error))
+        # The rotation from the target to the reached sole, by its angle.
+        for i in range(3):
+            for j in range(3):
+                error[i, j] = (
+                    foot_rotation[n, 0, i] * kick_rotation[0, j]
+                    + foot_rotation[n, 1, i] * kick_rotation[1, j]
+                    + foot_rotation[n, 2, i] * kick_rotation[2, j]
+                )
+        skew = math.sqrt(
+            (error[2, 1] - error[1, 2]) ** 2
+            + (error[0, 2] - error[2, 0]) ** 2
+            + (error[1, 0] - error[0, 1]) ** 2
+        )
+        trace = error[0, 0] + error[1, 1] + error[2, 2]
+        orientation_error = max(orientation_error, math.atan2(0.5 * skew, 0.5 * (trace - 1.0)))
+        # The torso's z axis against S's vertical (atan2 keeps the digits of tiny angles).
+        tilt = max(tilt, math.atan2(math.hypot(torso[0, 2], torso[1, 2]), torso[2, 2]))
+        difference = math.atan2(torso[1, 0], torso[0, 0]) - torso_yaw[n]
+        yaw_error = max(yaw_error, abs(math.atan2(math.sin(difference), math.cos(difference))))
+    return position_error, orientation_error, tilt, yaw_error
 
 
 @kernel
