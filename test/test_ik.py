@@ -347,3 +347,26 @@ def test_a_yaw_beyond_the_hip_yaw_pitch_range_is_reported_not_clipped() -> None:
 def test_a_foot_rotation_that_is_not_one_is_refused(rotation, message) -> None:
     with pytest.raises(ValueError, match=message):
         KickIK("right").solve(np.array(PELVIS_REST), np.array(FOOT_REST), rotation)
+
+
+def test_com_of_targets_is_the_com_of_the_solved_posture_and_a_subclass_keeps_its_own() -> None:
+    # KickIK.com (the COM correction's call) is com_in_support_frame of the solution, also
+    # compiled for a posed sole, and a subclass's com_in_support_frame (the evaluation's
+    # believed leg masses) is what it returns.
+    ik = KickIK("right")
+    rng = np.random.default_rng(3)
+    pelvis = np.array(PELVIS_REST) + rng.uniform(-0.01, 0.01, (30, 3))
+    foot = np.array(FOOT_REST) + rng.uniform(-0.02, 0.02, (30, 3))
+    rotation = rotation_z(rng.uniform(-0.4, 0.4, 30)) @ rotation_y(rng.uniform(-0.2, 0.2, 30))
+    for turned in (rotation, None):
+        expected = ik.com_in_support_frame(ik.joint_angles(pelvis, foot, turned), pelvis)
+        np.testing.assert_allclose(ik.com(pelvis, foot, turned), expected, rtol=0.0, atol=1e-15)
+
+    class Heavier(KickIK):
+        def com_in_support_frame(self, joint_positions: np.ndarray, pelvis: np.ndarray):
+            return super().com_in_support_frame(joint_positions, pelvis) + 1.0
+
+    heavier = Heavier("right")
+    np.testing.assert_allclose(
+        heavier.com(pelvis, foot, rotation), ik.com(pelvis, foot, rotation) + 1.0, atol=1e-15
+    )

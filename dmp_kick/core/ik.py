@@ -502,8 +502,10 @@ class KickIK:
         ``com_in_support_frame(joint_angles(...), pelvis)``, for a posed sole in one compiled
         pass (the COM correction's loop evaluates it three times per round)."""
         pelvis, foot, foot_rotation = _targets(pelvis, foot, foot_rotation)
-        if foot_rotation is None:
-            return self.com_in_support_frame(self._flat_angles(pelvis, foot)[0], pelvis)
+        overridden = type(self).com_in_support_frame is not KickIK.com_in_support_frame
+        if foot_rotation is None or overridden:
+            # A subclass's own COM (the evaluation's believes other masses) is the one asked for.
+            return self.com_in_support_frame(self._angles(pelvis, foot, foot_rotation)[0], pelvis)
         tree = self._tree
         return _pose_com(
             np.ascontiguousarray(pelvis),
