@@ -15,9 +15,10 @@ sim:
     # range [0.01, 10.0]; read-only
     republish_period: 0.1
     # Lock-step: at most this many simulated seconds per wall second (the node waits before
-    #   advancing); 0: as fast as the controller answers.
+    #   advancing); 0: as fast as the controller answers. 1 (real time): a robot standing idle costs
+    #   a fraction of a core; dmp-kick kick and bench ask for 0.
     # range [0.0, 1000.0]; read-only
-    max_real_time_factor: 0.0
+    max_real_time_factor: 1.0
     # Mode lola: the Unix socket path LoLA serves (a NAO's is /tmp/robocup).
     # read-only
     lola_socket: "/tmp/robocup"

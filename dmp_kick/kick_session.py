@@ -222,7 +222,8 @@ def _run(session: Session, options: SessionOptions) -> dict[str, Any]:
             # state that is late because the machine is busy is no fault of the robot's.
             session.start("lola_bridge", lola[0], "use_sim_time:=true", "state_timeout:=5.0")
         else:
-            session.start("sim")
+            # As fast as the loop goes: the sim's default is real time.
+            session.start("sim", "max_real_time_factor:=0.0")
             session.start("sim_bridge")
         session.start("ik")
         session.start("planner", f"method:={options.method}", f"kick_foot:={options.kick_foot}")

@@ -830,7 +830,7 @@ def test_node_processes_refuse_bad_start_values_with_exit_code_1():
 
 
 def test_simulator_divergence_forced_from_outside_is_detected_reported_and_reset(processes):
-    processes.start("sim")
+    processes.start("sim", "max_real_time_factor:=0.0")
     processes.start("sim_bridge")
     with ros_context() as context:
         node = Node("divergence_probe", context=context)
@@ -1119,7 +1119,7 @@ class LoadDriver:
 def test_all_nodes_under_the_recorder_at_1khz_lose_nothing_and_do_not_grow(processes, tmp_path):
     bag = tmp_path / "load"
     processes.start("recorder", f"bag_path:={bag}", "discovery_period:=0.2")
-    processes.start("sim")
+    processes.start("sim", "max_real_time_factor:=0.0")
     processes.start("sim_bridge")
     processes.start("planner", "use_sim_time:=true")
     processes.start("ik")

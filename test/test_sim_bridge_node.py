@@ -383,7 +383,10 @@ def head_yaw_run() -> tuple[list[JointState], list[DiagnosticStatus], float]:
                 lambda: any("waits for the first" in s.message for s in statuses), 5, "receipt"
             )
             wall = time.monotonic()
-            sim = Sim(context=context)
+            sim = Sim(
+                context=context,
+                parameter_overrides=[Parameter("max_real_time_factor", value=0.0)],
+            )
             executor.add_node(sim)
             wait_for(lambda: any(stamp_ns(s.header.stamp) >= RUN_END_NS for s in states), 30, "2 s")
             wall = time.monotonic() - wall

@@ -26,6 +26,8 @@ from dmp_kick.nodes.sim import Sim, kick_stance
 
 PERIOD_NS = 10_000_000
 STANCE = kick_stance()
+#: The tests step the world as fast as they answer; the node's default is real time.
+AS_FAST_AS_POSSIBLE = Parameter("max_real_time_factor", value=0.0)
 # The servos sag under the robot's weight by a few mrad (NaoWorld's position servos reach their
 # effort limit at a 40 mrad error; the legs carry a fraction of it).
 STANCE_TOLERANCE = 0.015
@@ -114,7 +116,7 @@ def context():
 
 @pytest.fixture
 def loop(context):
-    sim = Sim(context=context)
+    sim = Sim(context=context, parameter_overrides=[AS_FAST_AS_POSSIBLE])
     driver = Driver(context)
     with spinning(context, sim, driver.node):
         wait_for(lambda: driver.matched(sim), 10, "discovery between the sim and the driver")
@@ -142,6 +144,8 @@ def test_lockstep_holds_the_stance_for_exactly_one_second(loop):
     wall = time.monotonic()
     end = driver.run(1.0)
     wall = time.monotonic() - wall
+    # Taken now: a state left unanswered is published again after republish_period.
+    published_zmp = list(driver.zmp)
     print(f"lock-step in-process: 1 s of sim time in {wall:.3f} s, {1.0 / wall:.1f}x real time")
     ticks = sorted({t for t in driver.clock if start < t <= end})
     assert len(ticks) == 100
@@ -158,7 +162,7 @@ def test_lockstep_holds_the_stance_for_exactly_one_second(loop):
     assert min(abs(last.effort[last.name.index(n)]) for n in ("LKneePitch", "RKneePitch")) > 0.1
     assert not any(driver.fallen[-100:])
     polygon = double_support_polygon()
-    zmp = [z for z in driver.zmp if stamp_ns(z.header.stamp) > start]
+    zmp = [z for z in published_zmp if stamp_ns(z.header.stamp) > start]
     assert len(zmp) == 100
     margins = [signed_distance((z.point.x, z.point.y), polygon)[0] for z in zmp]
     assert min(margins) > 0.02
@@ -268,7 +272,10 @@ def test_divergence_resets_the_world_and_latches_fallen(loop):
 
 
 def test_actuation_delay_applies_commands_later(context):
-    sim = Sim(context=context, parameter_overrides=[Parameter("actuation_delay", value=0.03)])
+    sim = Sim(
+        context=context,
+        parameter_overrides=[Parameter("actuation_delay", value=0.03), AS_FAST_AS_POSSIBLE],
+    )
     driver = Driver(context)
     with spinning(context, sim, driver.node):
         wait_for(lambda: driver.matched(sim) and driver.states, 10, "discovery")
@@ -278,6 +285,20 @@ def test_actuation_delay_applies_commands_later(context):
             driver.run(0.01)
             seen.append(sim.world.targets()["HeadYaw"])
     assert seen == [0.0, 0.0, 0.0, 0.3, 0.3]
+    driver.node.destroy_node()
+    sim.destroy_node()
+
+
+def test_a_sim_started_as_shipped_runs_in_real_time(context):
+    # A user who starts the sim by hand gets a robot standing in real time, not a core spinning.
+    sim = Sim(context=context)
+    driver = Driver(context)
+    with spinning(context, sim, driver.node):
+        wait_for(lambda: driver.matched(sim) and driver.states, 10, "discovery")
+        start_ns, start = driver.now_ns, time.monotonic()
+        end_ns = driver.run(0.3)
+        wall = time.monotonic() - start
+    assert (end_ns - start_ns) / S_TO_NS / wall <= 1.0 + 0.05
     driver.node.destroy_node()
     sim.destroy_node()
 
@@ -319,7 +340,7 @@ def test_a_reader_with_incompatible_qos_is_told_although_the_writer_has_no_event
     # The sim's per-period publishers carry no QoS-event handlers (NO_WRITER_EVENTS): the
     # reader's side must still hear of the mismatch. A transient-local reader cannot match a
     # volatile writer.
-    sim = Sim(context=context)
+    sim = Sim(context=context, parameter_overrides=[AS_FAST_AS_POSSIBLE])
     reader = Node("latched_reader", context=context)
     told: list[str] = []
     latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -124,7 +124,8 @@ def run(workdir: Path, smoke: bool) -> Section:
         group.start("recorder", f"bag_path:={workdir / 'bag'}")
         for name in NODES:
             if name != "recorder":
-                group.start(name)
+                # The sim as dmp-kick kick starts it: as fast as the loop goes.
+                group.start(name, *(("max_real_time_factor:=0.0",) if name == "sim" else ()))
         outcome = _kick(group)
         memory = {name: memory_kib(group.pid(name)) for name in group.names()}
     finally:

@@ -206,7 +206,7 @@ def _running_loop(
     moved), and a driver node."""
     group = NodeGroup(workdir, bench_domain(group_number))
     try:
-        group.start("sim")
+        group.start("sim", "max_real_time_factor:=0.0")  # the loop's own speed, not real time
         group.start("sim_bridge", *bridge_parameters)
         with driver_node("bench_lockstep", group.domain) as (node, executor):
             wait_for_nodes(node, executor, ["sim", "sim_bridge"], group)

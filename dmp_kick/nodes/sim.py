@@ -13,7 +13,8 @@ Modes (parameter ``mode``):
   earlier are stale and ignored; later ones are out of turn and ignored with a warning. While no
   command comes, the state is published again every ``republish_period`` wall seconds (same
   stamp), so a controller that starts late, or missed a message to discovery, picks up.
-  ``max_real_time_factor`` caps how fast it may run (0: as fast as the controller answers).
+  ``max_real_time_factor`` caps how fast it may run: real time by default, as a simulator a
+  user starts by hand is expected to run (0: as fast as the controller answers).
 * ``realtime``: physics advances on a wall-clock timer with the latest valid command.
 * ``lola``: the robot is served over the NAO's LoLA socket protocol instead, in LoLA's 12 ms
   cycles (:class:`dmp_kick.sim.lola_endpoint.LolaEndpoint`, ``dmp-kick lola-sim``), for
@@ -123,9 +124,10 @@ PARAMETERS = ParameterTable(
         ),
         ParameterSpec(
             "max_real_time_factor",
-            0.0,
+            1.0,
             "Lock-step: at most this many simulated seconds per wall second (the node waits"
-            " before advancing); 0: as fast as the controller answers.",
+            " before advancing); 0: as fast as the controller answers. 1 (real time): a robot"
+            " standing idle costs a fraction of a core; dmp-kick kick and bench ask for 0.",
             range=(0.0, 1000.0),
             read_only=True,
         ),

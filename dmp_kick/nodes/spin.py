@@ -4,6 +4,7 @@ and a clean stop on SIGINT/SIGTERM."""
 from __future__ import annotations
 
 import faulthandler
+import gc
 import os
 import signal
 import sys
@@ -49,6 +50,16 @@ def spin_until_stopped(
             logger.error(f"dropped a message rclpy could not convert: {error}")
 
 
+def freeze_start_heap() -> None:
+    """Move everything a node built at start (modules, compiled kernels, models) out of the
+    cyclic collector's reach (``gc.freeze``): those objects live as long as the process, and a
+    full collection that walked them (180 000 objects in the sim, numba's among them) paused a
+    node for 0.1-0.2 s, longer than the sim's republish period. Collections then walk only what
+    the node allocates while it runs."""
+    gc.collect()
+    gc.freeze()
+
+
 def run_node(
     name: str,
     make_node: Callable[[], Node],
@@ -89,6 +100,7 @@ def run_node(
         return 1
     executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
+    freeze_start_heap()
     try:
         spin_until_stopped(executor, node.context, node.get_logger(), stop)
     finally:
