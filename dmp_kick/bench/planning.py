@@ -1,7 +1,8 @@
-"""In-process planning: ``plan_kick`` per method, IK per sample, ZMP QP vs kick length, COM model.
+"""In-process planning: ``KickPlanner.plan`` over random balls for every kick type, the first
+plan of a fresh planner, IK per sample, ZMP QP vs kick length, COM model.
 
 Everything runs in this process on one thread (BLAS limited to one thread by the caller), with
-the COM model and the IK solver built once, as the planner node builds them.
+the planner object built once, as the planner node builds it.
 """
 
 from __future__ import annotations
@@ -9,7 +10,12 @@ from __future__ import annotations
 import contextlib
 import cProfile
 import itertools
+import subprocess
+import sys
+import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
@@ -19,36 +25,104 @@ from dmp_kick.bench.timing import Timing, format_stats, profile_rows, repeat
 from dmp_kick.core.cart_table import ComModel
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.demonstration import PELVIS_REST
+from dmp_kick.core.distance import CalibrationError, DistanceModel, load_calibration
 from dmp_kick.core.ik import KickIK, _rotation_y, _rotation_z
-from dmp_kick.core.kick_geometry import BallRefused, kick_target
-from dmp_kick.core.pelvis import METHODS, PelvisPlan, _build_qp, _pdas, _solve_qp, plan_pelvis
+from dmp_kick.core.kick_geometry import BallRefused, Workspace, kick_target, strike_geometry
+from dmp_kick.core.pelvis import (
+    PelvisPlan,
+    PelvisPlanRefused,
+    _build_qp,
+    _pdas,
+    _solve_qp,
+    plan_pelvis,
+)
 from dmp_kick.core.plan import (
-    KickPlan,
+    KickPlanner,
     PlanOptions,
-    _foot_trajectory,
     _pelvis_pattern,
+    ankle_reach,
     correct_pelvis_for_com,
-    plan_kick,
+    demonstrated_strike_velocity,
+    plan_foot,
 )
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.core.rotations import quaternion_to_matrix
 from dmp_kick.core.support import zmp_bounds
-from dmp_kick.model.nao_table import sole_hull
+from dmp_kick.model.nao_table import BALL_RADIUS, sole_hull
 from dmp_kick.nodes.collection import collection_paused
-from dmp_kick.resources import default_primitive_file
+from dmp_kick.resources import default_calibration_file, default_primitive_file, demonstration_bag
 
 Array = NDArray[np.float64]
 
+DMP_KICK = str(Path(sys.executable).with_name("dmp-kick"))
 KICK_SECONDS = 1.5
 MEDIAN_TARGET = 0.005  # s
 P99_TARGET = 0.010  # s
+FIRST_TARGET = 0.010  # s
 QP_LENGTHS = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # s
-#: Right-kick balls (base_footprint, m) that the qp and none methods plan for both kick
-#: lengths (much of the workspace box's outer y side is refused as out of reach); the timing
-#: cycles over them.
+#: Seed of the random balls (and targets) of the planning table.
+SEED = 20261217
+#: Random balls per kick type.
+BALLS = 300
+#: Targets of a directed kick: distance (m) and direction (rad) from the ball, uniform.
+TARGET_DISTANCE = (1.0, 3.0)
+TARGET_DIRECTION = (-0.6, 0.6)
+#: The old benchmark's 9 fixed right-kick balls (base_footprint, m), kept for the QP, IK and COM
+#: tables and labelled as such.
 BALL_GRID = tuple(
     (x, y, 0.05) for x, y in itertools.product((0.17, 0.18, 0.19), (-0.06, -0.05, -0.045))
 )
+
+
+@dataclass(frozen=True)
+class Kick:
+    """A kick type the planner serves: its primitive, calibration, and whether it has targets."""
+
+    label: str
+    primitive: KickPrimitive
+    calibration: DistanceModel | None
+    targeted: bool
+
+
+def kick_types(workdir: Path) -> list[Kick]:
+    """The shipped power kick without and (with its calibration) with a target, and the instep
+    and quick primitives learned from the shipped demonstrations (``dmp-kick learn``)."""
+    power = load_primitive(default_primitive_file())
+    try:
+        calibration = load_calibration(default_calibration_file())
+        if calibration.holds_for(power):
+            calibration = None
+    except (CalibrationError, OSError):
+        calibration = None
+    kicks = [Kick("power (shipped), no target", power, calibration, False)]
+    if calibration is not None:
+        kicks.append(Kick("power (shipped), random target", power, calibration, True))
+    for style in ("instep", "quick"):
+        out = workdir / f"{style}.yaml"
+        subprocess.run(
+            [DMP_KICK, "learn", str(demonstration_bag(style)), "--out", str(out)],
+            check=True,
+            capture_output=True,
+        )
+        kicks.append(Kick(f"{style} (learned)", load_primitive(out), None, False))
+    return kicks
+
+
+def random_requests(
+    count: int, workspace: Workspace, rng: np.random.Generator, targeted: bool
+) -> list[tuple[Array, tuple[float, float] | None]]:
+    """``count`` balls uniform over the workspace box, either foot, with uniform targets."""
+    requests = []
+    for _ in range(count):
+        x = rng.uniform(workspace.x_min, workspace.x_max)
+        y = rng.uniform(workspace.y_min, workspace.y_max) * rng.choice([-1.0, 1.0])
+        target = None
+        if targeted:
+            distance, direction = rng.uniform(*TARGET_DISTANCE), rng.uniform(*TARGET_DIRECTION)
+            target = (x + distance * np.cos(direction), y + distance * np.sin(direction))
+        requests.append((np.array([x, y, BALL_RADIUS]), target))
+    return requests
 
 
 @dataclass
@@ -61,27 +135,15 @@ class Planning:
     def load(cls) -> Planning:
         return cls(load_primitive(default_primitive_file()), calibrated_com_model()[0], KickIK())
 
-    def options(self, method: str, seconds: float | None) -> PlanOptions:
-        """Default options but the method, and the time scale for ``seconds`` (None: shipped)."""
-        scale = 1.0 if seconds is None else seconds / self.primitive.duration
-        return PlanOptions(method=method, time_scale=scale)
-
-    def plan(self, ball: tuple[float, float, float], options: PlanOptions) -> KickPlan:
-        return plan_kick(self.primitive, np.array(ball), options, self.model, self.ik)
-
-    def seconds(self, seconds: float | None) -> str:
-        if seconds is None:
-            return f"{self.primitive.duration:g} s (shipped)"
-        return f"{seconds:g} s"
-
 
 @dataclass(frozen=True)
 class PelvisProblem:
-    """What ``plan_kick`` hands ``plan_pelvis``: foot DMP, pelvis pattern, eq. 6 bounds."""
+    """What ``KickPlanner`` hands ``plan_pelvis``: foot DMP, pelvis pattern, eq. 6 bounds."""
 
     dt: float
     foot: Array
     foot_acceleration: Array
+    foot_rotation: Array
     pattern: Array
     lower: Array
     upper: Array
@@ -91,16 +153,24 @@ class PelvisProblem:
     def build(
         cls, planning: Planning, ball: tuple[float, float, float], seconds: float
     ) -> PelvisProblem:
-        """``plan_kick``'s steps before the pelvis plan, repeated here so that the QP, IK and COM
-        can be timed on kicks that ``plan_kick`` refuses at its end (a joint too fast)."""
+        """``KickPlanner._plan``'s steps before the pelvis plan (a straight kick at the
+        demonstrated contact speed), repeated here so that the QP, IK and COM can be timed on
+        kicks that the planner refuses at its end (a joint too fast)."""
         # The time scale goes to the DMPs directly: PlanOptions keeps it ≥ 0.25, and a 0.5 s
         # kick of a primitive longer than 2 s is below that.
         options = PlanOptions(method="qp")
         target = kick_target(np.array(ball), options.kick_foot, options.workspace)
-        contact = target.ball_in_support + np.array(options.contact_offset)
-        foot, _, foot_acceleration, _ = _foot_trajectory(
-            planning.primitive, contact, options.dt, seconds / planning.primitive.duration
+        strike = strike_geometry(0.0, options.strike_height)
+        speed = float(np.hypot(*demonstrated_strike_velocity(planning.primitive, strike)[:2]))
+        foot_plan = plan_foot(
+            planning.primitive,
+            target.ball_in_support,
+            strike,
+            speed,
+            options.dt,
+            seconds / planning.primitive.duration,
         )
+        foot = foot_plan.position
         lower, upper = zmp_bounds(
             foot[:, 2],
             np.array(sole_hull("left")),
@@ -108,9 +178,20 @@ class PelvisProblem:
             foot[:, :2],
             options.zmp_margin,
             lift_height=options.lift_height,
+            ankle_reach=ankle_reach(options.ankle_torque_share),
+            transition_samples=round(options.support_transition / options.dt),
         )
         pattern = _pelvis_pattern(planning.primitive, len(foot), options.dt)
-        return cls(options.dt, foot, foot_acceleration, pattern, lower, upper, planning.model)
+        return cls(
+            options.dt,
+            foot,
+            foot_plan.acceleration,
+            quaternion_to_matrix(foot_plan.orientation),
+            pattern,
+            lower,
+            upper,
+            planning.model,
+        )
 
     @property
     def samples(self) -> int:
@@ -134,174 +215,191 @@ class PelvisProblem:
 
 
 def _refusal_kind(reason: str) -> str:
-    """A few words for a ``plan_kick`` refusal message."""
+    """A few words for a planner refusal message."""
     if "rad/s" in reason:
         return "a joint too fast"
     if "ZMP bounds" in reason:
         return "infeasible ZMP"
+    if "target" in reason:
+        return "target refused"
     return "out of reach or beyond joint limits"
 
 
-def _method_row(
-    planning: Planning, method: str, seconds: float | None, repeats: int, paused: bool
-) -> tuple[Timing, int, int, str]:
-    """Timing over the ball grid, the planned and refused counts and one refusal reason; with
-    ``paused``, each plan runs with the garbage collector paused, as the planner node runs it."""
-    options = planning.options(method, seconds)
-    balls = itertools.cycle(BALL_GRID)
+def _kick_row(kick: Kick, repeats: int, seed: int) -> tuple[Timing, Timing, int, int, str]:
+    """Timing of ``repeats`` random requests (GC paused, as the planner node plans), the same
+    with the collector running, the planned and refused counts and one refusal reason."""
+    planner = KickPlanner(kick.primitive, PlanOptions(), calibration=kick.calibration)
+    workspace = planner.options.workspace
     outcome = {"planned": 0, "refused": 0}
     reason = ""
+    timings = []
+    for paused in (True, False):
+        requests = iter(
+            random_requests(repeats, workspace, np.random.default_rng(seed), kick.targeted)
+        )
 
-    def call() -> None:
-        nonlocal reason
-        try:
-            with collection_paused() if paused else contextlib.nullcontext():
-                planning.plan(next(balls), options)
-            outcome["planned"] += 1
-        except BallRefused as error:  # KickUnreachable: a diverged or unreachable plan
-            outcome["refused"] += 1
-            reason = str(error)
+        def call(paused: bool = paused, requests: Iterator = requests) -> None:
+            nonlocal reason
+            ball, target = next(requests)
+            try:
+                with collection_paused() if paused else contextlib.nullcontext():
+                    planner.plan(ball, target)
+                outcome["planned"] += paused
+            except BallRefused as error:  # KickUnreachable: a diverged or unreachable plan
+                outcome["refused"] += paused
+                reason = str(error)
 
-    timing = repeat(call, repeats, warmup=0)
-    return timing, outcome["planned"], outcome["refused"], reason
+        timings.append(repeat(call, repeats, warmup=0))
+    return timings[0], timings[1], outcome["planned"], outcome["refused"], reason
 
 
-def _profile(planning: Planning, options: PlanOptions, calls: int) -> list[list[str]]:
-    """cProfile of ``calls`` plans of one ball: the functions with the most own time, per plan."""
-    ball = BALL_GRID[4]
+FIRST_PLAN_SCRIPT = """
+import sys, time, numpy as np
+from pathlib import Path
+from threadpoolctl import threadpool_limits
+threadpool_limits(1)
+from dmp_kick.core.plan import KickPlanner, PlanOptions
+from dmp_kick.core.primitive_io import load_primitive
+started = time.perf_counter()
+planner = KickPlanner(load_primitive(Path(sys.argv[1])), PlanOptions())
+built = time.perf_counter() - started
+ball = np.array([float(sys.argv[2]), float(sys.argv[3]), 0.05])
+started = time.perf_counter()
+try:
+    planner.plan(ball)
+except ValueError:
+    pass
+print(built, time.perf_counter() - started)
+"""
+
+
+def _first_plans(primitive_file: Path, runs: int, seed: int) -> tuple[list[float], list[float]]:
+    """Build time and the first plan's time (s) of a planner in ``runs`` fresh processes, each
+    for its own random ball (a user's process: import, build, plan)."""
+    rng = np.random.default_rng(seed)
+    requests = random_requests(runs, PlanOptions().workspace, rng, False)
+    builds, firsts = [], []
+    for ball, _ in requests:
+        result = subprocess.run(
+            [
+                sys.executable,
+                "-c",
+                FIRST_PLAN_SCRIPT,
+                str(primitive_file),
+                str(ball[0]),
+                str(ball[1]),
+            ],
+            check=True,
+            capture_output=True,
+            text=True,
+        )
+        built, first = (float(v) for v in result.stdout.split())
+        builds.append(built)
+        firsts.append(first)
+    return builds, firsts
+
+
+def _spread(values: list[float], factor: float) -> list[str]:
+    return [f"{factor * v:.2f}" for v in (min(values), float(np.median(values)), max(values))]
+
+
+def _profile(kick: Kick, calls: int, seed: int) -> list[list[str]]:
+    """cProfile of ``calls`` random plans: the functions with the most own time, per plan."""
+    planner = KickPlanner(kick.primitive, PlanOptions(), calibration=kick.calibration)
+    requests = random_requests(
+        calls, planner.options.workspace, np.random.default_rng(seed), kick.targeted
+    )
     profiler = cProfile.Profile()
     profiler.enable()
-    for _ in range(calls):
+    for ball, target in requests:
         # A refusal comes at the end, after all the work the profile is about.
         with contextlib.suppress(BallRefused):
-            planning.plan(ball, options)
+            planner.plan(ball, target)
     profiler.disable()
-    return profile_rows(profiler, calls, 12)
+    return profile_rows(profiler, calls, 14)
 
 
-def _planning_section(planning: Planning, smoke: bool) -> Section:
+def _planning_section(smoke: bool) -> Section:
     section = Section("planning", "Full planning in-process: ball pose → joint trajectory")
-    section.add(
-        "`plan_kick` (foot DMP through the contact point, ZMP pelvis, COM correction, IK with"
-        " the pinocchio check of every sample, joint-speed check) at 100 Hz, cycling over"
-        f" {len(BALL_GRID)} right-kick balls, x 0.17-0.19 m, y −0.06 to −0.045 m"
-        f" (base_footprint). The shipped kick lasts {planning.primitive.duration:g} s; the"
-        f" {KICK_SECONDS} s kick uses `PlanOptions(time_scale={KICK_SECONDS}/primitive.duration)`."
-        " Both are reported. A refused plan is timed up to the refusal: `plan_kick` raises"
-        " `KickUnreachable` only at its end, after the IK (limits and reach) and the joint-speed"
-        " check, so a refusal costs the whole planning. `paper` (eq. 8-9 as printed) runs the"
-        " inverted pendulum in its unstable direction: its pelvis diverges and the IK finds it"
-        " out of reach, always. The planner node plans and publishes with Python's garbage"
-        " collector paused (`dmp_kick/nodes/collection.py`), and so are the timed plans, the"
-        " targets' columns; the next column is the same plans with the collector running: a"
-        " collection that starts inside a plan lands in the tail.",
-        "",
-    )
-    rows = []
-    refusals: dict[tuple[str, str], str] = {}
-    missed: list[tuple[str, float | None]] = []
-    for method, seconds in itertools.product(METHODS, (KICK_SECONDS, None)):
-        long = method == "qp" and seconds == KICK_SECONDS
-        repeats = 1 if smoke else (500 if long else 200)
-        timing, planned, refused, reason = _method_row(planning, method, seconds, repeats, True)
-        collecting = _method_row(planning, method, seconds, repeats, False)[0]
-        label = planning.seconds(seconds)
-        result = f"{planned} planned" if not refused else f"{planned} planned, {refused} refused"
-        rows.append(
-            [
-                method,
-                label,
-                format_stats(timing.wall),
-                format_stats(timing.cpu),
-                format_stats(collecting.wall),
-                result,
-            ]
-        )
-        if refused:
-            refusals.setdefault((method, label), reason)
-        what = "planned" if not refused else f"refused: {_refusal_kind(reason)}"
-        if planned and refused:
-            what = f"{planned} planned, {refused} refused"
-        met = timing.wall.median <= MEDIAN_TARGET and timing.wall.p99 <= P99_TARGET
-        if not met:
-            missed.append((method, seconds))
-        section.checks.append(
-            Check(
-                f"plan_kick {method}, {label} kick ({what})",
-                f"median {1e3 * timing.wall.median:.2f} ms, p99 {1e3 * timing.wall.p99:.2f} ms",
-                "median ≤ 5 ms, p99 ≤ 10 ms",
-                met,
-            )
-        )
-    section.table(
-        ["method", "kick", "wall ms", "CPU ms", "wall ms, collector running", "outcome"], rows
-    )
-    for (method, label), reason in refusals.items():
-        section.add(f'`{method}`, {label}: "{reason[:240]}"', "")
-
-    # The qp profile always; the profile of every other method and length that missed.
-    profiled = [("qp", KICK_SECONDS)] + [
-        (method, seconds) for method, seconds in missed if (method, seconds) != ("qp", KICK_SECONDS)
-    ]
-    for method, seconds in profiled:
+    repeats = 3 if smoke else BALLS
+    with tempfile.TemporaryDirectory() as scratch:
+        kicks = kick_types(Path(scratch))
         section.add(
-            f"Profile of `plan_kick` ({method}, {planning.seconds(seconds)}), cProfile over"
-            f" {1 if smoke else 200} plans, per plan; cProfile's own overhead inflates every"
-            " number, the ranking is what counts:",
+            "`KickPlanner.plan` (the README's library call: foot and orientation DMPs through the"
+            " contact, ZMP bounds, the pelvis QP, COM correction, IK, the multibody ZMP round, the"
+            " pinocchio check of every sample, the joint-speed check) at 100 Hz, the planner built"
+            f" once per kick type, on {repeats} random balls uniform over the whole workspace box,"
+            " either foot (seed"
+            f" {SEED}); a directed kick also draws a target {TARGET_DISTANCE[0]:g}-"
+            f"{TARGET_DISTANCE[1]:g} m from the ball, ±{TARGET_DIRECTION[1]:g} rad from straight"
+            " ahead. A refused plan is timed up to the refusal (a joint too fast is found at the"
+            " end, after all the work). The planner node plans with Python's garbage collector"
+            " paused (`dmp_kick/nodes/collection.py`), and so are the timed plans, the targets'"
+            " columns; the next column is the same requests with the collector running.",
+            "",
+        )
+        rows = []
+        missed: list[Kick] = []
+        for kick in kicks:
+            timing, collecting, planned, refused, reason = _kick_row(kick, repeats, SEED)
+            rows.append(
+                [
+                    kick.label,
+                    format_stats(timing.wall),
+                    format_stats(timing.cpu),
+                    format_stats(collecting.wall),
+                    f"{planned} planned, {refused} refused"
+                    + (f" ({_refusal_kind(reason)})" if refused else ""),
+                ]
+            )
+            met = timing.wall.median <= MEDIAN_TARGET and timing.wall.p99 <= P99_TARGET
+            if not met:
+                missed.append(kick)
+            section.checks.append(
+                Check(
+                    f"KickPlanner.plan, {kick.label}, random balls (seed {SEED})",
+                    f"median {1e3 * timing.wall.median:.2f} ms, p99 {1e3 * timing.wall.p99:.2f} ms",
+                    "median ≤ 5 ms, p99 ≤ 10 ms",
+                    met,
+                )
+            )
+        section.table(["kick", "wall ms", "CPU ms", "wall ms, collector running", "outcome"], rows)
+        runs = 2 if smoke else 10
+        builds, firsts = _first_plans(default_primitive_file(), runs, SEED + 1)
+        section.add(
+            f"**The first request.** {runs} fresh processes, each importing the package, building"
+            " a `KickPlanner` for the shipped primitive (which plans the workspace's middle ball"
+            " once while it is built: the first plan of a process loads the compiled kernels and"
+            " fills numpy's, scipy's and pinocchio's caches) and planning one random ball:",
             "",
         )
         section.table(
-            ["function (own time)", "calls", "own ms", "cumulative ms"],
-            _profile(planning, planning.options(method, seconds), 1 if smoke else 200),
+            ["", "min", "median", "max"],
+            [
+                ["`KickPlanner(...)` s", *_spread(builds, 1.0)],
+                ["first `plan` ms", *_spread(firsts, 1e3)],
+            ],
         )
-    section.add(
-        "What was optimised, in `dmp_kick/core/ik.py` and `correct_pelvis_for_com`"
-        " (`plan.py`), with results unchanged (joint angles, the COM-corrected pelvis, the FK"
-        " position error and every refusal message bit for bit, the tilt angle to rounding):",
-        "",
-        "1. Commit 809cfe2. The profile was led by `KickIK.to_configuration` (a Python loop over"
-        " 26 joints per sample, ~30 000 calls per 50 plans), `_fk_errors` (per sample"
-        " `framesForwardKinematics` of all 62 frames, two SE3 inverses and products, two `log3`"
-        " and four norms in Python) and `center_of_mass` (re-reading the constant root inertia"
-        " per sample). Now all samples' configurations are one fancy-indexed assignment,"
-        " pinocchio computes the joint placements and just the two sole frames per sample, the"
-        " frame algebra, errors and rotation angles are vectorised over the samples, the root"
-        " body's COM share is read once, and the joint-limit scan is one comparison over the"
-        " (T, 26) array.",
-        "2. Commit e45768d (the change was taken into another session's snapshot commit). A"
-        " `paper` plan diverges, and each of the four IK solves per plan listed ~350"
-        " joint-limit violations one Python object at a time, which led its profile. The COM"
-        " correction now takes the joint angles alone (`KickIK.joint_angles`: no limit scan, no"
-        " report), and the violations are gathered with numpy and converted in bulk.",
-        "3. After the table below: the COM and the FK check run on a pinocchio model with only"
-        " the twelve leg joints free, arms and head fused into the torso at StandInit (the"
-        " upper body stays erect), half the joints per sample; its COM is the 26-joint model's"
-        " to 1e-12 m (test_ik.py), so the plans are the earlier ones to rounding.",
-        "",
-        "Measured with the rest of the code as it is now and the files of each step swapped"
-        f" in (the {KICK_SECONDS} s kick, 151 samples; CPU medians of 200 runs, the lower of two"
-        " rounds; the shared machine was at a load average of 3-5):",
-        "",
-    )
-    section.table(
-        ["", "before 809cfe2", "after 809cfe2", "after e45768d"],
-        [
-            ["`KickIK.solve(verify=True)`", "2.84 ms", "0.52 ms", "0.53 ms"],
-            ["`KickIK.com_in_support_frame`", "1.37 ms", "0.23 ms", "0.23 ms"],
-            ["`correct_pelvis_for_com` (3 iterations)", "4.76 ms", "1.11 ms", "1.06 ms"],
-            ["`plan_kick` qp (to its joint-speed refusal)", "9.89 ms", "3.75 ms", "3.81 ms"],
-            ["`plan_kick` paper (to its reach refusal)", "10.96 ms", "4.98 ms", "4.25 ms"],
-        ],
-    )
-    section.add(
-        "The pinocchio check still runs on every sample (forward kinematics of the leg model"
-        " per sample). What remains is spread over the DMP rollouts, the ZMP bounds, the QP and"
-        " the three COM-correction passes (each an IK solve and a pinocchio COM per sample)."
-        " A diverged `paper` plan of the longer shipped kick also pays for its refusal"
-        " message: ~900 `LimitViolation` objects and the search for the worst one"
-        " (`IKReport.describe`); making that cheaper would change the report's data layout that"
-        " the nodes and tests read, so it was left as it is."
-    )
+        section.checks.append(
+            Check(
+                "KickPlanner.plan, the first request of a fresh process",
+                f"max {1e3 * max(firsts):.2f} ms over {runs} processes",
+                "≤ 10 ms",
+                max(firsts) <= FIRST_TARGET,
+            )
+        )
+        for kick in missed[:1] or kicks[:1]:
+            section.add(
+                f"Profile of `KickPlanner.plan` ({kick.label}), cProfile over"
+                f" {1 if smoke else 200} random plans, per plan; cProfile's own overhead inflates"
+                " every number (numba-compiled kernels count as one call each), the ranking is"
+                " what counts:",
+                "",
+            )
+            section.table(
+                ["function (own time)", "calls", "own ms", "cumulative ms"],
+                _profile(kick, 1 if smoke else 200, SEED + 2),
+            )
     return section
 
 
@@ -314,6 +412,7 @@ def _problem_for_ik(planning: Planning) -> tuple[PelvisProblem, Array]:
         problem.foot,
         planning.model,
         PlanOptions().com_correction_iterations,
+        problem.foot_rotation,
     )
     return problem, pelvis
 
@@ -396,7 +495,13 @@ def _qp_section(planning: Planning, smoke: bool) -> Section:
     medians = []
     for seconds in lengths:
         problem = PelvisProblem.build(planning, BALL_GRID[4], seconds)
-        whole = repeat(problem.plan_pelvis, repeats)
+        try:
+            whole = repeat(problem.plan_pelvis, repeats)
+        except PelvisPlanRefused as error:
+            # The power swing squeezed into a short kick leaves the bounds no solution.
+            rows.append([f"{seconds:g} s", str(problem.samples), f"infeasible: {error}"[:80]])
+            rows[-1] += ["", "", ""]
+            continue
         start = (np.array(PELVIS_REST)[:2], np.zeros(2))
         qp, _ = _build_qp(*problem.inputs(), *start, 0.05)
         solve = repeat(lambda q=qp, dt=problem.dt: _solve_qp(q, dt), repeats)
@@ -433,7 +538,8 @@ def _qp_section(planning: Planning, smoke: bool) -> Section:
         ],
         rows,
     )
-    pdas = [(n, t) for (n, t), row in zip(medians, rows, strict=True) if row[2] == "PDAS"]
+    solved = [row for row in rows if not row[2].startswith("infeasible")]
+    pdas = [(n, t) for (n, t), row in zip(medians, solved, strict=True) if row[2] == "PDAS"]
     (first_n, first_t), (last_n, last_t) = (
         (pdas[0], pdas[-1]) if len(pdas) >= 2 else (medians[0], medians[-1])
     )
@@ -500,7 +606,7 @@ def _com_section(planning: Planning, smoke: bool) -> Section:
 def run(smoke: bool) -> list[Section]:
     planning = Planning.load()
     return [
-        _planning_section(planning, smoke),
+        _planning_section(smoke),
         _ik_section(planning, smoke),
         _qp_section(planning, smoke),
         _com_section(planning, smoke),
