@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from dmp_kick.core.distance import load_calibration
-from dmp_kick.core.kick_geometry import BallRefused
+from dmp_kick.core.kick_geometry import BallRefused, Workspace
 from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions
 from dmp_kick.core.primitive_io import load_primitive
 
@@ -38,6 +38,8 @@ KICKS = (
     ("quick", "quick.yaml", False, False, 3),
     ("power_demonstrated", "power.yaml", False, False, 3),
 )
+#: The workspace box the balls are drawn from and planned in (the default box of the day).
+BOX = Workspace(x_min=0.16, x_max=0.20, y_min=-0.06, y_max=-0.025)
 #: What a plan is compared by.
 FIELDS = ("joint_positions", "pelvis", "zmp", "zmp_correction", "zmp_lower", "zmp_upper")
 
@@ -52,13 +54,13 @@ class Case:
 def options() -> PlanOptions:
     """The options the reference was made with: the defaults of the day, each field given."""
     stored = json.loads((DIRECTORY / "options.json").read_text())
-    return PlanOptions(**stored)
+    return PlanOptions(**stored, workspace=BOX)
 
 
 def cases() -> list[Case]:
     """The balls (and targets) of every kick, drawn from ``SEED``."""
     rng = np.random.default_rng(SEED)
-    workspace = PlanOptions().workspace
+    workspace = BOX
     drawn = []
     for kick, _, _, targeted, count in KICKS:
         for _ in range(count):
