@@ -18,6 +18,7 @@ ball at the demonstrated contact speed and a target is refused.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from dataclasses import dataclass, field
@@ -379,8 +380,7 @@ def correct_pelvis_for_com(
     corrected = pelvis.copy()
     gains = np.array([com_model.k1, com_model.k3])
     for _ in range(iterations):
-        positions = ik.joint_angles(corrected, foot, foot_rotation)
-        actual = ik.com_in_support_frame(positions, corrected)[:, :2]
+        actual = ik.com(corrected, foot, foot_rotation)[:, :2]
         corrected[:, :2] -= (actual - target) / gains
     return corrected
 
@@ -410,7 +410,8 @@ class KickPlanner:
     module docstring). ``calibration`` is the distance model (None: the demonstrated contact
     speed, targets refused) and ``workspace_map`` where balls are served in which directions
     (None: ``options.workspace``'s box); the caller checks that they hold for the primitive
-    (``DistanceModel.holds_for``, ``WorkspaceMap.holds_for``)."""
+    (``DistanceModel.holds_for``, ``WorkspaceMap.holds_for``). With ``warm_up`` it plans the
+    workspace box's middle ball once while it is built."""
 
     def __init__(
         self,
@@ -421,6 +422,7 @@ class KickPlanner:
         workspace_map: WorkspaceMap | None = None,
         com_model: ComModel | None = None,
         ik: KickIK | None = None,
+        warm_up: bool = True,
     ) -> None:
         self.primitive = primitive
         self.options = options
@@ -429,6 +431,18 @@ class KickPlanner:
         self.com_model = com_model if com_model is not None else calibrated_com_model()[0]
         self.ik = ik if ik is not None and ik.kick_side == "right" else KickIK("right")
         self.centroidal = CentroidalModel()
+        #: The pelvis DMP's rollout by sample count: the same for every ball.
+        self._patterns: dict[int, Array] = {}
+        if warm_up:
+            # The first plan of a process loads the compiled kernels and fills numpy's, scipy's
+            # and pinocchio's caches (0.2-0.3 s here): planned now, it does not fall on a ball.
+            workspace = options.workspace
+            middle = (
+                0.5 * (workspace.x_min + workspace.x_max),
+                0.5 * (workspace.y_min + workspace.y_max),
+            )
+            with contextlib.suppress(BallRefused):
+                self.plan(np.array([*middle, BALL_RADIUS]))
 
     def request(
         self,
@@ -570,7 +584,9 @@ class KickPlanner:
         foot_rotation = quaternion_to_matrix(foot_plan.orientation)
         samples = len(foot)
         times = np.arange(samples) * options.dt
-        pattern = _pelvis_pattern(self.primitive, samples, options.dt)
+        if samples not in self._patterns:
+            self._patterns[samples] = _pelvis_pattern(self.primitive, samples, options.dt)
+        pattern = self._patterns[samples].copy()
         lower, upper = zmp_bounds(
             foot[:, 2],
             np.array(sole_hull("left")),
@@ -583,6 +599,7 @@ class KickPlanner:
         )
         correction = np.zeros((samples, 2))
         rounds = 1 if options.method == "none" else 1 + options.momentum_correction_iterations
+        previous = None  # the last round's pelvis plan: the QP starts from its active set
         for round_ in range(rounds):
             try:
                 pelvis_plan = plan_pelvis(
@@ -596,15 +613,18 @@ class KickPlanner:
                     start_position=np.array(PELVIS_REST),
                     start_velocity=np.zeros(3),
                     method=options.method,
+                    warm_start=previous,
                 )
             except PelvisPlanRefused as error:
                 raise KickUnreachable(f"{where}: {error}") from error
-            pelvis = pelvis_plan.position
+            previous, pelvis = pelvis_plan, pelvis_plan.position
             if options.com_correction and options.method != "none":
                 pelvis = correct_pelvis_for_com(
                     solver, pelvis, foot, model, options.com_correction_iterations, foot_rotation
                 )
-            solution = solver.solve(pelvis, foot, foot_rotation, verify=options.verify_ik)
+            # Only the last round's solution is the plan's: the others skip the pinocchio check.
+            last = round_ + 1 == rounds
+            solution = solver.solve(pelvis, foot, foot_rotation, verify=options.verify_ik and last)
             if not solution.report.reachable:
                 raise KickUnreachable(f"{where}: {solution.report.describe()}")
             if round_ + 1 < rounds:
@@ -700,6 +720,7 @@ def plan_kick(
         workspace_map=workspace_map,
         com_model=com_model,
         ik=ik,
+        warm_up=False,
     )
     return planner.plan(ball_position, target)
 

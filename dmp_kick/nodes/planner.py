@@ -284,6 +284,7 @@ class Planner(Node):
             workspace_map=data.workspace_map,
             com_model=self.com_model,
             ik=self.ik,
+            warm_up=False,  # warmed here, a refusal logged
         )
         with collection_paused():
             try:
