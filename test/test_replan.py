@@ -61,9 +61,9 @@ def test_the_same_ball_replans_to_the_running_foot(planner, plan) -> None:
 def test_a_moved_ball_is_met_where_it_lies_without_a_jump(planner, plan) -> None:
     switch = plan.contact_index - 20
     moved = Replanner(planner).replan(plan, MOVED, switch)
-    fresh = planner.plan(MOVED)
-    # The contact is where a plan for the moved ball puts it, at the same instant, with the
-    # running kick's contact velocity (its speed and direction are kept).
+    fresh = planner.plan(MOVED, contact_speed=plan.contact_speed, aim=plan.aim)
+    # The contact is where a plan for the moved ball with the running strike (its aim and
+    # contact speed are kept) puts it, at the same instant, with the same velocity.
     assert moved.contact_index == plan.contact_index
     np.testing.assert_allclose(moved.contact_point, fresh.contact_point, atol=1e-6)
     np.testing.assert_allclose(

@@ -113,6 +113,10 @@ class Replanner:
             )
         if plan.model_pelvis is None or options.method != plan.method:
             raise ReplanRefused("the plan was not made by this planner")
+        # The moved ball is checked as a new one would be (workspace, foot, target); the
+        # running strike (its aim and contact speed) is kept.
+        speed = plan.contact_speed
+        aim = plan.aim if plan.kick_side == "right" else -plan.aim  # in S
         try:
             running = planner.request(plan.ball, plan.target)
             moved = planner.request(ball, plan.target)
@@ -122,8 +126,7 @@ class Replanner:
             raise ReplanRefused(
                 f"the moved ball asks for a {moved.kick_side} kick, a {plan.kick_side} one runs"
             )
-        strike = strike_geometry(running.direction, options.strike_height, options.swing_share)
-        speed = plan.contact_speed
+        strike = strike_geometry(aim, options.strike_height, options.swing_share)
 
         def foot_for(ball_in_support: Array) -> FootPlan:
             return plan_foot(
@@ -147,10 +150,13 @@ class Replanner:
         if (too_fast := velocity_excess(names, joint_velocities)) is not None:
             raise ReplanRefused(f"the re-planned kick is too fast: {too_fast.describe()}")
         rest = plan.predicted_rest
-        if planner.calibration is not None:
-            distance = planner.calibration.rest_distance(speed, (float(ball[0]), float(ball[1])))
-            resting = mirror_if_left(moved.ball_in_support + distance * strike.unit, side)
-            rest = support_to_footprint(resting, side)[:2]
+        if (model := planner.calibration) is not None:
+            distance = model.rest_distance(speed, moved.place, aim)
+            leaves = model.direction(aim, speed)
+            resting = moved.ball_in_support + distance * np.array(
+                [np.cos(leaves), np.sin(leaves), 0.0]
+            )
+            rest = support_to_footprint(mirror_if_left(resting, side), side)[:2]
         return dataclasses.replace(
             plan,
             ball=ball.copy(),

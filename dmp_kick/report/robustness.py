@@ -49,15 +49,15 @@ from scipy.stats import beta
 
 from dmp_kick.core.cart_table import ComModel
 from dmp_kick.core.com_calibration import calibrated_com_model
-from dmp_kick.core.distance import DistanceModel, load_calibration
 from dmp_kick.core.kick_geometry import Workspace
 from dmp_kick.core.plan import KickPlanner, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.replan import Replanner
+from dmp_kick.kick_data import load_kick_data
 from dmp_kick.model.nao_table import leg_joints
 from dmp_kick.progress import progress_bar
-from dmp_kick.resources import default_calibration_file, default_primitive_file
+from dmp_kick.resources import default_primitive_file
 from dmp_kick.sim import kick_run
 from dmp_kick.sim.randomize import (
     NOMINAL,
@@ -225,11 +225,16 @@ class KickWorker:
 
     def __init__(self, setup: Mapping[str, Any]) -> None:
         self.primitive = KickPrimitive.from_dict(setup["primitive"])
-        calibration = DistanceModel.from_dict(setup["calibration"])
+        # The shipped calibration and workspace map, as the planner node plans with them.
+        data = load_kick_data(self.primitive)
         com_model = ComModel(**setup["com_model"])
         self.planners = {
             m: KickPlanner(
-                self.primitive, PlanOptions(method=m), calibration=calibration, com_model=com_model
+                self.primitive,
+                PlanOptions(method=m),
+                calibration=data.calibration,
+                workspace_map=data.workspace_map,
+                com_model=com_model,
             )
             for m in setup["methods"]
         }
@@ -271,12 +276,10 @@ def _run_pool_task(task: Task) -> tuple[str, dict[str, Any]]:
 
 
 def worker_setup(methods: Sequence[str]) -> dict[str, Any]:
-    """The plain data every worker is built from (the shipped primitive and calibration)."""
+    """The plain data every worker is built from (the shipped primitive, the COM model)."""
     primitive = load_primitive(default_primitive_file())
-    calibration = load_calibration(default_calibration_file())
     return {
         "primitive": primitive.to_dict(),
-        "calibration": calibration.to_dict(),
         "com_model": dataclasses.asdict(calibrated_com_model()[0]),
         "methods": list(methods),
     }
