@@ -12,6 +12,12 @@ What runs (the generated ``EVALUATION.md`` states the same for the reader):
   ``KickUnreachable``, ``InfeasiblePelvisPlan``) is a failure with the planner's reason.
 * Robustness of ``qp`` on the same grid: errors in the PLANNER's model only (kicking-leg mass
   ±10 %, COM height ±10 %) and a 20 ms actuator delay in the simulator.
+* Robustness against the robot it will meet (:mod:`dmp_kick.report.robustness`, issue 14): a
+  few hundred kicks of randomised robots (``EVAL_STUDY``; ``--randomize N``, ``--seed S``),
+  the 20 ms delay alone, a moved ball and pushes, on the process pool or a Ray cluster
+  (``--ray``); its kicks stream to ``robustness_eval.jsonl``, its failures (whole, for
+  ``dmp-kick rerun``) to ``robustness_failures.jsonl``. The full study is
+  ``dmp-kick eval --study`` (docs/robustness/ROBUSTNESS.md).
 * Both shipped demonstrations (primitives learned from their bags): does the demonstrated pelvis,
   replayed as is (``none``), keep the model ZMP in its bounds, and where it does not, do the
   generated plans?
