@@ -175,5 +175,6 @@ def test_the_robustness_section_is_its_study_s_numbers(quick):
     rows = [json.loads(line) for line in (out / "robustness_eval.jsonl").open()][1:]
     assert randomized["success"] == sum(r["success"] for r in rows if r["part"] == "randomized")
     failed = [json.loads(line) for line in (out / "robustness_failures.jsonl").open()]
+    # The quick study's parts have fewer kicks than the 25 failures listed per part.
     assert len(failed) == sum(not r["success"] for r in rows)
     assert set(study["pushes"]) == {f"qp/{d}" for d in ("front", "back", "outward", "inward")}

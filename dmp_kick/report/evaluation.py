@@ -67,7 +67,7 @@ from dmp_kick.model.nao_table import BALL_RADIUS, leg_joints
 from dmp_kick.model.servo import SimParameters
 from dmp_kick.progress import progress_bar
 from dmp_kick.report import figures, snapshots
-from dmp_kick.report.robustness import EVAL_STUDY, run_study, summarize
+from dmp_kick.report.robustness import EVAL_STUDY, listed_failures, run_study, summarize
 from dmp_kick.report.robustness import render_markdown as render_markdown_robustness
 from dmp_kick.resources import (
     SOURCE_ROOT,
@@ -821,9 +821,8 @@ def run_evaluation(
         json.dumps(data, indent=1, default=_plain, allow_nan=False) + "\n", encoding="utf-8"
     )
     with (out_dir / ROBUSTNESS_FAILURES).open("w", encoding="utf-8") as file:
-        for row in study.rows:
-            if not row["success"]:
-                file.write(json.dumps(row, default=_plain, allow_nan=False) + "\n")
+        for row in listed_failures(study.rows):
+            file.write(json.dumps(row, default=_plain, allow_nan=False) + "\n")
     section = render_markdown_robustness(study, summary, "##", ROBUSTNESS_FAILURES)
     (out_dir / "EVALUATION.md").write_text(
         render_markdown(evaluation) + "\n" + "\n".join(section) + "\n", encoding="utf-8"

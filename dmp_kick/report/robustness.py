@@ -292,7 +292,6 @@ class PoolBackend:
 
     def __init__(self, workers: int, setup: Mapping[str, Any]) -> None:
         self.workers = workers
-        self._setup = setup
         self._pool = None
         if workers > 1:
             context = multiprocessing.get_context("spawn")
@@ -991,8 +990,9 @@ def render_markdown(
     if failures_file:
         lines += [
             "",
-            f"Every failed kick is in `{failures_file}` with its whole sample; rerun one alone "
-            f"with `dmp-kick rerun {failures_file} KEY` (KEY as above, or its line number).",
+            f"The failed kicks listed (the first {FAILURES_LISTED} of each part and method) are in "
+            f"`{failures_file}` with their whole samples, every kick in the study's stream; rerun "
+            f"one alone with `dmp-kick rerun {failures_file} KEY` (KEY as above).",
         ]
     return lines
 
@@ -1018,16 +1018,33 @@ def rerun(row: Mapping[str, Any]) -> dict[str, Any]:
     return again
 
 
+#: Failed kicks per part and method written out whole (the ones the report lists); every kick
+#: is in the study's stream, and its seed draws it again.
+FAILURES_LISTED = 25
+
+
+def listed_failures(rows: Sequence[Mapping[str, Any]]) -> list[Mapping[str, Any]]:
+    """The first ``FAILURES_LISTED`` failed kicks (by key) of each part and method."""
+    counts: dict[tuple[str, str], int] = {}
+    listed = []
+    for row in sorted(rows, key=lambda r: r["key"]):
+        group = (row["part"], row["trial"]["method"])
+        if not row["success"] and counts.get(group, 0) < FAILURES_LISTED:
+            counts[group] = counts.get(group, 0) + 1
+            listed.append(row)
+    return listed
+
+
 def write_study(study: Study, out_dir: Path, title: str, command: str) -> dict[str, Any]:
     """``ROBUSTNESS.md`` (the section under a title, with run facts), ``summary.json`` and
-    ``failures.jsonl`` (every failed kick whole, for ``dmp-kick rerun``) in ``out_dir``."""
+    ``failures.jsonl`` (the failed kicks it lists, whole, for ``dmp-kick rerun``) in
+    ``out_dir``."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     summary = summarize(study)
-    failures = [r for r in study.rows if not r["success"]]
     with (out_dir / "failures.jsonl").open("w", encoding="utf-8") as file:
         file.write(json.dumps({"header": {"settings": study.meta.get("settings")}}) + "\n")
-        for row in failures:
+        for row in listed_failures(study.rows):
             file.write(json.dumps(row, allow_nan=False, default=_plain) + "\n")
     meta = study.meta
     lines = [
