@@ -163,3 +163,53 @@ def test_best_reading_has_the_most_successes_then_plans_then_least_deviation():
     assert evaluation.best_reading(rows) == "paper-backward"
     rows += [row("paper-nearest", False)]
     assert evaluation.best_reading(rows) == "paper-nearest"
+
+
+def test_region_balls_span_the_served_cells_of_each_foot_unseen():
+    """25 balls per foot over a region: each in (the nearest cell of) a served place, no two
+    in one cell while cells remain, the left foot's drawn apart and mirrored, one seed one
+    draw."""
+    from dmp_kick.core.workspace_map import load_workspace_map
+    from dmp_kick.resources import default_workspace_file
+
+    workspace = load_workspace_map(default_workspace_file())
+    straight = int(np.argmin(np.abs(workspace.directions)))
+    places = workspace.served_places(straight)
+    cell = (0.01, 0.01)
+    balls = np.array(evaluation.region_balls(places, cell, 25, seed=3))
+    assert balls.shape == (50, 2)
+    right, left = balls[:25], balls[25:] * [1.0, -1.0]
+    for group in (right, left):
+        nearest = np.round(group / 0.01) * 0.01
+        served = {tuple(np.round(p, 3)) for p in places}
+        assert all(tuple(np.round(n, 3)) in served for n in nearest)
+        assert len({tuple(np.round(n, 3)) for n in nearest}) == 25
+        # Spanning: the picks reach both ends of the region in x and y (one cell of slack).
+        assert group[:, 0].min() < places[:, 0].min() + 0.01
+        assert group[:, 0].max() > places[:, 0].max() - 0.01
+        assert group[:, 1].min() < places[:, 1].min() + 0.01
+        assert group[:, 1].max() > places[:, 1].max() - 0.01
+    assert not np.allclose(right, left)  # drawn apart, not mirrors
+    assert evaluation.region_balls(places, cell, 25, seed=3) == [tuple(b) for b in balls]
+
+
+def test_the_direction_section_counts_its_requests(quick):
+    _, data, markdown = quick
+    rows = data["directions"]
+    per_foot = len(data["meta"]["workspace"]["direction_balls"])
+    assert len(rows) == per_foot * len(evaluation.DIRECTION_DEGREES) * len(
+        evaluation.DIRECTION_DISTANCES
+    ) * len(evaluation.DIRECTION_METHODS)
+    header, body = table_after(markdown, evaluation.DIRECTION_METHOD_HEADING)
+    assert [r[0] for r in body] == list(evaluation.DIRECTION_METHODS)
+    for row in body:
+        group = [r for r in rows if r["method"] == row[0]]
+        kicked = [r for r in group if r["outcome"] is not None]
+        assert int(row[header.index("requests")]) == len(group)
+        assert int(row[header.index("kicked")]) == len(kicked)
+    # A served request that was kicked left within its direction error as reported.
+    for r in (r for r in rows if r["outcome"] is not None):
+        measured = r["outcome"]["ball_direction"]
+        assert math.remainder(measured - r["requested_direction"], math.tau) == pytest.approx(
+            r["direction_error"]
+        )

@@ -56,6 +56,8 @@ from dmp_kick.core.pelvis_readings import READINGS
 from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions, plan_kick
 from dmp_kick.core.primitive import KickPrimitive, learn_primitive
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.core.workspace_map import WorkspaceMap
+from dmp_kick.kick_data import load_kick_data
 from dmp_kick.model import center_of_mass, load_pinocchio_model
 from dmp_kick.model.nao_table import BALL_RADIUS, leg_joints
 from dmp_kick.model.servo import SimParameters
@@ -79,8 +81,20 @@ DEMONSTRATION_STYLES = ("instep", "quick")
 #: The paper's three kicks (a)-(c): the default ball, a far-outside right ball, a left ball.
 FIGURE_BALLS: tuple[tuple[float, float], ...] = ((0.170, -0.050), (0.185, -0.030), (0.165, 0.060))
 FIGURE_LABELS = ("a", "b", "c")
-#: Balls per workspace axis and foot in the full run (5 × 5 × 2 feet = 50 balls).
-GRID_PER_AXIS = 5
+#: Balls per foot drawn over the measured workspace (data/workspace): the grid of the method,
+#: robustness and power sections over the places a straight default kick is served from, the
+#: direction section's over the places served in any direction.
+REGION_BALLS_PER_FOOT = 25
+#: Seeds of those draws (the report prints them).
+GRID_SEED = 20261217
+DIRECTION_SEED = 20261218
+#: The direction section: ball directions (degrees, base_footprint) × rest distances (m) ×
+#: methods.
+DIRECTION_DEGREES = (-45, -20, 0, 20, 45)
+DIRECTION_DISTANCES = (1.0, 2.0)
+DIRECTION_METHODS = ("qp", "none")
+#: Largest |measured − requested| ball direction of a kick that meets its direction (rad).
+MAX_DIRECTION_ERROR = math.radians(5.0)
 #: Model ZMP farther than this outside its bounds counts as outside (m); the QP meets the bounds
 #: to ~1e-14 m, so 1 µm only separates real excursions from rounding.
 ZMP_OUTSIDE_TOLERANCE = 1e-6
@@ -135,6 +149,45 @@ def workspace_grid(workspace: Workspace, per_axis: int) -> list[tuple[float, flo
     ys = np.linspace(workspace.y_min, workspace.y_max, per_axis)
     right = [(float(x), float(y)) for x in xs for y in ys]
     return right + [(x, -y) for x, y in right]
+
+
+def region_balls(
+    places: Array, cell: tuple[float, float], per_foot: int, seed: int
+) -> list[tuple[float, float]]:
+    """``per_foot`` balls per foot spread over ``places`` (cell centres, m, right-kick frame):
+    farthest-point picks, so they span the region, each moved by a uniform random offset within
+    its ``cell`` (dx, dy), so they are unseen by the map; the left foot's are drawn apart and
+    mirrored. Right-foot balls first."""
+    if len(places) == 0:
+        raise ValueError("the workspace map serves no ball: nothing to evaluate")
+    rng = np.random.default_rng(seed)
+    balls = []
+    for mirror in (1.0, -1.0):
+        chosen = [int(rng.integers(len(places)))]
+        nearest = np.linalg.norm(places - places[chosen[0]], axis=1)
+        while len(chosen) < per_foot:
+            index = int(np.argmax(nearest + rng.uniform(0.0, 1e-9, len(places))))
+            chosen.append(index)
+            nearest = np.minimum(nearest, np.linalg.norm(places - places[index], axis=1))
+        offsets = rng.uniform(-0.49, 0.49, (per_foot, 2)) * np.array(cell)
+        for (x, y), (dx, dy) in zip(places[chosen], offsets, strict=True):
+            balls.append((round(float(x + dx), 4), round(float(mirror * (y + dy)), 4)))
+    return balls
+
+
+def default_kick_places(workspace: WorkspaceMap, planner: KickPlanner) -> Array:
+    """The map's cells served straight ahead from which the default kick (straight,
+    ``default_distance``) is planned too: a far ball's knee may not be fast enough for it."""
+    straight = int(np.argmin(np.abs(workspace.directions)))
+    places = []
+    for x, y in workspace.served_places(straight):
+        try:
+            planner.request(np.array([x, y, BALL_RADIUS]))
+            planner.plan(np.array([x, y, BALL_RADIUS]))
+        except ValueError:
+            continue
+        places.append((x, y))
+    return np.array(places).reshape(-1, 2)
 
 
 class LegMassErrorIK(KickIK):
@@ -198,8 +251,10 @@ class KickTask:
     method: str
     condition: Condition
     com_model: ComModel
-    #: Rest distance asked for, straight ahead (m); None: the planner's default distance.
+    #: Rest distance asked for (m); None: the planner's default distance.
     distance: float | None = None
+    #: Direction asked for (rad, base_footprint).
+    direction: float = 0.0
 
 
 def _plain(value: Any) -> Any:
@@ -222,6 +277,7 @@ def _short_reason(error: Exception) -> str:
 def largest_distance(
     primitive: KickPrimitive,
     calibration: DistanceModel,
+    workspace: WorkspaceMap | None,
     ball: tuple[float, float],
     model: ComModel,
     ik: KickIK,
@@ -230,7 +286,15 @@ def largest_distance(
     """The longest straight kick (m) the qp plan serves from ``ball``: the calibration's
     largest, or the distance of the fastest contact speed the joints allow (bisection on the
     speed, ``steps`` plans); None if not even the slowest calibrated kick is planned."""
-    planner = KickPlanner(primitive, PlanOptions(), calibration=calibration, com_model=model, ik=ik)
+    planner = KickPlanner(
+        primitive,
+        PlanOptions(),
+        calibration=calibration,
+        workspace_map=workspace,
+        com_model=model,
+        ik=ik,
+        warm_up=False,
+    )
     position = np.array([*ball, BALL_RADIUS])
 
     def plans(speed: float) -> bool:
@@ -274,6 +338,7 @@ def evaluate_kick(
     task: KickTask,
     world: NaoWorld,
     ik: KickIK,
+    workspace: WorkspaceMap | None = None,
 ) -> dict[str, Any]:
     """Plan and kick one ball; the JSON row (see ``EVALUATION.md`` for the fields)."""
     ball = np.array([task.ball[0], task.ball[1], BALL_RADIUS])
@@ -294,12 +359,20 @@ def evaluate_kick(
     }
     options = PlanOptions(method=task.method)
     distance = options.default_distance if task.distance is None else task.distance
-    target = ball[:2] + np.array([distance, 0.0])
+    target = ball[:2] + distance * np.array([math.cos(task.direction), math.sin(task.direction)])
     row["requested_distance"] = distance
+    row["requested_direction"] = task.direction
     started = time.perf_counter()
     try:
         plan = plan_kick(
-            primitive, ball, options, task.com_model, ik, target=target, calibration=calibration
+            primitive,
+            ball,
+            options,
+            task.com_model,
+            ik,
+            target=target,
+            calibration=calibration,
+            workspace_map=workspace,
         )
     except ValueError as error:
         row["reason"] = _short_reason(error)
@@ -316,7 +389,8 @@ def evaluate_kick(
         "pelvis_deviation_max": worst,
         "contact_speed": plan.contact_speed,
         "distance_error": outcome.ball_travel - distance,
-        "direction_error": outcome.ball_direction - plan.direction,
+        "kick_side": plan.kick_side,
+        "direction_error": math.remainder(outcome.ball_direction - task.direction, math.tau),
         "outcome": measured,
         "success": bool(outcome.success),
     }
@@ -328,9 +402,12 @@ def evaluate_kick(
 _worker: dict[str, Any] = {}
 
 
-def _init_worker(primitive: dict[str, Any], calibration: dict[str, Any]) -> None:
+def _init_worker(
+    primitive: dict[str, Any], calibration: dict[str, Any], workspace: dict[str, Any]
+) -> None:
     _worker["primitive"] = KickPrimitive.from_dict(primitive)
     _worker["calibration"] = DistanceModel.from_dict(calibration)
+    _worker["workspace"] = WorkspaceMap.from_dict(workspace)
     _worker["iks"] = {}
     _worker["worlds"] = {}
 
@@ -346,12 +423,15 @@ def _run_task(indexed: tuple[int, KickTask]) -> tuple[int, dict[str, Any]]:
     if condition.leg_mass_scale not in iks:
         iks[condition.leg_mass_scale] = planner_ik(condition.leg_mass_scale)
     world, ik = worlds[condition.actuator_delay], iks[condition.leg_mass_scale]
-    return index, evaluate_kick(_worker["primitive"], _worker["calibration"], task, world, ik)
+    return index, evaluate_kick(
+        _worker["primitive"], _worker["calibration"], task, world, ik, _worker["workspace"]
+    )
 
 
 def run_tasks(
     primitive: KickPrimitive,
     calibration: DistanceModel,
+    workspace: WorkspaceMap,
     tasks: Sequence[KickTask],
     workers: int,
     progress: tqdm,
@@ -360,7 +440,7 @@ def run_tasks(
     advances by one per task done."""
     results: list[dict[str, Any] | None] = [None] * len(tasks)
     indexed = list(enumerate(tasks))
-    setup = (primitive.to_dict(), calibration.to_dict())
+    setup = (primitive.to_dict(), calibration.to_dict(), workspace.to_dict())
     if workers <= 1:
         _init_worker(*setup)
         rows: Iterable[tuple[int, dict[str, Any]]] = map(_run_task, indexed)
@@ -671,6 +751,7 @@ class Evaluation:
     power: list[dict[str, Any]]
     demonstrations: list[dict[str, Any]]
     figures: dict[str, Any]
+    directions: list[dict[str, Any]] = field(default_factory=list)
     method_rates: dict[str, dict[str, int]] = field(init=False)
     condition_rates: dict[str, dict[str, int]] = field(init=False)
 
@@ -693,6 +774,7 @@ class Evaluation:
             "power": self.power,
             "demonstrations": self.demonstrations,
             "figures": self.figures,
+            "directions": self.directions,
         }
 
 
@@ -733,13 +815,38 @@ def run_evaluation(
             f"the shipped distance calibration does not hold ({stale}): run "
             "dmp-kick calibrate first"
         )
+    data = load_kick_data(primitive)
+    if data.workspace_map is None:
+        raise ValueError(f"{'; '.join(data.problems)}: run dmp-kick workspace first")
+    workspace = data.workspace_map
     nominal_model, fit = calibrated_com_model()
-    balls = list(FIGURE_BALLS) if quick else workspace_grid(Workspace(), GRID_PER_AXIS)
+    cell = (workspace.xs[1] - workspace.xs[0], workspace.ys[1] - workspace.ys[0])
+    per_foot = 2 if quick else REGION_BALLS_PER_FOOT
+    straight_places = default_kick_places(
+        workspace,
+        KickPlanner(
+            primitive, calibration=calibration, workspace_map=workspace, com_model=nominal_model
+        ),
+    )
+    balls = (
+        list(FIGURE_BALLS) if quick else region_balls(straight_places, cell, per_foot, GRID_SEED)
+    )
+    any_direction = np.array(
+        sorted(
+            {
+                tuple(place)
+                for index in range(len(workspace.directions))
+                for place in workspace.served_places(index).tolist()
+            }
+        )
+    )
+    direction_balls = region_balls(any_direction, cell, per_foot, DIRECTION_SEED)
 
     models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
     nominal = models[NOMINAL.name]
     largest = {
-        b: largest_distance(primitive, calibration, b, nominal, KickIK("right")) for b in balls
+        b: largest_distance(primitive, calibration, workspace, b, nominal, KickIK("right"))
+        for b in balls
     }
     tasks = [KickTask(b, m, NOMINAL, nominal) for b in balls for m in grid_methods]
     tasks += [KickTask(b, "qp", c, models[c.name]) for c in ROBUSTNESS for b in balls]
@@ -750,21 +857,37 @@ def run_evaluation(
         if d is not None
         for m in grid_methods
     ]
-    with progress_bar(len(tasks) + len(power_tasks), "kicks", "kick", stream) as bar:
-        rows = run_tasks(primitive, calibration, [*tasks, *power_tasks], workers, bar)
+    direction_tasks = [
+        KickTask(b, m, NOMINAL, nominal, d, math.radians(degrees))
+        for b in direction_balls
+        for degrees in DIRECTION_DEGREES
+        for d in DIRECTION_DISTANCES
+        for m in DIRECTION_METHODS
+    ]
+    everything = [*tasks, *power_tasks, *direction_tasks]
+    with progress_bar(len(everything), "kicks", "kick", stream) as bar:
+        rows = run_tasks(primitive, calibration, workspace, everything, workers, bar)
     kicks = [r for r in rows[: len(tasks)] if r["condition"] == NOMINAL.name]
     robustness = [r for r in rows[: len(tasks)] if r["condition"] != NOMINAL.name]
-    power = rows[len(tasks) :] + kicks
+    power = rows[len(tasks) : len(tasks) + len(power_tasks)] + kicks
+    directions = rows[len(tasks) + len(power_tasks) :]
     for row in power:
         row["largest"] = row["requested_distance"] == largest[(row["ball_x"], row["ball_y"])]
 
     stream.write("demonstrations and figures ...\n")
     ik = KickIK("right")
+    # The instep and quick primitives have no calibration or map: the box they were made for.
+    box_balls = list(FIGURE_BALLS) if quick else workspace_grid(Workspace(), 5)
     demonstrations = [
-        demonstration_check(style, balls, nominal_model, ik, grid_methods)
+        demonstration_check(style, box_balls, nominal_model, ik, grid_methods)
         for style in DEMONSTRATION_STYLES
     ]
     figure_data = _figure_outputs(primitive, calibration, nominal_model, kicks, image_dir)
+    figure_data["files"]["workspace_codes"] = str(
+        figures.plot_workspace_codes(workspace, image_dir / "workspace_codes.png").relative_to(
+            out_dir
+        )
+    )
 
     meta = {
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
@@ -780,8 +903,24 @@ def run_evaluation(
     }
     meta["calibration"] = calibration.to_dict() | {"kicks": len(calibration.kicks)}
     meta["largest_distances"] = [[*b, d] for b, d in largest.items()]
+    meta["workspace"] = {
+        "seeds": {"grid": GRID_SEED, "direction": DIRECTION_SEED},
+        "served_area_cm2": workspace.to_dict()["served_area_cm2"],
+        "served_anywhere_cm2": 1e4 * workspace.served_anywhere_area(),
+        "straight_default_places": len(straight_places),
+        "direction_balls": direction_balls,
+    }
     evaluation = Evaluation(
-        meta, nominal_model, fit, balls, kicks, robustness, power, demonstrations, figure_data
+        meta,
+        nominal_model,
+        fit,
+        balls,
+        kicks,
+        robustness,
+        power,
+        demonstrations,
+        figure_data,
+        directions,
     )
     (out_dir / "evaluation.json").write_text(
         json.dumps(evaluation.to_json(), indent=1, default=_plain, allow_nan=False) + "\n",
@@ -805,6 +944,8 @@ def _number(value: float | None, scale: float = 1.0, digits: int = 1) -> str:
 
 
 def _rate(entry: dict[str, int]) -> str:
+    if entry["kicks"] == 0:
+        return "0/0"
     share = 100.0 * entry["success"] / entry["kicks"]
     return f"{entry['success']}/{entry['kicks']} ({share:.0f} %)"
 
@@ -850,7 +991,6 @@ def render_markdown(evaluation: Evaluation) -> str:
     model = evaluation.com_model
     fit = evaluation.com_fit
     th = _thresholds()
-    ws = Workspace()
     files = evaluation.figures["files"]
     lines = [
         "# Evaluation",
@@ -978,9 +1118,13 @@ def render_markdown(evaluation: Evaluation) -> str:
     lines += [
         f"## Workspace grid: {len(evaluation.balls)} balls × {len(methods)} methods",
         "",
-        f"Balls: {GRID_PER_AXIS} × {GRID_PER_AXIS} over the documented reachable box of a right "
-        f"kick (x {ws.x_min:.3f}..{ws.x_max:.3f} m, y {ws.y_min:.3f}..{ws.y_max:.3f} m, "
-        "`base_footprint`) and the same box mirrored for the left foot."
+        f"Balls: {REGION_BALLS_PER_FOOT} per foot drawn over the measured workspace "
+        "(`data/workspace/kick_workspace.yaml`, `dmp-kick workspace`: the section below) where "
+        "the default kick (straight ahead, 2 m) is served, "
+        f"{meta['workspace']['straight_default_places']} cells of 1 cm² per foot: farthest-point "
+        "picks among those cells, so the balls span the region, each moved by a uniform random "
+        f"offset within its cell (seed {meta['workspace']['seeds']['grid']}); the left foot's "
+        "drawn apart and mirrored. All `base_footprint`."
         if not meta["quick"]
         else "Quick run: only the three figure balls.",
         "",
@@ -1060,6 +1204,7 @@ def render_markdown(evaluation: Evaluation) -> str:
         (_kick_cells(r) for r in evaluation.kicks),
     )
     lines += _power_section(evaluation)
+    lines += _direction_section(evaluation)
     lines += [
         "",
         "## Robustness (method `qp`, same balls)",
@@ -1231,8 +1376,9 @@ def _power_section(evaluation: Evaluation) -> list[str]:
         "fastest contact the joints allow from that ball, found by bisection of the planned "
         "contact speed), each with every pelvis method, planned with the shipped distance "
         "calibration (`data/calibration/kick_distance.yaml`, `dmp-kick calibrate`): the planner "
-        "turns the distance into a contact speed through the fitted v_roll = c0 + c1·v + c2·v² + "
-        "c3·(x − 0.17) + c4·(|y| − 0.045) and d = v_roll²/(2a), a = "
+        "turns the distance into a contact speed through the fitted rolling law (core/distance.py:"
+        " v_roll quadratic in the contact speed v, with the ball's place and the strike's aim) "
+        "and d = v_roll²/(2a), a = "
         f"{calibration['floor']['rolling_deceleration']} m/s² (coefficients "
         f"{', '.join(f'{c:.4g}' for c in calibration['coefficients'])}; "
         f"{calibration['kicks']} simulated kicks at "
@@ -1317,6 +1463,204 @@ def _power_section(evaluation: Evaluation) -> list[str]:
                     r["kick_side"],
                     r["ball_x"],
                     r["ball_y"],
+                    r["requested_distance"],
+                    METHODS.index(r["method"]),
+                ),
+            )
+        ),
+    )
+    return lines
+
+
+DIRECTION_HEADING = "## Direction: the kick sent where it is asked"
+DIRECTION_METHOD_HEADING = "### Per method (direction)"
+
+
+def _direction_met(row: dict[str, Any]) -> bool:
+    return row["outcome"] is not None and abs(row["direction_error"]) <= MAX_DIRECTION_ERROR
+
+
+def _reason_kind(reason: str) -> str:
+    """A refusal without the ball it was about: the workspace map's reason, or the limit."""
+    if "(workspace map" in reason:
+        return reason.split("(right-kick frame): ", 1)[-1].split(" (workspace map")[0]
+    if "rad/s limit" in reason:
+        return f"a joint's speed limit ({reason.split(': ', 1)[-1].split(' needs')[0]})"
+    return reason.split(":", 1)[0] if "outside the mapped" not in reason else "outside the map"
+
+
+def _direction_section(evaluation: Evaluation) -> list[str]:
+    """Issue 13's section: the measured workspace, and balls over it × directions × distances
+    × methods, simulated where the map serves them."""
+    rows = evaluation.directions
+    meta = evaluation.meta["workspace"]
+    files = evaluation.figures["files"]
+    methods = [m for m in METHODS if any(r["method"] == m for r in rows)]
+    degrees = sorted({round(math.degrees(r["requested_direction"])) for r in rows})
+    distances = sorted({r["requested_distance"] for r in rows})
+    share, metres = DISTANCE_TOLERANCE
+
+    def summary(group: list[dict[str, Any]]) -> list[str]:
+        kicked = [r for r in group if r["outcome"] is not None]
+        errors = [abs(math.degrees(r["direction_error"])) for r in kicked]
+        success = [r for r in kicked if r["success"]]
+        return [
+            str(len(group)),
+            str(len(group) - len(kicked)),
+            str(len(kicked)),
+            _rate({"success": len(success), "kicks": len(kicked)}),
+            str(sum(r["outcome"]["fell"] for r in kicked)),
+            _rate({"success": sum(_direction_met(r) for r in success), "kicks": len(success)}),
+            _median(errors, 1.0, 1),
+            _number(max(errors, default=None), 1.0, 1),
+            _rate(
+                {
+                    "success": sum(
+                        distance_met(r["requested_distance"], r["distance_error"]) for r in kicked
+                    ),
+                    "kicks": len(kicked),
+                }
+            ),
+            _median([r["outcome"]["foot_ball_error"] for r in kicked], 1000.0),
+            _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
+        ]
+
+    header = [
+        "requests",
+        "refused",
+        "kicked",
+        "success (of kicked)",
+        "fell",
+        "direction within ±5° (of successful)",
+        "median |direction error| (°)",
+        "max |direction error| (°)",
+        f"distance within ±{100 * share:.0f} % (or ±{metres:.2f} m)",
+        "median foot–ball error (mm)",
+        "median min CoP margin (mm)",
+    ]
+    areas = meta["served_area_cm2"]
+    lines = [
+        "",
+        DIRECTION_HEADING,
+        "",
+        "### The measured workspace",
+        "",
+        f"![workspace map]({files['workspace_codes']})",
+        "",
+        "Where a ball is served in which direction, measured by `dmp-kick workspace` "
+        "(`data/workspace/kick_workspace.yaml`, read by the planner: a ball or direction outside "
+        "it is refused with the cell's reason). Every place of a 1 cm grid (x 0.15..0.24 m, y "
+        "-0.12..+0.06 m, right-kick frame) and direction was planned at the slowest calibrated "
+        "speed; the planned ones on a 2 cm grid were simulated at 0.8 m/s (about 1.5 m), served "
+        "if the robot stood, the foot met its contact point (15 mm) and the ball left within 5° "
+        "of its direction; the other planned cells take their nearest simulated neighbours' "
+        "outcome. The left foot's map is the mirror image. Served area per foot and direction: "
+        + ", ".join(f"{d}°: {a:.0f} cm²" for d, a in areas.items())
+        + f"; in any direction {meta['served_anywhere_cm2']:.0f} cm² (the old hand-set box: "
+        "14 cm²).",
+        "",
+        "### Balls, directions and distances",
+        "",
+        f"{len(meta['direction_balls']) // 2} balls per foot drawn over the places served in any "
+        "direction (farthest-point picks among the served cells, each moved within its cell, "
+        f"seed {meta['seeds']['direction']}) × directions "
+        f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left) "
+        f"× distances {', '.join(f'{d:g}' for d in distances)} m × methods "
+        f"{', '.join(f'`{m}`' for m in methods)}; the target is the point that far along that "
+        "direction from the ball. A request the map (or the planner) does not serve is refused "
+        "with its reason and not simulated; the others are kicked in MuJoCo and rolled until the "
+        "ball rests. Direction error: the ball's measured direction (start to rest) minus the "
+        "requested one. Success as in the grid.",
+        "",
+        DIRECTION_METHOD_HEADING,
+        "",
+    ]
+    lines += _table(
+        ["method", *header], ([m, *summary([r for r in rows if r["method"] == m])] for m in methods)
+    )
+    lines += ["", "### Per direction and distance, method `qp`", ""]
+    lines += _table(
+        ["direction", "distance", *header],
+        (
+            [
+                f"{d:+d}°",
+                f"{dist:g} m",
+                *summary(
+                    [
+                        r
+                        for r in rows
+                        if r["method"] == "qp"
+                        and round(math.degrees(r["requested_direction"])) == d
+                        and r["requested_distance"] == dist
+                    ]
+                ),
+            ]
+            for d in degrees
+            for dist in distances
+        ),
+    )
+    reasons: dict[str, int] = {}
+    for row in rows:
+        if row["outcome"] is None and row["method"] == "qp":
+            kind = _reason_kind(row["reason"])
+            reasons[kind] = reasons.get(kind, 0) + 1
+    lines += ["", "### Why `qp` requests were refused", ""]
+    lines += _table(
+        ["requests", "reason"],
+        ([str(n), reason] for reason, n in sorted(reasons.items(), key=lambda item: -item[1])),
+    )
+    by_kick: dict[tuple, dict[str, Any]] = {}
+    for row in rows:
+        key = (row["ball_x"], row["ball_y"], row["requested_direction"], row["requested_distance"])
+        by_kick.setdefault(key, {})[row["method"]] = row
+    both = [k for k in by_kick.values() if all(m in k and k[m]["outcome"] for m in ("qp", "none"))]
+    lines += [
+        "",
+        f"`none` against `qp` where both kicked: `none` fell where `qp` stood in "
+        f"{sum(k['none']['outcome']['fell'] and not k['qp']['outcome']['fell'] for k in both)} "
+        f"of {len(both)}; their success differs in "
+        f"{sum(k['none']['success'] != k['qp']['success'] for k in both)}.",
+        "",
+        "### Every kicked request",
+        "",
+    ]
+    lines += _table(
+        [
+            "foot",
+            "ball x (m)",
+            "ball y (m)",
+            "direction",
+            "distance (m)",
+            "method",
+            "fell",
+            "direction error (°)",
+            "rest distance (m)",
+            "foot–ball error (mm)",
+            "min CoP margin (mm)",
+            "success",
+        ],
+        (
+            [
+                r["kick_side"],
+                f"{r['ball_x']:.3f}",
+                f"{r['ball_y']:.3f}",
+                f"{math.degrees(r['requested_direction']):+.0f}°",
+                f"{r['requested_distance']:g}",
+                r["method"],
+                "yes" if r["outcome"]["fell"] else "no",
+                f"{math.degrees(r['direction_error']):+.1f}",
+                f"{r['outcome']['ball_travel']:.2f}",
+                _number(r["outcome"]["foot_ball_error"], 1000.0),
+                _number(r["outcome"]["min_cop_margin"], 1000.0),
+                "yes" if r["success"] else "no",
+            ]
+            for r in sorted(
+                (r for r in rows if r["outcome"] is not None),
+                key=lambda r: (
+                    r["kick_side"],
+                    r["ball_x"],
+                    r["ball_y"],
+                    r["requested_direction"],
                     r["requested_distance"],
                     METHODS.index(r["method"]),
                 ),
