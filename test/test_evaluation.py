@@ -165,6 +165,21 @@ def test_best_reading_has_the_most_successes_then_plans_then_least_deviation():
     assert evaluation.best_reading(rows) == "paper-nearest"
 
 
+@pytest.mark.slow  # the quick evaluation behind the fixture takes ~40 s
+def test_the_robustness_section_is_its_study_s_numbers(quick):
+    out, data, markdown = quick
+    study = data["robustness_study"]
+    assert "## Robustness: randomised robots, pushes, a moved ball" in markdown
+    randomized = study["parts"]["randomized/qp"]
+    assert randomized["kicks"] == study["config"]["randomized"] == 2
+    rows = [json.loads(line) for line in (out / "robustness_eval.jsonl").open()][1:]
+    assert randomized["success"] == sum(r["success"] for r in rows if r["part"] == "randomized")
+    failed = [json.loads(line) for line in (out / "robustness_failures.jsonl").open()]
+    # The quick study's parts have fewer kicks than the 25 failures listed per part.
+    assert len(failed) == sum(not r["success"] for r in rows)
+    assert set(study["pushes"]) == {f"qp/{d}" for d in ("front", "back", "outward", "inward")}
+
+
 def test_region_balls_span_the_served_cells_of_each_foot_unseen():
     """25 balls per foot over a region: each in (the nearest cell of) a served place, no two
     in one cell while cells remain, the left foot's drawn apart and mirrored, one seed one
