@@ -4,6 +4,7 @@ import time
 
 import numpy as np
 import pytest
+from scipy.linalg import get_lapack_funcs
 
 from dmp_kick.core import pelvis as pelvis_module
 from dmp_kick.core import pelvis_readings, support
@@ -323,6 +324,39 @@ def test_qp_pdas_and_interior_point_agree():
         np.testing.assert_allclose(robust[0], crossed, atol=1e-4)
         if fast is not None:  # about 1 kick in 17 needs the fallback; the 2nd one here does
             np.testing.assert_allclose(crossed, fast, atol=1e-12)
+
+
+def test_banded_solve_makes_lapacks_gbsv_bits():
+    gbsv = get_lapack_funcs("gbsv", dtype=np.float64)
+    rng = np.random.default_rng(11)
+    _, foot, foot_acc, demo, lower_bound, upper_bound = make_kick(rng)
+    qp, _ = pelvis_module._build_qp(
+        0.01, foot, foot_acc, demo, NAO, lower_bound, upper_bound, demo[0, :2], np.zeros(2), 0.05
+    )
+    # A kick's KKT matrix with a random third of its ZMP rows active (as _pdas_iterations
+    # builds it), and random bands whose small diagonals make the LU swap rows: (band
+    # storage, right-hand side, lower and upper bandwidths).
+    structure = qp.structure
+    kkt = structure.kkt.copy()
+    active = rng.uniform(size=2 * qp.samples) < 0.3
+    entries = active[qp.a_rows]
+    kkt[structure.a_entries[1][entries], structure.a_entries[0][entries]] = qp.a_vals[entries]
+    kkt[structure.lam_pos[~active], 8] = 1.0
+    systems = [(kkt.T.copy(), rng.normal(size=4 * qp.samples), 4, 4)]
+    for size, lower, upper in ((40, 4, 4), (25, 2, 3), (9, 4, 4), (60, 1, 1)):
+        band = np.zeros((2 * lower + upper + 1, size))
+        band[lower:] = rng.normal(size=(lower + upper + 1, size))
+        band[lower + upper, ::3] *= 1e-3
+        systems.append((band, rng.normal(size=size), lower, upper))
+    for band, rhs, lower, upper in systems:
+        expected = gbsv(lower, upper, band.copy(), rhs.copy())[2]
+        solved = rhs.copy()
+        assert pelvis_module._banded_solve(lower, upper, np.ascontiguousarray(band.T), solved)
+        assert np.array_equal(solved, expected)  # the same bits, not merely close
+    singular = systems[1][0].copy()
+    singular[4:, 7] = 0.0  # a zero column
+    assert gbsv(4, 4, singular.copy(), np.ones(40))[3] > 0
+    assert not pelvis_module._banded_solve(4, 4, np.ascontiguousarray(singular.T), np.ones(40))
 
 
 def test_qp_infeasible_start_is_reported():

@@ -49,7 +49,10 @@ test_pelvis.py, 100 Hz, 60 kicks per duration):
    the KKT matrix of both axes, with the multipliers interleaved with the pelvis samples so the
    bandwidth is 4. It converges in 1-5 iterations: solve median 0.4-0.5 ms for 0.5-4 s kicks
    (51-401 samples; the per-iteration cost is O(T), numpy call overhead dominates), the whole
-   ``plan_pelvis`` call median 0.6-0.9 ms.
+   ``plan_pelvis`` call median 0.6-0.9 ms. The iterations now run compiled
+   (``_pdas_iterations``), their LU solve LAPACK's dgbsv operation for operation
+   (``_banded_solve``, the same bits): dgbsv's own cost at bandwidth 4 is its four BLAS calls
+   per column, 70 µs for a 1.5 s kick against 47 µs compiled.
 2. With the unstable pendulum, one PDAS step can overshoot so far that every row turns active
    (a singular KKT matrix). That happened on 2-13 % of the kicks (most for violent 0.5 s ones),
    and on half of a stress set with 0.5 m/s start velocities. Then a Mehrotra primal-dual
@@ -66,6 +69,7 @@ replanning budget of a few ms, so the structure-exploiting solver above is used 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Literal
@@ -73,10 +77,11 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
-from scipy.linalg import cho_solve_banded, cholesky_banded, get_lapack_funcs
+from scipy.linalg import cho_solve_banded, cholesky_banded
 from scipy.optimize import linprog
 
 from dmp_kick.core.cart_table import ComModel
+from dmp_kick.core.compiled import kernel
 from dmp_kick.core.pelvis_readings import READINGS, ReadingStart, reading_pelvis
 
 Array = NDArray[np.float64]
@@ -93,7 +98,6 @@ _PDAS_ITERATIONS = 25
 _IPM_ITERATIONS = 150
 #: KKT half-bandwidth with the multipliers interleaved (see _QpStructure.kkt).
 _BAND = 4
-_gbsv = get_lapack_funcs("gbsv", dtype=np.float64)
 
 
 class PelvisPlanRefused(ValueError):
@@ -426,7 +430,7 @@ class _QpStructure:
     a_vals: Array
     row_scale: Array
     coupling: Array  # (n,) W[1:, 0] scaled: times the start error of an axis, its g
-    kkt: Array  # gbsv's layout: 3·_BAND + 1 rows, the top _BAND its workspace
+    kkt: Array  # gbsv's band storage transposed (``_banded_solve``): (4T, 3·_BAND + 1)
     eps_pos: Array
     lam_pos: Array
     mu_pos: Array
@@ -473,8 +477,8 @@ def _qp_structure(t_count: int, dt: float, model: ComModel, smoothing_time: floa
     coupling[0], coupling[1] = w1[0], w2[0]
     h = (np.tile(h0, 2), np.tile(h1, 2), np.tile(h2, 2))
     a_rows, a_cols, a_vals = np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
-    # The KKT matrix of _pdas, interleaved (_kkt_positions), in the banded layout, below the
-    # _BAND workspace rows LAPACK's gbsv takes.
+    # The KKT matrix of _pdas, interleaved (_kkt_positions), in LAPACK's band layout below the
+    # _BAND workspace rows gbsv takes, stored transposed for ``_banded_solve``.
     eps_pos, lam_pos, mu_pos = _kkt_positions(t_count)
     base = np.zeros((2 * _BAND + 1, 4 * t_count))
 
@@ -503,6 +507,7 @@ def _qp_structure(t_count: int, dt: float, model: ComModel, smoothing_time: floa
     put(a_eps, a_lam, a_vals)  # Aᵀλ in the ε rows: always there (λ = 0 when inactive)
     kkt = np.zeros((3 * _BAND + 1, 4 * t_count))
     kkt[_BAND:] = base
+    kkt = np.ascontiguousarray(kkt.T)
     row_scale = np.concatenate(scales)
     for array in (*h, a_rows, a_cols, a_vals, row_scale, coupling, kkt, eps_pos, lam_pos, mu_pos):
         array.flags.writeable = False
@@ -560,44 +565,165 @@ def _pdas(qp: _Qp, lower_active: BoolArray, upper_active: BoolArray) -> Array | 
     or meets a singular active set. Converged means the sets repeat, then the KKT conditions
     hold up to the solve's rounding (bounds to 1e-12 m, multiplier signs)."""
     structure = qp.structure
-    eps_pos, lam_pos, mu_pos = structure.eps_pos, structure.lam_pos, structure.mu_pos
     rhs_base = np.zeros(4 * qp.samples)
-    rhs_base[eps_pos] = -qp.g
-    rhs_base[mu_pos] = qp.beta
-    tolerance = 1e-12 / qp.row_scale
-    width = qp.hi - qp.lo
+    rhs_base[structure.eps_pos] = -qp.g
+    rhs_base[structure.mu_pos] = qp.beta
+    eps, converged = _pdas_iterations(
+        structure.kkt,
+        structure.a_entries,
+        structure.eps_pos,
+        structure.lam_pos,
+        (qp.a_rows, qp.a_cols, qp.a_vals),
+        rhs_base,
+        qp.lo,
+        qp.hi,
+        1e-12 / qp.row_scale,
+        np.ascontiguousarray(lower_active, dtype=np.bool_),
+        np.ascontiguousarray(upper_active, dtype=np.bool_),
+        _PDAS_ITERATIONS,
+    )
+    return eps if converged else None
 
-    for _ in range(_PDAS_ITERATIONS):
-        inactive = ~(lower_active | upper_active)
-        ab = structure.kkt.copy()
-        active_entry = ~inactive[qp.a_rows]
-        entries = structure.a_entries
-        ab[entries[0][active_entry], entries[1][active_entry]] = qp.a_vals[active_entry]
-        ab[2 * _BAND, lam_pos[inactive]] = 1.0  # inactive rows read λ = 0
+
+@kernel
+def _pdas_iterations(
+    kkt: Array,
+    a_entries: tuple[NDArray, NDArray],
+    eps_pos: NDArray,
+    lam_pos: NDArray,
+    a: tuple[NDArray, NDArray, Array],
+    rhs_base: Array,
+    lo: Array,
+    hi: Array,
+    tolerance: Array,
+    lower_active: BoolArray,
+    upper_active: BoolArray,
+    iterations: int,
+) -> tuple[Array, bool]:
+    """``_pdas``'s iterations: per iteration one banded LU solve (``_banded_solve``) of the
+    KKT matrix with the active rows' A entries and bounds in; (ε, converged)."""
+    entry_rows, entry_columns = a_entries
+    a_rows, a_cols, a_vals = a
+    rows = len(lam_pos)
+    width = hi - lo
+    for _ in range(iterations):
+        ab = kkt.copy()
+        for i in range(len(a_rows)):
+            if lower_active[a_rows[i]] or upper_active[a_rows[i]]:
+                ab[entry_columns[i], entry_rows[i]] = a_vals[i]
         rhs = rhs_base.copy()
-        rhs[lam_pos[upper_active]] = qp.hi[upper_active]
-        rhs[lam_pos[lower_active]] = qp.lo[lower_active]
-        # LAPACK's banded LU as solve_banded calls it, without its argument checks.
-        _, _, solution, info = _gbsv(_BAND, _BAND, ab, rhs, overwrite_ab=True, overwrite_b=True)
-        if info > 0:
-            return None  # an over-determined active set; the interior point takes over
-        if info < 0:
-            raise ValueError(f"illegal value in argument {-info} of the internal gbsv")
-        if not np.all(np.isfinite(solution)):
-            return None
-        eps = solution[eps_pos]
-        lam = np.where(inactive, 0.0, solution[lam_pos])
-        z = qp.a_times(eps)
-        # λ > 0: the upper bound pushes; λ < 0: the lower one. A multiplier that changes sign
-        # by more than the bound width switches sides (the PDAS rule with unit weight).
-        new_upper = (upper_active & (lam >= 0.0)) | (inactive & (z > qp.hi + tolerance))
-        new_upper |= lower_active & (lam > width)
-        new_lower = (lower_active & (lam <= 0.0)) | (inactive & (z < qp.lo - tolerance))
-        new_lower |= upper_active & (lam < -width)
-        if np.array_equal(new_upper, upper_active) and np.array_equal(new_lower, lower_active):
-            return eps
+        for row in range(rows):
+            if lower_active[row]:
+                rhs[lam_pos[row]] = lo[row]
+            elif upper_active[row]:
+                rhs[lam_pos[row]] = hi[row]
+            else:
+                ab[lam_pos[row], 2 * _BAND] = 1.0  # inactive rows read λ = 0
+        if not _banded_solve(_BAND, _BAND, ab, rhs):
+            break  # an over-determined active set; the interior point takes over
+        finite = True
+        for value in rhs:
+            finite = finite and math.isfinite(value)
+        if not finite:
+            break
+        eps = np.empty(len(eps_pos))
+        for j in range(len(eps_pos)):
+            eps[j] = rhs[eps_pos[j]]
+        # Aε summed in the order of A's entries, as ``_Qp.a_times`` (bincount) sums it.
+        z = np.zeros(rows)
+        for i in range(len(a_rows)):
+            z[a_rows[i]] += a_vals[i] * eps[a_cols[i]]
+        new_lower = np.empty(rows, dtype=np.bool_)
+        new_upper = np.empty(rows, dtype=np.bool_)
+        same = True
+        for row in range(rows):
+            inactive = not (lower_active[row] or upper_active[row])
+            lam = 0.0 if inactive else rhs[lam_pos[row]]
+            # λ > 0: the upper bound pushes; λ < 0: the lower one. A multiplier that changes
+            # sign by more than the bound width switches sides (the PDAS rule, unit weight).
+            new_upper[row] = (
+                (upper_active[row] and lam >= 0.0)
+                or (inactive and z[row] > hi[row] + tolerance[row])
+                or (lower_active[row] and lam > width[row])
+            )
+            new_lower[row] = (
+                (lower_active[row] and lam <= 0.0)
+                or (inactive and z[row] < lo[row] - tolerance[row])
+                or (upper_active[row] and lam < -width[row])
+            )
+            same = same and new_upper[row] == upper_active[row]
+            same = same and new_lower[row] == lower_active[row]
+        if same:
+            return eps, True
         lower_active, upper_active = new_lower, new_upper
-    return None
+    return np.empty(0), False
+
+
+@kernel
+def _banded_solve(lower: int, upper: int, ab: Array, b: Array) -> bool:
+    """Solve the banded system in place, as LAPACK's dgbsv does (dgbtf2's LU with partial
+    pivoting, unblocked at this bandwidth, then dgbtrs), operation for operation, so the same
+    bits (test_pelvis.py checks them against scipy's gbsv): ``ab`` (N, 2·lower + upper + 1) is
+    gbsv's band storage transposed (row j its column j, the top ``lower`` entries workspace),
+    ``b`` (N,) becomes the solution. False for a singular matrix (gbsv's info > 0). LAPACK's
+    own cost here is its per-column BLAS calls, four for each of the 4T columns."""
+    n, width = ab.shape
+    a = ab.ravel()
+    kv = upper + lower
+    pivots = np.empty(n, dtype=np.int64)
+    for j in range(upper + 1, min(kv, n)):
+        for i in range(kv - j, lower):
+            a[j * width + i] = 0.0
+    last = 0  # the last column the factorisation has touched
+    singular = False
+    for j in range(n):
+        diagonal = j * width + kv
+        if j + kv < n:
+            for i in range(lower):
+                a[(j + kv) * width + i] = 0.0
+        below = min(lower, n - 1 - j)
+        pivot = 0
+        largest = abs(a[diagonal])
+        for i in range(1, below + 1):
+            if abs(a[diagonal + i]) > largest:
+                largest = abs(a[diagonal + i])
+                pivot = i
+        pivots[j] = j + pivot
+        if a[diagonal + pivot] == 0.0:
+            singular = True
+            continue
+        last = max(last, min(j + upper + pivot, n - 1))
+        if pivot != 0:
+            for c in range(last - j + 1):
+                entry = (j + c) * width + kv - c
+                swapped = a[entry + pivot]
+                a[entry + pivot] = a[entry]
+                a[entry] = swapped
+        if below > 0:
+            reciprocal = 1.0 / a[diagonal]
+            for i in range(1, below + 1):
+                a[diagonal + i] = reciprocal * a[diagonal + i]
+            for c in range(1, last - j + 1):
+                entry = (j + c) * width + kv - c
+                factor = -a[entry]
+                for i in range(1, below + 1):
+                    a[entry + i] = a[entry + i] + a[diagonal + i] * factor
+    if singular:
+        return False
+    for j in range(n - 1):
+        if pivots[j] != j:
+            swapped = b[pivots[j]]
+            b[pivots[j]] = b[j]
+            b[j] = swapped
+        factor = -b[j]
+        for i in range(1, min(lower, n - 1 - j) + 1):
+            b[j + i] = b[j + i] + a[j * width + kv + i] * factor
+    for i in range(n - 1, -1, -1):
+        b[i] = b[i] / a[i * width + kv]
+        factor = -b[i]
+        for c in range(1, min(i, kv) + 1):
+            b[i - c] = b[i - c] + a[i * width + kv - c] * factor
+    return True
 
 
 @dataclass
