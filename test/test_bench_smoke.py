@@ -31,6 +31,7 @@ TARGET_ITEMS = (
     "DMP rollout vs mp euler-cython",
     "quaternion DMP rollout (0.7 s at 10 ms)",
     "KickPlanner.plan, power (shipped), no target, random balls",
+    "KickPlanner.plan, power (shipped), random target, random balls",
     "KickPlanner.plan, instep (learned), random balls",
     "KickPlanner.plan, quick (learned), random balls",
     "KickPlanner.plan, the first request of a fresh process",

@@ -10,24 +10,29 @@ from __future__ import annotations
 import contextlib
 import cProfile
 import itertools
+import json
 import subprocess
 import sys
 import tempfile
-from collections.abc import Iterator
+import time
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
+from dmp_kick.bench.processes import BenchError
 from dmp_kick.bench.report import Check, Section
 from dmp_kick.bench.timing import Timing, format_stats, profile_rows, repeat
+from dmp_kick.core import plan as plan_module
 from dmp_kick.core.cart_table import ComModel
+from dmp_kick.core.centroidal import CentroidalModel
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.demonstration import PELVIS_REST
-from dmp_kick.core.distance import CalibrationError, DistanceModel, load_calibration
+from dmp_kick.core.distance import DistanceModel
 from dmp_kick.core.ik import KickIK, _rotation_y, _rotation_z
-from dmp_kick.core.kick_geometry import BallRefused, Workspace, kick_target, strike_geometry
+from dmp_kick.core.kick_geometry import BallRefused, kick_target, strike_geometry
 from dmp_kick.core.pelvis import (
     PelvisPlan,
     PelvisPlanRefused,
@@ -49,9 +54,11 @@ from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.rotations import quaternion_to_matrix
 from dmp_kick.core.support import zmp_bounds
+from dmp_kick.core.workspace_map import WorkspaceMap
+from dmp_kick.kick_data import load_kick_data
 from dmp_kick.model.nao_table import BALL_RADIUS, sole_hull
 from dmp_kick.nodes.collection import collection_paused
-from dmp_kick.resources import default_calibration_file, default_primitive_file, demonstration_bag
+from dmp_kick.resources import default_primitive_file, demonstration_bag
 
 Array = NDArray[np.float64]
 
@@ -65,9 +72,8 @@ QP_LENGTHS = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0)  # s
 SEED = 20261217
 #: Random balls per kick type.
 BALLS = 300
-#: Targets of a directed kick: distance (m) and direction (rad) from the ball, uniform.
-TARGET_DISTANCE = (1.0, 3.0)
-TARGET_DIRECTION = (-0.6, 0.6)
+#: Draws tried per request kept before the drawing gives up (a map that serves almost nothing).
+DRAWS_PER_REQUEST = 200
 #: The old benchmark's 9 fixed right-kick balls (base_footprint, m), kept for the QP, IK and COM
 #: tables and labelled as such.
 BALL_GRID = tuple(
@@ -77,27 +83,42 @@ BALL_GRID = tuple(
 
 @dataclass(frozen=True)
 class Kick:
-    """A kick type the planner serves: its primitive, calibration, and whether it has targets."""
+    """A kick type the planner serves: its primitive, calibration and workspace map (as the
+    planner node loads them: ``kick_data``), and whether its requests carry a target."""
 
     label: str
     primitive: KickPrimitive
     calibration: DistanceModel | None
+    workspace_map: WorkspaceMap | None
     targeted: bool
+
+    def planner(self, warm_up: bool = True) -> KickPlanner:
+        return KickPlanner(
+            self.primitive,
+            PlanOptions(),
+            calibration=self.calibration,
+            workspace_map=self.workspace_map,
+            warm_up=warm_up,
+        )
 
 
 def kick_types(workdir: Path) -> list[Kick]:
-    """The shipped power kick without and (with its calibration) with a target, and the instep
-    and quick primitives learned from the shipped demonstrations (``dmp-kick learn``)."""
+    """The shipped power kick without a target (straight, ``default_distance``) and, where its
+    calibration holds, with a target; the instep and quick primitives learned from the shipped
+    demonstrations (``dmp-kick learn``), with the calibration and map only if they hold."""
     power = load_primitive(default_primitive_file())
-    try:
-        calibration = load_calibration(default_calibration_file())
-        if calibration.holds_for(power):
-            calibration = None
-    except (CalibrationError, OSError):
-        calibration = None
-    kicks = [Kick("power (shipped), no target", power, calibration, False)]
-    if calibration is not None:
-        kicks.append(Kick("power (shipped), random target", power, calibration, True))
+    data = load_kick_data(power)
+    kicks = [Kick("power (shipped), no target", power, data.calibration, data.workspace_map, False)]
+    if data.calibration is not None:
+        kicks.append(
+            Kick(
+                "power (shipped), random target",
+                power,
+                data.calibration,
+                data.workspace_map,
+                True,
+            )
+        )
     for style in ("instep", "quick"):
         out = workdir / f"{style}.yaml"
         subprocess.run(
@@ -105,24 +126,59 @@ def kick_types(workdir: Path) -> list[Kick]:
             check=True,
             capture_output=True,
         )
-        kicks.append(Kick(f"{style} (learned)", load_primitive(out), None, False))
+        primitive = load_primitive(out)
+        learned = load_kick_data(primitive)
+        kicks.append(
+            Kick(
+                f"{style} (learned)",
+                primitive,
+                learned.calibration,
+                learned.workspace_map,
+                False,
+            )
+        )
     return kicks
 
 
-def random_requests(
-    count: int, workspace: Workspace, rng: np.random.Generator, targeted: bool
-) -> list[tuple[Array, tuple[float, float] | None]]:
-    """``count`` balls uniform over the workspace box, either foot, with uniform targets."""
-    requests = []
-    for _ in range(count):
-        x = rng.uniform(workspace.x_min, workspace.x_max)
-        y = rng.uniform(workspace.y_min, workspace.y_max) * rng.choice([-1.0, 1.0])
+def served_requests(
+    count: int, planner: KickPlanner, rng: np.random.Generator, targeted: bool
+) -> list[tuple[Array, Array | None]]:
+    """``count`` requests the planner accepts (``KickPlanner.request``: the ball, the foot,
+    the target's distance and direction), drawn uniformly over what it serves: balls over the
+    workspace map's grid (the workspace box without a map) on either side, each with, if
+    ``targeted``, a direction uniform over the map's directions and a distance uniform over
+    the calibration's range from that ball; draws it refuses are drawn again."""
+    workspace, box = planner.workspace_map, planner.options.workspace
+    if workspace is not None:
+        x_range, y_range = (workspace.xs[0], workspace.xs[-1]), (workspace.ys[0], workspace.ys[-1])
+        directions = (workspace.directions[0], workspace.directions[-1])
+    else:
+        x_range, y_range = (box.x_min, box.x_max), (box.y_min, box.y_max)
+        max_direction = planner.options.max_direction
+        directions = (-max_direction, max_direction)
+    calibration = planner.calibration
+    requests: list[tuple[Array, Array | None]] = []
+    for _ in range(DRAWS_PER_REQUEST * count):
+        if len(requests) == count:
+            return requests
+        sign = rng.choice([-1.0, 1.0])
+        x, y = rng.uniform(*x_range), rng.uniform(*y_range)
+        ball = np.array([x, sign * y, BALL_RADIUS])
         target = None
-        if targeted:
-            distance, direction = rng.uniform(*TARGET_DISTANCE), rng.uniform(*TARGET_DIRECTION)
-            target = (x + distance * np.cos(direction), y + distance * np.sin(direction))
-        requests.append((np.array([x, y, BALL_RADIUS]), target))
-    return requests
+        if targeted and calibration is not None:
+            direction = rng.uniform(*directions)  # right-kick frame: positive inwards
+            place = (float(x), float(y))
+            near, far = calibration.min_distance(place), calibration.max_distance(place)
+            distance = rng.uniform(near, far)
+            target = ball[:2] + distance * np.array([np.cos(direction), sign * np.sin(direction)])
+        try:
+            planner.request(ball, target)
+        except BallRefused:
+            continue
+        requests.append((ball, target))
+    raise BenchError(
+        f"only {len(requests)} of {count} requests served in {DRAWS_PER_REQUEST * count} draws"
+    )
 
 
 @dataclass
@@ -228,15 +284,13 @@ def _refusal_kind(reason: str) -> str:
 def _kick_row(kick: Kick, repeats: int, seed: int) -> tuple[Timing, Timing, int, int, str]:
     """Timing of ``repeats`` random requests (GC paused, as the planner node plans), the same
     with the collector running, the planned and refused counts and one refusal reason."""
-    planner = KickPlanner(kick.primitive, PlanOptions(), calibration=kick.calibration)
-    workspace = planner.options.workspace
+    planner = kick.planner()
+    drawn = served_requests(repeats, planner, np.random.default_rng(seed), kick.targeted)
     outcome = {"planned": 0, "refused": 0}
     reason = ""
     timings = []
     for paused in (True, False):
-        requests = iter(
-            random_requests(repeats, workspace, np.random.default_rng(seed), kick.targeted)
-        )
+        requests = iter(drawn)
 
         def call(paused: bool = paused, requests: Iterator = requests) -> None:
             nonlocal reason
@@ -254,41 +308,46 @@ def _kick_row(kick: Kick, repeats: int, seed: int) -> tuple[Timing, Timing, int,
 
 
 FIRST_PLAN_SCRIPT = """
-import sys, time, numpy as np
-from pathlib import Path
+import json, sys, time, numpy as np
 from threadpoolctl import threadpool_limits
 threadpool_limits(1)
 from dmp_kick.core.plan import KickPlanner, PlanOptions
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.core.workspace_map import WorkspaceMap
+from dmp_kick.kick_data import load_kick_data
+from dmp_kick.kick_data import load_kick_data
+from dmp_kick.resources import default_primitive_file
 started = time.perf_counter()
-planner = KickPlanner(load_primitive(Path(sys.argv[1])), PlanOptions())
+primitive = load_primitive(default_primitive_file())
+data = load_kick_data(primitive)
+planner = KickPlanner(
+    primitive, PlanOptions(), calibration=data.calibration, workspace_map=data.workspace_map
+)
 built = time.perf_counter() - started
-ball = np.array([float(sys.argv[2]), float(sys.argv[3]), 0.05])
+ball, target = json.loads(sys.argv[1])
 started = time.perf_counter()
 try:
-    planner.plan(ball)
+    planner.plan(np.array(ball), None if target is None else np.array(target))
 except ValueError:
     pass
 print(built, time.perf_counter() - started)
 """
 
 
-def _first_plans(primitive_file: Path, runs: int, seed: int) -> tuple[list[float], list[float]]:
-    """Build time and the first plan's time (s) of a planner in ``runs`` fresh processes, each
-    for its own random ball (a user's process: import, build, plan)."""
+def _first_plans(kicks: list[Kick], runs: int, seed: int) -> tuple[list[float], list[float]]:
+    """Build time and the first plan's time (s) of the shipped power kick's planner in ``runs``
+    fresh processes (a user's process: import, load the primitive, calibration and map, build,
+    plan), each for its own random served request, with and without a target in turns."""
     rng = np.random.default_rng(seed)
-    requests = random_requests(runs, PlanOptions().workspace, rng, False)
+    requests = []
+    for kick in kicks[:2]:  # the power kick without and with a target
+        requests += served_requests((runs + 1) // 2, kick.planner(False), rng, kick.targeted)
+    order = [requests[i // 2 + (i % 2) * ((runs + 1) // 2)] for i in range(runs)]
     builds, firsts = [], []
-    for ball, _ in requests:
+    for ball, target in order:
+        request = json.dumps([ball.tolist(), None if target is None else target.tolist()])
         result = subprocess.run(
-            [
-                sys.executable,
-                "-c",
-                FIRST_PLAN_SCRIPT,
-                str(primitive_file),
-                str(ball[0]),
-                str(ball[1]),
-            ],
+            [sys.executable, "-c", FIRST_PLAN_SCRIPT, request],
             check=True,
             capture_output=True,
             text=True,
@@ -305,10 +364,8 @@ def _spread(values: list[float], factor: float) -> list[str]:
 
 def _profile(kick: Kick, calls: int, seed: int) -> list[list[str]]:
     """cProfile of ``calls`` random plans: the functions with the most own time, per plan."""
-    planner = KickPlanner(kick.primitive, PlanOptions(), calibration=kick.calibration)
-    requests = random_requests(
-        calls, planner.options.workspace, np.random.default_rng(seed), kick.targeted
-    )
+    planner = kick.planner()
+    requests = served_requests(calls, planner, np.random.default_rng(seed), kick.targeted)
     profiler = cProfile.Profile()
     profiler.enable()
     for ball, target in requests:
@@ -317,6 +374,67 @@ def _profile(kick: Kick, calls: int, seed: int) -> list[list[str]]:
             planner.plan(ball, target)
     profiler.disable()
     return profile_rows(profiler, calls, 14)
+
+
+#: The steps of ``KickPlanner.plan`` timed apart: (label, owner, attribute) of each callable.
+STAGES = (
+    ("request: ball, target, foot, strike (`KickPlanner.request`)", KickPlanner, "request"),
+    ("foot and orientation DMPs (`plan_foot`)", plan_module, "plan_foot"),
+    ("eq. 6 ZMP bounds (`zmp_bounds`)", plan_module, "zmp_bounds"),
+    ("pelvis QP, 2 rounds (`plan_pelvis`)", plan_module, "plan_pelvis"),
+    (
+        "COM correction, 2 × 3 IK + COM (`correct_pelvis_for_com`)",
+        plan_module,
+        "correct_pelvis_for_com",
+    ),
+    ("IK, 2 rounds, the last with the pinocchio check (`KickIK.solve`)", KickIK, "solve"),
+    ("multibody ZMP, pinocchio per sample (`CentroidalModel.zmp`)", CentroidalModel, "zmp"),
+)
+
+
+@contextlib.contextmanager
+def _stage_clocks() -> Iterator[dict[str, float]]:
+    """While the block runs, every ``STAGES`` callable adds its thread CPU time (s) to its
+    label in the yielded dict (the wrappers' own cost is a call each)."""
+    spent = dict.fromkeys((label for label, _, _ in STAGES), 0.0)
+    originals = [(owner, name, getattr(owner, name)) for _, owner, name in STAGES]
+
+    def timed(label: str, function: Callable) -> Callable:
+        def call(*args: object, **kwargs: object) -> object:
+            start = time.thread_time()
+            try:
+                return function(*args, **kwargs)
+            finally:
+                spent[label] += time.thread_time() - start
+
+        return call
+
+    for (label, _, _), (owner, name, function) in zip(STAGES, originals, strict=True):
+        setattr(owner, name, timed(label, function))
+    try:
+        yield spent
+    finally:
+        for owner, name, function in originals:
+            setattr(owner, name, function)
+
+
+def _stage_rows(kick: Kick, requests: list[tuple[Array, Array | None]]) -> list[list[str]]:
+    """Thread CPU ms per plan of each step over ``requests`` (GC paused), and the rest."""
+    planner = kick.planner()
+    with _stage_clocks() as spent:
+        start = time.thread_time()
+        for ball, target in requests:
+            with collection_paused(), contextlib.suppress(BallRefused):
+                planner.plan(ball, target)
+        total = time.thread_time() - start
+    count = len(requests)
+    rows = [[label, f"{1e3 * value / count:.2f}"] for label, value in spent.items()]
+    rest = total - sum(spent.values())
+    rows.append(
+        ["the rest (mirroring, joint speeds, the plan's arrays)", f"{1e3 * rest / count:.2f}"]
+    )
+    rows.append(["**all of `KickPlanner.plan`**", f"**{1e3 * total / count:.2f}**"])
+    return rows
 
 
 def _planning_section(smoke: bool) -> Section:
@@ -328,12 +446,16 @@ def _planning_section(smoke: bool) -> Section:
             "`KickPlanner.plan` (the README's library call: foot and orientation DMPs through the"
             " contact, ZMP bounds, the pelvis QP, COM correction, IK, the multibody ZMP round, the"
             " pinocchio check of every sample, the joint-speed check) at 100 Hz, the planner built"
-            f" once per kick type, on {repeats} random balls uniform over the whole workspace box,"
-            " either foot (seed"
-            f" {SEED}); a directed kick also draws a target {TARGET_DISTANCE[0]:g}-"
-            f"{TARGET_DISTANCE[1]:g} m from the ball, ±{TARGET_DIRECTION[1]:g} rad from straight"
-            " ahead. A refused plan is timed up to the refusal (a joint too fast is found at the"
-            " end, after all the work). The planner node plans with Python's garbage collector"
+            " once per kick type with the calibration and workspace map that hold for its"
+            " primitive, as the planner node loads them (`kick_data.load_kick_data`), on"
+            f" {repeats} random requests per kick type (seed {SEED}) drawn uniformly over what"
+            " the planner serves (`served_requests`): balls over the workspace map's grid (the"
+            " workspace box where no map holds), either side, and for a directed kick a"
+            " direction uniform over the map's directions and a distance uniform over the"
+            " calibrated range from that ball; a draw that `KickPlanner.request` refuses (not"
+            " served there, the distance beyond that direction's reach) is drawn again, so every"
+            " timed request is planned to its end. A plan refused at its end (a joint too fast)"
+            " is timed up to the refusal. The planner node plans with Python's garbage collector"
             " paused (`dmp_kick/nodes/collection.py`), and so are the timed plans, the targets'"
             " columns; the next column is the same requests with the collector running.",
             "",
@@ -365,12 +487,13 @@ def _planning_section(smoke: bool) -> Section:
             )
         section.table(["kick", "wall ms", "CPU ms", "wall ms, collector running", "outcome"], rows)
         runs = 2 if smoke else 10
-        builds, firsts = _first_plans(default_primitive_file(), runs, SEED + 1)
+        builds, firsts = _first_plans(kicks, runs, SEED + 1)
         section.add(
             f"**The first request.** {runs} fresh processes, each importing the package, building"
-            " a `KickPlanner` for the shipped primitive (which plans the workspace's middle ball"
-            " once while it is built: the first plan of a process loads the compiled kernels and"
-            " fills numpy's, scipy's and pinocchio's caches) and planning one random ball:",
+            " a `KickPlanner` for the shipped primitive with its calibration and map (it plans"
+            " the workspace's middle ball once while it is built: the first plan of a process"
+            " loads the compiled kernels and fills numpy's, scipy's and pinocchio's caches) and"
+            " planning one random served request, without and with a target in turns:",
             "",
         )
         section.table(
@@ -388,7 +511,20 @@ def _planning_section(smoke: bool) -> Section:
                 max(firsts) <= FIRST_TARGET,
             )
         )
-        for kick in missed[:1] or kicks[:1]:
+        for kick in missed[:2] or kicks[:1]:
+            stage_requests = served_requests(
+                3 if smoke else 100,
+                kick.planner(False),
+                np.random.default_rng(SEED + 3),
+                kick.targeted,
+            )
+            section.add(
+                f"Where a plan's time goes ({kick.label}): the thread CPU time of each step of"
+                f" `KickPlanner.plan`, per plan over {len(stage_requests)} random served requests"
+                f" (seed {SEED + 3}), the collector paused:",
+                "",
+            )
+            section.table(["step", "CPU ms per plan"], _stage_rows(kick, stage_requests))
             section.add(
                 f"Profile of `KickPlanner.plan` ({kick.label}), cProfile over"
                 f" {1 if smoke else 200} random plans, per plan; cProfile's own overhead inflates"
