@@ -121,11 +121,13 @@ def test_the_tree_connects_every_link_and_the_ball_at_every_joint_state_time(
         for t in ("/sim/torso_pose", "/sim/ball_pose")
     ]
     # A transform needs the state's torso and ball poses; the recorder subscribes to the three
-    # topics within one discovery of each other, so at most the first few states lack them.
+    # topics within one discovery of each other, so at most the first few states lack them,
+    # and it stops while the simulator runs on, so the last state's poses may come too late.
     complete = [s for s in states if all(s in p for p in poses)]
-    first = complete[0]
+    first, last = complete[0], complete[-1]
     assert len(complete) >= 0.95 * len(states)
-    assert [s for s in states if s >= first] == complete
+    assert [s for s in states if first <= s <= last] == complete
+    assert len([s for s in states if s > last]) <= 1
     assert sorted(moving) == complete
     for stamp in complete:
         edges = static | moving[stamp]

@@ -506,7 +506,8 @@ class TestPlannerNode:
             assert "overlaps the support foot (left sole)" in message
             # kick_foot right: a ball on the left foot is the support foot's too.
             state, message, _ = probe.answer(probe.send(0.03, 0.05))
-            assert state == "refused" and "outside the reachable workspace" in message
+            assert state == "refused"
+            assert "x=0.030 y=0.050 m overlaps the support foot (left sole)" in message
         finally:
             # Back to the configured values for the tests that follow.
             for name, value in configured.items():

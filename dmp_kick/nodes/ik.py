@@ -20,6 +20,7 @@ from nav_msgs.msg import Path as PathMsg
 from rclpy.node import Node
 from trajectory_msgs.msg import JointTrajectory
 
+from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
 from dmp_kick.core.ik import KickIK
 from dmp_kick.nodes.cdr import CdrError, PathArrays, decode_path, encode_joint_trajectory
 from dmp_kick.nodes.collection import collection_paused
@@ -63,6 +64,13 @@ class IKNode(Node):
         super().__init__("ik", **node_options)
         self.params = PARAMETERS.declare(self)
         self.solvers = {side: KickIK(side) for side in ("left", "right")}
+        for side, solver in self.solvers.items():
+            # The first solve of a process compiles (or loads from numba's cache) the IK
+            # kernels, 0.3-5 s: solved now at the rest stance (the right kick's, mirrored for
+            # the left), it does not fall on the first plan, whose trajectory would then reach
+            # a bridge stale.
+            mirror = np.array([1.0, 1.0 if side == "right" else -1.0, 1.0])
+            solver.solve(mirror * PELVIS_REST, mirror * FOOT_REST)
         self.pending: dict[str, PathArrays] = {}
         self.trajectory_pub = self.create_publisher(
             JointTrajectory, "/kick/joint_trajectory", LATCHED
