@@ -299,6 +299,8 @@ def summarise(options: SessionOptions, result: dict[str, Any]) -> dict[str, Any]
         "min_zmp_margin_mm": 1000 * outcome.min_cop_margin,
         "zmp_share_inside": outcome.cop_share_inside,
         "max_sole_tilt_deg": float(np.degrees(outcome.max_sole_tilt)),
+        "servo_saturation": outcome.servo_saturation,
+        "saturated_servo": outcome.saturated_servo,
         "planning_time_ms": 1000 * result["planning_time"],
         "success": bool(outcome.success),
         "bridge": options.bridge_node,

@@ -49,7 +49,9 @@ def test_qp_kick_meets_the_acceptance_criteria(ball) -> None:
         f"travel {outcome.ball_travel:.2f} m, max sole tilt "
         f"{np.degrees(outcome.max_sole_tilt):.2f} deg, CoP >= {MIN_COP_MARGIN * 1000:.0f} mm "
         f"inside for {outcome.cop_share_inside:.1%} of {outcome.single_support_samples} "
-        f"single-support samples (min margin {outcome.min_cop_margin * 1000:.1f} mm)"
+        f"single-support samples (min margin {outcome.min_cop_margin * 1000:.1f} mm); "
+        f"{outcome.saturated_servo or 'no servo'} at its torque limit for "
+        f"{outcome.servo_saturation:.0%} of the kick"
     )
     assert plan.kick_side == ("right" if ball[1] < 0 else "left")
     assert not outcome.fell

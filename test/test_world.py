@@ -238,6 +238,21 @@ def test_fallen_when_the_ankles_tip_the_robot_over() -> None:
     assert world.torso_pose().tilt > math.radians(30.0)
 
 
+def test_servo_loads_reach_one_where_a_servo_gives_its_torque_limit() -> None:
+    world = NaoWorld()
+    world.step(50)
+    standing = world.servo_loads()
+    assert len(standing) == world.model.nu
+    # Standing still, the legs carry the body with a fraction of their torque.
+    assert 0.0 < max(standing.values()) < 0.5
+    # Ankles told 0.5 rad off (12 x the 0.04 rad saturation error): both at their limit.
+    world.set_targets({"LAnklePitch": 0.5, "RAnklePitch": 0.5})
+    world.step(2)
+    loads = world.servo_loads()
+    assert loads["LAnklePitch"] == pytest.approx(1.0) and loads["RAnklePitch"] == pytest.approx(1.0)
+    assert loads["LShoulderPitch"] < 0.5
+
+
 def test_targets_by_name_with_the_coupled_hip() -> None:
     world = NaoWorld()
     world.set_targets({"RHipYawPitch": -0.2})

@@ -18,8 +18,9 @@ from numpy.typing import NDArray
 from dmp_kick.bag.reader import BagReader
 from dmp_kick.model import load_mujoco_model
 from dmp_kick.model.mjcf import BALL_JOINT, ROOT_JOINT
+from dmp_kick.model.nao_table import joint as joint_spec
 from dmp_kick.model.nao_table import sole_frame
-from dmp_kick.sim.kick_run import BALL_STOPPED_SPEED, KickRecord
+from dmp_kick.sim.kick_run import BALL_STOPPED_SPEED, SATURATED_LOAD, KickRecord
 
 Array = NDArray[np.float64]
 
@@ -119,6 +120,14 @@ def kick_record_from_bag(
         record.sole_tilt.append(float(np.arccos(np.clip(rotation[2, 2], -1.0, 1.0))))
         record.kick_sole.append(kick_sole)
         record.ball.append(np.array([ball.x, ball.y, ball.z]))
+        joints = states["/joint_states"][stamp]
+        record.saturated.append(
+            frozenset(
+                name
+                for name, effort in zip(joints.name, joints.effort, strict=False)
+                if abs(effort) >= SATURATED_LOAD * joint_spec(name).effort
+            )
+        )
     record.kick_end_index = int(np.searchsorted(record.times, duration))
     return _until_ball_stopped(record, after_time)
 
@@ -141,6 +150,7 @@ def _until_ball_stopped(record: KickRecord, after_time: float) -> KickRecord:
             "sole_tilt",
             "kick_sole",
             "ball",
+            "saturated",
         ):
             setattr(record, name, getattr(record, name)[:end])
     return record

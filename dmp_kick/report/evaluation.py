@@ -39,6 +39,7 @@ import platform
 import subprocess
 import sys
 import time
+from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
@@ -1388,6 +1389,12 @@ def render_markdown(evaluation: Evaluation) -> str:
 POWER_HEADING = "## Power: the distance asked for"
 
 
+def _most_common(values: Iterable[str]) -> str:
+    """The most frequent non-empty value, "-" if none."""
+    counts = Counter(v for v in values if v)
+    return counts.most_common(1)[0][0] if counts else "-"
+
+
 def _power_section(evaluation: Evaluation) -> list[str]:
     """Issue 12's section: every grid ball × requested distance × method, simulated."""
     rows = evaluation.power
@@ -1416,6 +1423,8 @@ def _power_section(evaluation: Evaluation) -> list[str]:
             _number(max(relative, default=None), 100.0, 0),
             _median([r["contact_speed"] for r in kicked], 1.0, 2),
             _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
+            _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
+            _most_common(r["outcome"]["saturated_servo"] for r in kicked),
         ]
 
     header = [
@@ -1428,6 +1437,8 @@ def _power_section(evaluation: Evaluation) -> list[str]:
         "max |error| (% of asked)",
         "median contact speed (m/s)",
         "median min CoP margin (mm)",
+        "median share of the kick a servo is at its torque limit (%)",
+        "that servo, in most kicks",
     ]
     lines = [
         "",
@@ -1448,7 +1459,9 @@ def _power_section(evaluation: Evaluation) -> list[str]:
         f"{calibration['residual_rms']:.2f} m, max {calibration['residual_max']:.2f} m = "
         f"{100 * calibration['relative_residual_max']:.0f} % of its distance). Measured: the "
         "ball's rest distance in MuJoCo; its error against the distance asked for; the contact "
-        "speed planned; success as in the grid.",
+        "speed planned; success as in the grid; the servo longest at its torque limit (the URDF "
+        "effort, the actuator's force range: there it gives its limit, not the torque asked) "
+        "and the share of the kick's control periods it spends there.",
         "",
         f"Largest supported distance over the grid's balls: min {min(largest, default=0):.2f} m, "
         f"median {float(np.median(largest)) if largest else 0:.2f} m, max "
@@ -1585,6 +1598,8 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
             ),
             _median([r["outcome"]["foot_ball_error"] for r in kicked], 1000.0),
             _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
+            _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
+            _most_common(r["outcome"]["saturated_servo"] for r in kicked),
         ]
 
     header = [

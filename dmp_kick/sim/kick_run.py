@@ -17,6 +17,7 @@ support foot carries no load counts as outside: the robot is then off the ground
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
 
@@ -44,6 +45,8 @@ BALL_STOPPED_SPEED = 0.01  # m/s
 #: Horizontal distance (m) from the torso beyond which a ball rolling away is out of the robot's
 #: reach, fallen or not (the NAO is 0.57 m tall).
 HAND_OFF_DISTANCE = 0.6
+#: A servo's |torque| / limit from which it counts as saturated (MuJoCo clips at 1 exactly).
+SATURATED_LOAD = 0.999
 
 DEFAULT_GAINS = BalanceGains()
 
@@ -69,8 +72,9 @@ def stand_in_posture(world: NaoWorld, joints: Mapping[str, float], support_side:
 @dataclass
 class KickRecord:
     """Per control period: time, support CoP (world), kicking foot in contact, torso up-z,
-    support sole tilt, kicking sole position, ball position; optionally the support sole's
-    planar pose (x, y, yaw; world), which the CoP margin is then measured in."""
+    support sole tilt, kicking sole position, ball position, the servos at their torque limit;
+    optionally the support sole's planar pose (x, y, yaw; world), which the CoP margin is then
+    measured in."""
 
     times: list[float] = field(default_factory=list)
     cop: list[Array | None] = field(default_factory=list)
@@ -80,6 +84,7 @@ class KickRecord:
     kick_sole: list[Array] = field(default_factory=list)
     ball: list[Array] = field(default_factory=list)
     support_sole: list[Array] = field(default_factory=list)
+    saturated: list[frozenset[str]] = field(default_factory=list)
     kick_end_index: int = 0
     #: Where the ball came to rest (world x, y) when its roll was simulated without the robot;
     #: None: the last ``ball`` sample is where it stopped.
@@ -98,6 +103,10 @@ class KickOutcome:
     cop_share_inside: float  # share of single-support samples with margin ≥ MIN_COP_MARGIN
     max_sole_tilt: float  # rad, support sole
     single_support_samples: int
+    #: Share of the kick's control periods in which ``saturated_servo``, the servo longest at
+    #: its torque limit, was there (it then gives its limit, not the torque the command asks).
+    servo_saturation: float
+    saturated_servo: str
 
     @property
     def success(self) -> bool:
@@ -192,6 +201,8 @@ def _log(world: NaoWorld, record: KickRecord, kick_side: str, support_side: str)
     record.ball.append(world.ball_position())
     yaw = np.arctan2(sole.rotation[1, 0], sole.rotation[0, 0])
     record.support_sole.append(np.array([sole.position[0], sole.position[1], yaw]))
+    loads = world.servo_loads()
+    record.saturated.append(frozenset(n for n, load in loads.items() if load >= SATURATED_LOAD))
 
 
 def kick_outcome(record: KickRecord, plan: KickPlan, fall_window: float = 2.0) -> KickOutcome:
@@ -210,6 +221,8 @@ def kick_outcome(record: KickRecord, plan: KickPlan, fall_window: float = 2.0) -
     contact = support_to_footprint(plan.contact_point, plan.kick_side)
     reach = np.linalg.norm(np.array(record.kick_sole[: record.kick_end_index]) - contact, axis=1)
     travel = ball_end - ball_start
+    periods = Counter(name for names in record.saturated[: record.kick_end_index] for name in names)
+    servo, saturated_periods = max(periods.items(), key=lambda item: item[1], default=("", 0))
     return KickOutcome(
         fell=fell,
         foot_ball_error=float(np.min(reach)),
@@ -219,6 +232,8 @@ def kick_outcome(record: KickRecord, plan: KickPlan, fall_window: float = 2.0) -
         cop_share_inside=float(np.mean(margins >= MIN_COP_MARGIN)) if single else 0.0,
         max_sole_tilt=float(np.max(record.sole_tilt[: record.kick_end_index])),
         single_support_samples=len(single),
+        servo_saturation=saturated_periods / max(record.kick_end_index, 1),
+        saturated_servo=servo,
     )
 
 

@@ -277,6 +277,12 @@ class NaoWorld:
         result = center_of_pressure(contacts.where(selected))
         return None if result is None else PressureCenter(*result)
 
+    def servo_loads(self) -> dict[str, float]:
+        """Each servo's |torque| over its limit (the actuator's force range: 1 is saturated,
+        the servo gives no more), at the last physics step."""
+        load = np.abs(self.data.actuator_force) / self.model.actuator_forcerange[:, 1]
+        return {name: float(load[i]) for name, i in self._actuator.items()}
+
     def foot_in_contact(self, foot: str) -> bool:
         return self.center_of_pressure(foot) is not None
 
