@@ -292,9 +292,10 @@ def largest_distance(
     ik: KickIK,
     steps: int = 7,
 ) -> float | None:
-    """The longest straight kick (m) the qp plan serves from ``ball``: the calibration's
-    largest, or the distance of the fastest contact speed the joints allow (bisection on the
-    speed, ``steps`` plans); None if not even the slowest calibrated kick is planned."""
+    """The longest straight kick (m) the qp plan serves from ``ball``, asked as a target
+    straight ahead as every power kick is: the calibration's longest in that direction, or the
+    longest the joints allow (bisection on the distance, ``steps`` plans); None if not even the
+    shortest calibrated kick is planned."""
     planner = KickPlanner(
         primitive,
         PlanOptions(),
@@ -306,26 +307,30 @@ def largest_distance(
     )
     position = np.array([*ball, BALL_RADIUS])
 
-    def plans(speed: float) -> bool:
+    def plans(distance: float) -> bool:
         try:
-            planner.plan(position, contact_speed=speed)
+            planner.plan(position, target=(ball[0] + distance, ball[1]))
         except ValueError:
             return False
         return True
 
-    low, high = calibration.min_speed, calibration.max_speed
+    place = planner.request(position).place
+    # Straight ahead is direction 0 in the right-kick frame of either foot.
+    low, high = (
+        calibration.rest_distance(speed, place, calibration.aim_for(0.0, speed))
+        for speed in (calibration.min_speed, calibration.max_speed)
+    )
     if not plans(low):
         return None
-    place = planner.request(position).place
     if plans(high):
-        return calibration.rest_distance(high, place)
+        return high
     for _ in range(steps):
         middle = 0.5 * (low + high)
         if plans(middle):
             low = middle
         else:
             high = middle
-    return calibration.rest_distance(low, place)
+    return low
 
 
 def distance_met(requested: float, error: float) -> bool:
