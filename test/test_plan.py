@@ -14,11 +14,11 @@ import pytest
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.ik import KickIK
-from dmp_kick.core.kick_geometry import BallRefused, strike_geometry
-from dmp_kick.core.plan import KickPlanner, PlanOptions, TargetRefused, plan_kick
+from dmp_kick.core.kick_geometry import BallRefused, Workspace, sole_clearance, strike_geometry
+from dmp_kick.core.plan import KickPlanner, KickUnreachable, PlanOptions, TargetRefused, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.model import load_pinocchio_model
-from dmp_kick.model.nao_table import BALL_RADIUS, joint
+from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull
 from dmp_kick.resources import default_calibration_file, default_primitive_file
 
 PRIMITIVE = load_primitive(default_primitive_file())
@@ -108,14 +108,24 @@ def test_the_power_kick_is_fast_and_within_the_motors() -> None:
         ((9.0, -0.05), "distance 8.83 m is outside the calibrated 0."),
         ((0.2, -0.05), "distance 0.03 m is outside the calibrated 0."),
         ((1.0, 1.5), "beyond the ±45° the kick serves"),
-        # Outward beyond the calibrated directions (-35° at the speed this distance asks).
-        ((1.0, -0.8), r"direction -42.1° is outside the calibrated -3\d\.\d°"),
     ],
 )
 def test_targets_beyond_the_kick_are_refused_by_name(target, message) -> None:
     planner = KickPlanner(PRIMITIVE, calibration=CALIBRATION)
     with pytest.raises(TargetRefused, match=message):
         planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), np.array(target))
+
+
+def test_a_direction_beyond_the_calibrated_aims_is_refused_by_them() -> None:
+    # Allowed 60°, a target 55° outward is beyond the calibrated directions (-4x° there).
+    planner = KickPlanner(
+        PRIMITIVE, PlanOptions(max_direction=np.radians(60.0)), calibration=CALIBRATION
+    )
+    target = np.array([0.17, -0.05]) + 1.5 * np.array([np.cos(-0.96), np.sin(-0.96)])
+    with pytest.raises(
+        TargetRefused, match=r"direction -55.0° is outside the calibrated -4\d\.\d°"
+    ):
+        planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), target)
 
 
 def test_without_a_calibration_a_target_is_refused_and_a_ball_is_kicked_as_shown() -> None:
@@ -171,6 +181,31 @@ def test_com_correction_makes_the_whole_body_com_follow_the_planned_com() -> Non
     assert errors["plain"] > 1e-3
     assert errors["corrected"] < 0.2 * errors["plain"]
     assert np.abs(corrected.pelvis - plain.pelvis).max() < 0.01
+
+
+def test_the_sole_clearance_is_the_gap_between_the_outlines() -> None:
+    inner = np.array(sole_hull("right"))[:, 1].max()  # = -(the left sole's inner edge)
+    # At rest, touching, and 5 mm into the support sole (a negative gap: the overlap's depth).
+    feet = np.array([[0.0, -0.1, 0.0], [0.0, -2 * inner, 0.0], [0.0, 0.005 - 2 * inner, 0.0]])
+    gap = sole_clearance(feet, np.zeros(3))
+    np.testing.assert_allclose(gap[:2], [0.1 - 2 * inner, 0.0], atol=1e-12)
+    assert -0.005 <= gap[2] < -0.004
+    # Turned toe-in about its ankle, the sole's inner toe comes nearer the support foot.
+    turned = sole_clearance(np.array([[0.0, -0.1, 0.0]] * 2), np.radians([5.0, 10.0]))
+    assert gap[0] > turned[0] > turned[1]
+
+
+def test_a_kick_whose_sole_would_strike_the_support_foot_is_refused_by_name() -> None:
+    wide = Workspace(0.15, 0.2, -0.06, -0.01)
+    planner = KickPlanner(PRIMITIVE, PlanOptions(workspace=wide), calibration=CALIBRATION)
+    planner.plan(np.array([0.18, -0.04, BALL_RADIUS]))
+    with pytest.raises(KickUnreachable, match=r"kicking sole would overlap by [0-9.]+ mm the supp"):
+        planner.plan(np.array([0.18, -0.02, BALL_RADIUS]))
+    # Allowed to overlap by 1 cm, the same kick is planned.
+    overlapping = PlanOptions(workspace=wide, sole_clearance=-0.01)
+    KickPlanner(PRIMITIVE, overlapping, calibration=CALIBRATION, warm_up=False).plan(
+        np.array([0.18, -0.02, BALL_RADIUS])
+    )
 
 
 def test_outside_the_workspace_is_refused_with_the_box_in_the_message() -> None:

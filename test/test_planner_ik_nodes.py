@@ -389,9 +389,10 @@ def send_target(listener: Listener, x: float, y: float, frame: str = "base_footp
         ((9.0, -0.05), "base_footprint", "distance 8.83 m is outside the calibrated 0."),
         ((0.3, -0.05), "base_footprint", "distance 0.13 m is outside the calibrated 0."),
         ((1.0, 1.5), "base_footprint", "beyond the ±45° the kick serves"),
-        ((1.0, -0.8), "base_footprint", "the direction is outside the calibrated directions"),
-        # -28° from the default ball: its nearest workspace map cells missed the contact point.
-        ((1.0, -0.5), "base_footprint", "the simulated kick from there missed its contact"),
+        # -42° from the default ball: the turned swing would pass through the support foot.
+        ((1.0, -0.8), "base_footprint", "the kicking foot on its way to it, would hit the support"),
+        # +30° from the default ball: beyond the kicking ankle's roll range.
+        ((1.47, 0.7), "base_footprint", "out of reach of the kicking leg (its joint limits)"),
     ],
 )
 def test_a_bad_target_is_refused_by_its_limit_and_the_next_good_one_is_served(

@@ -1,31 +1,31 @@
 format_version: 2
 kind: dmp_kick/DistanceModel
 coefficients:
-- -0.15055762738688905
-- 1.704909855180463
-- -0.3191079366722962
-- 0.4739500609953433
-- 4.162563752329684
-- 0.08277283996138857
-- -0.5367393824230403
-- -0.30173093750666413
-- -0.03458569526707908
+- -0.0766378510054038
+- 1.4940301663079756
+- -0.2044902467125399
+- -1.3483573337424295
+- 2.4930427982573886
+- -0.05722220934271366
+- -0.27781905225472714
+- -0.16623075397712794
+- -0.021383030292833703
 direction_coefficients:
-- 0.029903261876032722
-- 0.866463740224615
-- -0.016366863978433704
-- -0.04669556526870766
+- 0.031974757912193924
+- 0.8680404514074623
+- -0.020311239882438298
+- -0.04609546631099248
 aims:
-- -0.6981317007977318
+- -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.4724729140085966
+direction_residual_max_deg: 2.667875439245282
 min_speed: 0.4
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.38455867476217404
-max_distance: 4.753489554489981
+min_distance: 0.39732283806685664
+max_distance: 4.841088824621794
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -109,533 +109,575 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.20727550871358844
-residual_max: 0.5156892815791627
-relative_residual_max: 0.40512549573205797
+residual_rms: 0.16102072704379566
+residual_max: 0.42377152836876686
+relative_residual_max: 0.4154369661730164
 kicks:
 - contact_speed: 0.4
-  distance: 0.36545837578768836
+  distance: 0.3683978278750549
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.0052154505889295015
+  direction: 0.005165984964352979
 - contact_speed: 0.6
-  distance: 1.1385631220194843
+  distance: 0.993213723577598
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.003379183940771562
+  direction: 0.0001281521739441502
 - contact_speed: 0.8
-  distance: 1.6816464682925765
+  distance: 1.6688029544490153
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.013316257847099383
+  direction: -0.013117136716685187
 - contact_speed: 1.0
-  distance: 2.3705028295536192
+  distance: 2.368812611115876
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03188530928102158
+  direction: -0.03189756550579356
 - contact_speed: 1.2
-  distance: 3.23671554584156
+  distance: 3.216800490804293
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03627332959521887
+  direction: -0.03625921241012113
 - contact_speed: 1.35
-  distance: 3.737226482048372
+  distance: 3.7365679281618416
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03756831630311043
+  direction: -0.03745425599022305
 - contact_speed: 1.5
-  distance: 5.152737505431578
+  distance: 5.153186824323873
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.039007045531410114
+  direction: -0.03900901621934245
 - contact_speed: 0.4
-  distance: 0.419810902004327
+  distance: 0.41995896793792314
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.0017470417851254984
+  direction: -0.0017497244214258055
 - contact_speed: 0.6
-  distance: 1.0876329555551
+  distance: 1.0889227540840682
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.0010894639818032972
+  direction: -0.0012401535979638854
 - contact_speed: 0.8
-  distance: 1.9446130802023844
+  distance: 1.9497912683533234
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.016230264133468543
+  direction: -0.016252173343856684
 - contact_speed: 1.0
-  distance: 2.5389137600218823
+  distance: 2.534988290837045
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02796475756058993
+  direction: -0.027993985313046366
 - contact_speed: 1.2
-  distance: 3.370391376739054
+  distance: 3.37435489430672
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.03461544194810982
+  direction: -0.03460605026611262
 - contact_speed: 1.35
-  distance: 3.81201519766952
+  distance: 4.5193871535154715
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.03705293930991626
+  direction: -0.03609896316089263
 - contact_speed: 1.5
-  distance: 4.659369729561074
+  distance: 4.659503047509241
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.035215773591562576
+  direction: -0.035218773195359335
 - contact_speed: 0.4
-  distance: 0.2763011305923293
+  distance: 0.276324279337891
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.01760380294594177
+  direction: 0.01759120746546
 - contact_speed: 0.6
-  distance: 0.9378888418338835
+  distance: 0.9275889936970962
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.0020899634359971154
+  direction: 0.0029980037075632376
 - contact_speed: 0.8
-  distance: 1.5123452752577475
+  distance: 1.5128923348520564
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.009997886707952087
+  direction: -0.009982317198294038
 - contact_speed: 1.0
-  distance: 2.3595977567321986
+  distance: 2.381672681821018
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.030698084214121697
+  direction: -0.0309108863959354
 - contact_speed: 1.2
-  distance: 3.0093373328806807
+  distance: 3.004421356522564
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03550420471641495
+  direction: -0.03544223399505471
 - contact_speed: 1.35
-  distance: 4.042102111559268
+  distance: 4.042592535266724
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.04342904330160561
+  direction: -0.04340554613244591
 - contact_speed: 0.4
-  distance: 0.32046848195342054
+  distance: 0.32122157628447
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.006755068931219435
+  direction: 0.006683719570251
 - contact_speed: 0.6
-  distance: 0.9677289337688003
+  distance: 0.9613456229276528
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.0015741287430319237
+  direction: 0.002031049650360344
 - contact_speed: 0.8
-  distance: 1.7256302610773302
+  distance: 1.7196443213915544
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.010166636441035671
+  direction: -0.010513314381365707
 - contact_speed: 1.0
-  distance: 2.427399029750852
+  distance: 2.4511295079410873
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.02579018893513305
+  direction: -0.03235632053730784
 - contact_speed: 1.2
-  distance: 3.2735237699821345
+  distance: 3.272910497144568
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03705219782182994
+  direction: -0.037054840828201825
 - contact_speed: 1.35
-  distance: 3.734303241372146
+  distance: 3.7357840542543723
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.038132545160795644
+  direction: -0.038123432065212855
 - contact_speed: 1.5
-  distance: 5.061200530277059
+  distance: 5.063186774160702
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03968891766607989
+  direction: -0.039689626234921394
 - contact_speed: 0.4
-  distance: 0.3402602907574548
+  distance: 0.34040763411914243
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.0026298044330474854
+  direction: -0.0026324240245061688
 - contact_speed: 0.6
-  distance: 0.976074638991467
+  distance: 0.9695595948862448
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.0005916418502713545
+  direction: 0.000532301430765191
 - contact_speed: 0.8
-  distance: 1.6993783689961428
+  distance: 1.7016906140737227
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.011387830581165137
+  direction: -0.011365822886413654
 - contact_speed: 1.0
-  distance: 2.364799283281482
+  distance: 2.363538504326094
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.028497475776726237
+  direction: -0.028504677943022413
 - contact_speed: 1.2
-  distance: 3.6066149432600807
+  distance: 3.587025847725974
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03785452166305907
+  direction: -0.03793899125158151
 - contact_speed: 1.35
-  distance: 4.194102178125094
+  distance: 4.197743715877949
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.040792163617297025
+  direction: -0.04081033098377149
 - contact_speed: 1.5
-  distance: 4.495752040822204
+  distance: 4.495970432310812
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.0405391604236531
+  direction: -0.040541305978687124
 - contact_speed: 0.5
-  distance: 0.5127036838430958
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.6981317007977318
-  direction: -0.5938300160208397
-- contact_speed: 0.7
-  distance: 0.8128113271113161
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.6981317007977318
-  direction: -0.6079299368353507
-- contact_speed: 0.9
-  distance: 1.2795795888915718
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.6981317007977318
-  direction: -0.5997699027117638
-- contact_speed: 0.5
-  distance: 0.5325053824294648
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.5235987755982988
-  direction: -0.4375286014169594
-- contact_speed: 0.7
-  distance: 0.9561897391493412
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.5235987755982988
-  direction: -0.44050285595913535
-- contact_speed: 0.9
-  distance: 1.5273361758868962
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.5235987755982988
-  direction: -0.4355256082815906
-- contact_speed: 1.1
-  distance: 2.6787735229302183
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.5235987755982988
-  direction: -0.44413109885289426
-- contact_speed: 0.5
-  distance: 0.6202273616633803
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.2895858489255091
-- contact_speed: 0.7
-  distance: 1.1431788493566297
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.30478434951888317
-- contact_speed: 0.9
-  distance: 1.6478437398450232
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.3181067039886824
-- contact_speed: 1.1
-  distance: 2.5455181433940384
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.326704335711147
-- contact_speed: 1.3
-  distance: 3.8570794073067525
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.33545461138364635
-- contact_speed: 0.5
-  distance: 0.36732499206950764
-  ball:
-  - 0.17
-  - -0.035
-  aim: 0.3490658503988659
-  direction: 0.30984111423406674
-- contact_speed: 0.7
-  distance: 0.7895012734926037
-  ball:
-  - 0.17
-  - -0.035
-  aim: 0.3490658503988659
-  direction: 0.3339463973608971
-- contact_speed: 0.9
-  distance: 1.6179022426660286
-  ball:
-  - 0.17
-  - -0.035
-  aim: 0.3490658503988659
-  direction: 0.3327868229392073
-- contact_speed: 1.1
-  distance: 2.1134283213216807
-  ball:
-  - 0.17
-  - -0.035
-  aim: 0.3490658503988659
-  direction: 0.32316349207724976
-- contact_speed: 0.5
-  distance: 0.5105487104219122
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.6102075437725007
-- contact_speed: 0.7
-  distance: 1.1324756593298944
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5939058763836382
-- contact_speed: 0.9
-  distance: 1.800163350631625
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5905802655147296
-- contact_speed: 1.1
-  distance: 2.365000205176606
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5694825649656095
-- contact_speed: 1.3
-  distance: 2.894648933709115
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5627917133409176
-- contact_speed: 0.5
-  distance: 0.3245846137957232
+  distance: 0.35309116246086175
   ball:
   - 0.15
-  - 0.03
-  aim: 0.9599310885968813
-  direction: 0.8067834835687724
-- contact_speed: 0.7
-  distance: 0.6349432543867078
-  ball:
-  - 0.15
-  - 0.03
-  aim: 0.9599310885968813
-  direction: 0.8059490858906609
-- contact_speed: 0.9
-  distance: 0.8373647715758964
-  ball:
-  - 0.15
-  - 0.03
-  aim: 0.9599310885968813
-  direction: 0.8088156221868777
-- contact_speed: 1.1
-  distance: 1.111419861058832
-  ball:
-  - 0.15
-  - 0.03
-  aim: 0.9599310885968813
-  direction: 0.8103992331066182
-- contact_speed: 1.3
-  distance: 1.0253430160202204
-  ball:
-  - 0.15
-  - 0.03
-  aim: 0.9599310885968813
-  direction: 0.8168780220417287
-- contact_speed: 0.5
-  distance: 0.4409053499742172
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.6981317007977318
-  direction: -0.5800548561659987
-- contact_speed: 0.7
-  distance: 0.8266502335910378
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.6981317007977318
-  direction: -0.6072035338970204
-- contact_speed: 0.9
-  distance: 1.2897177481808826
-  ball:
-  - 0.17
-  - -0.1
-  aim: -0.6981317007977318
-  direction: -0.6013509024929445
-- contact_speed: 0.5
-  distance: 0.6290809878306683
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.2975454264063482
-- contact_speed: 0.7
-  distance: 1.1589135339881587
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.3053823698610639
-- contact_speed: 0.9
-  distance: 1.704247247455694
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.31875588862209653
-- contact_speed: 1.1
-  distance: 2.670193784167993
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.32680916700270357
-- contact_speed: 1.3
-  distance: 3.8062957127262638
-  ball:
-  - 0.17
-  - -0.08
-  aim: -0.3490658503988659
-  direction: -0.33633608230283263
-- contact_speed: 0.5
-  distance: 0.4780925712651282
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.6020996976875378
-- contact_speed: 0.7
-  distance: 1.1049745125513546
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5937743511622928
-- contact_speed: 0.9
-  distance: 1.7647174366800953
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5876754656409803
-- contact_speed: 1.1
-  distance: 2.503003119908432
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5794857339488179
-- contact_speed: 1.3
-  distance: 2.8874887752684297
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5594478181183891
-glancing:
-- contact_speed: 0.5
-  distance: 0.22826863892172602
-  ball:
-  - 0.17
-  - -0.1
+  - -0.12
   aim: -0.9599310885968813
-  direction: -0.6267738482927945
+  direction: -0.8060245706291252
 - contact_speed: 0.7
-  distance: 0.6483399279549243
+  distance: 0.6489503161068312
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.9599310885968813
+  direction: -0.7951927750823097
+- contact_speed: 0.9
+  distance: 1.1062405003075422
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.9599310885968813
+  direction: -0.8190218871675924
+- contact_speed: 1.1
+  distance: 1.7481025600229445
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.9599310885968813
+  direction: -0.7985326271376553
+- contact_speed: 0.5
+  distance: 0.36992682284775463
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.8726646259971648
+  direction: -0.7153931986575873
+- contact_speed: 0.7
+  distance: 0.7462635154139837
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.8726646259971648
+  direction: -0.7485160452033597
+- contact_speed: 0.9
+  distance: 1.1383521744672418
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.8726646259971648
+  direction: -0.742295137532934
+- contact_speed: 1.1
+  distance: 1.9328041852688287
+  ball:
+  - 0.15
+  - -0.12
+  aim: -0.8726646259971648
+  direction: -0.7614137917035888
+- contact_speed: 0.5
+  distance: 0.5128030507069165
   ball:
   - 0.17
   - -0.1
-  aim: -0.9599310885968813
-  direction: -0.6954165303714903
+  aim: -0.6981317007977318
+  direction: -0.5938299572827352
+- contact_speed: 0.7
+  distance: 0.8129117347965295
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.6981317007977318
+  direction: -0.6079299084427998
+- contact_speed: 0.9
+  distance: 1.2796787628537338
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.6981317007977318
+  direction: -0.5997698870649093
+- contact_speed: 0.5
+  distance: 0.5326047820659843
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.5235987755982988
+  direction: -0.43752856825045267
+- contact_speed: 0.7
+  distance: 0.9562898712387772
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.5235987755982988
+  direction: -0.44050284516812205
+- contact_speed: 0.9
+  distance: 1.4551208154854327
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.5235987755982988
+  direction: -0.42675344550091815
+- contact_speed: 1.1
+  distance: 2.678874052763989
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.5235987755982988
+  direction: -0.4441310944328044
+- contact_speed: 0.5
+  distance: 0.6203277018017483
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.28958583109139774
+- contact_speed: 0.7
+  distance: 1.2866241681095227
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.31410660032475257
+- contact_speed: 0.9
+  distance: 1.6479438061563934
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.3181067012436443
+- contact_speed: 1.1
+  distance: 2.5456177605555546
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.32670433351937644
+- contact_speed: 1.3
+  distance: 3.85717995351032
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.33545461022422446
+- contact_speed: 0.5
+  distance: 0.3673249920694965
+  ball:
+  - 0.17
+  - -0.035
+  aim: 0.3490658503988659
+  direction: 0.30984111423405303
+- contact_speed: 0.7
+  distance: 0.7896004286739899
+  ball:
+  - 0.17
+  - -0.035
+  aim: 0.3490658503988659
+  direction: 0.33394636912268766
+- contact_speed: 0.9
+  distance: 1.6180021625496974
+  ball:
+  - 0.17
+  - -0.035
+  aim: 0.3490658503988659
+  direction: 0.33278681265105986
+- contact_speed: 1.1
+  distance: 2.113528654223907
+  ball:
+  - 0.17
+  - -0.035
+  aim: 0.3490658503988659
+  direction: 0.3231634851517108
+- contact_speed: 0.5
+  distance: 0.5106480330583815
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.6102074914149068
+- contact_speed: 0.7
+  distance: 1.1325758187998431
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5939058538668344
+- contact_speed: 0.9
+  distance: 1.800263715727369
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5905802537987526
+- contact_speed: 1.1
+  distance: 2.3678000262713215
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5698138488083595
+- contact_speed: 1.3
+  distance: 2.8947492364743197
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5627917028639366
+- contact_speed: 0.5
+  distance: 0.37641518623572096
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8030235771342772
+- contact_speed: 0.7
+  distance: 0.5984733661553824
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8242220649953427
+- contact_speed: 0.9
+  distance: 1.076943239398219
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8474369686071714
+- contact_speed: 1.1
+  distance: 1.5311751819525767
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8280260311682848
+- contact_speed: 1.3
+  distance: 2.132879945079225
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8339066620394222
+- contact_speed: 0.5
+  distance: 0.4410050850195052
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.6981317007977318
+  direction: -0.5800547908385879
+- contact_speed: 0.7
+  distance: 0.8267507341532392
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.6981317007977318
+  direction: -0.6072035057342408
+- contact_speed: 0.9
+  distance: 1.2898172139701498
+  ball:
+  - 0.17
+  - -0.1
+  aim: -0.6981317007977318
+  direction: -0.601350888292198
+- contact_speed: 0.5
+  distance: 0.6291805290093706
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.29754540952329184
+- contact_speed: 0.7
+  distance: 1.1876865479393917
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.30642186698273066
+- contact_speed: 0.9
+  distance: 1.7043469254379113
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.3187558858467197
+- contact_speed: 1.1
+  distance: 2.6702934508671308
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.3268091644771595
+- contact_speed: 1.3
+  distance: 3.806395509610696
+  ball:
+  - 0.17
+  - -0.08
+  aim: -0.3490658503988659
+  direction: -0.3363360809679639
+- contact_speed: 0.5
+  distance: 0.4781928458663556
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.6020996311586525
+- contact_speed: 0.7
+  distance: 1.105073700290969
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5937743267271455
+- contact_speed: 0.9
+  distance: 1.7648170942623918
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.587675453526718
+- contact_speed: 1.1
+  distance: 2.508316611124836
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5796599772818024
+- contact_speed: 1.3
+  distance: 2.8875882429046067
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5594478064584384
+glancing: []

@@ -2,7 +2,7 @@ format_version: 1
 kind: dmp_kick/WorkspaceMap
 legend:
   o: served
-  s: the ball would hit the support foot
+  s: the ball, or the kicking foot on its way to it, would hit the support foot
   l: out of reach of the kicking leg (its joint limits)
   v: out of reach at the kick's speed (a joint's speed limit)
   p: the pelvis cannot keep the ZMP in the support polygon for it
@@ -52,115 +52,115 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 0.0
-  '-30': 26.0
-  '-20': 58.0
-  '-10': 40.0
-  '+0': 60.0
-  '+10': 45.0
-  '+20': 49.0
-  '+30': 52.0
-  '+45': 36.0
+  '-45': 17.0
+  '-30': 28.0
+  '-20': 45.0
+  '-10': 39.0
+  '+0': 50.0
+  '+10': 37.0
+  '+20': 44.0
+  '+30': 48.0
+  '+45': 27.0
 codes:
   '-45':
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
-  - ddddddddddddddddddd
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - ooossssssssssssssss
+  - vvvssssssssssssssss
+  - lllssssssssssssssss
   '-30':
-  - ooommmmmmmfvlllllll
-  - ooommmmmmmfvlllllll
-  - ooommmmmmmfvlllllll
-  - ooommmmmmmfvlllllll
-  - ooommmmmmmmvlllllll
-  - ooommmmmmmmvlllllll
-  - ooooommmmmmvlllllll
-  - aaaaommmmmmvlllllll
-  - aaaaommmmmmvlllllll
-  - vvaaommmmmmvlllllll
+  - oooosssssssssssssss
+  - oooosssssssssssssss
+  - oooosssssssssssssss
+  - oooosssssssssssssss
+  - oooosssssssssssssss
+  - oooosssssssssssssss
+  - oooosssssssssssssss
+  - aaaasssssssssssssss
+  - aaaasssssssssssssss
+  - vvaasssssssssssssss
   '-20':
-  - loooooommmmmvllllll
-  - loooooommmmmvllllll
-  - loooooommmmmvllllll
-  - loooommmmmmmvllllll
-  - ooooommmmmmvvllllll
-  - ooooommmmmmvlllllll
-  - ooooooommmmvlllllll
-  - ooooooommmmvlllllll
-  - ooooooommmmvlllllll
-  - vvooooommmvvlllllll
+  - loooossssssssssssss
+  - loooossssssssssssss
+  - loooossssssssssssss
+  - ooooossssssssssssss
+  - ooooossssssssssssss
+  - ooooossssssssssssss
+  - ooooossssssssssssss
+  - ooooossssssssssssss
+  - ooooossssssssssssss
+  - vvooossssssssssssss
   '-10':
-  - llloooommmfffffllll
-  - llloooommmfffffllll
-  - llloooommmmmmmfllll
-  - llloooommmmmmmfllll
-  - llllooooommmmmmllll
-  - llllooommmmmmmmllll
-  - llllooommmmmmmfllll
-  - llllooommmmmmmfvlll
-  - llllooooommmmmmvlll
-  - llllooooommmmmmvlll
+  - llloooossssssssssss
+  - llloooossssssssssss
+  - llloooossssssssssss
+  - llloooossssssssssss
+  - llllooossssssssssss
+  - lllloooosssssssssss
+  - lllloooosssssssssss
+  - lllloooosssssssssss
+  - lllloooosssssssssss
+  - lllloooosssssssssss
   '+0':
-  - lllllooooooffffffvl
-  - lllllooooooffffffll
-  - llllloooooommmmmfll
-  - llllloooooommmmmfll
-  - llllloooooommmmmmll
-  - llllloooooommmmmmll
-  - llllloooooommmmmmll
-  - llllloooooommmmmvll
-  - llllloooooommmmmvll
-  - llllloooooommmmmvll
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
+  - lllllooooosssssssss
   '+10':
-  - llllllllooooofffffm
-  - llllllllooooofffffm
-  - llllllllooooommmmmm
-  - llllllllooooommmmmm
-  - llllllllooooommmmmm
-  - llllllllloooommmmmm
-  - llllllllloooommmmmm
-  - llllllllloooommmmmm
-  - llllllllloooommmmmm
-  - llllllllloooommmmmm
+  - lllllllloooosssssss
+  - lllllllloooosssssss
+  - lllllllloooosssssss
+  - lllllllloooosssssss
+  - lllllllloooosssssss
+  - lllllllllooosssssss
+  - lllllllllooosssssss
+  - lllllllllooosssssss
+  - llllllllloooossssss
+  - llllllllloooossssss
   '+20':
-  - llllllllaaooommmmmm
-  - llllllllaaooommmmmm
-  - llllllloooooommmmmm
-  - llllllloooooommmmmm
-  - llllllloooooommmmmv
-  - llllllloooooommmmmv
-  - llllllooooooommmmmv
-  - lllllloooooaammmmvv
-  - llllllvooooaaammmvv
-  - llllllvvoooaaammmvl
+  - llllllllaaoosssssss
+  - llllllllaaoosssssss
+  - lllllllooooosssssss
+  - lllllllooooosssssss
+  - lllllllooooosssssss
+  - lllllllooooosssssss
+  - lllllloooooosssssss
+  - lllllloooooosssssss
+  - llllllvooooosssssss
+  - llllllvvooossssssss
   '+30':
-  - llllllllllooooooomm
-  - lllllllllloooooaamm
-  - lllllllllloooooaaam
-  - lllllllllloooooaaam
-  - llllllllllooooooomm
-  - lllllllllloooooaamm
-  - lllllllllloooooaaam
-  - lllllllllloooooaaam
-  - lllllllllloooooaaam
-  - llllllllllvvoooaaam
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - llllllllllvvooossss
   '+45':
-  - llllllllllooooommmm
-  - llllllllllooooommmm
-  - llllllllllooooommmm
-  - llllllllloooooommmm
-  - llllllllloooooommmm
-  - lllllllllaaaooommmm
-  - lllllllllaaaooommmm
-  - llllllllllvaooommmm
-  - lllllllllllvvvvvvvv
-  - lllllllllllllllvvll
+  - llllllllllooooossss
+  - llllllllllooooossss
+  - lllllllllloooosssss
+  - lllllllllooooosssss
+  - lllllllllooooosssss
+  - lllllllllaaaoaassss
+  - lllllllllaaaoaassss
+  - llllllllllvaoaassss
+  - lllllllllllvvvvssss
+  - lllllllllllllllssss
 strike:
 - 0.0
 - -0.1
@@ -240,7 +240,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.029903261876032722
-- 0.866463740224615
-- -0.016366863978433704
-- -0.04669556526870766
+- 0.031974757912193924
+- 0.8680404514074623
+- -0.020311239882438298
+- -0.04609546631099248

@@ -190,3 +190,21 @@ def strike_geometry(
         strike_point=np.array([middle[0], middle[1], strike_height]),
         swing_direction=float(swing_share * direction),
     )
+
+
+def sole_clearance(foot: Array, foot_yaw: Array) -> Array:
+    """Horizontal gap (T,, m; negative: overlapping) between the kicking sole's outline and the
+    support sole's, of a right kick in S: the kicking sole at ``foot`` (T,3) turned by
+    ``foot_yaw`` (T,), the support sole at the origin. The outlines are convex, so the gap is
+    the smallest distance of a vertex of either to the other outline."""
+    support = np.array(sole_hull("left"))
+    kicking = np.array(sole_hull("right"))
+    c, s = np.cos(foot_yaw), np.sin(foot_yaw)
+    rotation = np.stack([np.stack([c, -s], axis=-1), np.stack([s, c], axis=-1)], axis=-2)
+    placed = np.einsum("tij,vj->tvi", rotation, kicking) + foot[:, None, :2]
+    # The support sole's corners in each sample's kicking-sole frame: R^T (p - foot).
+    local = np.einsum("tji,tvj->tvi", rotation, support[None, :, :] - foot[:, None, :2])
+    samples = len(foot)
+    into_support = signed_distance(placed.reshape(-1, 2), support).reshape(samples, -1)
+    into_kicking = signed_distance(local.reshape(-1, 2), kicking).reshape(samples, -1)
+    return -np.maximum(into_support.max(axis=1), into_kicking.max(axis=1))

@@ -42,6 +42,7 @@ from dmp_kick.core.kick_geometry import (
     choose_kick_side,
     kick_target,
     mirror_if_left,
+    sole_clearance,
     strike_geometry,
     support_to_footprint,
 )
@@ -53,6 +54,7 @@ from dmp_kick.core.support import zmp_bounds
 from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull, total_mass
 from dmp_kick.model.servo import GRAVITY
+from dmp_kick.model.shapes import FOOT_SHELL_HEIGHT
 
 Array = NDArray[np.float64]
 
@@ -90,6 +92,13 @@ class PlanOptions:
     #: 7.2-9.7 mm with the whole turn in the swing, whose -30° kick the knee's speed refused
     #: (one simulated ball per direction, both shares).
     swing_share: float = 0.3
+    #: Smallest horizontal gap (m) between the kicking and the support sole's outlines while
+    #: the kicking sole is lower than the foot shell's top (kick_geometry.sole_clearance); 0:
+    #: the shells may not overlap as planned. Simulated at 0.7-0.9 m/s, the kicks planned to
+    #: overlap by 4.9 and 7.1 mm (a ball 2 cm from the midline; a 55° inward strike from in front
+    #: of the support foot) struck the support foot, those planned 0.1 and 4.3 mm from it did
+    #: not (the kicking sole kept within 4.5 mm of its plan inward).
+    sole_clearance: float = 0.0
     #: Share of the support ankle's pitch and roll effort the single-support ZMP may ask for:
     #: beyond it the ankle servo saturates and the robot tips about its sole's edge. The power
     #: kick's plan put the ZMP 64 mm ahead of the ankle, which needs 3.3 of the AnklePitch's
@@ -604,6 +613,7 @@ class KickPlanner:
         )
         foot = foot_plan.position
         foot_rotation = quaternion_to_matrix(foot_plan.orientation)
+        self._check_sole_clearance(where, foot, foot_rotation)
         samples = len(foot)
         times = np.arange(samples) * options.dt
         if samples not in self._patterns:
@@ -710,6 +720,24 @@ class KickPlanner:
             target=None if request.target is None else request.target.copy(),
             model_pelvis=mirror_if_left(pelvis_plan.position, side),
         )
+
+    def _check_sole_clearance(self, where: str, foot: Array, foot_rotation: Array) -> None:
+        """KickUnreachable if the kicking sole passes the support sole closer than
+        ``options.sole_clearance`` while lower than the foot shell."""
+        gap = sole_clearance(foot, np.arctan2(foot_rotation[:, 1, 0], foot_rotation[:, 0, 0]))
+        gap[foot[:, 2] >= FOOT_SHELL_HEIGHT] = np.inf
+        closest = int(np.argmin(gap))
+        if gap[closest] < self.options.sole_clearance:
+            passes = (
+                f"pass {1000 * gap[closest]:.1f} mm from"
+                if gap[closest] >= 0.0
+                else f"overlap by {-1000 * gap[closest]:.1f} mm"
+            )
+            raise KickUnreachable(
+                f"{where}: the kicking sole would {passes} the support foot at "
+                f"{closest * self.options.dt:.2f} s (the shells need "
+                f"{1000 * self.options.sole_clearance:.0f} mm)"
+            )
 
     def _slower(self, request: KickRequest, speed: float, excess: VelocityExcess) -> str:
         """What a slower kick would reach, for a refusal that names a joint speed: the joint

@@ -31,7 +31,7 @@ MAP_KIND = "dmp_kick/WorkspaceMap"
 SERVED = "o"
 #: Why a cell is not served; the planner's refusal names it.
 REASONS: dict[str, str] = {
-    "s": "the ball would hit the support foot",
+    "s": "the ball, or the kicking foot on its way to it, would hit the support foot",
     "l": "out of reach of the kicking leg (its joint limits)",
     "v": "out of reach at the kick's speed (a joint's speed limit)",
     "p": "the pelvis cannot keep the ZMP in the support polygon for it",

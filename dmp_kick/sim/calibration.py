@@ -66,13 +66,14 @@ _STRAIGHT_BALLS = ((0.17, -0.05), (0.165, -0.035), (0.18, -0.06), (0.17, 0.05), 
 #: balls in front of the support foot, where the legs serve those directions; three mirrored on
 #: the left foot.
 _AIMED_BALLS = (
-    ((0.17, -0.10), "right", -55.0),
+    ((0.15, -0.12), "right", -55.0),
+    ((0.15, -0.12), "right", -50.0),
     ((0.17, -0.10), "right", -40.0),
     ((0.17, -0.10), "right", -30.0),
     ((0.17, -0.08), "right", -20.0),
     ((0.17, -0.035), "right", 20.0),
     ((0.16, 0.02), "right", 40.0),
-    ((0.15, 0.03), "right", 55.0),
+    ((0.16, 0.01), "right", 55.0),
     ((0.17, 0.10), "left", 40.0),
     ((0.17, 0.08), "left", 20.0),
     ((0.16, -0.02), "left", -40.0),

@@ -85,6 +85,8 @@ def _plan_cell(
     except KickUnreachable as error:
         if isinstance(error.__cause__, PelvisPlanRefused):
             return "p"
+        if "support foot" in str(error):
+            return "s"
         return "v" if "rad/s limit" in str(error) else "l"
     except BallRefused as error:
         return "s" if "support foot" in str(error) else "l"
