@@ -1,31 +1,31 @@
 format_version: 2
 kind: dmp_kick/DistanceModel
 coefficients:
-- -0.0766378510054038
-- 1.4940301663079756
-- -0.2044902467125399
-- -1.3483573337424295
-- 2.4930427982573886
-- -0.05722220934271366
-- -0.27781905225472714
-- -0.16623075397712794
-- -0.021383030292833703
+- -0.1272882988012967
+- 1.6520101142969756
+- -0.2959386493738785
+- -3.7894970833764217
+- 1.8469691994091566
+- -0.11022358217188549
+- -0.28870769689702835
+- -0.12722009111337168
+- -0.002360608168986384
 direction_coefficients:
-- 0.031974757912193924
-- 0.8680404514074623
-- -0.020311239882438298
-- -0.04609546631099248
+- 0.02938349828179479
+- 0.8659255161735094
+- -0.0178085690065839
+- -0.04636501312220387
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.667875439245282
+direction_residual_max_deg: 2.8259050106574404
 min_speed: 0.4
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.39732283806685664
-max_distance: 4.841088824621794
+min_distance: 0.39392825777381846
+max_distance: 4.73128295030383
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -109,9 +109,9 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.16102072704379566
-residual_max: 0.42377152836876686
-relative_residual_max: 0.4154369661730164
+residual_rms: 0.16800898883569704
+residual_max: 0.5046572410283878
+relative_residual_max: 0.4605583938976138
 kicks:
 - contact_speed: 0.4
   distance: 0.3683978278750549
@@ -254,6 +254,160 @@ kicks:
   aim: 0.0
   direction: -0.04340554613244591
 - contact_speed: 0.4
+  distance: 0.4000723608397828
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: 0.011849221802361223
+- contact_speed: 0.6
+  distance: 1.1833458645863253
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: -0.003169376128741026
+- contact_speed: 0.8
+  distance: 1.9139144134093486
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: -0.014769096653075676
+- contact_speed: 1.0
+  distance: 2.6281577046354214
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: -0.032891664837824464
+- contact_speed: 1.2
+  distance: 3.485083890467788
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: -0.0385783719708929
+- contact_speed: 1.35
+  distance: 4.23954737165842
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: -0.037258875192932486
+- contact_speed: 1.5
+  distance: 4.471611479230858
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: -0.03855416280966381
+- contact_speed: 0.4
+  distance: 0.4301076320671351
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: 0.006055039104381417
+- contact_speed: 0.6
+  distance: 1.093588464015611
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: 0.0008260626975974996
+- contact_speed: 0.8
+  distance: 2.0787758714244986
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: -0.015612162056887105
+- contact_speed: 1.0
+  distance: 2.9866413570532155
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: -0.030301958324421962
+- contact_speed: 1.2
+  distance: 3.5534072841718305
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: -0.037552040477757384
+- contact_speed: 1.35
+  distance: 4.369875171329017
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: -0.03513286795535818
+- contact_speed: 0.4
+  distance: 0.2546196468343067
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.0
+  direction: 0.004147882918501658
+- contact_speed: 0.6
+  distance: 0.9208610459224068
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.0
+  direction: -0.0009240053271509429
+- contact_speed: 0.8
+  distance: 1.3158647189242105
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.0
+  direction: -0.019383674689509273
+- contact_speed: 1.0
+  distance: 2.0478683459837947
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.0
+  direction: -0.02680257296528881
+- contact_speed: 0.4
+  distance: 0.3158848621491726
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.0011571207066974388
+- contact_speed: 0.6
+  distance: 0.9403383205481926
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.00011286961621739153
+- contact_speed: 0.8
+  distance: 1.5138985870548152
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.015796768047734784
+- contact_speed: 1.0
+  distance: 2.2262301450697994
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.02812225615429993
+- contact_speed: 1.2
+  distance: 3.0614712295938893
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.03392793271666576
+- contact_speed: 0.4
   distance: 0.32122157628447
   ball:
   - 0.17
@@ -351,6 +505,90 @@ kicks:
   - -0.04
   aim: -0.0
   direction: -0.040541305978687124
+- contact_speed: 0.4
+  distance: 0.3725892713508278
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: 0.007240444817619394
+- contact_speed: 0.6
+  distance: 1.009164994687424
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: 0.002158017224534103
+- contact_speed: 0.8
+  distance: 1.882051326334371
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: -0.012666290288711671
+- contact_speed: 1.0
+  distance: 3.10136444448362
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: -0.02978458511098174
+- contact_speed: 1.2
+  distance: 3.756100503079047
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: -0.03956410346281672
+- contact_speed: 1.35
+  distance: 3.8517393605662247
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: -0.03842622040452564
+- contact_speed: 1.5
+  distance: 4.991953219300577
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: -0.03816559993099889
+- contact_speed: 0.4
+  distance: 0.27549390533747803
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: 0.0007877856864945389
+- contact_speed: 0.6
+  distance: 0.8890442230112496
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: 0.0009516383124863876
+- contact_speed: 0.8
+  distance: 1.5557470188584204
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: -0.010736473680215727
+- contact_speed: 1.0
+  distance: 2.1804866136970755
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: -0.0287790417905412
+- contact_speed: 1.2
+  distance: 3.0743260408670197
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: -0.034972687982205056
 - contact_speed: 0.5
   distance: 0.35309116246086175
   ball:

@@ -54,13 +54,13 @@ directions_deg:
 served_area_cm2:
   '-45': 17.0
   '-30': 28.0
-  '-20': 45.0
-  '-10': 39.0
+  '-20': 44.0
+  '-10': 38.0
   '+0': 50.0
-  '+10': 37.0
-  '+20': 44.0
+  '+10': 38.0
+  '+20': 45.0
   '+30': 48.0
-  '+45': 27.0
+  '+45': 28.0
 codes:
   '-45':
   - oosssssssssssssssss
@@ -88,7 +88,7 @@ codes:
   - loooossssssssssssss
   - loooossssssssssssss
   - loooossssssssssssss
-  - ooooossssssssssssss
+  - loooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
@@ -99,7 +99,7 @@ codes:
   - llloooossssssssssss
   - llloooossssssssssss
   - llloooossssssssssss
-  - llloooossssssssssss
+  - llllooossssssssssss
   - llllooossssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
@@ -125,7 +125,7 @@ codes:
   - lllllllloooosssssss
   - lllllllllooosssssss
   - lllllllllooosssssss
-  - lllllllllooosssssss
+  - llllllllloooossssss
   - llllllllloooossssss
   - llllllllloooossssss
   '+20':
@@ -138,7 +138,7 @@ codes:
   - lllllloooooosssssss
   - lllllloooooosssssss
   - llllllvooooosssssss
-  - llllllvvooossssssss
+  - llllllvvoooosssssss
   '+30':
   - llllllllllooooossss
   - llllllllllooooossss
@@ -152,13 +152,13 @@ codes:
   - llllllllllvvooossss
   '+45':
   - llllllllllooooossss
-  - llllllllllooooossss
-  - lllllllllloooosssss
-  - lllllllllooooosssss
-  - lllllllllooooosssss
-  - lllllllllaaaoaassss
-  - lllllllllaaaoaassss
-  - llllllllllvaoaassss
+  - llllllllllaaooossss
+  - llllllllllaaooossss
+  - lllllllllaaaoosssss
+  - llllllllloooooossss
+  - lllllllllaaaooossss
+  - lllllllllaaaooossss
+  - llllllllllvaooossss
   - lllllllllllvvvvssss
   - lllllllllllllllssss
 strike:
@@ -240,7 +240,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.031974757912193924
-- 0.8680404514074623
-- -0.020311239882438298
-- -0.04609546631099248
+- 0.02938349828179479
+- 0.8659255161735094
+- -0.0178085690065839
+- -0.04636501312220387

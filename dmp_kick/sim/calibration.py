@@ -61,7 +61,21 @@ class CalibrationCase:
 STRAIGHT_SPEEDS = (0.4, 0.6, 0.8, 1.0, 1.2, 1.35, 1.5)
 #: Speeds of the aimed kicks: a turned swing reaches the joints' speed limits sooner.
 AIMED_SPEEDS = (0.5, 0.7, 0.9, 1.1, 1.3)
-_STRAIGHT_BALLS = ((0.17, -0.05), (0.165, -0.035), (0.18, -0.06), (0.17, 0.05), (0.175, 0.04))
+#: Straight kicks from over the straight workspace, both feet: the ball's place along the foot
+#: changes the distance by a quarter (0.15 against 0.18 m ahead at 0.6-1.2 m/s).
+_STRAIGHT_BALLS = (
+    (0.17, -0.05),
+    (0.165, -0.035),
+    (0.18, -0.06),
+    (0.155, -0.06),
+    (0.155, -0.045),
+    (0.19, -0.05),
+    (0.185, -0.04),
+    (0.17, 0.05),
+    (0.175, 0.04),
+    (0.16, 0.055),
+    (0.185, 0.045),
+)
 #: (ball, foot, aim in degrees) of the aimed kicks: outward from balls further out, inward from
 #: balls in front of the support foot, where the legs serve those directions; three mirrored on
 #: the left foot.
