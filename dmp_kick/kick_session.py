@@ -398,6 +398,8 @@ def format_summary(summary: dict[str, Any]) -> str:
         f"min ZMP margin     {summary['min_zmp_margin_mm']:.1f} mm (measured CoP, single support;"
         f" {100 * summary['zmp_share_inside']:.1f} % of samples ≥ 5 mm inside)",
         f"support sole tilt  {summary['max_sole_tilt_deg']:.2f}° max",
+        f"servo at its limit {summary['saturated_servo'] or 'none'}"
+        f" for {100 * summary['servo_saturation']:.0f} % of the kick",
         f"planning time      {summary['planning_time_ms']:.1f} ms",
         f"success            {'yes' if summary['success'] else 'no'}",
         f"bag                {summary['bag']}",
