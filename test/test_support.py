@@ -208,3 +208,12 @@ def test_bounds_with_creeping_contact_stay_inside_every_placement(left_sole, rig
     np.testing.assert_array_equal(
         lower[:60], np.tile(support.support_box(left_sole, margin)[0], (60, 1))
     )
+
+
+def test_the_compiled_point_depth_is_the_signed_distance() -> None:
+    rng = np.random.default_rng(7)
+    hull = support.ccw_polygon(support.convex_hull(rng.normal(size=(30, 2)) * [0.1, 0.05]))
+    points = rng.uniform(-0.3, 0.3, size=(500, 2))
+    depths = [support.point_depth(x, y, hull) for x, y in points]
+    np.testing.assert_allclose(depths, support.signed_distance(points, hull), atol=1e-15)
+    assert min(depths) < 0.0 < max(depths)

@@ -17,12 +17,15 @@ touches the ball is at ``strike_height`` above the sole, the ball's centre heigh
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from numpy.typing import NDArray
 
-from dmp_kick.core.support import signed_distance
+from dmp_kick.core.compiled import kernel
+from dmp_kick.core.support import ccw_polygon, point_depth, signed_distance
 from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y, sole_hull
 
 #: Shortest front edge of the sole outline the ball is struck with (m): the ball may land off
@@ -197,14 +200,36 @@ def sole_clearance(foot: Array, foot_yaw: Array) -> Array:
     support sole's, of a right kick in S: the kicking sole at ``foot`` (T,3) turned by
     ``foot_yaw`` (T,), the support sole at the origin. The outlines are convex, so the gap is
     the smallest distance of a vertex of either to the other outline."""
-    support = np.array(sole_hull("left"))
-    kicking = np.array(sole_hull("right"))
-    c, s = np.cos(foot_yaw), np.sin(foot_yaw)
-    rotation = np.stack([np.stack([c, -s], axis=-1), np.stack([s, c], axis=-1)], axis=-2)
-    placed = np.einsum("tij,vj->tvi", rotation, kicking) + foot[:, None, :2]
-    # The support sole's corners in each sample's kicking-sole frame: R^T (p - foot).
-    local = np.einsum("tji,tvj->tvi", rotation, support[None, :, :] - foot[:, None, :2])
-    samples = len(foot)
-    into_support = signed_distance(placed.reshape(-1, 2), support).reshape(samples, -1)
-    into_kicking = signed_distance(local.reshape(-1, 2), kicking).reshape(samples, -1)
-    return -np.maximum(into_support.max(axis=1), into_kicking.max(axis=1))
+    support, kicking = _sole_outlines()
+    return _sole_gaps(
+        np.ascontiguousarray(foot[:, :2], dtype=float),
+        np.ascontiguousarray(foot_yaw, dtype=float),
+        support,
+        kicking,
+    )
+
+
+@cache
+def _sole_outlines() -> tuple[Array, Array]:
+    """The support (left) and kicking (right) sole outlines, CCW, of a right kick."""
+    return ccw_polygon(sole_hull("left")), ccw_polygon(sole_hull("right"))
+
+
+@kernel
+def _sole_gaps(foot: Array, yaw: Array, support: Array, kicking: Array) -> Array:
+    gaps = np.empty(len(foot))
+    for t in range(len(foot)):
+        c, s = math.cos(yaw[t]), math.sin(yaw[t])
+        deepest = -np.inf
+        for i in range(len(kicking)):
+            # A kicking-sole corner in S, and a support-sole corner in the kicking sole's frame.
+            x, y = kicking[i, 0], kicking[i, 1]
+            deepest = max(
+                deepest,
+                point_depth(c * x - s * y + foot[t, 0], s * x + c * y + foot[t, 1], support),
+            )
+        for i in range(len(support)):
+            x, y = support[i, 0] - foot[t, 0], support[i, 1] - foot[t, 1]
+            deepest = max(deepest, point_depth(c * x + s * y, -s * x + c * y, kicking))
+        gaps[t] = -deepest
+    return gaps

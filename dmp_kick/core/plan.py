@@ -724,18 +724,22 @@ class KickPlanner:
     def _check_sole_clearance(self, where: str, foot: Array, foot_rotation: Array) -> None:
         """KickUnreachable if the kicking sole passes the support sole closer than
         ``options.sole_clearance`` while lower than the foot shell."""
-        gap = sole_clearance(foot, np.arctan2(foot_rotation[:, 1, 0], foot_rotation[:, 0, 0]))
-        gap[foot[:, 2] >= FOOT_SHELL_HEIGHT] = np.inf
-        closest = int(np.argmin(gap))
-        if gap[closest] < self.options.sole_clearance:
+        low = np.flatnonzero(foot[:, 2] < FOOT_SHELL_HEIGHT)
+        if len(low) == 0:
+            return
+        yaw = np.arctan2(foot_rotation[low, 1, 0], foot_rotation[low, 0, 0])
+        gaps = sole_clearance(foot[low], yaw)
+        nearest = int(np.argmin(gaps))
+        gap = float(gaps[nearest])
+        if gap < self.options.sole_clearance:
             passes = (
-                f"pass {1000 * gap[closest]:.1f} mm from"
-                if gap[closest] >= 0.0
-                else f"overlap by {-1000 * gap[closest]:.1f} mm"
+                f"pass {1000 * gap:.1f} mm from"
+                if gap >= 0.0
+                else f"overlap by {-1000 * gap:.1f} mm"
             )
             raise KickUnreachable(
                 f"{where}: the kicking sole would {passes} the support foot at "
-                f"{closest * self.options.dt:.2f} s (the shells need "
+                f"{low[nearest] * self.options.dt:.2f} s (the shells need "
                 f"{1000 * self.options.sole_clearance:.0f} mm)"
             )
 

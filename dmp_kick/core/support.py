@@ -151,6 +151,25 @@ def signed_distance(points: ArrayLike, polygon: ArrayLike) -> Array:
     return np.where(inside, np.min(line, axis=1), -outside)
 
 
+@kernel
+def point_depth(px: float, py: float, v: Array) -> float:
+    """:func:`signed_distance` of one point (px, py) to the CCW polygon ``v`` (compiled, for
+    loops over many points: a plan's sole outlines)."""
+    count = len(v)
+    inside = np.inf
+    outside2 = np.inf
+    for e in range(count):
+        ax, ay = v[e, 0], v[e, 1]
+        dx, dy = v[(e + 1) % count, 0] - ax, v[(e + 1) % count, 1] - ay
+        length2 = dx * dx + dy * dy
+        # CCW: the inside is left of every edge.
+        inside = min(inside, (dx * (py - ay) - dy * (px - ax)) / math.sqrt(length2))
+        along = min(max(((px - ax) * dx + (py - ay) * dy) / length2, 0.0), 1.0)
+        ex, ey = px - ax - along * dx, py - ay - along * dy
+        outside2 = min(outside2, ex * ex + ey * ey)
+    return inside if inside >= 0.0 else -math.sqrt(outside2)
+
+
 def translate(polygon: ArrayLike, offset_xy: ArrayLike) -> Array:
     """Polygon moved by ``offset_xy`` (2,)."""
     return np.asarray(polygon, dtype=float) + np.asarray(offset_xy, dtype=float)[:2]
