@@ -58,3 +58,7 @@ lola_bridge:
     # Largest feedback correction of either ankle joint, rad (0 turns feedback off).
     # range [0.0, 0.5]
     feedback_limit: 0.15
+    # Share of the support ankle's torque, from the trajectory's own ZMP, added to its targets as
+    #   the servo's static error (torque / kp); 0 turns it off.
+    # range [0.0, 2.0]
+    feedforward_ankle_torque: 1.0

@@ -12,8 +12,9 @@ from rclpy.parameter import Parameter
 from ros_helpers import StatusProbe, ros_context, spinning, wait_for
 from test_sim_bridge_node import FakeRobot
 
-from dmp_kick.core.balance import BalanceGains
+from dmp_kick.core.balance import BalanceGains, support_schedule
 from dmp_kick.core.distance import load_calibration
+from dmp_kick.core.feedback_inputs import LegKinematics
 from dmp_kick.core.kick_control import SWITCH_TOLERANCE, KickController, initial_posture
 from dmp_kick.core.plan import KickPlanner, PlanOptions
 from dmp_kick.core.primitive_io import load_primitive
@@ -136,6 +137,8 @@ def test_the_switch_continues_the_running_trajectory_from_its_instant(planner, p
     switch = plan.contact_index - 20
     moved = Replanner(planner).replan(plan, MOVED, switch)
     control = _controller_with(plan)
+    assert control.execution is not None and control.execution.ankle_offsets is not None
+    running_offsets = control.execution.ankle_offsets.copy()
     now = 5_000_000_000 + round((switch - 5) * DT * 1e9)
     times, positions, velocities = _rest(moved, switch)
     execution = control.accept(
@@ -156,6 +159,14 @@ def test_the_switch_continues_the_running_trajectory_from_its_instant(planner, p
     for k in (0, switch - 1, switch, switch + 7, len(plan.times) - 1):
         expected = (plan if k < switch else moved).joint_positions[k, columns]
         np.testing.assert_allclose(trajectory.sample(k * DT), expected, atol=1e-12)
+    # The support ankle's torque feed-forward is that of the re-planned motion, as the
+    # simulator's loop derives it from the re-planned plan (its weights from the plan's foot
+    # heights, the bridge's from the joints), not the running plan's (3.8 mrad apart).
+    weights = support_schedule(moved.foot[:, 2], DT)
+    ordered = moved.joint_positions[:, [moved.joint_names.index(n) for n in NAMES]]
+    expected = LegKinematics().ankle_feedforward(ordered, DT, "left", weights, 1.0)
+    np.testing.assert_allclose(execution.ankle_offsets, expected, atol=1e-9)
+    assert np.max(np.abs(running_offsets - expected)) > 1e-3
 
 
 def test_a_switch_that_comes_too_late_or_jumps_is_refused(planner, plan) -> None:

@@ -28,6 +28,20 @@ of :mod:`dmp_kick.sim.kick_run`).
   the 10 ms control delay). The correction is scaled by the square root of the single-support
   weight: with the kicking foot carrying the body, a support-ankle torque only tips the lightly
   loaded support foot (and, in the closed chain of double support, fights the other leg).
+* **The support ankle's compliance.** A position servo gives a torque τ only ``τ / kp`` short of
+  its target (``kp = effort / saturation_error``, docs/MODEL.md). The plan asks the support ankle
+  for the torque that puts the centre of pressure at its ZMP, up to 0.7 of the effort in single
+  support and more when the weight shifts back after touch-down (the ZMP at the sole's outer
+  edge); the ankle then sits 20-40 mrad short in pitch and roll and the body leans by as much
+  over the support foot (measured on the power kick: the torso rolled 2-3 deg outward, the
+  kicking foot rose 2-5 mm off the floor and carried nothing, and the support foot's centre of
+  pressure ran 1-2.5 cm past the planned ZMP to its front-outer corner). That static error is
+  fed forward (:func:`support_ankle_feedforward`): the ankle torque that the trajectory's own
+  multibody ZMP needs on the support sole, ``ankle_torque_ff`` of it divided by kp, scheduled
+  by the single-support weight. It is derived from the plan, not from measured torques: a
+  loop closed on the measured centre of pressure (the FSRs) or the servo's error runs through
+  the same ankle with a gain of +1 per unit share, cancelling the servo's stiffness (tried at
+  a share of 0.5, it lost CoP share on the power kick).
 * **Levelling the unloaded sole.** Around touch-down the weight moves onto the kicking foot and the
   support foot carries as little as 2-10 N; its sole then follows the leg rather than the floor
   and tilts by 1.3-1.9 deg. In double support the support ankle therefore integrates the measured
@@ -46,10 +60,19 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from dmp_kick.core.support import support_box
+from dmp_kick.model.nao_table import joint, sole_hull, total_mass
+from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, GRAVITY
+
 Array = NDArray[np.float64]
 
 #: s: time constant with which the sole-levelling integral fades in single support.
 _LEVEL_FADE = 0.1
+#: s: the ZMP of the ankle torque feed-forward is averaged over the samples within ±this. The
+#: ZMP of a sampled trajectory (second differences) carries 10-20 Hz content that a body
+#: swaying on its ankle at ~2 Hz cannot follow; fed forward unsmoothed it cost CoP share on
+#: the power kick (≥ 0.99 in 76 % of a sweep's kicks; ±0.03 s: 88 %, ±0.05 s: 83 %).
+TORQUE_SMOOTHING = 0.03
 
 
 @dataclass(frozen=True)
@@ -79,6 +102,9 @@ class BalanceGains:
     #: 1/s: rate at which the support sole's measured tilt is integrated away in double support
     #: (60/s leaves 0.8-0.9 deg of tilt at the end of the kick, 150/s 0.4 deg).
     sole_level_i: float = 150.0
+    #: Share of the support ankle's planned torque fed forward as its servo's static error (the
+    #: module docstring); 0 turns it off, 1 cancels the simulated servo's error.
+    ankle_torque_ff: float = 1.0
 
     def __post_init__(self) -> None:
         for item in fields(self):
@@ -123,6 +149,40 @@ def support_schedule(
     weight = 0.5 - 0.5 * np.cos(np.pi * np.minimum(rising, falling))
     weight[lifted[0] : lifted[-1] + 1] = 1.0
     return weight
+
+
+def support_ankle_feedforward(
+    zmp: ArrayLike, support_weight: ArrayLike, support_side: str, share: float, period: float
+) -> Array:
+    """Support ankle (pitch, roll) target offsets (T,2), rad, that make its servo give the torque
+    of the planned ZMP (the module docstring's compliance term).
+
+    ``zmp`` (T,2): the trajectory's ZMP in the support sole frame (the ankle above its origin);
+    ``support_weight`` (T,): :func:`support_schedule`; one row every ``period`` s. The support
+    foot carries the weight times the robot's weight with its centre of pressure at the ZMP
+    (averaged within ±:data:`TORQUE_SMOOTHING`) clipped to the sole's box, so the ankle torque
+    is that force times the lever; ``share`` of torque / kp is returned, each axis within the
+    servo's saturation error (beyond it a servo gives no more torque).
+    """
+    point = np.atleast_2d(np.asarray(zmp, dtype=float))
+    half = round(TORQUE_SMOOTHING / period)
+    if half > 0:
+        padded = np.pad(point, ((half, half), (0, 0)), mode="edge")
+        window = np.ones(2 * half + 1) / (2 * half + 1)
+        point = np.column_stack([np.convolve(column, window, "valid") for column in padded.T])
+    weight = np.asarray(support_weight, dtype=float).reshape(-1, 1)
+    lower, upper = support_box(sole_hull(support_side), 0.0)
+    torque = np.clip(weight, 0.0, 1.0) * total_mass() * GRAVITY * np.clip(point, lower, upper)
+    prefix = "L" if support_side == "left" else "R"
+    saturation = DEFAULT_SIM_PARAMETERS.saturation_error
+    compliance = np.array(
+        [saturation / joint(f"{prefix}Ankle{axis}").effort for axis in ("Pitch", "Roll")]
+    )
+    # A CoP ahead of the ankle needs a toe-down pitch torque (+); outward of it (+y on the
+    # left foot, -y on the right) a roll torque about -x on both, as both roll joints turn
+    # about +x.
+    offsets = share * compliance * torque * np.array([1.0, -1.0])
+    return np.clip(offsets, -saturation, saturation)
 
 
 class BalanceFeedback:
@@ -193,15 +253,18 @@ class BalanceFeedback:
         joint_positions: Mapping[str, float] | None = None,
         support_weight: float | None = None,
         sole_rotation: NDArray[np.float64] | None = None,
+        ankle_offset: ArrayLike | None = None,
     ) -> dict[str, float]:
         """Corrected joint targets for this period.
 
         ``support_weight`` (:func:`support_schedule` at this period) schedules the hip feed-forward,
         the arms and the ankle PD, and marks single support (weight 1) for the hip integral;
         ``joint_positions`` (measured, rad) enable that integral and ``sole_rotation`` (the
-        support sole's measured rotation, world) the sole levelling. Without a weight the
-        robot is taken to be in single support: the ankle PD acts in full, the hip integral runs
-        when joint positions are given, and the feed-forward, arms and levelling stay off.
+        support sole's measured rotation, world) the sole levelling; ``ankle_offset`` (pitch,
+        roll, rad: :func:`support_ankle_feedforward` at this period) is added as it is. Without
+        a weight the robot is taken to be in single support: the ankle PD acts in full, the hip
+        integral runs when joint positions are given, and the hip feed-forward, arms and
+        levelling stay off.
         """
         single = support_weight is None or support_weight >= 1.0
         d_pitch, d_roll = self.correction(torso_rotation)
@@ -220,6 +283,10 @@ class BalanceFeedback:
                 level_pitch, level_roll = self.level_correction(sole_rotation, weight)
                 d_pitch += float(level_pitch)
                 d_roll += float(level_roll)
+        if ankle_offset is not None:
+            offset_pitch, offset_roll = np.asarray(ankle_offset, dtype=float)
+            d_pitch += float(offset_pitch)
+            d_roll += float(offset_roll)
         corrected[self.pitch_joint] += d_pitch
         corrected[self.roll_joint] += d_roll
         corrected[self.hip_roll_joint] += hip

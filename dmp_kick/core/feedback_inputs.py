@@ -3,19 +3,24 @@
 An executor (the ``sim_bridge`` node, or a robot's motion cycle) gets a joint trajectory and the
 measured joint angles, not foot poses. pinocchio's forward kinematics recovers both inputs: the
 planned kicking-foot height over the support sole (which schedules the single-support weight)
-and the measured support-sole orientation (for the sole levelling).
+and the measured support-sole orientation (for the sole levelling). With the support sole flat
+on the floor, the joints alone also place the whole robot, so the trajectory's own multibody
+ZMP follows from them (for the support ankle's torque feed-forward).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from dmp_kick.core.balance import support_ankle_feedforward
+from dmp_kick.core.centroidal import CentroidalModel
 from dmp_kick.model import load_pinocchio_model
-from dmp_kick.model.nao_table import sole_frame
+from dmp_kick.model.nao_table import HIP_OFFSET_Z, joint_names, sole_frame
 
 Array = NDArray[np.float64]
 
@@ -30,6 +35,7 @@ class LegKinematics:
             self.model.names[j]: self.model.joints[j].idx_q for j in range(1, self.model.njoints)
         }
         self._sole = {side: self.model.getFrameId(sole_frame(side)) for side in ("left", "right")}
+        self._centroidal = CentroidalModel()
 
     def _placements(self, joints: Mapping[str, float]) -> dict[str, pin.SE3]:
         q = pin.neutral(self.model)
@@ -51,3 +57,36 @@ class LegKinematics:
     def sole_rotation(self, joints: Mapping[str, float], torso_rotation: Array, side: str) -> Array:
         """World rotation of ``side``'s sole from the measured joints and torso orientation."""
         return torso_rotation @ self._placements(joints)[side].rotation
+
+    def support_zmp(self, positions: Array, period: float, support_side: str) -> Array:
+        """Multibody ZMP (T,2, m) of a joint trajectory in the frame of the support sole held
+        flat on the floor: ``positions`` (T,26) in ``joint_names()`` order, one row every
+        ``period`` s. The torso's place over the sole comes from the legs' kinematics; the ZMP
+        is :meth:`CentroidalModel.zmp`'s of that motion (arms and head held, the torso erect
+        as every plan keeps it)."""
+        names = joint_names()
+        pelvis = np.empty((len(positions), 3))
+        torso_yaw = np.empty(len(positions))
+        for i, row in enumerate(positions):
+            torso = self._placements(dict(zip(names, row, strict=True)))[support_side].inverse()
+            pelvis[i] = torso.translation - np.array([0.0, 0.0, HIP_OFFSET_Z])
+            torso_yaw[i] = math.atan2(torso.rotation[1, 0], torso.rotation[0, 0])
+        zmp, _ = self._centroidal.zmp(period, pelvis, torso_yaw, positions)
+        return zmp
+
+    def ankle_feedforward(
+        self,
+        positions: Array,
+        period: float,
+        support_side: str,
+        support_weight: Array,
+        share: float,
+    ) -> Array:
+        """The support ankle's (pitch, roll) offsets (T,2, rad) of
+        :func:`~dmp_kick.core.balance.support_ankle_feedforward` for a joint trajectory
+        (``positions`` and ``period`` as in :meth:`support_zmp`) from its own ZMP; zeros when
+        ``share`` is 0 (the ZMP is then not computed)."""
+        if share == 0.0:
+            return np.zeros((len(positions), 2))
+        zmp = self.support_zmp(positions, period, support_side)
+        return support_ankle_feedforward(zmp, support_weight, support_side, share, period)

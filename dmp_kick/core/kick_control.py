@@ -12,9 +12,10 @@ the torso orientation; what the bridge adds is only its transport, its clock and
 * Executing: the trajectory sampled at t - t_start on top of the held posture (joints it does not
   list keep their command), plus the balance feedback of :mod:`dmp_kick.core.balance` on the
   support ankle, scheduled by the single-support weight that forward kinematics derives from the
-  kicking foot's planned height; every command is clamped to the joint limits and keeps the
-  coupled HipYawPitch pair equal. Once t - t_start reaches the last point the trajectory is done
-  and its last command holds.
+  kicking foot's planned height, and the support ankle's torque feed-forward from the
+  trajectory's own multibody ZMP (derived when the trajectory is accepted or re-planned); every
+  command is clamped to the joint limits and keeps the coupled HipYawPitch pair equal. Once
+  t - t_start reaches the last point the trajectory is done and its last command holds.
 * A re-plan (a trajectory with the running one's header stamp, the planner's answer to a ball
   that moved, core/replan.py) continues the execution from its first point's instant
   (:meth:`KickController.switch`): no jump, the same feedback.
@@ -102,6 +103,7 @@ class Execution:
     support: str  # left, right or none
     feedback: BalanceFeedback | None
     support_weights: Array | None  # per trajectory point, for the feedback's schedule
+    ankle_offsets: Array | None  # (N,2) per trajectory point, the support ankle's feed-forward
     clamped: str
     start_ns: int | None = None  # set by KickController.start
     switched_at: float | None = None  # s on the trajectory's axis, of the last re-plan
@@ -169,6 +171,7 @@ class KickController:
         )
         feedback = None
         weights = None
+        offsets = None
         if support != "none":
             feedback = BalanceFeedback(support, gains, self.period)
             # The single-support weight schedules the feedback terms; it follows from the
@@ -179,6 +182,7 @@ class KickController:
             )
             spacing = float(np.median(np.diff(trajectory.times)))
             weights = support_schedule(heights, spacing)
+            offsets = self._ankle_offsets(trajectory, self.hold, support, weights, gains)
         self.execution = Execution(
             number=number,
             header_ns=header_ns,
@@ -188,6 +192,7 @@ class KickController:
             support=support,
             feedback=feedback,
             support_weights=weights,
+            ankle_offsets=offsets,
             clamped="; ".join(c.describe() for c in trajectory.clamps),
         )
         return self.execution
@@ -276,18 +281,43 @@ class KickController:
             clamps=running.clamps + rest.clamps,
         )
         weights = execution.support_weights
+        offsets = execution.ankle_offsets
         if execution.feedback is not None:
             kick_side = "right" if execution.support == "left" else "left"
             heights = self._legs.kick_foot_heights(
                 spliced.joint_names, spliced.positions, kick_side
             )
             weights = support_schedule(heights, float(np.median(np.diff(spliced.times))))
+            offsets = self._ankle_offsets(
+                spliced, execution.base, execution.support, weights, execution.feedback.gains
+            )
         execution.number = number
         execution.trajectory = spliced
         execution.support_weights = weights
+        execution.ankle_offsets = offsets
         execution.switched_at = switch_at
         execution.clamped = "; ".join(c.describe() for c in spliced.clamps)
         return execution
+
+    def _ankle_offsets(
+        self,
+        trajectory: FollowTrajectory,
+        base: Array,
+        support: str,
+        weights: Array,
+        gains: BalanceGains,
+    ) -> Array:
+        """The support ankle's torque feed-forward (N,2) at the trajectory's points, its ZMP
+        from the whole posture (``base`` for the joints it does not list). The ZMP's
+        differences take the points as evenly spaced (the median spacing), as the planner
+        sends them, one every control period; the offsets stay within the servo's saturation
+        error whatever the spacing."""
+        postures = np.tile(base, (len(trajectory.times), 1))
+        postures[:, [INDEX[n] for n in trajectory.joint_names]] = trajectory.positions
+        spacing = float(np.median(np.diff(trajectory.times)))
+        return self._legs.ankle_feedforward(
+            postures, spacing, support, weights, gains.ankle_torque_ff
+        )
 
     def start(self, start_ns: int) -> None:
         """Schedule the accepted execution to start at ``start_ns``."""
@@ -327,15 +357,17 @@ class KickController:
             command[execution.columns] = execution.trajectory.sample(elapsed)
             if execution.feedback is not None:
                 assert torso is not None, "the feedback needs the torso orientation"
-                weight = float(
-                    np.interp(elapsed, execution.trajectory.times, execution.support_weights)
-                )
+                times = execution.trajectory.times
+                weight = float(np.interp(elapsed, times, execution.support_weights))
+                offsets = execution.ankle_offsets
+                assert offsets is not None
                 corrected = execution.feedback.apply(
                     dict(zip(NAMES, command.tolist(), strict=True)),
                     torso,
                     joint_positions=measured,
                     support_weight=weight,
                     sole_rotation=self._legs.sole_rotation(measured, torso, execution.support),
+                    ankle_offset=[np.interp(elapsed, times, column) for column in offsets.T],
                 )
                 command = np.array([corrected[n] for n in NAMES])
             command = limited(command)

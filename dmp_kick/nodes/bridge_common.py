@@ -48,6 +48,13 @@ FEEDBACK_SPECS = (
         "Largest feedback correction of either ankle joint, rad (0 turns feedback off).",
         range=(0.0, 0.5),
     ),
+    ParameterSpec(
+        "feedforward_ankle_torque",
+        _GAINS.ankle_torque_ff,
+        "Share of the support ankle's torque, from the trajectory's own ZMP, added to its"
+        " targets as the servo's static error (torque / kp); 0 turns it off.",
+        range=(0.0, 2.0),
+    ),
 )
 
 
@@ -59,6 +66,7 @@ def balance_gains(params: NodeParameters) -> BalanceGains:
         roll_p=params.get("feedback_roll_p", float),
         roll_d=params.get("feedback_roll_d", float),
         limit=params.get("feedback_limit", float),
+        ankle_torque_ff=params.get("feedforward_ankle_torque", float),
     )
 
 

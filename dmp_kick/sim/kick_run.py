@@ -3,8 +3,10 @@
 The world frame is ``base_footprint``: the robot is put into the plan's first posture with both
 soles flat on the floor at y = ±0.05 m, the ball at the planned ball position, and the joint
 trajectory is streamed at the control rate with the balance feedback of
-:mod:`dmp_kick.core.balance` (fed the measured joint angles and the plan's single-support
-schedule). The run continues until the ball has stopped (or ``roll_time``). Once the ball is
+:mod:`dmp_kick.core.balance` (fed the measured joint angles, the plan's single-support
+schedule and the support ankle's torque feed-forward, derived from the joints as the bridges'
+:class:`~dmp_kick.core.kick_control.KickController` derives them). The run continues until the
+ball has stopped (or ``roll_time``). Once the ball is
 out of the robot's reach and rolling away (``HAND_OFF_DISTANCE`` from the torso, after the kick
 and ``after_time``), the rest of its roll is simulated in a scene of the floor and the ball alone
 (``NaoWorld.roll_ball_alone``: the same contact and timestep), which costs microseconds a step
@@ -19,17 +21,25 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
+from functools import cache
 
 import mujoco
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from dmp_kick.core.balance import BalanceFeedback, BalanceGains, support_schedule
+from dmp_kick.core.feedback_inputs import LegKinematics
 from dmp_kick.core.kick_geometry import support_to_footprint
 from dmp_kick.core.plan import KickPlan, PlanOptions
 from dmp_kick.core.support import signed_distance
 from dmp_kick.model.mjcf import BALL_PARK_POSITION, ROOT_JOINT
-from dmp_kick.model.nao_table import COUPLED_JOINTS, HIP_OFFSET_Y, sole_frame, sole_hull
+from dmp_kick.model.nao_table import (
+    COUPLED_JOINTS,
+    HIP_OFFSET_Y,
+    joint_names,
+    sole_frame,
+    sole_hull,
+)
 from dmp_kick.sim.world import NaoWorld
 
 Array = NDArray[np.float64]
@@ -140,6 +150,7 @@ def execute_plan(
         )
     support_side = "left" if plan.kick_side == "right" else "right"
     weights = support_schedule(plan.foot[:, 2], dt, PlanOptions().lift_height)
+    offsets = _ankle_offsets(plan, weights, support_side, gains)
     first = dict(zip(plan.joint_names, plan.joint_positions[0], strict=True))
     stand_in_posture(world, first, support_side)
     world.step(round(settle_time / world.control_period))
@@ -153,6 +164,7 @@ def execute_plan(
         if on_period is not None and (replanned := on_period(k)) is not None:
             plan = replanned
             weights = support_schedule(plan.foot[:, 2], dt, PlanOptions().lift_height)
+            offsets = _ankle_offsets(plan, weights, support_side, gains)
         sample = min(k, steps_kick - 1)
         targets = dict(zip(plan.joint_names, plan.joint_positions[sample], strict=True))
         targets = feedback.apply(
@@ -161,6 +173,7 @@ def execute_plan(
             joint_positions=world.joint_positions(),
             support_weight=float(weights[sample]),
             sole_rotation=world.attitude(world.sole_pose(support_side).rotation),
+            ankle_offset=offsets[sample],
         )
         world.set_targets({n: v for n, v in targets.items() if n not in COUPLED_JOINTS})
         _log(world, record, plan.kick_side, support_side)
@@ -177,6 +190,24 @@ def execute_plan(
             break
     record.kick_end_index = steps_kick
     return record
+
+
+@cache
+def _leg_kinematics() -> LegKinematics:
+    """One model per process: every kick of an evaluation worker uses it."""
+    return LegKinematics()
+
+
+def _ankle_offsets(plan: KickPlan, weights: Array, support_side: str, gains: BalanceGains) -> Array:
+    """The support ankle's torque feed-forward (T,2) of ``plan``, from its joints alone."""
+    columns = [plan.joint_names.index(n) for n in joint_names()]
+    return _leg_kinematics().ankle_feedforward(
+        plan.joint_positions[:, columns],
+        float(plan.times[1] - plan.times[0]),
+        support_side,
+        weights,
+        gains.ankle_torque_ff,
+    )
 
 
 def _log(world: NaoWorld, record: KickRecord, kick_side: str, support_side: str) -> None:
