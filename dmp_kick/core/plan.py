@@ -103,8 +103,13 @@ class PlanOptions:
     #: double-support polygon before a lift-off and after a touch-down: a foot planned down
     #: carries no load until it has pressed into the floor (the power kick's robot stood on its
     #: support sole alone for 0.05-0.1 s after the planned touch-down, its CoP at the sole's
-    #: edge where the double-support plan had put the ZMP).
-    support_transition: float = 0.2
+    #: edge where the double-support plan had put the ZMP). It is the blend after the
+    #: touch-down that keeps the CoP on the sole (the foot carried nothing for 0.1-0.15 s after
+    #: it), and it must end with the kick, 0.25 s after the touch-down, for the weight to be
+    #: back: 0.35 s leaves the pelvis 6 mm from rest at the end (0.4 s: 10.5 mm), and with the
+    #: support ankle's torque fed forward every served kick of the power-kick sweep succeeds
+    #: (docs/MODEL.md: 0.2 s and 0.3 s lose kicks to the CoP share).
+    support_transition: float = 0.35
     com_correction: bool = True
     com_correction_iterations: int = 3
     verify_ik: bool = True
