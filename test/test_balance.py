@@ -1,6 +1,6 @@
 """The support ankle's torque feed-forward (core/balance.py) and the ZMP it is derived from
 (core/feedback_inputs.py): signs, sizes, schedule, clipping, smoothing; the ZMP of a held
-posture and of a planned kick from the joints alone."""
+posture and of a planned kick from the joints alone; the balance sweep's kicks."""
 
 from __future__ import annotations
 
@@ -17,6 +17,7 @@ from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.model import center_of_mass, load_pinocchio_model
 from dmp_kick.model.nao_table import joint, joint_names, sole_frame, total_mass
+from dmp_kick.report.balance_sweep import Setting, run_kick, summary
 from dmp_kick.resources import default_primitive_file
 
 PERIOD = 0.01
@@ -148,3 +149,23 @@ def test_a_planned_kick_has_the_zmp_of_its_plan_from_its_joints_alone(legs) -> N
     assert np.max(np.abs(zmp - planned)) < 1e-3
     # The swing moves the ZMP by centimetres, so the check is not of a standing robot.
     assert np.ptp(zmp[:, 0]) > 0.03
+
+
+def test_the_balance_sweep_runs_its_kicks_and_counts_them() -> None:
+    """docs/MODEL.md's sweep: a served kick's outcome, a refusal's reason, the summary."""
+    served = run_kick("qp", (0.1725, -0.045), 0.95, Setting())
+    refused = run_kick("qp", (0.185, -0.045), 1.45, Setting())
+    assert served["success"] and served["cop_share_inside"] >= 0.99
+    assert 1.0 < served["ball_travel"] < 3.0  # m, at 0.95 m/s
+    assert "RKneePitch needs" in refused["refused"]
+    table = summary([served, refused])["qp"]
+    assert table == {
+        "kicks": 2,
+        "refused": 1,
+        "served": 1,
+        "success": 1,
+        "fell": 0,
+        "cop_share_low": 0,
+        "cop_share_min": served["cop_share_inside"],
+        "cop_share_median": served["cop_share_inside"],
+    }

@@ -70,8 +70,10 @@ Array = NDArray[np.float64]
 _LEVEL_FADE = 0.1
 #: s: the ZMP of the ankle torque feed-forward is averaged over the samples within ±this. The
 #: ZMP of a sampled trajectory (second differences) carries 10-20 Hz content that a body
-#: swaying on its ankle at ~2 Hz cannot follow; fed forward unsmoothed it cost CoP share on
-#: the power kick (≥ 0.99 in 76 % of a sweep's kicks; ±0.03 s: 88 %, ±0.05 s: 83 %).
+#: swaying on its ankle at ~2 Hz cannot follow and a servo should not be sent. Power-kick
+#: sweep (docs/MODEL.md, this constant patched), successful of 84: ±0 and ±0.03 s: 84, ±0.05 s:
+#: 82 (with a support transition of 0.2 s an earlier sweep found ±0.03 s best, unsmoothed the
+#: worst).
 TORQUE_SMOOTHING = 0.03
 
 
@@ -103,7 +105,8 @@ class BalanceGains:
     #: (60/s leaves 0.8-0.9 deg of tilt at the end of the kick, 150/s 0.4 deg).
     sole_level_i: float = 150.0
     #: Share of the support ankle's planned torque fed forward as its servo's static error (the
-    #: module docstring); 0 turns it off, 1 cancels the simulated servo's error.
+    #: module docstring); 0 turns it off, 1 cancels the simulated servo's error. Power-kick
+    #: sweep (docs/MODEL.md), successful of 84: 0: 39, 0.7: 83, 1.0: 84, 1.3: 84.
     ankle_torque_ff: float = 1.0
 
     def __post_init__(self) -> None:
