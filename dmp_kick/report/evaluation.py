@@ -39,6 +39,7 @@ import platform
 import subprocess
 import sys
 import time
+from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
@@ -291,9 +292,10 @@ def largest_distance(
     ik: KickIK,
     steps: int = 7,
 ) -> float | None:
-    """The longest straight kick (m) the qp plan serves from ``ball``: the calibration's
-    largest, or the distance of the fastest contact speed the joints allow (bisection on the
-    speed, ``steps`` plans); None if not even the slowest calibrated kick is planned."""
+    """The longest straight kick (m) the qp plan serves from ``ball``, asked as a target
+    straight ahead as every power kick is: the calibration's longest in that direction, or the
+    longest the joints allow (bisection on the distance, ``steps`` plans); None if not even the
+    shortest calibrated kick is planned."""
     planner = KickPlanner(
         primitive,
         PlanOptions(),
@@ -305,26 +307,30 @@ def largest_distance(
     )
     position = np.array([*ball, BALL_RADIUS])
 
-    def plans(speed: float) -> bool:
+    def plans(distance: float) -> bool:
         try:
-            planner.plan(position, contact_speed=speed)
+            planner.plan(position, target=(ball[0] + distance, ball[1]))
         except ValueError:
             return False
         return True
 
-    low, high = calibration.min_speed, calibration.max_speed
+    place = planner.request(position).place
+    # Straight ahead is direction 0 in the right-kick frame of either foot.
+    low, high = (
+        calibration.rest_distance(speed, place, calibration.aim_for(0.0, speed))
+        for speed in (calibration.min_speed, calibration.max_speed)
+    )
     if not plans(low):
         return None
-    place = planner.request(position).place
     if plans(high):
-        return calibration.rest_distance(high, place)
+        return high
     for _ in range(steps):
         middle = 0.5 * (low + high)
         if plans(middle):
             low = middle
         else:
             high = middle
-    return calibration.rest_distance(low, place)
+    return low
 
 
 def distance_met(requested: float, error: float) -> bool:
@@ -1388,6 +1394,12 @@ def render_markdown(evaluation: Evaluation) -> str:
 POWER_HEADING = "## Power: the distance asked for"
 
 
+def _most_common(values: Iterable[str]) -> str:
+    """The most frequent non-empty value, "-" if none."""
+    counts = Counter(v for v in values if v)
+    return counts.most_common(1)[0][0] if counts else "-"
+
+
 def _power_section(evaluation: Evaluation) -> list[str]:
     """Issue 12's section: every grid ball × requested distance × method, simulated."""
     rows = evaluation.power
@@ -1416,6 +1428,8 @@ def _power_section(evaluation: Evaluation) -> list[str]:
             _number(max(relative, default=None), 100.0, 0),
             _median([r["contact_speed"] for r in kicked], 1.0, 2),
             _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
+            _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
+            _most_common(r["outcome"]["saturated_servo"] for r in kicked),
         ]
 
     header = [
@@ -1428,6 +1442,8 @@ def _power_section(evaluation: Evaluation) -> list[str]:
         "max |error| (% of asked)",
         "median contact speed (m/s)",
         "median min CoP margin (mm)",
+        "median share of the kick a servo is at its torque limit (%)",
+        "that servo, in most kicks",
     ]
     lines = [
         "",
@@ -1448,7 +1464,9 @@ def _power_section(evaluation: Evaluation) -> list[str]:
         f"{calibration['residual_rms']:.2f} m, max {calibration['residual_max']:.2f} m = "
         f"{100 * calibration['relative_residual_max']:.0f} % of its distance). Measured: the "
         "ball's rest distance in MuJoCo; its error against the distance asked for; the contact "
-        "speed planned; success as in the grid.",
+        "speed planned; success as in the grid; the servo longest at its torque limit (the URDF "
+        "effort, the actuator's force range: there it gives its limit, not the torque asked) "
+        "and the share of the kick's control periods it spends there.",
         "",
         f"Largest supported distance over the grid's balls: min {min(largest, default=0):.2f} m, "
         f"median {float(np.median(largest)) if largest else 0:.2f} m, max "
@@ -1585,6 +1603,8 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
             ),
             _median([r["outcome"]["foot_ball_error"] for r in kicked], 1000.0),
             _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
+            _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
+            _most_common(r["outcome"]["saturated_servo"] for r in kicked),
         ]
 
     header = [
