@@ -36,6 +36,11 @@ class LegKinematics:
         }
         self._sole = {side: self.model.getFrameId(sole_frame(side)) for side in ("left", "right")}
         self._centroidal = CentroidalModel()
+        # The feed-forward's first call loads compiled kernels (the sole's box, ~75 MB): load
+        # them now, as a bridge builds this at start, so its memory holds still from the first
+        # kick on.
+        for side in ("left", "right"):
+            self.ankle_feedforward(np.zeros((3, len(joint_names()))), 0.01, side, np.ones(3), 1.0)
 
     def _placements(self, joints: Mapping[str, float]) -> dict[str, pin.SE3]:
         q = pin.neutral(self.model)

@@ -6,11 +6,11 @@ trajectory is streamed at the control rate with the balance feedback of
 :mod:`dmp_kick.core.balance` (fed the measured joint angles, the plan's single-support
 schedule and the support ankle's torque feed-forward, derived from the joints as the bridges'
 :class:`~dmp_kick.core.kick_control.KickController` derives them). The run continues until the
-ball has stopped (or ``roll_time``). Once the ball is
-out of the robot's reach and rolling away (``HAND_OFF_DISTANCE`` from the torso, after the kick
-and ``after_time``), the rest of its roll is simulated in a scene of the floor and the ball alone
-(``NaoWorld.roll_ball_alone``: the same contact and timestep), which costs microseconds a step
-instead of the whole scene's millisecond; test_kick_sim compares it with the whole scene's roll.
+ball has stopped (or ``roll_time``). Once the ball is out of the robot's reach and rolling away
+(``HAND_OFF_DISTANCE`` from the torso, after the kick and ``after_time``), the rest of its roll
+is simulated in a scene of the floor and the ball alone (``NaoWorld.roll_ball_alone``: the same
+contact and timestep), which costs microseconds a step instead of the whole scene's
+millisecond; test_kick_sim compares it with the whole scene's roll.
 
 The CoP margin is measured against the support sole where it actually is (the swing yaws the
 support foot by up to ~1.6 deg and slides it by ~1 mm), and a single-support sample in which the
