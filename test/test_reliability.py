@@ -452,8 +452,10 @@ class TestPlannerNode:
         trajectories_before = len(probe.trajectories)
         statuses_before = len(probe.statuses)
         # Good balls, each a little different, 200 per second for 1.5 s: the first is planned,
-        # the others arrive while it is planned (dropped but the latest) and while it runs.
-        stamps = _flood(probe, 1.5, 200.0, lambda i: {"x": 0.165 + 0.01 * (i % 3), "y": -0.05})
+        # the others arrive while it is planned (dropped but the latest) and while it runs. They
+        # differ by less than replan_min_shift (5 mm): a ball that moved farther during the kick
+        # is a re-plan (test_replan.py).
+        stamps = _flood(probe, 1.5, 200.0, lambda i: {"x": 0.165 + 0.002 * (i % 3), "y": -0.05})
         last_sent = time.monotonic()
         probe.answer(stamps[-1], timeout=5)
         answered = [s for s in stamps if s in probe.answers]
