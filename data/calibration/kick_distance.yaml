@@ -1,31 +1,31 @@
 format_version: 2
 kind: dmp_kick/DistanceModel
 coefficients:
-- -0.1272882988012967
-- 1.6520101142969756
-- -0.2959386493738785
-- -3.7894970833764217
-- 1.8469691994091566
-- -0.11022358217188549
-- -0.28870769689702835
-- -0.12722009111337168
-- -0.002360608168986384
+- 0.010360511149933247
+- 1.1443480664667927
+- 0.024831049738018307
+- -3.546571258362502
+- 2.4247766240466717
+- -0.08725077919601087
+- -0.27735601636781715
+- -0.15227565810518282
+- -0.04298543549591115
 direction_coefficients:
-- 0.02938349828179479
-- 0.8659255161735094
-- -0.0178085690065839
-- -0.04636501312220387
+- 0.026679993063424372
+- 0.8770399029130684
+- -0.023860658039133554
+- -0.04303225032761271
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.8259050106574404
+direction_residual_max_deg: 2.2058232289536983
 min_speed: 0.4
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.39392825777381846
-max_distance: 4.73128295030383
+min_distance: 0.3714210657699104
+max_distance: 5.297010631890432
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -109,813 +109,820 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.16800898883569704
-residual_max: 0.5046572410283878
-relative_residual_max: 0.4605583938976138
+residual_rms: 0.15066273516299022
+residual_max: 0.7342631052748159
+relative_residual_max: 0.24746405546211242
 kicks:
 - contact_speed: 0.4
-  distance: 0.3683978278750549
+  distance: 0.38913729438004613
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.005165984964352979
+  direction: 0.01700669164802011
 - contact_speed: 0.6
-  distance: 0.993213723577598
+  distance: 0.7487757826090904
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.0001281521739441502
+  direction: -0.0013093265480935497
 - contact_speed: 0.8
-  distance: 1.6688029544490153
+  distance: 1.44917589879209
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.013117136716685187
+  direction: -0.012869677147546207
 - contact_speed: 1.0
-  distance: 2.368812611115876
+  distance: 2.2044538019675413
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03189756550579356
+  direction: -0.020119714146844842
 - contact_speed: 1.2
-  distance: 3.216800490804293
+  distance: 3.2459295268385877
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03625921241012113
+  direction: -0.028485277697327175
 - contact_speed: 1.35
-  distance: 3.7365679281618416
+  distance: 4.2431324301586475
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03745425599022305
+  direction: -0.03329587323904609
 - contact_speed: 1.5
-  distance: 5.153186824323873
+  distance: 4.871984182918939
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03900901621934245
+  direction: -0.03630764861187593
 - contact_speed: 0.4
-  distance: 0.41995896793792314
+  distance: 0.4511762073530897
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.0017497244214258055
+  direction: 0.007243769306970047
 - contact_speed: 0.6
-  distance: 1.0889227540840682
+  distance: 0.8250294677534808
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.0012401535979638854
+  direction: -0.003202676187521954
 - contact_speed: 0.8
-  distance: 1.9497912683533234
+  distance: 1.6126967630174909
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.016252173343856684
+  direction: -0.013137781262250995
 - contact_speed: 1.0
-  distance: 2.534988290837045
+  distance: 2.3993311864229176
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.027993985313046366
+  direction: -0.020172783413773744
 - contact_speed: 1.2
-  distance: 3.37435489430672
+  distance: 3.6687691990278357
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.03460605026611262
+  direction: -0.02542409644234396
 - contact_speed: 1.35
-  distance: 4.5193871535154715
+  distance: 4.362204044620397
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.03609896316089263
+  direction: -0.029933578816931226
 - contact_speed: 1.5
-  distance: 4.659503047509241
+  distance: 5.876609606663305
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.035218773195359335
+  direction: -0.031170220486761234
 - contact_speed: 0.4
-  distance: 0.276324279337891
+  distance: 0.3327083905563702
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.01759120746546
+  direction: 0.024118216312271883
 - contact_speed: 0.6
-  distance: 0.9275889936970962
+  distance: 0.6729710108546052
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.0029980037075632376
+  direction: 0.0035196656056940283
 - contact_speed: 0.8
-  distance: 1.5128923348520564
+  distance: 1.3409336235781506
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.009982317198294038
+  direction: -0.010697108415164518
 - contact_speed: 1.0
-  distance: 2.381672681821018
+  distance: 1.9840821733340719
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.0309108863959354
+  direction: -0.019436190656145456
 - contact_speed: 1.2
-  distance: 3.004421356522564
+  distance: 3.03833874913682
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03544223399505471
+  direction: -0.027968925854073703
 - contact_speed: 1.35
-  distance: 4.042592535266724
+  distance: 4.041000936352008
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.04340554613244591
+  direction: -0.03472171709950153
 - contact_speed: 0.4
-  distance: 0.4000723608397828
+  distance: 0.4310231702552908
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.011849221802361223
+  direction: 0.02436484897707674
 - contact_speed: 0.6
-  distance: 1.1833458645863253
+  distance: 0.8531618320915609
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.003169376128741026
+  direction: 0.0018454014553668163
 - contact_speed: 0.8
-  distance: 1.9139144134093486
+  distance: 1.7245224611690755
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.014769096653075676
+  direction: -0.014213434447673244
 - contact_speed: 1.0
-  distance: 2.6281577046354214
+  distance: 2.358168123064516
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.032891664837824464
+  direction: -0.023141612556921133
 - contact_speed: 1.2
-  distance: 3.485083890467788
+  distance: 3.5857320813869373
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.0385783719708929
+  direction: -0.0323316234510299
 - contact_speed: 1.35
-  distance: 4.23954737165842
+  distance: 4.504259296217619
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.037258875192932486
+  direction: -0.03658842018129509
 - contact_speed: 1.5
-  distance: 4.471611479230858
+  distance: 4.663213543229018
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03855416280966381
+  direction: -0.03793632042110496
 - contact_speed: 0.4
-  distance: 0.4301076320671351
+  distance: 0.45567577752753763
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.006055039104381417
+  direction: 0.01512658672654676
 - contact_speed: 0.6
-  distance: 1.093588464015611
+  distance: 0.9292618348118384
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.0008260626975974996
+  direction: -0.004920244119170307
 - contact_speed: 0.8
-  distance: 2.0787758714244986
+  distance: 1.5302075032718858
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.015612162056887105
+  direction: -0.01511444735892162
 - contact_speed: 1.0
-  distance: 2.9866413570532155
+  distance: 2.7019248290111983
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.030301958324421962
+  direction: -0.023346868797959292
 - contact_speed: 1.2
-  distance: 3.5534072841718305
+  distance: 4.090721549431106
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.037552040477757384
+  direction: -0.030502309068954306
 - contact_speed: 1.35
-  distance: 4.369875171329017
+  distance: 4.794042232292289
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.03513286795535818
+  direction: -0.033442477087180705
 - contact_speed: 0.4
-  distance: 0.2546196468343067
+  distance: 0.2798948325897259
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.004147882918501658
+  direction: 0.020528731874576697
 - contact_speed: 0.6
-  distance: 0.9208610459224068
+  distance: 0.6707518688595431
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.0009240053271509429
+  direction: -0.0026788356385168853
 - contact_speed: 0.8
-  distance: 1.3158647189242105
+  distance: 1.197391184255036
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.019383674689509273
+  direction: -0.010483262811342101
 - contact_speed: 1.0
-  distance: 2.0478683459837947
+  distance: 2.019489785633648
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.02680257296528881
+  direction: -0.019507014790749313
 - contact_speed: 0.4
-  distance: 0.3158848621491726
+  distance: 0.3109928560686465
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.0011571207066974388
+  direction: 0.01485883235742099
 - contact_speed: 0.6
-  distance: 0.9403383205481926
+  distance: 0.7164178694419323
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.00011286961621739153
+  direction: -0.003704988659396805
 - contact_speed: 0.8
-  distance: 1.5138985870548152
+  distance: 1.2506824315602165
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.015796768047734784
+  direction: -0.01046740415479559
 - contact_speed: 1.0
-  distance: 2.2262301450697994
+  distance: 2.1048385273465233
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02812225615429993
+  direction: -0.019727313114718408
 - contact_speed: 1.2
-  distance: 3.0614712295938893
+  distance: 3.511739986577391
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.03392793271666576
+  direction: -0.02559078987564067
 - contact_speed: 0.4
-  distance: 0.32122157628447
+  distance: 0.37293370385990776
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.006683719570251
+  direction: 0.01853218072733977
 - contact_speed: 0.6
-  distance: 0.9613456229276528
+  distance: 0.8496768437210157
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.002031049650360344
+  direction: -0.005920229352763552
 - contact_speed: 0.8
-  distance: 1.7196443213915544
+  distance: 1.411405157069567
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.010513314381365707
+  direction: -0.014162575869554087
 - contact_speed: 1.0
-  distance: 2.4511295079410873
+  distance: 2.5002019428100466
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03235632053730784
+  direction: -0.023931439390451663
 - contact_speed: 1.2
-  distance: 3.272910497144568
+  distance: 3.2341760821883483
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.037054840828201825
+  direction: -0.029177442715919287
 - contact_speed: 1.35
-  distance: 3.7357840542543723
+  distance: 4.12621410849332
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.038123432065212855
+  direction: -0.034304627260590394
 - contact_speed: 1.5
-  distance: 5.063186774160702
+  distance: 4.939180089590806
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.039689626234921394
+  direction: -0.03595357398289553
 - contact_speed: 0.4
-  distance: 0.34040763411914243
+  distance: 0.3773583618867828
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.0026324240245061688
+  direction: 0.009894839890763266
 - contact_speed: 0.6
-  distance: 0.9695595948862448
+  distance: 0.7417188599375037
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.000532301430765191
+  direction: -0.005283694492480233
 - contact_speed: 0.8
-  distance: 1.7016906140737227
+  distance: 1.4668580378413918
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.011365822886413654
+  direction: -0.014239623758117928
 - contact_speed: 1.0
-  distance: 2.363538504326094
+  distance: 2.164924160396352
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.028504677943022413
+  direction: -0.021689446714221537
 - contact_speed: 1.2
-  distance: 3.587025847725974
+  distance: 3.432881627124303
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03793899125158151
+  direction: -0.02720029565442896
 - contact_speed: 1.35
-  distance: 4.197743715877949
+  distance: 4.508933717436049
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.04081033098377149
+  direction: -0.03157432582066069
 - contact_speed: 1.5
-  distance: 4.495970432310812
+  distance: 5.1919363026683225
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.040541305978687124
+  direction: -0.0330442245442036
 - contact_speed: 0.4
-  distance: 0.3725892713508278
+  distance: 0.408779155243378
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.007240444817619394
+  direction: 0.02015432174679256
 - contact_speed: 0.6
-  distance: 1.009164994687424
+  distance: 0.8468670244946817
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.002158017224534103
+  direction: -0.0019972734829418787
 - contact_speed: 0.8
-  distance: 1.882051326334371
+  distance: 1.434134696956746
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.012666290288711671
+  direction: -0.013601081246949375
 - contact_speed: 1.0
-  distance: 3.10136444448362
+  distance: 2.4062827091205126
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.02978458511098174
+  direction: -0.023345981663622933
 - contact_speed: 1.2
-  distance: 3.756100503079047
+  distance: 3.7157371497214116
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03956410346281672
+  direction: -0.03280164006770178
 - contact_speed: 1.35
-  distance: 3.8517393605662247
+  distance: 4.7428967554922306
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03842622040452564
+  direction: -0.03652490226389873
 - contact_speed: 1.5
-  distance: 4.991953219300577
+  distance: 5.004469779318912
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03816559993099889
+  direction: -0.03677616765241176
 - contact_speed: 0.4
-  distance: 0.27549390533747803
+  distance: 0.3036734130612234
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.0007877856864945389
+  direction: 0.018200410601925697
 - contact_speed: 0.6
-  distance: 0.8890442230112496
+  distance: 0.6855182948754724
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.0009516383124863876
+  direction: -0.0031208880222046314
 - contact_speed: 0.8
-  distance: 1.5557470188584204
+  distance: 1.2226064182822594
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.010736473680215727
+  direction: -0.01104319706811817
 - contact_speed: 1.0
-  distance: 2.1804866136970755
+  distance: 2.0010949396937683
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.0287790417905412
+  direction: -0.021683722365324135
 - contact_speed: 1.2
-  distance: 3.0743260408670197
+  distance: 3.315003820264875
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.034972687982205056
+  direction: -0.02734300123994647
 - contact_speed: 0.5
-  distance: 0.35309116246086175
+  distance: 0.31999362194782865
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8060245706291252
+  direction: -0.8425354293924473
 - contact_speed: 0.7
-  distance: 0.6489503161068312
+  distance: 0.593541578646644
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.7951927750823097
+  direction: -0.8171706131399035
 - contact_speed: 0.9
-  distance: 1.1062405003075422
+  distance: 1.1156947040636558
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8190218871675924
+  direction: -0.8428835898349273
 - contact_speed: 1.1
-  distance: 1.7481025600229445
+  distance: 1.6539933642118212
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.7985326271376553
+  direction: -0.8371592603802371
 - contact_speed: 0.5
-  distance: 0.36992682284775463
+  distance: 0.3327973962902225
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7153931986575873
+  direction: -0.7306342959260835
 - contact_speed: 0.7
-  distance: 0.7462635154139837
+  distance: 0.7196531670927813
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7485160452033597
+  direction: -0.7325132948580043
 - contact_speed: 0.9
-  distance: 1.1383521744672418
+  distance: 1.1327346013154693
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.742295137532934
+  direction: -0.7230547250087003
 - contact_speed: 1.1
-  distance: 1.9328041852688287
+  distance: 1.8994472762984758
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7614137917035888
+  direction: -0.7431464692232785
 - contact_speed: 0.5
-  distance: 0.5128030507069165
+  distance: 0.3754548632720911
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5938299572827352
+  direction: -0.6007268864985083
 - contact_speed: 0.7
-  distance: 0.8129117347965295
+  distance: 0.748781968505938
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6079299084427998
+  direction: -0.5987075616254629
 - contact_speed: 0.9
-  distance: 1.2796787628537338
+  distance: 1.3114796454352127
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5997698870649093
+  direction: -0.6114175079708954
 - contact_speed: 0.5
-  distance: 0.5326047820659843
+  distance: 0.4029453710168954
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.43752856825045267
+  direction: -0.46172284755876747
 - contact_speed: 0.7
-  distance: 0.9562898712387772
+  distance: 0.8262698369870203
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.44050284516812205
+  direction: -0.46216733679965155
 - contact_speed: 0.9
-  distance: 1.4551208154854327
+  distance: 1.4617420855751397
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.42675344550091815
+  direction: -0.4681621269651207
 - contact_speed: 1.1
-  distance: 2.678874052763989
+  distance: 2.379102296074042
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4441310944328044
+  direction: -0.4815477945615186
 - contact_speed: 0.5
-  distance: 0.6203277018017483
+  distance: 0.47475790864737966
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.28958583109139774
+  direction: -0.2986482154973475
 - contact_speed: 0.7
-  distance: 1.2866241681095227
+  distance: 0.9866949734276321
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31410660032475257
+  direction: -0.3120404367278086
 - contact_speed: 0.9
-  distance: 1.6479438061563934
+  distance: 1.863554926533153
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3181067012436443
+  direction: -0.3258163634667307
 - contact_speed: 1.1
-  distance: 2.5456177605555546
+  distance: 2.577904602405487
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.32670433351937644
+  direction: -0.3254169397529884
 - contact_speed: 1.3
-  distance: 3.85717995351032
+  distance: 3.646351381958435
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.33545461022422446
+  direction: -0.3302141924144408
 - contact_speed: 0.5
-  distance: 0.3673249920694965
+  distance: 0.3679731997881863
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.30984111423405303
+  direction: 0.28619698690709056
 - contact_speed: 0.7
-  distance: 0.7896004286739899
+  distance: 0.7555653780206084
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.33394636912268766
+  direction: 0.2902361658918574
 - contact_speed: 0.9
-  distance: 1.6180021625496974
+  distance: 1.3205625675305193
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.33278681265105986
+  direction: 0.29604672480542843
 - contact_speed: 1.1
-  distance: 2.113528654223907
+  distance: 2.0132092343094365
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.3231634851517108
-- contact_speed: 0.5
-  distance: 0.5106480330583815
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.6102074914149068
-- contact_speed: 0.7
-  distance: 1.1325758187998431
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5939058538668344
-- contact_speed: 0.9
-  distance: 1.800263715727369
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5905802537987526
-- contact_speed: 1.1
-  distance: 2.3678000262713215
-  ball:
-  - 0.16
-  - 0.02
-  aim: 0.6981317007977318
-  direction: 0.5698138488083595
+  direction: 0.30247971991595984
 - contact_speed: 1.3
-  distance: 2.8947492364743197
+  distance: 3.286540565388684
+  ball:
+  - 0.17
+  - -0.035
+  aim: 0.3490658503988659
+  direction: 0.3093347060128733
+- contact_speed: 0.5
+  distance: 0.4800869314136514
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5627917028639366
-- contact_speed: 0.5
-  distance: 0.37641518623572096
-  ball:
-  - 0.16
-  - 0.01
-  aim: 0.9599310885968813
-  direction: 0.8030235771342772
+  direction: 0.6102233557245919
 - contact_speed: 0.7
-  distance: 0.5984733661553824
+  distance: 0.9245056611899631
   ball:
   - 0.16
-  - 0.01
-  aim: 0.9599310885968813
-  direction: 0.8242220649953427
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5981548831609973
 - contact_speed: 0.9
-  distance: 1.076943239398219
+  distance: 1.440628071087816
   ball:
   - 0.16
-  - 0.01
-  aim: 0.9599310885968813
-  direction: 0.8474369686071714
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.588522197058981
 - contact_speed: 1.1
-  distance: 1.5311751819525767
+  distance: 2.1999668607612057
   ball:
   - 0.16
-  - 0.01
-  aim: 0.9599310885968813
-  direction: 0.8280260311682848
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5791033832552818
 - contact_speed: 1.3
-  distance: 2.132879945079225
+  distance: 3.120272612933393
+  ball:
+  - 0.16
+  - 0.02
+  aim: 0.6981317007977318
+  direction: 0.5772478738375436
+- contact_speed: 0.5
+  distance: 0.28950306710398876
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8339066620394222
+  direction: 0.8358752443301981
+- contact_speed: 0.7
+  distance: 0.5827213527783136
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.834575765740686
+- contact_speed: 0.9
+  distance: 0.9916910873377612
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8239368086198978
+- contact_speed: 1.1
+  distance: 1.4688230151404125
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.8123691111785866
+- contact_speed: 1.3
+  distance: 2.048589834845333
+  ball:
+  - 0.16
+  - 0.01
+  aim: 0.9599310885968813
+  direction: 0.7857504069585223
 - contact_speed: 0.5
-  distance: 0.4410050850195052
+  distance: 0.40953703844985084
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5800547908385879
+  direction: -0.615110952603006
 - contact_speed: 0.7
-  distance: 0.8267507341532392
+  distance: 0.747356367634632
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6072035057342408
+  direction: -0.6002914970519513
 - contact_speed: 0.9
-  distance: 1.2898172139701498
+  distance: 1.325240507336016
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.601350888292198
+  direction: -0.6137154425744586
 - contact_speed: 0.5
-  distance: 0.6291805290093706
+  distance: 0.5142660048040129
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.29754540952329184
+  direction: -0.30793528478957993
 - contact_speed: 0.7
-  distance: 1.1876865479393917
+  distance: 0.9596473360070571
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.30642186698273066
+  direction: -0.31194461602526846
 - contact_speed: 0.9
-  distance: 1.7043469254379113
+  distance: 1.733705333264114
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3187558858467197
+  direction: -0.32233474834621706
 - contact_speed: 1.1
-  distance: 2.6702934508671308
+  distance: 2.600626050775956
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3268091644771595
+  direction: -0.3264410297021639
 - contact_speed: 1.3
-  distance: 3.806395509610696
+  distance: 3.651915997602197
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3363360809679639
+  direction: -0.331168780313755
 - contact_speed: 0.5
-  distance: 0.4781928458663556
+  distance: 0.5145518285925081
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6020996311586525
+  direction: 0.6161635538162382
 - contact_speed: 0.7
-  distance: 1.105073700290969
+  distance: 0.9000090990541927
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5937743267271455
+  direction: 0.5960015564584246
 - contact_speed: 0.9
-  distance: 1.7648170942623918
+  distance: 1.408943062694624
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.587675453526718
+  direction: 0.5853315308489903
 - contact_speed: 1.1
-  distance: 2.508316611124836
+  distance: 2.471787093972647
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5796599772818024
+  direction: 0.5881853255293107
 - contact_speed: 1.3
-  distance: 2.8875882429046067
+  distance: 3.1224821145796144
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5594478064584384
+  direction: 0.5761514211495586
 glancing: []

@@ -52,15 +52,15 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 17.0
-  '-30': 28.0
+  '-45': 10.0
+  '-30': 30.0
   '-20': 44.0
-  '-10': 38.0
+  '-10': 39.0
   '+0': 50.0
   '+10': 38.0
-  '+20': 45.0
+  '+20': 25.0
   '+30': 48.0
-  '+45': 28.0
+  '+45': 14.0
 codes:
   '-45':
   - oosssssssssssssssss
@@ -68,9 +68,9 @@ codes:
   - oosssssssssssssssss
   - oosssssssssssssssss
   - oosssssssssssssssss
-  - oosssssssssssssssss
-  - oosssssssssssssssss
-  - ooossssssssssssssss
+  - aasssssssssssssssss
+  - aasssssssssssssssss
+  - aaassssssssssssssss
   - vvvssssssssssssssss
   - lllssssssssssssssss
   '-30':
@@ -81,8 +81,8 @@ codes:
   - oooosssssssssssssss
   - oooosssssssssssssss
   - oooosssssssssssssss
-  - aaaasssssssssssssss
-  - aaaasssssssssssssss
+  - oaaasssssssssssssss
+  - oaaasssssssssssssss
   - vvaasssssssssssssss
   '-20':
   - loooossssssssssssss
@@ -100,7 +100,7 @@ codes:
   - llloooossssssssssss
   - llloooossssssssssss
   - llllooossssssssssss
-  - llllooossssssssssss
+  - lllloooosssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
@@ -134,11 +134,11 @@ codes:
   - lllllllooooosssssss
   - lllllllooooosssssss
   - lllllllooooosssssss
-  - lllllllooooosssssss
-  - lllllloooooosssssss
-  - lllllloooooosssssss
-  - llllllvooooosssssss
-  - llllllvvoooosssssss
+  - lllllllaaaoosssssss
+  - lllllloaaaoosssssss
+  - lllllloaaaaasssssss
+  - llllllvaaaaasssssss
+  - llllllvvaaassssssss
   '+30':
   - llllllllllooooossss
   - llllllllllooooossss
@@ -152,13 +152,13 @@ codes:
   - llllllllllvvooossss
   '+45':
   - llllllllllooooossss
-  - llllllllllaaooossss
-  - llllllllllaaooossss
-  - lllllllllaaaoosssss
-  - llllllllloooooossss
-  - lllllllllaaaooossss
-  - lllllllllaaaooossss
-  - llllllllllvaooossss
+  - llllllllllooooossss
+  - lllllllllloooosssss
+  - lllllllllaaaaasssss
+  - lllllllllaaaaasssss
+  - lllllllllaaaaaassss
+  - lllllllllaaaaaassss
+  - llllllllllvaaaassss
   - lllllllllllvvvvssss
   - lllllllllllllllssss
 strike:
@@ -240,7 +240,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.02938349828179479
-- 0.8659255161735094
-- -0.0178085690065839
-- -0.04636501312220387
+- 0.026679993063424372
+- 0.8770399029130684
+- -0.023860658039133554
+- -0.04303225032761271
