@@ -36,10 +36,10 @@ A kick that leaves more than 5° off the others' direction law is a glancing str
 out of both fits (listed in the calibration file as ``glancing``).
 
 On the default floor (``dmp-kick calibrate``, the shipped data/calibration/kick_distance.yaml):
-115 kicks, none glancing (the strikes whose sole the planner finds would overlap the support foot
-are refused, not kicked); the rolling law leaves 0.168 m RMS (at most 0.51 m, 46 % of a short
-kick's distance), the direction law 2.8° at most; the calibrated directions at 1 m/s span
--47.7..+45.8°. The fit is
+116 kicks, none glancing (the strikes whose sole the planner finds would overlap the support foot
+are refused, not kicked); the rolling law leaves 0.151 m RMS (at most 0.73 m, 25 % of that
+kick's distance), the direction law 2.2° at most; the calibrated directions at 1 m/s span
+-48.0..+46.1°. The fit is
 used only where it rises, within the calibrated speeds and aims. It holds for the floor it was
 made on (``FloorParameters``: rolling deceleration, friction, the impact's restitution and
 contact time) and for the kick primitive it was made with (its strike's signature: the

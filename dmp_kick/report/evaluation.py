@@ -1619,6 +1619,8 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         f"distance within ±{100 * share:.0f} % (or ±{metres:.2f} m)",
         "median foot–ball error (mm)",
         "median min CoP margin (mm)",
+        "median share of the kick a servo is at its torque limit (%)",
+        "that servo, in most kicks",
     ]
     areas = meta["served_area_cm2"]
     lines = [
