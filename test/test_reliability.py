@@ -441,9 +441,12 @@ class TestPlannerNode:
         # Answers come in the order the poses were sent: nothing old is handled late.
         order = sorted(answered, key=lambda s: probe.answers[s][0])
         assert order == sorted(answered, key=lambda s: probe.sent[s][0])
-        # And none comes after the flood: no backlog to drain.
+        # And no backlog to drain after the flood: the subscription keeps the latest pose alone,
+        # so a planner held off the CPU at the end (one 0.34 s stall in a full suite run) leaves
+        # at most that one pose to answer late; a queue would leave many.
         time.sleep(0.3)
-        assert max(probe.answers[s][0] for s in answered) < last_sent + 0.25
+        late = [s for s in answered if probe.answers[s][0] > last_sent + 0.25]
+        assert len(late) <= 1, [probe.answers[s][0] - last_sent for s in late]
         assert len(probe.trajectories) == trajectories  # nothing planned, nothing to execute
         group.check_alive()
 
