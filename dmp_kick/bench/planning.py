@@ -45,18 +45,17 @@ from dmp_kick.core.plan import (
     KickPlanner,
     PlanOptions,
     _pelvis_pattern,
-    ankle_reach,
     correct_pelvis_for_com,
     demonstrated_strike_velocity,
+    kick_zmp_bounds,
     plan_foot,
 )
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.rotations import quaternion_to_matrix
-from dmp_kick.core.support import zmp_bounds
 from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.kick_data import load_kick_data
-from dmp_kick.model.nao_table import BALL_RADIUS, sole_hull
+from dmp_kick.model.nao_table import BALL_RADIUS
 from dmp_kick.nodes.collection import collection_paused
 from dmp_kick.resources import default_primitive_file, demonstration_bag
 
@@ -227,16 +226,7 @@ class PelvisProblem:
             seconds / planning.primitive.duration,
         )
         foot = foot_plan.position
-        lower, upper = zmp_bounds(
-            foot[:, 2],
-            np.array(sole_hull("left")),
-            np.array(sole_hull("right")),
-            foot[:, :2],
-            options.zmp_margin,
-            lift_height=options.lift_height,
-            ankle_reach=ankle_reach(options.ankle_torque_share),
-            transition_samples=round(options.support_transition / options.dt),
-        )
+        lower, upper = kick_zmp_bounds(foot, options)
         pattern = _pelvis_pattern(planning.primitive, len(foot), options.dt)
         return cls(
             options.dt,

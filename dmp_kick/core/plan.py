@@ -375,6 +375,21 @@ def plan_foot(
     )
 
 
+def kick_zmp_bounds(foot: Array, options: PlanOptions) -> tuple[Array, Array]:
+    """The eq. 6 ZMP bounds (T,2 each, S) of a right kick's foot path (T,3) under ``options``:
+    support polygons and boxes by the foot's height, the ankle's reach, the support transition."""
+    return zmp_bounds(
+        foot[:, 2],
+        np.array(sole_hull("left")),
+        np.array(sole_hull("right")),
+        foot[:, :2],
+        options.zmp_margin,
+        lift_height=options.lift_height,
+        ankle_reach=ankle_reach(options.ankle_torque_share),
+        transition_samples=round(options.support_transition / options.dt),
+    )
+
+
 def ankle_reach(share: float) -> tuple[float, float]:
     """How far (x, y, m) from the support ankle ``share`` of its pitch and roll efforts hold the
     robot's centre of pressure: effort / (mass · g)."""
@@ -624,16 +639,7 @@ class KickPlanner:
         if samples not in self._patterns:
             self._patterns[samples] = _pelvis_pattern(self.primitive, samples, options.dt)
         pattern = self._patterns[samples].copy()
-        lower, upper = zmp_bounds(
-            foot[:, 2],
-            np.array(sole_hull("left")),
-            np.array(sole_hull("right")),
-            foot[:, :2],
-            options.zmp_margin,
-            lift_height=options.lift_height,
-            ankle_reach=ankle_reach(options.ankle_torque_share),
-            transition_samples=round(options.support_transition / options.dt),
-        )
+        lower, upper = kick_zmp_bounds(foot, options)
         correction = np.zeros((samples, 2))
         rounds = 1 if options.method == "none" else 1 + options.momentum_correction_iterations
         previous = None  # the last round's pelvis plan: the QP starts from its active set

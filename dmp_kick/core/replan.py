@@ -50,15 +50,13 @@ from dmp_kick.core.plan import (
     FootPlan,
     KickPlan,
     KickPlanner,
-    ankle_reach,
     correct_pelvis_for_com,
+    kick_zmp_bounds,
     mirror_joints,
     plan_foot,
     velocity_excess,
 )
 from dmp_kick.core.rotations import quaternion_to_matrix
-from dmp_kick.core.support import zmp_bounds
-from dmp_kick.model.nao_table import sole_hull
 
 Array = NDArray[np.float64]
 
@@ -248,16 +246,7 @@ class Replanner:
         planner, options = self.planner, self.planner.options
         side, dt = plan.kick_side, options.dt
         foot_rotation = quaternion_to_matrix(planned.orientation)
-        lower, upper = zmp_bounds(
-            foot[:, 2],
-            np.array(sole_hull("left")),
-            np.array(sole_hull("right")),
-            foot[:, :2],
-            options.zmp_margin,
-            lift_height=options.lift_height,
-            ankle_reach=ankle_reach(options.ankle_torque_share),
-            transition_samples=round(options.support_transition / dt),
-        )
+        lower, upper = kick_zmp_bounds(foot, options)
         model_pelvis = mirror_if_left(plan.model_pelvis, side)
         pelvis = mirror_if_left(plan.pelvis, side)
         pattern = mirror_if_left(plan.pelvis_pattern, side)
