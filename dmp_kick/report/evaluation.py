@@ -1394,6 +1394,22 @@ def render_markdown(evaluation: Evaluation) -> str:
 POWER_HEADING = "## Power: the distance asked for"
 
 
+#: The power and direction tables' servo columns (``_servo_cells``).
+SERVO_HEADER = (
+    "median share of the kick a servo is at its torque limit (%)",
+    "that servo, in most kicks",
+)
+
+
+def _servo_cells(kicked: list[dict[str, Any]]) -> list[str]:
+    """The median share of the kick a servo is saturated, and the servo saturated longest in
+    most of ``kicked``."""
+    return [
+        _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
+        _most_common(r["outcome"]["saturated_servo"] for r in kicked),
+    ]
+
+
 def _most_common(values: Iterable[str]) -> str:
     """The most frequent non-empty value, "-" if none."""
     counts = Counter(v for v in values if v)
@@ -1428,8 +1444,7 @@ def _power_section(evaluation: Evaluation) -> list[str]:
             _number(max(relative, default=None), 100.0, 0),
             _median([r["contact_speed"] for r in kicked], 1.0, 2),
             _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
-            _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
-            _most_common(r["outcome"]["saturated_servo"] for r in kicked),
+            *_servo_cells(kicked),
         ]
 
     header = [
@@ -1442,8 +1457,7 @@ def _power_section(evaluation: Evaluation) -> list[str]:
         "max |error| (% of asked)",
         "median contact speed (m/s)",
         "median min CoP margin (mm)",
-        "median share of the kick a servo is at its torque limit (%)",
-        "that servo, in most kicks",
+        *SERVO_HEADER,
     ]
     lines = [
         "",
@@ -1603,8 +1617,7 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
             ),
             _median([r["outcome"]["foot_ball_error"] for r in kicked], 1000.0),
             _median([r["outcome"]["min_cop_margin"] for r in kicked], 1000.0),
-            _median([r["outcome"]["servo_saturation"] for r in kicked], 100.0, 0),
-            _most_common(r["outcome"]["saturated_servo"] for r in kicked),
+            *_servo_cells(kicked),
         ]
 
     header = [
@@ -1619,8 +1632,7 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         f"distance within ±{100 * share:.0f} % (or ±{metres:.2f} m)",
         "median foot–ball error (mm)",
         "median min CoP margin (mm)",
-        "median share of the kick a servo is at its torque limit (%)",
-        "that servo, in most kicks",
+        *SERVO_HEADER,
     ]
     areas = meta["served_area_cm2"]
     lines = [
