@@ -208,6 +208,19 @@ def test_a_kick_whose_sole_would_strike_the_support_foot_is_refused_by_name() ->
     )
 
 
+def test_a_ball_on_the_resting_kicking_toe_is_refused_and_one_clear_of_it_planned() -> None:
+    # The right toe reaches 99.4 mm ahead of the sole frame: a ball centre nearer than its
+    # radius lies in the foot (test_world shows the foot pushing such a ball away).
+    wide = Workspace(0.12, 0.24, -0.12, 0.12)
+    planner = KickPlanner(PRIMITIVE, PlanOptions(workspace=wide), calibration=CALIBRATION)
+    with pytest.raises(BallRefused, match=r"overlaps the kicking foot \(right sole\).*47\.4 mm"):
+        planner.plan(np.array([0.1465, -0.053, BALL_RADIUS]))
+    with pytest.raises(BallRefused, match=r"overlaps the kicking foot \(left sole\)"):
+        planner.plan(np.array([0.1465, 0.053, BALL_RADIUS]))
+    plan = planner.plan(np.array([0.150, -0.050, BALL_RADIUS]))
+    assert plan.contact_speed > 0.0
+
+
 def test_outside_the_workspace_is_refused_with_the_box_in_the_message() -> None:
     with pytest.raises(BallRefused, match="outside the reachable workspace"):
         plan_kick(PRIMITIVE, np.array([0.4, -0.05, 0.05]))

@@ -353,3 +353,18 @@ def test_stiffness_scales_the_servo_gain() -> None:
     assert world.stiffness()["LShoulderPitch"] == 0.0
     with pytest.raises(ValueError, match="must be in"):
         world.set_stiffness({"HeadYaw": 1.5})
+
+
+def test_the_resting_foot_pushes_away_a_ball_placed_into_its_toe() -> None:
+    # Why the planner refuses a ball nearer a sole outline than its radius (kick_geometry.
+    # foot_overlap): placed 2.6 mm into the right toe the ball is pushed out and rolls off;
+    # placed 0.6 mm clear of it, it stays.
+    travels = []
+    for ball_x in (0.1465, 0.1500):
+        world = standing_world()
+        world.place_ball((ball_x, -0.05))
+        start = world.ball_position()[:2].copy()
+        world.step(round(1.0 / world.control_period))
+        travels.append(float(np.linalg.norm(world.ball_position()[:2] - start)))
+    assert travels[0] > 0.02
+    assert travels[1] < 0.001

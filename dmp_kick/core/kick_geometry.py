@@ -88,6 +88,30 @@ def choose_kick_side(ball_y: float, kick_foot: str) -> str:
     return "right" if ball_y <= 0.0 else "left"
 
 
+def foot_overlap(ball_xy_right: Array, kick_side: str) -> str | None:
+    """How a ball (right-kick frame, m) overlaps a resting foot of a ``kick_side`` kick, or None
+    if it clears both: a ball whose centre is nearer a sole outline than its radius lies on or
+    in the foot, and the foot would push it away before the kick (MuJoCo does, out of the
+    penetration)."""
+    support = "left" if kick_side == "right" else "right"
+    # In the right-kick frame the support sole is the left one, the kicking sole the right.
+    for foot, hull, sole_y in (
+        (support, sole_hull("left"), HIP_OFFSET_Y),
+        (kick_side, sole_hull("right"), -HIP_OFFSET_Y),
+    ):
+        centre = np.asarray(ball_xy_right, dtype=float) - np.array([0.0, sole_y])
+        clearance = -float(signed_distance(centre, hull)[0])
+        if clearance < BALL_RADIUS:
+            role = "support" if foot == support else "kicking"
+            where = (
+                "inside the sole"
+                if clearance <= 0.0
+                else f"{1000 * clearance:.1f} mm from the sole outline, less than the ball radius"
+            )
+            return f"overlaps the {role} foot ({foot} sole): its centre is {where}"
+    return None
+
+
 def kick_target(
     ball_in_footprint: Array, kick_foot: str, workspace: Workspace | None
 ) -> KickTarget:
@@ -100,22 +124,11 @@ def kick_target(
     mirrored = ball * np.array([1.0, -1.0, 1.0]) if side == "left" else ball.copy()
     if workspace is not None:
         workspace.check(mirrored[:2])
-    # The workspace parameters may be widened up to the feet: a ball the support foot stands
-    # on (or touches) is refused by this rule, whatever the box says.
-    clearance = -float(
-        signed_distance(mirrored[:2] - np.array([0.0, HIP_OFFSET_Y]), sole_hull("left"))[0]
-    )
-    if clearance < BALL_RADIUS:
-        support = "left" if side == "right" else "right"
-        where = (
-            "inside the sole"
-            if clearance <= 0.0
-            else f"{1000 * clearance:.1f} mm from the sole outline, less than the ball radius"
-        )
-        raise BallRefused(
-            f"ball at x={ball[0]:.3f} y={ball[1]:.3f} m overlaps the support foot ({support}"
-            f" sole): its centre is {where}"
-        )
+    # The workspace parameters may be widened up to the feet: a ball either foot stands on (or
+    # touches) is refused by this rule, whatever the box or the map says.
+    overlap = foot_overlap(mirrored[:2], side)
+    if overlap is not None:
+        raise BallRefused(f"ball at x={ball[0]:.3f} y={ball[1]:.3f} m {overlap}")
     # Support sole (left for a right kick) sits at +HIP_OFFSET_Y in base_footprint; the ball
     # rests on the floor whatever z the message carried.
     in_support = mirrored - np.array([0.0, HIP_OFFSET_Y, 0.0])
