@@ -162,7 +162,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         )
     except ValueError as error:
         raise CommandError(str(error)) from error
-    with progress_bar(calibration_tasks(), "calibrate") as bar:
+    with progress_bar(len(calibration_tasks(primitive)), "calibrate") as bar:
         try:
             model, runs = calibrate(
                 primitive, workers=args.workers, progress=lambda _done, _total: bar.update(1)

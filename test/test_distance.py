@@ -3,6 +3,7 @@ refuses what it cannot serve; the shipped calibration holds for the shipped kick
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -25,13 +26,13 @@ from dmp_kick.sim.calibration import floor_of
 
 PRIMITIVE = load_primitive(default_primitive_file())
 FLOOR = FloorParameters(0.3, 0.8, 0.55, 0.01)
-ROLLING = (0.05, 0.9, -0.12, -1.5, 2.0, -0.4, 0.1, 0.05, -0.08)  # c0..c8
+ROLLING = (0.05, 0.9, -0.12, -1.5, 2.0, -0.4, 0.1, 0.05, -0.08, 0.6, -0.9, -0.5, 0.7)  # c0..c12
 TURNING = (-0.02, 0.8, 0.1, -0.03)  # g0, g1, g3, g4
 
 
 def synthetic_kicks(rng: np.random.Generator, count: int = 40) -> list[CalibrationKick]:
     """Kicks that follow ROLLING and TURNING exactly, over random speeds, balls and aims."""
-    c0, c1, c2, c3, c4, c5, c6, c7, c8 = ROLLING
+    c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12 = ROLLING
     g0, g1, g3, g4 = TURNING
     kicks = []
     for _ in range(count):
@@ -46,6 +47,8 @@ def synthetic_kicks(rng: np.random.Generator, count: int = 40) -> list[Calibrati
             + c4 * (ball[1] - REFERENCE_BALL[1])
             + a * a * (c5 + c6 * v)
             + a * (c7 + c8 * v)
+            + v * (c9 * (ball[0] - REFERENCE_BALL[0]) + c10 * (ball[1] - REFERENCE_BALL[1]))
+            + v * v * (c11 * (ball[0] - REFERENCE_BALL[0]) + c12 * (ball[1] - REFERENCE_BALL[1]))
         )
         distance = rolling**2 / (2 * FLOOR.rolling_deceleration)
         kicks.append(CalibrationKick(v, distance, ball, a, g0 + g1 * a + g3 * a**3 + g4 * v))
@@ -101,6 +104,27 @@ def test_directions_and_distances_beyond_the_calibration_are_refused_by_their_li
         model.contact_speed(reach + 0.1, REFERENCE_BALL)
 
 
+def test_a_ball_whose_law_peaks_inside_the_calibration_is_served_up_to_its_peak() -> None:
+    """From a ball where v_roll peaks at 1.2 m/s (the leg's delivered speed levelling off)
+    the longest kick is the peak's, and no distance asks for more speed than the peak."""
+    model = fit_distance_model(synthetic_kicks(np.random.default_rng(3)), FLOOR, PRIMITIVE)
+    # v_roll = 0.1 + 1.2·v − 0.5·v² at the reference ball: its peak lies at 1.2 m/s.
+    peaked = dataclasses.replace(
+        model, coefficients=(0.1, 1.2, -0.5, *model.coefficients[3:9], 0.0, 0.0, 0.0, 0.0)
+    )
+    assert peaked.fastest_speed(REFERENCE_BALL) == pytest.approx(1.2, abs=1e-12)
+    reach = peaked.max_distance(REFERENCE_BALL)
+    assert reach == pytest.approx((0.1 + 1.2 * 1.2 - 0.5 * 1.44) ** 2 / 0.6, abs=1e-12)
+    assert peaked.rest_distance(peaked.max_speed, REFERENCE_BALL) < reach
+    assert peaked.contact_speed(reach, REFERENCE_BALL) == pytest.approx(1.2, abs=1e-6)
+    half = peaked.contact_speed(0.5 * reach, REFERENCE_BALL)
+    assert peaked.rest_distance(half, REFERENCE_BALL) == pytest.approx(0.5 * reach, abs=1e-9)
+    with pytest.raises(CalibrationError, match=r"outside the calibrated"):
+        peaked.contact_speed(reach + 0.01, REFERENCE_BALL)
+    # The law of the fit rises over all of it: its longest kick is the fastest's.
+    assert model.fastest_speed(REFERENCE_BALL) == model.max_speed
+
+
 def test_a_direction_law_that_folds_back_is_refused() -> None:
     """A law whose direction falls as the aim rises has no inverse: the planner could not
     choose an aim from it."""
@@ -126,9 +150,9 @@ def test_a_calibration_file_round_trips_and_an_old_format_is_refused(tmp_path) -
     assert again.aims == model.aims
     assert again.kicks == model.kicks
     assert again.glancing == model.glancing
-    old = path.read_text().replace("format_version: 2", "format_version: 1")
+    old = path.read_text().replace("format_version: 3", "format_version: 2")
     path.write_text(old)
-    with pytest.raises(CalibrationError, match="format_version 1 is not supported"):
+    with pytest.raises(CalibrationError, match="format_version 2 is not supported"):
         load_calibration(path)
 
 

@@ -9,7 +9,7 @@ import pytest
 
 from dmp_kick.cli import main
 from dmp_kick.core.com_calibration import calibrated_com_model
-from dmp_kick.core.kick_geometry import Workspace
+from dmp_kick.core.kick_geometry import Workspace, foot_overlap
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.report import evaluation
 from dmp_kick.sim.kick_run import KickOutcome
@@ -206,6 +206,19 @@ def test_region_balls_span_the_served_cells_of_each_foot_unseen():
         assert group[:, 1].max() > places[:, 1].max() - 0.01
     assert not np.allclose(right, left)  # drawn apart, not mirrors
     assert evaluation.region_balls(places, cell, 25, seed=3) == [tuple(b) for b in balls]
+    # None lies in a resting foot, the toe cells' included (x 0.15: up to 4.9 mm nearer).
+    assert all(foot_overlap(ball, "right") is None for ball in np.vstack([right, left]))
+
+
+def test_a_region_ball_drawn_into_the_toe_moves_ahead_until_it_clears_it():
+    toe_cell = np.array([[0.15, -0.05]])
+    drawn = [evaluation.region_balls(toe_cell, (0.01, 0.01), 1, seed)[0] for seed in range(40)]
+    assert all(foot_overlap(np.array(ball), "right") is None for ball in drawn)
+    # The toe (99.4 mm ahead) plus the ball radius: about 0.149 m. Offsets reach 0.1451 m, and
+    # each of those balls stops within its 0.5 mm step of the toe's edge.
+    moved = [(x, y) for x, y in drawn if foot_overlap(np.array([x - 0.0005, y]), "right")]
+    assert len(moved) >= 5
+    assert all(0.1485 < x < 0.1500 for x, _ in moved)
 
 
 def test_the_direction_section_counts_its_requests(quick):

@@ -1,31 +1,35 @@
-format_version: 2
+format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.010360511149933247
-- 1.1443480664667927
-- 0.024831049738018307
-- -3.546571258362502
-- 2.4247766240466717
-- -0.08725077919601087
-- -0.27735601636781715
-- -0.15227565810518282
-- -0.04298543549591115
+- 0.035138010913511104
+- 1.0965166993417714
+- 0.04712294737210698
+- 1.168864911626668
+- 0.008003292288921876
+- -0.1517331850691687
+- -0.21175686435212052
+- -0.04124740848688463
+- -0.12218463568522227
+- -15.362577154508458
+- 3.5103577435722446
+- 10.270293445989422
+- -1.4022784559928247
 direction_coefficients:
-- 0.026679993063424372
-- 0.8770399029130684
-- -0.023860658039133554
-- -0.04303225032761271
+- 0.03239406336145438
+- 0.8782538333952291
+- -0.024831596783803218
+- -0.04826424623079062
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.2058232289536983
-min_speed: 0.4
+direction_residual_max_deg: 2.1719511895606742
+min_speed: 0.3
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.3714210657699104
-max_distance: 5.297010631890432
+min_distance: 0.22611666482396234
+max_distance: 5.315967636205017
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -109,10 +113,304 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.15066273516299022
-residual_max: 0.7342631052748159
-relative_residual_max: 0.24746405546211242
+residual_rms: 0.16568195931202137
+residual_max: 0.5966013987761736
+relative_residual_max: 0.33148637953545046
 kicks:
+- contact_speed: 0.3
+  distance: 0.3585970246098099
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: 0.013165251544165205
+- contact_speed: 0.4
+  distance: 0.5422487773462676
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: 0.004925667632074505
+- contact_speed: 0.6
+  distance: 1.0949341285817176
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: -0.006631476704574828
+- contact_speed: 0.8
+  distance: 1.8506442754377894
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: -0.013727290503862514
+- contact_speed: 1.0
+  distance: 2.8054353056442913
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: -0.02020746051458216
+- contact_speed: 1.2
+  distance: 4.220272946902099
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: -0.026449765956767648
+- contact_speed: 1.34
+  distance: 4.273813330670595
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: -0.028262358456627758
+- contact_speed: 0.3
+  distance: 0.18194717187068224
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0
+  direction: 0.019902538074153733
+- contact_speed: 0.4
+  distance: 0.3033061065743674
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0
+  direction: 0.007031476629861507
+- contact_speed: 0.6
+  distance: 0.7194744385127857
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0
+  direction: -0.006012811386295176
+- contact_speed: 0.8
+  distance: 1.2734094367024085
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0
+  direction: -0.01082947450762345
+- contact_speed: 1.0
+  distance: 2.2101042685953884
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0
+  direction: -0.017294962365387672
+- contact_speed: 1.2
+  distance: 3.256213764748527
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0
+  direction: -0.020351690880770056
+- contact_speed: 0.3
+  distance: 0.2853378071783371
+  ball:
+  - 0.15
+  - -0.07
+  aim: 0.0
+  direction: 0.04291907219258408
+- contact_speed: 0.4
+  distance: 0.4447585048714139
+  ball:
+  - 0.15
+  - -0.07
+  aim: 0.0
+  direction: 0.02948911473372411
+- contact_speed: 0.6
+  distance: 0.9227478591935757
+  ball:
+  - 0.15
+  - -0.07
+  aim: 0.0
+  direction: 0.003339197440936516
+- contact_speed: 0.66
+  distance: 1.2144247121434308
+  ball:
+  - 0.15
+  - -0.07
+  aim: 0.0
+  direction: -0.004445123488908899
+- contact_speed: 0.3
+  distance: 0.3168887069217805
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: 0.01452477433731672
+- contact_speed: 0.4
+  distance: 0.4945476134316844
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: 0.005142509443576866
+- contact_speed: 0.6
+  distance: 1.0189814408906166
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.008632689940940762
+- contact_speed: 0.8
+  distance: 1.6467915936419943
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.015725756686119086
+- contact_speed: 1.0
+  distance: 2.9684823073844897
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.022938714559523926
+- contact_speed: 1.2
+  distance: 4.204339072088331
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.02782883891757347
+- contact_speed: 1.35
+  distance: 4.381248745391729
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.029482616568448177
+- contact_speed: 1.41
+  distance: 4.323643552532572
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.030538499527364454
+- contact_speed: 0.3
+  distance: 0.2462896265809741
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: 0.01881752058752432
+- contact_speed: 0.4
+  distance: 0.38541142652938193
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: 0.008685289481288027
+- contact_speed: 0.6
+  distance: 0.828915212523438
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.004876116645912605
+- contact_speed: 0.8
+  distance: 1.450487344286272
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.010910891892070947
+- contact_speed: 1.0
+  distance: 2.427138889558568
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.018192301942828244
+- contact_speed: 1.2
+  distance: 3.8449819978062307
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.02345967950779678
+- contact_speed: 1.35
+  distance: 4.682362122414502
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.027265220888150532
+- contact_speed: 1.5
+  distance: 4.91021704271699
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.029144868843259415
+- contact_speed: 0.3
+  distance: 0.27533094609481595
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: 0.015304952971052208
+- contact_speed: 0.4
+  distance: 0.44520480721753036
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: 0.004960368672149284
+- contact_speed: 0.6
+  distance: 0.841997822529461
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: -0.006772325062058453
+- contact_speed: 0.8
+  distance: 1.6042789163287776
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: -0.014534173299680748
+- contact_speed: 1.0
+  distance: 2.4712052778000397
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: -0.020799356770863843
+- contact_speed: 1.2
+  distance: 3.6285025427287607
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: -0.025696778137216696
+- contact_speed: 1.35
+  distance: 4.324675533911537
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: -0.029543201190707205
+- contact_speed: 1.5
+  distance: 5.186219455501309
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.0
+  direction: -0.030573238137027014
+- contact_speed: 0.3
+  distance: 0.23912808151639553
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.0
+  direction: 0.03549781799686955
 - contact_speed: 0.4
   distance: 0.38913729438004613
   ball:
@@ -162,6 +460,13 @@ kicks:
   - -0.05
   aim: 0.0
   direction: -0.03630764861187593
+- contact_speed: 0.3
+  distance: 0.2823032837434973
+  ball:
+  - 0.165
+  - -0.035
+  aim: 0.0
+  direction: 0.018646835507918076
 - contact_speed: 0.4
   distance: 0.4511762073530897
   ball:
@@ -211,6 +516,13 @@ kicks:
   - -0.035
   aim: 0.0
   direction: -0.031170220486761234
+- contact_speed: 0.3
+  distance: 0.20228282331813718
+  ball:
+  - 0.18
+  - -0.06
+  aim: 0.0
+  direction: 0.050241432690707216
 - contact_speed: 0.4
   distance: 0.3327083905563702
   ball:
@@ -253,6 +565,20 @@ kicks:
   - -0.06
   aim: 0.0
   direction: -0.03472171709950153
+- contact_speed: 1.4
+  distance: 4.583620203858087
+  ball:
+  - 0.18
+  - -0.06
+  aim: 0.0
+  direction: -0.035398913166220465
+- contact_speed: 0.3
+  distance: 0.2997331157023805
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0
+  direction: 0.03582644206053861
 - contact_speed: 0.4
   distance: 0.4310231702552908
   ball:
@@ -302,6 +628,13 @@ kicks:
   - -0.06
   aim: 0.0
   direction: -0.03793632042110496
+- contact_speed: 0.3
+  distance: 0.29447764744031146
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: 0.0290886736166942
 - contact_speed: 0.4
   distance: 0.45567577752753763
   ball:
@@ -344,6 +677,20 @@ kicks:
   - -0.045
   aim: 0.0
   direction: -0.033442477087180705
+- contact_speed: 1.49
+  distance: 4.636847893047678
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0
+  direction: -0.0347476142698834
+- contact_speed: 0.3
+  distance: 0.1713137260021151
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.0
+  direction: 0.04473278350965596
 - contact_speed: 0.4
   distance: 0.2798948325897259
   ball:
@@ -372,6 +719,20 @@ kicks:
   - -0.05
   aim: 0.0
   direction: -0.019507014790749313
+- contact_speed: 1.13
+  distance: 2.8871208443619465
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.0
+  direction: -0.02436671043620942
+- contact_speed: 0.3
+  distance: 0.19269831337754187
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: 0.03199793579895121
 - contact_speed: 0.4
   distance: 0.3109928560686465
   ball:
@@ -407,6 +768,20 @@ kicks:
   - -0.04
   aim: 0.0
   direction: -0.02559078987564067
+- contact_speed: 1.32
+  distance: 3.9790377470540785
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.026701565391288467
+- contact_speed: 0.3
+  distance: 0.23147162224917522
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.0
+  direction: 0.03846034989260061
 - contact_speed: 0.4
   distance: 0.37293370385990776
   ball:
@@ -456,6 +831,13 @@ kicks:
   - -0.05
   aim: -0.0
   direction: -0.03595357398289553
+- contact_speed: 0.3
+  distance: 0.22570761871854372
+  ball:
+  - 0.175
+  - -0.04
+  aim: -0.0
+  direction: 0.02649615048716094
 - contact_speed: 0.4
   distance: 0.3773583618867828
   ball:
@@ -505,6 +887,13 @@ kicks:
   - -0.04
   aim: -0.0
   direction: -0.0330442245442036
+- contact_speed: 0.3
+  distance: 0.27899094735383984
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.0
+  direction: 0.03292824702592538
 - contact_speed: 0.4
   distance: 0.408779155243378
   ball:
@@ -554,6 +943,13 @@ kicks:
   - -0.055
   aim: -0.0
   direction: -0.03677616765241176
+- contact_speed: 0.3
+  distance: 0.19952264913753637
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: 0.03147941980169518
 - contact_speed: 0.4
   distance: 0.3036734130612234
   ball:
@@ -589,6 +985,13 @@ kicks:
   - -0.045
   aim: -0.0
   direction: -0.02734300123994647
+- contact_speed: 1.3
+  distance: 4.043711830497525
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.0
+  direction: -0.0311500429823789
 - contact_speed: 0.5
   distance: 0.31999362194782865
   ball:

@@ -52,60 +52,60 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 10.0
-  '-30': 30.0
-  '-20': 44.0
-  '-10': 39.0
+  '-45': 7.0
+  '-30': 20.0
+  '-20': 35.0
+  '-10': 31.0
   '+0': 50.0
-  '+10': 38.0
-  '+20': 25.0
-  '+30': 48.0
-  '+45': 14.0
+  '+10': 27.0
+  '+20': 18.0
+  '+30': 27.0
+  '+45': 6.0
 codes:
   '-45':
   - oosssssssssssssssss
   - oosssssssssssssssss
   - oosssssssssssssssss
-  - oosssssssssssssssss
-  - oosssssssssssssssss
   - aasssssssssssssssss
   - aasssssssssssssssss
+  - aasssssssssssssssss
+  - oaassssssssssssssss
   - aaassssssssssssssss
-  - vvvssssssssssssssss
-  - lllssssssssssssssss
+  - aaassssssssssssssss
+  - llvssssssssssssssss
   '-30':
   - oooosssssssssssssss
   - oooosssssssssssssss
   - oooosssssssssssssss
   - oooosssssssssssssss
   - oooosssssssssssssss
-  - oooosssssssssssssss
-  - oooosssssssssssssss
-  - oaaasssssssssssssss
-  - oaaasssssssssssssss
-  - vvaasssssssssssssss
+  - aaaasssssssssssssss
+  - aaaasssssssssssssss
+  - aaaasssssssssssssss
+  - aaaasssssssssssssss
+  - aaaasssssssssssssss
   '-20':
   - loooossssssssssssss
   - loooossssssssssssss
   - loooossssssssssssss
-  - loooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
-  - ooooossssssssssssss
-  - vvooossssssssssssss
+  - oaaaassssssssssssss
+  - oaaaassssssssssssss
+  - oaaaassssssssssssss
   '-10':
   - llloooossssssssssss
   - llloooossssssssssss
   - llloooossssssssssss
-  - llllooossssssssssss
+  - llloooossssssssssss
+  - llloooossssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
-  - lllloooosssssssssss
-  - lllloooosssssssssss
-  - lllloooosssssssssss
-  - lllloooosssssssssss
+  - lllloaaasssssssssss
+  - lllloaaasssssssssss
+  - lllloaaasssssssssss
   '+0':
   - lllllooooosssssssss
   - lllllooooosssssssss
@@ -118,49 +118,49 @@ codes:
   - lllllooooosssssssss
   - lllllooooosssssssss
   '+10':
+  - llllllloooossssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllllooosssssss
-  - lllllllllooosssssss
-  - llllllllloooossssss
-  - llllllllloooossssss
-  - llllllllloooossssss
+  - lllllllllaaasssssss
+  - lllllllllaaaassssss
+  - lllllllllaaaassssss
   '+20':
   - llllllllaaoosssssss
-  - llllllllaaoosssssss
-  - lllllllooooosssssss
-  - lllllllooooosssssss
-  - lllllllooooosssssss
   - lllllllaaaoosssssss
-  - lllllloaaaoosssssss
-  - lllllloaaaaasssssss
-  - llllllvaaaaasssssss
-  - llllllvvaaassssssss
+  - lllllllooooosssssss
+  - lllllllooooosssssss
+  - llllllloooossssssss
+  - llllllaaaaassssssss
+  - llllllaaaaassssssss
+  - llllllaaaaassssssss
+  - llllllaaaaassssssss
+  - llllllaaaaassssssss
   '+30':
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllooooossss
-  - llllllllllooooossss
-  - llllllllllooooossss
-  - llllllllllooooossss
-  - llllllllllooooossss
-  - llllllllllvvooossss
+  - llllllllllaaaaassss
+  - llllllllllaaaaassss
+  - llllllllllaaaaassss
+  - lllllllllloaaaassss
+  - lllllllllloaaaassss
   '+45':
-  - llllllllllooooossss
-  - llllllllllooooossss
-  - lllllllllloooosssss
-  - lllllllllaaaaasssss
-  - lllllllllaaaaasssss
-  - lllllllllaaaaaassss
-  - lllllllllaaaaaassss
-  - llllllllllvaaaassss
-  - lllllllllllvvvvssss
-  - lllllllllllllllssss
+  - lllllllllllllloooss
+  - lllllllllllllloaaas
+  - lllllllllllllloaaas
+  - lllllllllllllloaaas
+  - lllllllllllllllaaas
+  - lllllllllllllllaaaa
+  - lllllllllllllllaaaa
+  - llllllllllllllllaaa
+  - llllllllllllllllaaa
+  - llllllllllllllllvaa
 strike:
 - 0.0
 - -0.1
@@ -240,7 +240,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.026679993063424372
-- 0.8770399029130684
-- -0.023860658039133554
-- -0.04303225032761271
+- 0.03239406336145438
+- 0.8782538333952291
+- -0.024831596783803218
+- -0.04826424623079062

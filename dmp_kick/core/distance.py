@@ -16,12 +16,20 @@ speed, with the ball's place and the strike's direction α (the direction the pl
 along: the outline edge's normal, kick_geometry.strike_geometry),
 
     v_roll = c0 + c1·v + c2·v² + c3·(x − x_r) + c4·(y − y_r)
-             + c5·α² + c6·α²·v + c7·α + c8·α·v,          d = max(v_roll, 0)² / (2a),
+             + c5·α² + c6·α²·v + c7·α + c8·α·v
+             + (c9·(x − x_r) + c10·(y − y_r))·v + (c11·(x − x_r) + c12·(y − y_r))·v²,
+    d = max(v_roll, 0)² / (2a),
 
 (x, y the ball in ``base_footprint`` as a right kick sees it: a left kick's y mirrored; x_r, y_r
 the middle of the straight workspace), by least squares on the measured v_roll = √(2a·d). A
 turned strike meets the ball off the swing's direction, spending some of the foot's speed on
-sliding along it, and more so outward than inward (the α and α·v terms).
+sliding along it, and more so outward than inward (the α and α·v terms). The ball's place
+changes the share of the planned speed the leg delivers, and how it runs out (the place·v and
+place·v² terms): a ball near the robot is struck more squarely at mid speeds, but its swing
+meets the hip's and knee's torque limits sooner, and its distance levels off above ~1.2 m/s
+(from x 0.155 m, 4.1 m at 1.2 m/s, 4.6 m at 1.49 m/s). Where the law so fitted peaks inside the
+calibrated speeds, its peak is the ball's longest kick: a faster command would roll it no
+farther.
 
 The ball does not leave quite along the struck edge's normal either: the foot's friction drags it
 towards the swing's direction, the more the faster. The direction law is fitted from the same
@@ -61,14 +69,17 @@ import yaml
 
 from dmp_kick.core.primitive import KickPrimitive
 
-#: 2: the aim of every kick and the direction law.
-CALIBRATION_FORMAT_VERSION = 2
+#: 2: the aim of every kick and the direction law; 3: the place·v and place·v² terms.
+CALIBRATION_FORMAT_VERSION = 3
 CALIBRATION_KIND = "dmp_kick/DistanceModel"
 #: The ball place the model's place terms are relative to: the middle of the straight
 #: workspace of a right kick (base_footprint, m).
 REFERENCE_BALL = (0.17, -0.045)
-#: The rolling speed's terms (c0 … c8, module docstring) and the direction law's (g0 … g4).
-ROLLING_TERMS = ("1", "v", "v²", "x − x_r", "y − y_r", "α²", "α²·v", "α", "α·v")
+#: The rolling speed's terms (c0 … c12, module docstring) and the direction law's (g0 … g4).
+ROLLING_TERMS = (
+    *("1", "v", "v²", "x − x_r", "y − y_r", "α²", "α²·v", "α", "α·v"),
+    *("(x − x_r)·v", "(y − y_r)·v", "(x − x_r)·v²", "(y − y_r)·v²"),
+)
 DIRECTION_TERMS = ("1", "α", "α³", "v")
 #: A kick whose ball leaves farther than this (rad) from the direction law of the others is a
 #: glancing strike: the sole's edge met the ball off its normal (a corner, or sliding along it),
@@ -109,7 +120,7 @@ class CalibrationKick:
 @dataclass(frozen=True)
 class DistanceModel:
     """v_roll(v, ball, α) and d = v_roll²/(2a) over the calibrated speeds, and φ(α, v) (module
-    docstring); ``coefficients`` are (c0, …, c8), ``direction_coefficients`` (g0, g1, g3, g4),
+    docstring); ``coefficients`` are (c0, …, c12), ``direction_coefficients`` (g0, g1, g3, g4),
     ``aims`` the calibrated strike directions' range (rad, right-kick frame). ``kicks`` are
     the kicks fitted, ``glancing`` those left out of the fit (module docstring)."""
 
@@ -132,12 +143,11 @@ class DistanceModel:
                 f"({', '.join(ROLLING_TERMS)}): {self.coefficients}"
             )
         low, high = self.aims
-        corners = [(aim, v) for aim in (low, 0.0, high) for v in (self.min_speed, self.max_speed)]
         if not (
             len(self.direction_coefficients) == len(DIRECTION_TERMS)
             and all(map(math.isfinite, (*self.direction_coefficients, low, high)))
             and low <= 0.0 <= high
-            and min(self._turning(aim) for aim, _ in corners) > 0.0
+            and min(self._turning(aim) for aim in (low, 0.0, high)) > 0.0
         ):
             raise CalibrationError(
                 f"the fitted direction law {self.direction_coefficients} "
@@ -151,13 +161,13 @@ class DistanceModel:
             )
         if self.rest_distance(self.min_speed, REFERENCE_BALL) <= 0.0:
             raise CalibrationError("the slowest calibrated kick does not move the ball")
-        _, linear, quadratic = self._in_speed(REFERENCE_BALL, 0.0)
-        for aim, v in corners:
+        # Rising from the slowest kick: beyond its peak the law is cut (fastest_speed).
+        for aim in (low, 0.0, high):
             _, linear, quadratic = self._in_speed(REFERENCE_BALL, aim)
-            if linear + 2.0 * quadratic * v <= 0.0:
+            if linear + 2.0 * quadratic * self.min_speed <= 0.0:
                 raise CalibrationError(
-                    "the fitted rolling speed does not rise with the contact speed over the "
-                    f"calibrated {self.min_speed}..{self.max_speed} m/s and aims {self.aims} rad"
+                    "the fitted rolling speed does not rise with the contact speed from the "
+                    f"slowest calibrated kick ({self.min_speed} m/s) at aims {self.aims} rad"
                 )
 
     @property
@@ -170,14 +180,24 @@ class DistanceModel:
 
     def max_distance(self, ball: tuple[float, float], aim: float = 0.0) -> float:
         """The longest calibrated rest distance (m) from ``ball``."""
-        return self.rest_distance(self.max_speed, ball, aim)
+        return self.rest_distance(self.fastest_speed(ball, aim), ball, aim)
+
+    def fastest_speed(self, ball: tuple[float, float], aim: float = 0.0) -> float:
+        """The contact speed (m/s) of the longest kick from ``ball``: the calibrated fastest, or
+        the peak of the law where it peaks before (a faster command rolls the ball no farther;
+        module docstring)."""
+        _, linear, quadratic = self._in_speed(ball, aim)
+        if quadratic < 0.0:
+            peak = -linear / (2.0 * quadratic)
+            return min(max(peak, self.min_speed), self.max_speed)
+        return self.max_speed
 
     def _in_speed(self, ball: tuple[float, float], aim: float) -> tuple[float, float, float]:
         """v_roll as constant + linear·v + quadratic·v² for this ball and aim."""
-        c0, c1, c2, c3, c4, c5, c6, c7, c8 = self.coefficients
+        c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12 = self.coefficients
         x, y = ball[0] - REFERENCE_BALL[0], ball[1] - REFERENCE_BALL[1]
         constant = c0 + c3 * x + c4 * y + aim * (c5 * aim + c7)
-        return constant, c1 + aim * (c6 * aim + c8), c2
+        return constant, c1 + aim * (c6 * aim + c8) + c9 * x + c10 * y, c2 + c11 * x + c12 * y
 
     def rolling_speed(
         self, contact_speed: float, ball: tuple[float, float], aim: float = 0.0
@@ -240,11 +260,12 @@ class DistanceModel:
             )
         wanted = math.sqrt(2.0 * self.deceleration * distance)
         constant, linear, quadratic = self._in_speed(ball, aim)
+        fastest = self.fastest_speed(ball, aim)
         if abs(quadratic) < 1e-12:
-            return min(max((wanted - constant) / linear, self.min_speed), self.max_speed)
-        # The rising root: v_roll increases over the calibrated speeds (checked at the fit).
+            return min(max((wanted - constant) / linear, self.min_speed), fastest)
+        # The rising root: v_roll increases up to the fastest speed (its peak at most).
         root = math.sqrt(max(linear * linear - 4.0 * quadratic * (constant - wanted), 0.0))
-        return min(max((-linear + root) / (2.0 * quadratic), self.min_speed), self.max_speed)
+        return min(max((-linear + root) / (2.0 * quadratic), self.min_speed), fastest)
 
     def strike_for(
         self, distance: float, direction: float, ball: tuple[float, float]
@@ -370,7 +391,11 @@ def _rolling_design(kicks: Sequence[CalibrationKick]) -> np.ndarray:
     y = np.array([k.ball[1] for k in kicks]) - REFERENCE_BALL[1]
     aim = np.array([k.aim for k in kicks])
     return np.column_stack(
-        [np.ones_like(speed), speed, speed**2, x, y, aim**2, aim**2 * speed, aim, aim * speed]
+        [
+            *(np.ones_like(speed), speed, speed**2, x, y),
+            *(aim**2, aim**2 * speed, aim, aim * speed),
+            *(x * speed, y * speed, x * speed**2, y * speed**2),
+        ]
     )
 
 

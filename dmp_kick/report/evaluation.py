@@ -57,7 +57,7 @@ from dmp_kick.core.cart_table import ComFitReport, ComModel, fit_com_model
 from dmp_kick.core.com_calibration import calibrated_com_model, sample_postures
 from dmp_kick.core.distance import DistanceModel, load_calibration
 from dmp_kick.core.ik import KickIK, turn_into_support_frame
-from dmp_kick.core.kick_geometry import Workspace, choose_kick_side
+from dmp_kick.core.kick_geometry import Workspace, choose_kick_side, foot_overlap
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.pelvis_readings import READINGS
 from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions, plan_kick
@@ -166,7 +166,9 @@ def region_balls(
     """``per_foot`` balls per foot spread over ``places`` (cell centres, m, right-kick frame):
     farthest-point picks, so they span the region, each moved by a uniform random offset within
     its ``cell`` (dx, dy), so they are unseen by the map; the left foot's are drawn apart and
-    mirrored. Right-foot balls first."""
+    mirrored. Right-foot balls first. An offset that puts the ball into a resting foot (a cell
+    at the toe: kick_geometry.foot_overlap) moves it ahead, 0.5 mm at a time, until it lies
+    clear: no ball can lie there."""
     if len(places) == 0:
         raise ValueError("the workspace map serves no ball: nothing to evaluate")
     rng = np.random.default_rng(seed)
@@ -180,7 +182,10 @@ def region_balls(
             nearest = np.minimum(nearest, np.linalg.norm(places - places[index], axis=1))
         offsets = rng.uniform(-0.49, 0.49, (per_foot, 2)) * np.array(cell)
         for (x, y), (dx, dy) in zip(places[chosen], offsets, strict=True):
-            balls.append((round(float(x + dx), 4), round(float(mirror * (y + dy)), 4)))
+            ball_x, ball_y = round(float(x + dx), 4), round(float(y + dy), 4)
+            while foot_overlap(np.array([ball_x, ball_y]), "right") is not None:
+                ball_x = round(ball_x + 0.0005, 4)
+            balls.append((ball_x, round(mirror * ball_y, 4)))
     return balls
 
 
@@ -316,10 +321,8 @@ def largest_distance(
 
     place = planner.request(position).place
     # Straight ahead is direction 0 in the right-kick frame of either foot.
-    low, high = (
-        calibration.rest_distance(speed, place, calibration.aim_for(0.0, speed))
-        for speed in (calibration.min_speed, calibration.max_speed)
-    )
+    low = calibration.min_distance(place, calibration.aim_for(0.0, calibration.min_speed))
+    high = calibration.max_distance(place, calibration.aim_for(0.0, calibration.max_speed))
     if not plans(low):
         return None
     if plans(high):

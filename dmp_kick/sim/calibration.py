@@ -44,6 +44,9 @@ class CalibrationCase:
     foot: str
     aim: float
     speeds: tuple[float, ...]
+    #: Also kick at the fastest contact speed the joints allow from this ball (below the
+    #: fastest of ``speeds``): where the planner's largest distance from it lies.
+    fastest: bool = False
 
     def right_kick(self, angle: float) -> float:
         """``angle`` (rad, base_footprint) in the frame of a right kick: a left kick's is
@@ -57,13 +60,25 @@ class CalibrationCase:
 
 
 #: Planned contact speeds of the straight kicks (m/s); the fastest the joints refuse are left
-#: out.
-STRAIGHT_SPEEDS = (0.4, 0.6, 0.8, 1.0, 1.2, 1.35, 1.5)
+#: out. 0.3 m/s rolls the ball about 0.3 m: a 0.5 m kick lies inside the calibration from every
+#: ball.
+STRAIGHT_SPEEDS = (0.3, 0.4, 0.6, 0.8, 1.0, 1.2, 1.35, 1.5)
 #: Speeds of the aimed kicks: a turned swing reaches the joints' speed limits sooner.
 AIMED_SPEEDS = (0.5, 0.7, 0.9, 1.1, 1.3)
 #: Straight kicks from over the straight workspace, both feet: the ball's place along the foot
-#: changes the distance by a quarter (0.15 against 0.18 m ahead at 0.6-1.2 m/s).
+#: changes the distance by a quarter (0.15 against 0.18 m ahead at 0.6-1.2 m/s). The corners of
+#: the region the map serves straight (x 0.15-0.19 m, |y| 0.03-0.07 m) are among them, and its
+#: inner edge, whose fastest kicks level off: the place terms are fitted over all of it, not
+#: extrapolated.
 _STRAIGHT_BALLS = (
+    (0.15, -0.03),
+    (0.19, -0.03),
+    (0.15, -0.07),
+    (0.19, -0.07),
+    (0.155, 0.03),
+    (0.19, 0.07),
+    (0.17, -0.03),
+    (0.165, 0.03),
     (0.17, -0.05),
     (0.165, -0.035),
     (0.18, -0.06),
@@ -93,7 +108,7 @@ _AIMED_BALLS = (
     ((0.16, -0.02), "left", -40.0),
 )
 CALIBRATION_CASES = tuple(
-    CalibrationCase(ball, "right" if ball[1] < 0.0 else "left", 0.0, STRAIGHT_SPEEDS)
+    CalibrationCase(ball, "right" if ball[1] < 0.0 else "left", 0.0, STRAIGHT_SPEEDS, True)
     for ball in _STRAIGHT_BALLS
 ) + tuple(
     CalibrationCase(ball, foot, math.radians(aim), AIMED_SPEEDS) for ball, foot, aim in _AIMED_BALLS
@@ -103,6 +118,8 @@ CALIBRATION_CASES = tuple(
 CALIBRATION_WORKSPACE = Workspace(0.12, 0.24, -0.12, 0.12)
 #: Rolling time allowed for a kick (s): a 5 m kick rolls for about 6 s on the default floor.
 ROLL_TIME = 12.0
+#: The fastest speed a case's joints allow is bisected to this (m/s).
+FASTEST_SPEED_RESOLUTION = 0.01
 
 
 def floor_of(params: SimParameters) -> FloorParameters:
@@ -130,6 +147,43 @@ class CalibrationRun:
         return self.case.ball
 
 
+def _planner(primitive: KickPrimitive, case: CalibrationCase) -> KickPlanner:
+    options = PlanOptions(
+        kick_foot=case.foot, workspace=CALIBRATION_WORKSPACE, max_direction=math.radians(70.0)
+    )
+    return KickPlanner(primitive, options)
+
+
+def _plans(planner: KickPlanner, case: CalibrationCase, contact_speed: float) -> bool:
+    try:
+        planner.plan(np.array([*case.ball, BALL_RADIUS]), contact_speed=contact_speed, aim=case.aim)
+    except (BallRefused, TargetRefused, KickUnreachable):
+        return False
+    return True
+
+
+def case_speeds(primitive: KickPrimitive, case: CalibrationCase) -> tuple[float, ...]:
+    """The contact speeds ``case`` is kicked at: its ``speeds`` and, for a ``fastest`` case
+    whose fastest listed speed the joints refuse, the fastest they allow (bisected between the
+    fastest listed speed planned and the slowest refused). The planner's largest distance from
+    a ball is kicked there; without it the fit extrapolated the last 0.15 m/s, and the longest
+    kicks from balls near the support foot fell 17 % short."""
+    if not case.fastest:
+        return case.speeds
+    planner = _planner(primitive, case)
+    planned = [v for v in case.speeds if _plans(planner, case, v)]
+    if not planned or planned[-1] == case.speeds[-1]:
+        return case.speeds
+    low = planned[-1]
+    high = min(v for v in case.speeds if v > low)
+    while high - low > FASTEST_SPEED_RESOLUTION:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if _plans(planner, case, middle) else (low, middle)
+    fastest = math.floor(low / FASTEST_SPEED_RESOLUTION) * FASTEST_SPEED_RESOLUTION
+    fastest = round(fastest, 2)
+    return case.speeds if fastest <= planned[-1] else (*case.speeds, fastest)
+
+
 def calibration_kick(
     primitive: KickPrimitive,
     params: SimParameters,
@@ -137,10 +191,7 @@ def calibration_kick(
     contact_speed: float,
 ) -> CalibrationRun:
     """Plan and simulate one kick of the fit."""
-    options = PlanOptions(
-        kick_foot=case.foot, workspace=CALIBRATION_WORKSPACE, max_direction=math.radians(70.0)
-    )
-    planner = KickPlanner(primitive, options)
+    planner = _planner(primitive, case)
     try:
         plan = planner.plan(
             np.array([*case.ball, BALL_RADIUS]), contact_speed=contact_speed, aim=case.aim
@@ -168,9 +219,11 @@ def _run(task: tuple[dict, SimParameters, CalibrationCase, float]) -> Calibratio
     return calibration_kick(KickPrimitive.from_dict(data), params, case, speed)
 
 
-def calibration_tasks(cases: Sequence[CalibrationCase] = CALIBRATION_CASES) -> int:
-    """How many kicks ``calibrate`` simulates for ``cases``."""
-    return sum(len(case.speeds) for case in cases)
+def calibration_tasks(
+    primitive: KickPrimitive, cases: Sequence[CalibrationCase] = CALIBRATION_CASES
+) -> list[tuple[CalibrationCase, float]]:
+    """Every (case, contact speed) ``calibrate`` simulates."""
+    return [(case, speed) for case in cases for speed in case_speeds(primitive, case)]
 
 
 def calibrate(
@@ -182,7 +235,8 @@ def calibrate(
 ) -> tuple[DistanceModel, list[CalibrationRun]]:
     """Simulate every case at each of its speeds and fit the distance model to the kicks that
     count."""
-    tasks = [(primitive.to_dict(), params, case, speed) for case in cases for speed in case.speeds]
+    data = primitive.to_dict()
+    tasks = [(data, params, case, speed) for case, speed in calibration_tasks(primitive, cases)]
     runs: list[CalibrationRun] = []
     if workers <= 1:
         results = map(_run, tasks)

@@ -1,4 +1,4 @@
-format_version: 2
+format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
 - -0.15055762738688905
@@ -10,6 +10,10 @@ coefficients:
 - -0.5367393824230403
 - -0.30173093750666413
 - -0.03458569526707908
+- 0.0
+- 0.0
+- 0.0
+- 0.0
 direction_coefficients:
 - 0.029903261876032722
 - 0.866463740224615
