@@ -7,6 +7,8 @@ the default balance feedback, and measured by ``kick_outcome``; the numbers are 
 
 from __future__ import annotations
 
+from functools import cache
+
 import mujoco
 import numpy as np
 import pytest
@@ -21,6 +23,8 @@ from dmp_kick.sim.kick_run import (
     MIN_BALL_TRAVEL,
     MIN_COP_MARGIN,
     MIN_COP_SHARE,
+    KickOutcome,
+    KickRecord,
     execute_plan,
     kick_outcome,
 )
@@ -39,10 +43,17 @@ def _plan(ball: tuple[float, float]) -> KickPlan:
     )
 
 
+@cache
+def _run(ball: tuple[float, float]) -> tuple[KickPlan, KickRecord, KickOutcome]:
+    """The default kick of ``ball`` run once for the tests that measure it."""
+    plan = _plan(ball)
+    record = execute_plan(NaoWorld(), plan)
+    return plan, record, kick_outcome(record, plan)
+
+
 @pytest.mark.parametrize("ball", BALLS)
 def test_qp_kick_meets_the_acceptance_criteria(ball) -> None:
-    plan = _plan(ball)
-    outcome = kick_outcome(execute_plan(NaoWorld(), plan), plan)
+    plan, _, outcome = _run(ball)
     print(
         f"\nball {ball} ({plan.kick_side} foot): fell {outcome.fell}, "
         f"foot-ball error {outcome.foot_ball_error * 1000:.1f} mm, "
@@ -61,6 +72,22 @@ def test_qp_kick_meets_the_acceptance_criteria(ball) -> None:
     assert outcome.single_support_samples > 75  # about 0.85 s on one foot at 100 Hz
     assert outcome.cop_share_inside >= MIN_COP_SHARE
     assert outcome.success
+
+
+@pytest.mark.parametrize("ball", BALLS)
+def test_no_servo_is_at_its_torque_limit_before_the_strike(ball) -> None:
+    """docs/MODEL.md, "Servo torque saturation": with the support ankle's torque fed forward at
+    1.2 the support ankle no longer reaches its limit as the weight comes onto it (at 1.0 it
+    did for 6-8 control periods of these kicks, 4.7-6.8 % of the kick in all); what is left is
+    the kicking hip pitch, 0.15-0.18 s after the strike (2.7 % of the kick)."""
+    plan, record, outcome = _run(ball)
+    before = set().union(*record.saturated[: plan.contact_index])
+    print(
+        f"\nball {ball}: {outcome.saturated_servo or 'no servo'} at its torque limit for "
+        f"{outcome.servo_saturation:.1%} of the kick; before the strike: {sorted(before)}"
+    )
+    assert not before
+    assert outcome.servo_saturation < 0.035
 
 
 def test_a_run_is_reproducible_without_lock_step() -> None:

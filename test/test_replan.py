@@ -164,7 +164,9 @@ def test_the_switch_continues_the_running_trajectory_from_its_instant(planner, p
     # heights, the bridge's from the joints), not the running plan's (3.8 mrad apart).
     weights = support_schedule(moved.foot[:, 2], DT)
     ordered = moved.joint_positions[:, [moved.joint_names.index(n) for n in NAMES]]
-    expected = LegKinematics().ankle_feedforward(ordered, DT, "left", weights, 1.0)
+    expected = LegKinematics().ankle_feedforward(
+        ordered, DT, "left", weights, BalanceGains().ankle_torque_ff
+    )
     np.testing.assert_allclose(execution.ankle_offsets, expected, atol=1e-9)
     assert np.max(np.abs(running_offsets - expected)) > 1e-3
 
