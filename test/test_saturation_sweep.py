@@ -3,10 +3,13 @@ at the torque limit by servo and phase) and the counts by servo role."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from dmp_kick.core.balance import BalanceGains
-from dmp_kick.report.saturation_sweep import periods_by_role, run_kick, summary
+from dmp_kick.model.nao_table import joint
+from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS
+from dmp_kick.report.saturation_sweep import periods_by_role, run_kick, summary, trace
 
 
 def test_a_kick_row_has_the_plan_s_torques_and_the_saturated_periods() -> None:
@@ -18,12 +21,29 @@ def test_a_kick_row_has_the_plan_s_torques_and_the_saturated_periods() -> None:
     assert 0.7 <= shares["LAnklePitch"] < 0.8
     assert shares["RHipPitch"] < 0.5
     periods = row["saturated_periods"]
-    assert sum(before + after for before, after in periods.values()) >= row[
-        "servo_saturation"
-    ] * row["kick_periods"]
-    # docs/MODEL.md: at this distance no servo is at its limit before the strike.
+    assert (
+        sum(before + after for before, after in periods.values())
+        >= row["servo_saturation"] * row["kick_periods"]
+    )
+    # docs/MODEL.md: at this distance no servo is at its limit before the strike, and none
+    # through a whole control period.
     assert all(before == 0 for before, _ in periods.values())
+    assert row["held_periods"] == {} and row["held_saturation"] == 0.0
     assert summary([row])["success"] == 1
+
+
+def test_a_trace_splits_the_support_ankle_s_target_and_torque() -> None:
+    """In single support the plan needs about 2 N m of the support ankle (its ZMP held at 0.7
+    of the effort), and the feed-forward adds 1.2 of that (its ZMP's torque, a few per cent
+    above RNEA's: it leaves out the floor's shear force times the ankle's height) over kp."""
+    rows = trace((0.17, -0.03), 1.0, "LAnklePitch", BalanceGains())
+    single = [r for r in rows if r["weight"] >= 1.0]
+    assert len(single) > 70  # of about 150 periods: 0.7 s on one foot
+    planned = np.median([r["planned_torque"] for r in single])
+    assert planned == pytest.approx(0.7 * joint("LAnklePitch").effort, rel=0.1)
+    kp = DEFAULT_SIM_PARAMETERS.kp(joint("LAnklePitch"))
+    ratio = np.median([r["feedforward"] for r in single]) * kp / planned
+    assert 1.2 < ratio < 1.35
 
 
 def test_periods_are_counted_by_role_and_phase() -> None:

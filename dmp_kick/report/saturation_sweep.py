@@ -11,12 +11,15 @@ settings (docs/MODEL.md quotes runs)::
 
     python -m dmp_kick.report.saturation_sweep --out saturation.json \\
         [--balls longest] [--gain ankle_torque_ff=1.0] [--processes 2]
+    python -m dmp_kick.report.saturation_sweep --trace 0.17 -0.05 2.0 LAnklePitch [--gain ...]
 
 It prints one line per kick (success, the share of the kick a servo spent at its torque limit
-and which, the CoP share, the distance reached, and the largest share of a servo's effort the
-plan itself asks in single support, by inverse dynamics: core/joint_torque.py), then a summary
-and the control periods at the limit by servo role (support or kicking leg), before the
-planned contact and from it on. The JSON holds the rows.
+and which, the share in which one was there through a whole control period, the CoP share, the
+distance reached, and the largest share of a servo's effort the plan itself asks in single
+support, by inverse dynamics: core/joint_torque.py), then a summary and the control periods at
+the limit by servo role (support or kicking leg), before the planned contact and from it on.
+The JSON holds the rows. ``--trace`` follows one servo through
+one kick instead, period by period (:func:`trace`).
 """
 
 from __future__ import annotations
@@ -29,19 +32,21 @@ from collections import Counter
 from collections.abc import Sequence
 from functools import cache
 
+import mujoco
 import numpy as np
 
-from dmp_kick.core.balance import BalanceGains, support_schedule
+from dmp_kick.core.balance import BalanceGains, support_schedule, torso_pitch_roll
 from dmp_kick.core.com_calibration import calibrated_com_model
+from dmp_kick.core.feedback_inputs import LegKinematics
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.joint_torque import SupportDynamics, effort_share
 from dmp_kick.core.plan import KickPlan, KickPlanner, PlanOptions
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.kick_data import load_kick_data
-from dmp_kick.model.nao_table import BALL_RADIUS, joint_names
+from dmp_kick.model.nao_table import BALL_RADIUS, COUPLED_JOINTS, joint, joint_names
 from dmp_kick.report.evaluation import largest_distance
 from dmp_kick.resources import default_primitive_file
-from dmp_kick.sim.kick_run import execute_plan, kick_outcome
+from dmp_kick.sim.kick_run import SATURATED_LOAD, execute_plan, kick_outcome
 from dmp_kick.sim.world import NaoWorld
 
 BALL_SETS = {
@@ -56,6 +61,26 @@ BALL_SETS = {
 DISTANCES = {"straight": (1.0, 2.0), "longest": ()}
 #: s: the ball's roll after the kick; with the hand-off to the ball alone it reaches its rest.
 ROLL_TIME = 12.0
+
+
+class _SubstepLoads(NaoWorld):
+    """The scene, counting per control period the physics steps (``SimParameters.timestep``)
+    each servo spends at its torque limit: ``KickRecord.saturated`` looks at the first one,
+    right after the period's new target, a step of up to q̇ · 10 ms beyond the last."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.substeps_at_limit: list[np.ndarray] = []
+        self._limit = SATURATED_LOAD * self.model.actuator_forcerange[:, 1]
+
+    def step(self, periods: int = 1) -> None:
+        for _ in range(periods):
+            count = np.zeros(self.model.nu, dtype=int)
+            for _ in range(self.physics_steps_per_period):
+                mujoco.mj_step(self.model, self.data)
+                count += np.abs(self.data.actuator_force) >= self._limit
+            self.substeps_at_limit.append(count)
+        self._stale = True
 
 
 @cache
@@ -105,21 +130,99 @@ def run_kick(ball: tuple[float, float], distance: float, gains: BalanceGains) ->
         plan = _planner().plan(np.array([*ball, BALL_RADIUS]), target=(ball[0] + distance, ball[1]))
     except ValueError as error:
         return row | {"refused": str(error)}
-    record = execute_plan(NaoWorld(), plan, gains, roll_time=ROLL_TIME)
+    world = _SubstepLoads()
+    record = execute_plan(world, plan, gains, roll_time=ROLL_TIME)
     outcome = kick_outcome(record, plan).as_dict()
     # Control periods at the torque limit per servo, before and from the planned contact on.
     periods: dict[str, list[int]] = {}
     for k, names in enumerate(record.saturated[: record.kick_end_index]):
         for name in names:
             periods.setdefault(name, [0, 0])[int(k >= plan.contact_index)] += 1
+    # The kick's periods are the last ones the loop stepped (the settling came before them).
+    counts = np.array(world.substeps_at_limit[-len(record.times) :][: record.kick_end_index])
+    whole = np.sum(counts == world.physics_steps_per_period, axis=0)
+    actuators = [world.model.actuator(i).name for i in range(world.model.nu)]
+    held = {name: int(n) for name, n in zip(actuators, whole, strict=True) if n}
     return row | {
         "kick_side": plan.kick_side,
         "contact_speed": plan.contact_speed,
         "kick_periods": record.kick_end_index,
         "saturated_periods": periods,
+        #: periods in which the servo was at its limit for every physics step, not only after
+        #: the new target
+        "held_periods": held,
+        "held_saturation": max(held.values(), default=0) / record.kick_end_index,
         "plan_effort_share": plan_effort_share(plan),
         **{name: np.asarray(value).item() for name, value in outcome.items()},
     }
+
+
+def trace(
+    ball: tuple[float, float], distance: float, servo: str, gains: BalanceGains
+) -> list[dict[str, float]]:
+    """One kick's ``servo``, per control period of the kick: what it was asked, at the end of
+    the period with the period's command (N m: kp (target - q) - kv q̇, before the limit) and
+    what the plan needs of it (its RNEA torque, :func:`plan_effort_share`'s); its target's
+    offset from the planned angle (rad), split into the support ankle's torque feed-forward
+    and the rest (the balance feedback); the tracking error target - q (rad); the single-support
+    weight and the torso's pitch (rad)."""
+    planner = _planner()
+    plan = planner.plan(np.array([*ball, BALL_RADIUS]), target=(ball[0] + distance, ball[1]))
+    names = joint_names()
+    dt = float(plan.times[1] - plan.times[0])
+    support = "left" if plan.kick_side == "right" else "right"
+    joints = plan.joint_positions[:, [plan.joint_names.index(n) for n in names]]
+    weights = support_schedule(plan.foot[:, 2], dt, PlanOptions().lift_height)
+    axis = {"Pitch": 0, "Roll": 1}.get(servo[len("LAnkle") :])
+    offsets = LegKinematics().ankle_feedforward(joints, dt, support, weights, gains.ankle_torque_ff)
+    support_ankle = servo[0] == support[0].upper() and servo[1:6] == "Ankle"
+    need = _dynamics().torques(joints, dt, support).joints[:, names.index(servo)]
+    planned = joints[:, names.index(servo)]
+    world = NaoWorld()
+    actuator = world.model.actuator(COUPLED_JOINTS.get(servo, servo)).id
+    kp = float(world.model.actuator_gainprm[actuator, 0])
+    kv = -float(world.model.actuator_biasprm[actuator, 2])
+    rows: list[dict[str, float]] = []
+
+    def measure(k: int) -> None:
+        if not 1 <= k <= len(plan.times):
+            return
+        period = k - 1  # its command has been held for the period just simulated
+        q = world.joint_positions([servo])[servo]
+        rate = world.joint_velocities([servo])[servo]
+        target = world.targets()[servo]
+        feedforward = float(offsets[period, axis]) if support_ankle and axis is not None else 0.0
+        rows.append(
+            {
+                "time": period * dt,
+                "weight": float(weights[period]),
+                "demanded": kp * (target - q) - kv * rate,
+                "planned_torque": float(need[period]),
+                "feedforward": feedforward,
+                "feedback": target - float(planned[period]) - feedforward,
+                "error": target - q,
+                "torso_pitch": torso_pitch_roll(world.torso_pose().rotation)[0],
+            }
+        )
+
+    execute_plan(world, plan, gains, roll_time=0.0, after_time=0.02, on_period=measure)
+    return rows
+
+
+def _print_trace(rows: Sequence[dict[str, float]], servo: str) -> None:
+    limit = joint(servo).effort
+    print(
+        f"{servo} (effort {limit:.2f} N m): t (s), weight, demanded and planned torque (N m),"
+        " target offset: feed-forward, feedback (mrad), target - q (mrad), torso pitch (mrad)"
+    )
+    for row in rows:
+        mark = " at the limit" if abs(row["demanded"]) >= SATURATED_LOAD * limit else ""
+        print(
+            f"{row['time']:.2f}  {row['weight']:.2f}  {row['demanded']:6.2f}"
+            f"  {row['planned_torque']:6.2f}  {1e3 * row['feedforward']:6.1f}"
+            f"  {1e3 * row['feedback']:6.1f}  {1e3 * row['error']:6.1f}"
+            f"  {1e3 * row['torso_pitch']:6.1f}{mark}"
+        )
 
 
 def _largest(ball: tuple[float, float]) -> float | None:
@@ -140,6 +243,10 @@ def summary(rows: Sequence[dict]) -> dict[str, float]:
         "saturated_kicks": sum(share > 0.0 for share in saturation),
         "saturation_median": float(np.median(saturation)) if served else np.nan,
         "saturation_max": float(max(saturation, default=np.nan)),
+        "held_median": float(np.median([row["held_saturation"] for row in served]))
+        if served
+        else np.nan,
+        "held_max": float(max((row["held_saturation"] for row in served), default=np.nan)),
         "cop_share_min": float(min((row["cop_share_inside"] for row in served), default=np.nan)),
     }
 
@@ -168,7 +275,13 @@ def _peak(shares: dict[str, float], skip: str = "HipRoll") -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="JSON file of the rows")
+    parser.add_argument("--out", help="JSON file of the rows (the sweep)")
+    parser.add_argument(
+        "--trace",
+        nargs=4,
+        metavar=("X", "Y", "DISTANCE", "SERVO"),
+        help="follow one servo through one kick instead of the sweep",
+    )
     parser.add_argument("--balls", choices=sorted(BALL_SETS), default="straight")
     parser.add_argument(
         "--gain", action="append", default=[], help="a BalanceGains field, name=value"
@@ -177,6 +290,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     overrides = {name: float(value) for name, value in (g.split("=", 1) for g in args.gain)}
     gains = dataclasses.replace(BalanceGains(), **overrides)
+    if args.trace is not None:
+        x, y, distance, servo = args.trace
+        _print_trace(trace((float(x), float(y)), float(distance), servo, gains), servo)
+        return 0
+    if args.out is None:
+        parser.error("--out is needed for the sweep")
     balls = BALL_SETS[args.balls]
     with multiprocessing.get_context("spawn").Pool(args.processes) as pool:
         longest = pool.map(_largest, balls)
@@ -189,7 +308,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     with open(args.out, "w") as stream:
         json.dump({"gains": dataclasses.asdict(gains), "rows": rows}, stream, indent=1)
     print(
-        "ball x, y (m)   distance  success  saturated (servo)        CoP share  reached (m)"
+        "ball x, y (m)   distance  success  saturated (servo) whole period  CoP share  reached (m)"
         "  plan's peak effort share (servo)"
     )
     for row in rows:
@@ -200,6 +319,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(
             f"{ball}   {row['distance']:5.2f}  {'yes' if row['success'] else 'NO ':7s}"
             f"  {row['servo_saturation']:5.1%} ({row['saturated_servo'] or '-':13s})"
+            f" {row['held_saturation']:5.1%}"
             f"  {row['cop_share_inside']:.3f}      {row['ball_travel']:.2f}"
             f"        {_peak(row['plan_effort_share'])}"
         )
@@ -207,7 +327,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(
         f"{line['success']}/{line['served']} served kicks successful ({line['kicks']} asked);"
         f" a servo saturated in {line['saturated_kicks']}, share median"
-        f" {line['saturation_median']:.1%}, max {line['saturation_max']:.1%};"
+        f" {line['saturation_median']:.1%}, max {line['saturation_max']:.1%} (through a whole"
+        f" period: median {line['held_median']:.1%}, max {line['held_max']:.1%});"
         f" CoP share min {line['cop_share_min']:.3f}"
     )
     periods = sum(row.get("kick_periods", 0) for row in rows)
