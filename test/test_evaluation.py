@@ -223,11 +223,30 @@ def test_a_region_ball_drawn_into_the_toe_moves_ahead_until_it_clears_it():
 
 def test_the_direction_section_counts_its_requests(quick):
     _, data, markdown = quick
+    from dmp_kick.core.workspace_map import load_workspace_map
+    from dmp_kick.resources import default_workspace_file
+
+    workspace = load_workspace_map(default_workspace_file())
     rows = data["directions"]
-    per_foot = len(data["meta"]["workspace"]["direction_balls"])
-    assert len(rows) == per_foot * len(evaluation.DIRECTION_DEGREES) * len(
-        evaluation.DIRECTION_DISTANCES
-    ) * len(evaluation.DIRECTION_METHODS)
+    drawn = data["meta"]["workspace"]["direction_balls"]
+    assert list(drawn) == [f"{d:+d}" for d in evaluation.DIRECTION_DEGREES]
+    per_request = len(evaluation.DIRECTION_DISTANCES) * len(evaluation.DIRECTION_METHODS)
+    assert len(rows) == sum(len(balls) for balls in drawn.values()) * per_request
+    # Each direction's requests are kicked from the balls drawn where the map serves it.
+    for degrees, balls in drawn.items():
+        asked = {
+            (r["ball_x"], r["ball_y"])
+            for r in rows
+            if round(math.degrees(r["requested_direction"])) == int(degrees)
+        }
+        assert asked == {tuple(b) for b in balls}
+        # Right-foot balls first; in the right-kick frame a left kick's y and direction mirror.
+        for k, (x, y) in enumerate(balls):
+            mirror = 1 if k < len(balls) // 2 else -1
+            index = evaluation.mapped_direction(workspace, int(degrees) * mirror)
+            assert workspace.code(index, (x, mirror * y)) == "o"
+            kicks = {r["kick_side"] for r in rows if (r["ball_x"], r["ball_y"]) == (x, y)}
+            assert kicks <= {"right" if mirror == 1 else "left"}
     header, body = table_after(markdown, evaluation.DIRECTION_METHOD_HEADING)
     assert [r[0] for r in body] == list(evaluation.DIRECTION_METHODS)
     for row in body:

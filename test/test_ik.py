@@ -370,3 +370,32 @@ def test_com_of_targets_is_the_com_of_the_solved_posture_and_a_subclass_keeps_it
     np.testing.assert_allclose(
         heavier.com(pelvis, foot, rotation), ik.com(pelvis, foot, rotation) + 1.0, atol=1e-15
     )
+
+
+def test_an_angle_a_hair_beyond_its_limit_is_set_onto_it_and_one_further_refused() -> None:
+    """The kicking foot moved outward until RAnkleRoll passes its upper limit by 1 mrad: the
+    solve sets it onto the limit (LIMIT_TOLERANCE, 2 mrad) with no violation, the sole within
+    0.1 mm of its target; 10 mrad beyond is a violation naming the joint."""
+    ik = KickIK("right")
+    column = list(ik.joint_names).index("RAnkleRoll")
+    upper = joint_limits()["RAnkleRoll"][1]
+    pelvis = np.array([PELVIS_REST])
+
+    def foot_at(excess: float) -> np.ndarray:
+        low, high = 0.0, 0.12  # outward shift of the resting sole, m
+        for _ in range(60):
+            middle = 0.5 * (low + high)
+            foot = np.add(FOOT_REST, [0.0, -middle, 0.02])
+            roll = ik.joint_angles(pelvis, foot[None])[0, column]
+            low, high = (low, middle) if roll > upper + excess else (middle, high)
+        return np.add(FOOT_REST, [0.0, -high, 0.02])[None]
+
+    near = foot_at(0.001)
+    assert ik.joint_angles(pelvis, near)[0, column] == pytest.approx(upper + 0.001, abs=1e-6)
+    solution = ik.solve(pelvis, near)
+    assert solution.report.reachable, solution.report.describe()
+    assert solution.positions[0, column] == upper
+    assert solution.report.fk_position_error < 1e-4
+    beyond = ik.solve(pelvis, foot_at(0.01)).report
+    assert not beyond.reachable
+    assert "RAnkleRoll" in beyond.describe() and "0.010 rad beyond" in beyond.describe()

@@ -77,6 +77,11 @@ from dmp_kick.model.nao_table import (
 Array = NDArray[np.float64]
 
 SIDES = ("left", "right")
+#: A joint angle at most this far (rad, 0.1°) beyond its limit is set onto the limit rather
+#: than refused: the servo stops there anyway, and the kicking sole moves by < 0.05 mm (the
+#: pinocchio check measures the angles so set). A closed-form solution ends that close to a
+#: limit at the edge of the workspace (RAnkleRoll 0.3980 for 0.3980 rad, beyond in the 5th digit).
+LIMIT_TOLERANCE = 0.002
 
 
 def side_sign(side: str) -> float:
@@ -470,6 +475,10 @@ class KickIK:
         """
         pelvis, foot, foot_rotation = _targets(pelvis, foot, foot_rotation)
         positions, out_of_reach, torso_yaw = self._angles(pelvis, foot, foot_rotation)
+        onto_limit = (positions >= self._lower - LIMIT_TOLERANCE) & (
+            positions <= self._upper + LIMIT_TOLERANCE
+        )
+        positions = np.where(onto_limit, np.clip(positions, self._lower, self._upper), positions)
         report = IKReport(
             out_of_reach=out_of_reach,
             torso_yaw=torso_yaw,

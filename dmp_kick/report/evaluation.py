@@ -161,32 +161,47 @@ def workspace_grid(workspace: Workspace, per_axis: int) -> list[tuple[float, flo
 
 
 def region_balls(
-    places: Array, cell: tuple[float, float], per_foot: int, seed: int
+    places: Array,
+    cell: tuple[float, float],
+    per_foot: int,
+    seed: int,
+    left_places: Array | None = None,
 ) -> list[tuple[float, float]]:
     """``per_foot`` balls per foot spread over ``places`` (cell centres, m, right-kick frame):
     farthest-point picks, so they span the region, each moved by a uniform random offset within
     its ``cell`` (dx, dy), so they are unseen by the map; the left foot's are drawn apart and
     mirrored. Right-foot balls first. An offset that puts the ball into a resting foot (a cell
     at the toe: kick_geometry.foot_overlap) moves it ahead, 0.5 mm at a time, until it lies
-    clear: no ball can lie there."""
-    if len(places) == 0:
+    clear: no ball can lie there. ``left_places``: the left foot's own places (right-kick
+    frame), when they differ (a direction is the mirror image of the right foot's)."""
+    left_places = places if left_places is None else left_places
+    if len(places) == 0 or len(left_places) == 0:
         raise ValueError("the workspace map serves no ball: nothing to evaluate")
     rng = np.random.default_rng(seed)
     balls = []
-    for mirror in (1.0, -1.0):
-        chosen = [int(rng.integers(len(places)))]
-        nearest = np.linalg.norm(places - places[chosen[0]], axis=1)
+    for mirror, foot_places in ((1.0, places), (-1.0, left_places)):
+        chosen = [int(rng.integers(len(foot_places)))]
+        nearest = np.linalg.norm(foot_places - foot_places[chosen[0]], axis=1)
         while len(chosen) < per_foot:
-            index = int(np.argmax(nearest + rng.uniform(0.0, 1e-9, len(places))))
+            index = int(np.argmax(nearest + rng.uniform(0.0, 1e-9, len(foot_places))))
             chosen.append(index)
-            nearest = np.minimum(nearest, np.linalg.norm(places - places[index], axis=1))
+            nearest = np.minimum(nearest, np.linalg.norm(foot_places - foot_places[index], axis=1))
         offsets = rng.uniform(-0.49, 0.49, (per_foot, 2)) * np.array(cell)
-        for (x, y), (dx, dy) in zip(places[chosen], offsets, strict=True):
+        for (x, y), (dx, dy) in zip(foot_places[chosen], offsets, strict=True):
             ball_x, ball_y = round(float(x + dx), 4), round(float(y + dy), 4)
             while foot_overlap(np.array([ball_x, ball_y]), "right") is not None:
                 ball_x = round(ball_x + 0.0005, 4)
             balls.append((ball_x, round(mirror * ball_y, 4)))
     return balls
+
+
+def mapped_direction(workspace: WorkspaceMap, degrees: float) -> int:
+    """The index of the map's direction ``degrees`` (base_footprint, of a right kick; the left
+    foot's map is its mirror image)."""
+    index = int(np.argmin(np.abs(np.degrees(workspace.directions) - degrees)))
+    if not math.isclose(math.degrees(workspace.directions[index]), degrees, abs_tol=1e-9):
+        raise ValueError(f"the workspace map has no direction {degrees:+g}°")
+    return index
 
 
 def default_kick_places(workspace: WorkspaceMap, planner: KickPlanner) -> Array:
@@ -269,6 +284,9 @@ class KickTask:
     distance: float | None = None
     #: Direction asked for (rad, base_footprint).
     direction: float = 0.0
+    #: The kicking foot: ``auto`` (the ball's side), or the foot whose region the ball was
+    #: drawn from (a ball in front of the support foot is the other foot's by ``auto``).
+    kick_foot: str = "auto"
 
 
 def _plain(value: Any) -> Any:
@@ -362,7 +380,7 @@ def evaluate_kick(
     row: dict[str, Any] = {
         "condition": task.condition.name,
         "method": task.method,
-        "kick_side": choose_kick_side(task.ball[1], "auto"),
+        "kick_side": choose_kick_side(task.ball[1], task.kick_foot),
         "ball_x": task.ball[0],
         "ball_y": task.ball[1],
         "planned": False,
@@ -374,7 +392,7 @@ def evaluate_kick(
         "outcome": None,
         "success": False,
     }
-    options = PlanOptions(method=task.method)
+    options = PlanOptions(method=task.method, kick_foot=task.kick_foot)
     distance = options.default_distance if task.distance is None else task.distance
     target = ball[:2] + distance * np.array([math.cos(task.direction), math.sin(task.direction)])
     row["requested_distance"] = distance
@@ -853,16 +871,17 @@ def run_evaluation(
     balls = (
         list(FIGURE_BALLS) if quick else region_balls(straight_places, cell, per_foot, GRID_SEED)
     )
-    any_direction = np.array(
-        sorted(
-            {
-                tuple(place)
-                for index in range(len(workspace.directions))
-                for place in workspace.served_places(index).tolist()
-            }
+    # A direction of base_footprint is the right foot's direction and the mirror of the left's.
+    direction_balls = {
+        degrees: region_balls(
+            workspace.served_places(mapped_direction(workspace, degrees)),
+            cell,
+            per_foot,
+            DIRECTION_SEED + index,
+            left_places=workspace.served_places(mapped_direction(workspace, -degrees)),
         )
-    )
-    direction_balls = region_balls(any_direction, cell, per_foot, DIRECTION_SEED)
+        for index, degrees in enumerate(DIRECTION_DEGREES)
+    }
 
     models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
     nominal = models[NOMINAL.name]
@@ -880,9 +899,10 @@ def run_evaluation(
         for m in grid_methods
     ]
     direction_tasks = [
-        KickTask(b, m, NOMINAL, nominal, d, math.radians(degrees))
-        for b in direction_balls
-        for degrees in DIRECTION_DEGREES
+        KickTask(b, m, NOMINAL, nominal, d, math.radians(degrees), foot)
+        for degrees, served in direction_balls.items()
+        for k, b in enumerate(served)
+        for foot in ("right" if k < per_foot else "left",)
         for d in DIRECTION_DISTANCES
         for m in DIRECTION_METHODS
     ]
@@ -930,7 +950,7 @@ def run_evaluation(
         "served_area_cm2": workspace.to_dict()["served_area_cm2"],
         "served_anywhere_cm2": 1e4 * workspace.served_anywhere_area(),
         "straight_default_places": len(straight_places),
-        "direction_balls": direction_balls,
+        "direction_balls": {f"{d:+d}": balls for d, balls in direction_balls.items()},
     }
     evaluation = Evaluation(
         meta,
@@ -1660,10 +1680,12 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         "",
         "### Balls, directions and distances",
         "",
-        f"{len(meta['direction_balls']) // 2} balls per foot drawn over the places served in any "
-        "direction (farthest-point picks among the served cells, each moved within its cell, "
-        f"seed {meta['seeds']['direction']}) × directions "
-        f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left) "
+        "For each direction "
+        f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left), "
+        f"{len(next(iter(meta['direction_balls'].values()))) // 2} balls per foot drawn over the "
+        "places the map serves in that direction (farthest-point picks among its served cells, "
+        "each moved within its cell; where a direction serves fewer cells than balls, a cell "
+        f"holds several; seeds {meta['seeds']['direction']} + the direction's index) "
         f"× distances {', '.join(f'{d:g}' for d in distances)} m × methods "
         f"{', '.join(f'`{m}`' for m in methods)}; the target is the point that far along that "
         "direction from the ball. A request the map (or the planner) does not serve is refused "
