@@ -28,6 +28,8 @@ import numpy as np
 import rclpy
 
 from dmp_kick.nodes.parent import PARENT_PID_ENV
+from dmp_kick.nodes.recorder import CLOSE_TIMEOUT
+from dmp_kick.nodes.spin import TEARDOWN_TIMEOUT
 from dmp_kick.resources import config_file
 from dmp_kick.session_node import SessionError, drive_kick
 from dmp_kick.sim.kick_run import KickRecord
@@ -148,8 +150,9 @@ class Session:
                     f"node {node.name} exited with {node.process.returncode}: " + " | ".join(tail)
                 )
 
-    def stop(self, name: str | None = None, timeout: float = 10.0) -> None:
-        """SIGINT (what Ctrl-C in a launch does), then SIGKILL for one that hangs."""
+    def stop(self, name: str | None = None, timeout: float = TEARDOWN_TIMEOUT) -> None:
+        """SIGINT (what Ctrl-C in a launch does), then SIGKILL for one that hangs (a node
+        ends itself once its teardown takes longer than that, nodes/spin.py)."""
         for node in [n for n in self.processes if name in (None, n.name)]:
             if node.process.poll() is None:
                 node.process.send_signal(signal.SIGINT)
@@ -254,7 +257,7 @@ def _run(session: Session, options: SessionOptions) -> dict[str, Any]:
             if not interrupted:
                 text = "closing the bag (recorder SIGINT) and stopping the nodes"
                 _progress(options, 6, total, text)
-            session.stop("recorder", timeout=30.0)
+            session.stop("recorder", timeout=CLOSE_TIMEOUT)
             session.stop()
     video = ", rendering its video" if options.video else ""
     _progress(options, 7, total, f"measuring the kick from the bag{video}")

@@ -1,20 +1,27 @@
 """Node processes: rclpy's conversion glitch costs one message, any other error stops the node,
-and SIGINT/SIGTERM stop it between callbacks, never inside one."""
+SIGINT/SIGTERM stop it between callbacks, never inside one, and during its start, after its
+construction; a teardown that blocks ends the process after its timeout."""
 
 from __future__ import annotations
 
+import os
+import re
 import signal
 import subprocess
 import sys
 import textwrap
 import threading
+import time
+from pathlib import Path
 
 import pytest
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from ros_helpers import ros_context, wait_for
-from std_msgs.msg import Int32
+from ros_helpers import LATCHED, ros_context, spinning, wait_for
+from std_msgs.msg import Float64, Int32
 
+from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
 from dmp_kick.nodes.qos import RELIABLE_10
 from dmp_kick.nodes.spin import CONVERSION_GLITCH, spin_until_stopped
 
@@ -133,3 +140,91 @@ def test_a_signal_lets_the_callback_in_progress_finish_then_stops_the_node(signu
     assert stdout.splitlines() == ["end", "exit 0"]
     assert process.returncode == 0
     assert "Traceback" not in stderr and "KeyboardInterrupt" not in stderr, stderr
+
+
+def test_sim_bridge_stopped_while_it_starts_exits_0_without_spinning(tmp_path):
+    """SIGINT while the bridge compiles its feed-forward's kernels (an empty numba cache, as on
+    a fresh clone): the construction finishes, the node never spins and is torn down."""
+    with ros_context() as context:
+        probe = Node("start_probe", context=context)
+        periods: list[float] = []
+        statuses: list[DiagnosticStatus] = []
+        probe.create_subscription(Float64, CONTROL_PERIOD_TOPIC, periods.append, LATCHED)
+        probe.create_subscription(DiagnosticStatus, "/sim_bridge/status", statuses.append, 10)
+        with spinning(context, probe):
+            process = subprocess.Popen(
+                [str(Path(sys.executable).with_name("sim_bridge"))],
+                env=os.environ | {"NUMBA_CACHE_DIR": str(tmp_path / "numba")},
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                text=True,
+            )
+            try:
+                # The control period is published before the controller (and its kernels) is
+                # built, the first status after it: in between the node is being constructed.
+                wait_for(lambda: periods, 60, "the bridge's control period")
+                assert statuses == [], "the bridge finished starting before the signal"
+                process.send_signal(signal.SIGINT)
+                signalled = time.monotonic()
+                wait_for(lambda: process.poll() is not None, 90, "the bridge to exit")
+                exited, exited_wall = time.monotonic(), time.time()
+                _, stderr = process.communicate(timeout=10)
+            finally:
+                process.kill()
+        probe.destroy_node()
+    assert process.returncode == 0, stderr
+    assert "Traceback" not in stderr, stderr
+    stop_line = re.search(r"\[(\d+\.\d+)\] \[sim_bridge\]: stop requested while starting", stderr)
+    assert stop_line is not None, stderr
+    # From the end of the construction (the log line's own stamp) to the exit: run_node's
+    # teardown and the interpreter's (0.5 s here, up to 3 s for a node on the loaded machine).
+    teardown = exited_wall - float(stop_line.group(1))
+    print(f"SIGINT to exit {exited - signalled:.2f} s, of which teardown {teardown:.2f} s")
+    assert teardown < 5.0
+    assert exited - signalled < 60.0
+
+
+# A node whose destruction blocks in native code holding the GIL, as a hang in rcl or DDS under
+# rclpy's bindings would; ctypes.PyDLL calls keep the GIL.
+BLOCKING_TEARDOWN_NODE = textwrap.dedent(
+    """
+    import ctypes, sys
+    from rclpy.node import Node
+    from dmp_kick.nodes.spin import run_node
+
+    class BlockingTeardown(Node):
+        def __init__(self):
+            super().__init__("blocking_teardown")
+            print("built", flush=True)
+
+        def destroy_node(self):
+            libc = ctypes.PyDLL(None)
+            while True:
+                libc.sleep(60)
+
+    sys.exit(run_node("blocking_teardown", BlockingTeardown, (), teardown_timeout=2.0))
+    """
+)
+
+
+def test_a_teardown_that_blocks_ends_the_process_with_its_stacks():
+    process = subprocess.Popen(
+        [sys.executable, "-c", BLOCKING_TEARDOWN_NODE],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert process.stdout.readline() == "built\n"
+        process.send_signal(signal.SIGINT)
+        signalled = time.monotonic()
+        _, stderr = process.communicate(timeout=20)
+        elapsed = time.monotonic() - signalled
+    finally:
+        process.kill()
+    print(f"SIGINT to exit {elapsed:.2f} s (teardown_timeout 2 s)")
+    assert process.returncode == 1
+    assert 2.0 <= elapsed < 7.0
+    # faulthandler's dump: where the teardown was stuck.
+    assert "Timeout (0:00:02)!" in stderr, stderr
+    assert "in destroy_node" in stderr and "in tear_down" in stderr, stderr

@@ -57,6 +57,11 @@ from dmp_kick.nodes.parameters import (
 )
 from dmp_kick.nodes.spin import run_node
 
+#: Wall seconds the recorder may take to stop: its teardown writes out the queue its writer
+#: thread is behind on, then closes the bag, so it gets longer than run_node's default; as long
+#: as ``dmp-kick kick`` waits for it before it kills it.
+CLOSE_TIMEOUT = 30.0
+
 
 def _pose_frame(pair: str) -> tuple[str, str] | None:
     topic, _, frame = pair.partition("=")
@@ -391,7 +396,9 @@ class Recorder(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    return run_node("recorder", Recorder, (ParameterError, BagError), args)
+    return run_node(
+        "recorder", Recorder, (ParameterError, BagError), args, teardown_timeout=CLOSE_TIMEOUT
+    )
 
 
 if __name__ == "__main__":

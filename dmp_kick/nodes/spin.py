@@ -23,6 +23,14 @@ from dmp_kick.nodes.parent import PARENT_PID_ENV
 # What pybind11 says when the PyPI rclpy wheels fail to convert a taken message under load.
 CONVERSION_GLITCH = "Unable to convert call argument"
 
+#: Wall seconds a stopped node's teardown (executor, node, context) may take before the process
+#: ends without it; ``dmp-kick kick`` waits as long before it kills a node. The rclpy part takes
+#: 0.02-0.04 s, but a node's ``destroy_node`` also does its own closing first (sim and
+#: lola_bridge join their threads for up to 5 s; the recorder, which closes its bag, asks for
+#: longer). Once, stopped while starting, a sim_bridge stayed in rclpy's part for 9 minutes
+#: (docs/RELIABILITY.md, "A node stopped while it starts").
+TEARDOWN_TIMEOUT = 10.0
+
 
 def spin_until_stopped(
     executor: Executor,
@@ -60,11 +68,30 @@ def freeze_start_heap() -> None:
     gc.freeze()
 
 
+def tear_down(executor: Executor, node: Node, timeout: float = TEARDOWN_TIMEOUT) -> None:
+    """Shut ``executor`` down, destroy ``node`` and shut the context down, or end the process.
+
+    Destroying runs in rcl, the rmw and DDS, which can block there; rclpy's bindings keep the
+    GIL through a destroy, so no Python thread could even notice. faulthandler's watchdog is a
+    native thread: after ``timeout`` s it writes every thread's stack to the log ("Timeout
+    (0:00:10)!" and the stacks) and ends the process with exit code 1. A node told to stop
+    stops either way; the exit code says whether its teardown finished.
+    """
+    faulthandler.dump_traceback_later(timeout, exit=True)
+    try:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    finally:
+        faulthandler.cancel_dump_traceback_later()
+
+
 def run_node(
     name: str,
     make_node: Callable[[], Node],
     startup_errors: tuple[type[Exception], ...],
     args: Sequence[str] | None = None,
+    teardown_timeout: float = TEARDOWN_TIMEOUT,
 ) -> int:
     """The ``main`` of every dmp_kick node process; returns the process exit code.
 
@@ -78,7 +105,8 @@ def run_node(
     step or a bag write cut in half) or inside rclpy's executor (a half-built Task whose
     ``__del__`` then fails), and they shut the context down under callbacks still publishing.
     Here the callback in progress runs to its end, then the node is destroyed and the context
-    shut down, in that order.
+    shut down, in that order, within ``teardown_timeout`` s (:func:`tear_down`). A signal
+    during ``make_node`` lets the construction finish, then the node is torn down unspun.
     """
     # A crash in native code (rcl, DDS, MuJoCo, pinocchio) leaves the Python stack of every
     # thread in the node's log instead of a bare exit code.
@@ -100,13 +128,16 @@ def run_node(
         return 1
     executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
-    freeze_start_heap()
     try:
-        spin_until_stopped(executor, node.context, node.get_logger(), stop)
+        if stop.is_set():
+            # The signal came while the node was being built (the bridges compile kernels for
+            # seconds on a cold cache): it never spins.
+            node.get_logger().info("stop requested while starting: not spinning")
+        else:
+            freeze_start_heap()
+            spin_until_stopped(executor, node.context, node.get_logger(), stop)
     finally:
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
+        tear_down(executor, node, teardown_timeout)
     if PARENT_PID_ENV in os.environ:
         # Started by a driver, which waits for it: once the node is stopped, the interpreter's
         # teardown (DDS's static destructors, the finalisation of MuJoCo, pinocchio, numpy ...)
