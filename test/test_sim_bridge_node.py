@@ -450,7 +450,10 @@ def test_sim_and_bridge_as_processes_run_lockstep_and_stop_cleanly():
                 # while the sim already runs), then half a simulated second of the two.
                 wait_for(lambda: commands, 90, "the bridge's first command")
                 started = clock[-1] if clock else 0
-                wait_for(lambda: clock[-1] >= started + 500 * MS, 90, "the processes' loop")
+                # The probe's /clock reader may be matched after its /joint_commands one.
+                wait_for(
+                    lambda: clock and clock[-1] >= started + 500 * MS, 90, "the processes' loop"
+                )
                 sim_start, wall = clock[-1], time.monotonic()
                 time.sleep(0.5)
                 rate = (clock[-1] - sim_start) / S_TO_NS / (time.monotonic() - wall)
