@@ -229,24 +229,26 @@ def test_the_direction_section_counts_its_requests(quick):
     workspace = load_workspace_map(default_workspace_file())
     rows = data["directions"]
     drawn = data["meta"]["workspace"]["direction_balls"]
-    assert list(drawn) == [f"{d:+d}" for d in evaluation.DIRECTION_DEGREES]
-    per_request = len(evaluation.DIRECTION_DISTANCES) * len(evaluation.DIRECTION_METHODS)
-    assert len(rows) == sum(len(balls) for balls in drawn.values()) * per_request
-    # Each direction's requests are kicked from the balls drawn where the map serves it.
-    for degrees, balls in drawn.items():
-        asked = {
-            (r["ball_x"], r["ball_y"])
-            for r in rows
-            if round(math.degrees(r["requested_direction"])) == int(degrees)
-        }
-        assert asked == {tuple(b) for b in balls}
-        # Right-foot balls first; in the right-kick frame a left kick's y and direction mirror.
-        for k, (x, y) in enumerate(balls):
-            mirror = 1 if k < len(balls) // 2 else -1
-            index = evaluation.mapped_direction(workspace, int(degrees) * mirror)
-            assert workspace.code(index, (x, mirror * y)) == "o"
-            kicks = {r["kick_side"] for r in rows if (r["ball_x"], r["ball_y"]) == (x, y)}
-            assert kicks <= {"right" if mirror == 1 else "left"}
+    groups = [(d, r) for d in evaluation.DIRECTION_DEGREES for r in evaluation.DIRECTION_DISTANCES]
+    assert list(drawn) == [f"{d:+d} {r:g}" for d, r in groups]
+    methods = len(evaluation.DIRECTION_METHODS)
+    assert len(rows) == methods * sum(len(b) for feet in drawn.values() for b in feet.values())
+    # Each group's requests are kicked, by the foot it was drawn for, from the balls drawn
+    # where the map serves that direction (a left kick's mirrored: right-kick frame).
+    for (degrees, distance), feet in zip(groups, drawn.values(), strict=True):
+        for foot, balls in feet.items():
+            mirror = 1 if foot == "right" else -1
+            index = evaluation.mapped_direction(workspace, degrees * mirror)
+            for x, y in balls:
+                assert workspace.code(index, (x, mirror * y)) == "o"
+            asked = [
+                r
+                for r in rows
+                if math.isclose(r["requested_direction"], math.radians(degrees))
+                and r["requested_distance"] == distance
+                and r["kick_side"] == foot
+            ]
+            assert sorted({(r["ball_x"], r["ball_y"]) for r in asked}) == sorted(map(tuple, balls))
     header, body = table_after(markdown, evaluation.DIRECTION_METHOD_HEADING)
     assert [r[0] for r in body] == list(evaluation.DIRECTION_METHODS)
     for row in body:

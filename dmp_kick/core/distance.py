@@ -44,10 +44,11 @@ A kick that leaves more than 5° off the others' direction law is a glancing str
 out of both fits (listed in the calibration file as ``glancing``).
 
 On the default floor (``dmp-kick calibrate``, the shipped data/calibration/kick_distance.yaml):
-116 kicks, none glancing (the strikes whose sole the planner finds would overlap the support foot
-are refused, not kicked); the rolling law leaves 0.151 m RMS (at most 0.73 m, 25 % of that
-kick's distance), the direction law 2.2° at most; the calibrated directions at 1 m/s span
--48.0..+46.1°. The fit is
+173 kicks at 0.3..1.5 m/s, none glancing (the strikes whose sole the planner finds would overlap
+the support foot are refused, not kicked); the rolling law leaves 0.166 m RMS (at most 0.60 m;
+33 % of a 1.3 m inward kick's distance), the direction law 2.2° at most; the calibrated
+directions at 1 m/s span -48.0..+46.1°. The kick-to-kick scatter of the fastest kicks is of
+that size: from three balls 5 mm apart at 1.5 m/s the ball rolled 4.9, 5.2 and 5.9 m. The fit is
 used only where it rises, within the calibrated speeds and aims. It holds for the floor it was
 made on (``FloorParameters``: rolling deceleration, friction, the impact's restitution and
 contact time) and for the kick primitive it was made with (its strike's signature: the

@@ -31,6 +31,7 @@ the markdown.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import json
 import math
 import multiprocessing
@@ -161,37 +162,45 @@ def workspace_grid(workspace: Workspace, per_axis: int) -> list[tuple[float, flo
 
 
 def region_balls(
+    places: Array, cell: tuple[float, float], per_foot: int, seed: int
+) -> list[tuple[float, float]]:
+    """``per_foot`` balls per foot spread over ``places`` (cell centres, m, right-kick frame,
+    :func:`foot_balls`); the left foot's are drawn apart and mirrored. Right-foot balls
+    first."""
+    if len(places) == 0:
+        raise ValueError("the workspace map serves no ball: nothing to evaluate")
+    rng = np.random.default_rng(seed)
+    return [*foot_balls(places, cell, per_foot, rng), *foot_balls(places, cell, per_foot, rng, -1)]
+
+
+def foot_balls(
     places: Array,
     cell: tuple[float, float],
     per_foot: int,
-    seed: int,
-    left_places: Array | None = None,
+    rng: np.random.Generator,
+    mirror: float = 1.0,
 ) -> list[tuple[float, float]]:
-    """``per_foot`` balls per foot spread over ``places`` (cell centres, m, right-kick frame):
-    farthest-point picks, so they span the region, each moved by a uniform random offset within
-    its ``cell`` (dx, dy), so they are unseen by the map; the left foot's are drawn apart and
-    mirrored. Right-foot balls first. An offset that puts the ball into a resting foot (a cell
-    at the toe: kick_geometry.foot_overlap) moves it ahead, 0.5 mm at a time, until it lies
-    clear: no ball can lie there. ``left_places``: the left foot's own places (right-kick
-    frame), when they differ (a direction is the mirror image of the right foot's)."""
-    left_places = places if left_places is None else left_places
-    if len(places) == 0 or len(left_places) == 0:
-        raise ValueError("the workspace map serves no ball: nothing to evaluate")
-    rng = np.random.default_rng(seed)
+    """``per_foot`` balls of one foot over ``places`` (cell centres, m, right-kick frame; none
+    if there are none): farthest-point picks, so they span the region, each moved by a uniform
+    random offset within its ``cell`` (dx, dy), so they are unseen by the map; ``mirror`` -1:
+    a left foot's, y mirrored. An offset that puts the ball into a resting foot (a cell at the
+    toe: kick_geometry.foot_overlap) moves it ahead, 0.5 mm at a time, until it lies clear: no
+    ball can lie there."""
+    if len(places) == 0:
+        return []
+    chosen = [int(rng.integers(len(places)))]
+    nearest = np.linalg.norm(places - places[chosen[0]], axis=1)
+    while len(chosen) < per_foot:
+        index = int(np.argmax(nearest + rng.uniform(0.0, 1e-9, len(places))))
+        chosen.append(index)
+        nearest = np.minimum(nearest, np.linalg.norm(places - places[index], axis=1))
+    offsets = rng.uniform(-0.49, 0.49, (per_foot, 2)) * np.array(cell)
     balls = []
-    for mirror, foot_places in ((1.0, places), (-1.0, left_places)):
-        chosen = [int(rng.integers(len(foot_places)))]
-        nearest = np.linalg.norm(foot_places - foot_places[chosen[0]], axis=1)
-        while len(chosen) < per_foot:
-            index = int(np.argmax(nearest + rng.uniform(0.0, 1e-9, len(foot_places))))
-            chosen.append(index)
-            nearest = np.minimum(nearest, np.linalg.norm(foot_places - foot_places[index], axis=1))
-        offsets = rng.uniform(-0.49, 0.49, (per_foot, 2)) * np.array(cell)
-        for (x, y), (dx, dy) in zip(foot_places[chosen], offsets, strict=True):
-            ball_x, ball_y = round(float(x + dx), 4), round(float(y + dy), 4)
-            while foot_overlap(np.array([ball_x, ball_y]), "right") is not None:
-                ball_x = round(ball_x + 0.0005, 4)
-            balls.append((ball_x, round(mirror * ball_y, 4)))
+    for (x, y), (dx, dy) in zip(places[chosen], offsets, strict=True):
+        ball_x, ball_y = round(float(x + dx), 4), round(float(y + dy), 4)
+        while foot_overlap(np.array([ball_x, ball_y]), "right") is not None:
+            ball_x = round(ball_x + 0.0005, 4)
+        balls.append((ball_x, round(mirror * ball_y, 4)))
     return balls
 
 
@@ -204,15 +213,27 @@ def mapped_direction(workspace: WorkspaceMap, degrees: float) -> int:
     return index
 
 
-def default_kick_places(workspace: WorkspaceMap, planner: KickPlanner) -> Array:
-    """The map's cells served straight ahead from which the default kick (straight,
-    ``default_distance``) is planned too: a far ball's knee may not be fast enough for it."""
-    straight = int(np.argmin(np.abs(workspace.directions)))
+def kick_places(
+    workspace: WorkspaceMap,
+    planner: KickPlanner,
+    degrees: float = 0.0,
+    distances: Sequence[float | None] = (None,),
+) -> Array:
+    """The map's cells served towards ``degrees`` (right-kick frame) from which the kick to
+    each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
+    ``planner`` (a right kick): the map plans every cell at the slowest calibrated speed, and
+    a faster kick from a far ball may need more knee speed, or swing its sole into the support
+    foot's."""
+    direction = math.radians(degrees)
     places = []
-    for x, y in workspace.served_places(straight):
+    for x, y in workspace.served_places(mapped_direction(workspace, degrees)):
+        ball = np.array([x, y, BALL_RADIUS])
         try:
-            planner.request(np.array([x, y, BALL_RADIUS]))
-            planner.plan(np.array([x, y, BALL_RADIUS]))
+            for distance in distances:
+                reach = planner.options.default_distance if distance is None else distance
+                planner.plan(
+                    ball, (x + reach * math.cos(direction), y + reach * math.sin(direction))
+                )
         except ValueError:
             continue
         places.append((x, y))
@@ -862,26 +883,34 @@ def run_evaluation(
     nominal_model, fit = calibrated_com_model()
     cell = (workspace.xs[1] - workspace.xs[0], workspace.ys[1] - workspace.ys[0])
     per_foot = 2 if quick else REGION_BALLS_PER_FOOT
-    straight_places = default_kick_places(
-        workspace,
-        KickPlanner(
-            primitive, calibration=calibration, workspace_map=workspace, com_model=nominal_model
-        ),
+    right_kick = KickPlanner(
+        primitive,
+        PlanOptions(kick_foot="right"),
+        calibration=calibration,
+        workspace_map=workspace,
+        com_model=nominal_model,
     )
+    straight_places = kick_places(workspace, right_kick)
     balls = (
         list(FIGURE_BALLS) if quick else region_balls(straight_places, cell, per_foot, GRID_SEED)
     )
     # A direction of base_footprint is the right foot's direction and the mirror of the left's.
-    direction_balls = {
-        degrees: region_balls(
-            workspace.served_places(mapped_direction(workspace, degrees)),
-            cell,
-            per_foot,
-            DIRECTION_SEED + index,
-            left_places=workspace.served_places(mapped_direction(workspace, -degrees)),
-        )
-        for index, degrees in enumerate(DIRECTION_DEGREES)
+    # Per direction and distance, the places each foot serves: the right foot's towards d, the
+    # left foot's (right-kick frame) towards -d.
+    direction_places = {
+        (degrees, distance): kick_places(workspace, right_kick, degrees, (distance,))
+        for degrees in {*DIRECTION_DEGREES, *(-d for d in DIRECTION_DEGREES)}
+        for distance in DIRECTION_DISTANCES
     }
+    direction_balls: dict[tuple[int, float], dict[str, list[tuple[float, float]]]] = {}
+    for index, (degrees, distance) in enumerate(
+        itertools.product(DIRECTION_DEGREES, DIRECTION_DISTANCES)
+    ):
+        rng = np.random.default_rng(DIRECTION_SEED + index)
+        direction_balls[degrees, distance] = {
+            "right": foot_balls(direction_places[degrees, distance], cell, per_foot, rng),
+            "left": foot_balls(direction_places[-degrees, distance], cell, per_foot, rng, -1),
+        }
 
     models = {c.name: planner_model(c, nominal_model) for c in (NOMINAL, *ROBUSTNESS)}
     nominal = models[NOMINAL.name]
@@ -899,11 +928,10 @@ def run_evaluation(
         for m in grid_methods
     ]
     direction_tasks = [
-        KickTask(b, m, NOMINAL, nominal, d, math.radians(degrees), foot)
-        for degrees, served in direction_balls.items()
-        for k, b in enumerate(served)
-        for foot in ("right" if k < per_foot else "left",)
-        for d in DIRECTION_DISTANCES
+        KickTask(b, m, NOMINAL, nominal, distance, math.radians(degrees), foot)
+        for (degrees, distance), feet in direction_balls.items()
+        for foot, served in feet.items()
+        for b in served
         for m in DIRECTION_METHODS
     ]
     everything = [*tasks, *power_tasks, *direction_tasks]
@@ -950,7 +978,17 @@ def run_evaluation(
         "served_area_cm2": workspace.to_dict()["served_area_cm2"],
         "served_anywhere_cm2": 1e4 * workspace.served_anywhere_area(),
         "straight_default_places": len(straight_places),
-        "direction_balls": {f"{d:+d}": balls for d, balls in direction_balls.items()},
+        "direction_balls": {
+            f"{d:+d} {distance:g}": feet for (d, distance), feet in direction_balls.items()
+        },
+        # Per foot: the right foot's places towards d, the left foot's mirror those towards -d.
+        "direction_places_cm2": {
+            f"{d:+d} {distance:g}": {
+                foot: 1e4 * workspace.cell_area * len(direction_places[sign * d, distance])
+                for foot, sign in (("right", 1), ("left", -1))
+            }
+            for d, distance in direction_balls
+        },
     }
     evaluation = Evaluation(
         meta,
@@ -1611,6 +1649,8 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
     × methods, simulated where the map serves them."""
     rows = evaluation.directions
     meta = evaluation.meta["workspace"]
+    drawn = meta["direction_balls"].values()
+    per_foot = max((len(balls) for feet in drawn for balls in feet.values()), default=0)
     files = evaluation.figures["files"]
     methods = [m for m in METHODS if any(r["method"] == m for r in rows)]
     degrees = sorted({round(math.degrees(r["requested_direction"])) for r in rows})
@@ -1681,17 +1721,24 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         "### Balls, directions and distances",
         "",
         "For each direction "
-        f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left), "
-        f"{len(next(iter(meta['direction_balls'].values()))) // 2} balls per foot drawn over the "
-        "places the map serves in that direction (farthest-point picks among its served cells, "
-        "each moved within its cell; where a direction serves fewer cells than balls, a cell "
-        f"holds several; seeds {meta['seeds']['direction']} + the direction's index) "
-        f"× distances {', '.join(f'{d:g}' for d in distances)} m × methods "
-        f"{', '.join(f'`{m}`' for m in methods)}; the target is the point that far along that "
-        "direction from the ball. A request the map (or the planner) does not serve is refused "
-        "with its reason and not simulated; the others are kicked in MuJoCo and rolled until the "
-        "ball rests. Direction error: the ball's measured direction (start to rest) minus the "
-        "requested one. Success as in the grid.",
+        f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left) "
+        f"and rest distance {', '.join(f'{d:g}' for d in distances)} m, up to {per_foot} balls "
+        "per foot drawn over the places the map serves in that direction and from whose cell "
+        "centre that kick is planned (the map plans every cell at the slowest calibrated speed; "
+        "a faster kick from a far ball may need more knee speed, and an inward one may follow "
+        "through into the support foot): farthest-point picks among those cells, each moved "
+        "within its cell (a region of fewer cells than balls holds several per cell; none where "
+        f"no cell serves the kick), seed {meta['seeds']['direction']} + the group's index. Those "
+        "regions, per foot (right / left, cm²): "
+        + "; ".join(
+            f"{key.replace(' ', '° ')} m: {area['right']:.0f} / {area['left']:.0f}"
+            for key, area in meta["direction_places_cm2"].items()
+        )
+        + f". Methods {', '.join(f'`{m}`' for m in methods)}; the target is the point that far "
+        "along that direction from the ball. A request the planner does not serve (the ball "
+        "moved off its cell's centre) is refused with its reason and not simulated; the others "
+        "are kicked in MuJoCo and rolled until the ball rests. Direction error: the ball's "
+        "measured direction (start to rest) minus the requested one. Success as in the grid.",
         "",
         DIRECTION_METHOD_HEADING,
         "",
