@@ -83,10 +83,6 @@ def _signals(handler: Callable[[int, FrameType | None], None]) -> Iterator[None]
             signal.signal(signum, old)
 
 
-def _raise_signal(signum: int, _frame: FrameType | None) -> None:
-    raise _Signal(signum)
-
-
 @dataclass
 class SessionOptions:
     ball: tuple[float, float] = (0.17, -0.05)
@@ -124,6 +120,21 @@ class Session:
     options: SessionOptions
     env: dict[str, str]
     processes: list[NodeProcess] = field(default_factory=list)
+    #: The SIGINT/SIGTERM that stopped the session, once one came.
+    signum: int | None = None
+
+    def on_signal(self, signum: int, _frame: FrameType | None) -> None:
+        """The session's signal handler: it stops whatever the main thread is doing."""
+        self.signum = signum
+        raise _Signal(signum)
+
+    def raise_if_signalled(self) -> None:
+        """Raise the signal's stop again if one came: its exception raised inside rclpy's
+        conversion of a taken message comes out of ``spin_once`` as pybind11's RuntimeError
+        ("Unable to convert call argument"), and the stop would be lost (1 of 5 Ctrl-C runs
+        beside three busy loops ended with exit code 1 and that traceback)."""
+        if self.signum is not None:
+            raise _Signal(self.signum)
 
     def start(self, name: str, *parameters: str, node_name: str | None = None) -> NodeProcess:
         """Start node module ``name`` with its config file, ``parameters`` (``key:=value``)
@@ -195,7 +206,7 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
         raise SessionError(f"bridge must be one of {BRIDGES}, got {options.bridge!r}")
     session = Session(options, env)
     try:
-        with _signals(_raise_signal):
+        with _signals(session.on_signal):
             return _run(session, options)
     except _Signal as stop:
         bag = options.out / "bag"

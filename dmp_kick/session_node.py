@@ -29,6 +29,7 @@ from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import primitive_from_yaml
 from dmp_kick.nodes.conversions import ns_to_time
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
+from dmp_kick.nodes.spin import CONVERSION_GLITCH
 from dmp_kick.resources import demonstration_bag
 
 
@@ -42,6 +43,8 @@ class NodeStarter(Protocol):
     def start(self, name: str, *parameters: str, node_name: str | None = None) -> object: ...
 
     def check_alive(self) -> None: ...
+
+    def raise_if_signalled(self) -> None: ...
 
 
 class KickRequest(Protocol):
@@ -131,7 +134,13 @@ def _wait(
 ) -> None:
     deadline = time.monotonic() + timeout
     while not condition():
-        executor.spin_once(timeout_sec=0.05)
+        try:
+            executor.spin_once(timeout_sec=0.05)
+        except RuntimeError as error:
+            if CONVERSION_GLITCH not in str(error):
+                raise
+            # A lost message, or a signal's stop raised inside rclpy's conversion of one.
+            session.raise_if_signalled()
         session.check_alive()
         if time.monotonic() > deadline:
             raise SessionError(f"timed out after {timeout:.0f} s waiting for {what}")

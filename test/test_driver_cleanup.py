@@ -11,7 +11,11 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 from dmp_kick.bag.reader import BagReader
+from dmp_kick.kick_session import Session, SessionOptions
+from dmp_kick.session_node import _wait
 
 DMP_KICK = Path(sys.executable).with_name("dmp-kick")
 NODE_PROCESSES = 8  # recorder, viz, sim, sim_bridge, ik, planner, learner, player
@@ -111,3 +115,33 @@ def test_every_node_exits_within_2_s_of_a_sigkill_of_the_driver(tmp_path: Path) 
     # They stopped cleanly (SIGTERM from the kernel): the recorder closed its bag.
     with BagReader(tmp_path / "run" / "bag", topics=["/joint_states"]) as bag:
         assert bag.topics["/joint_states"].count > 0
+
+
+class GlitchingExecutor:
+    """An executor whose every spin fails as the PyPI rclpy wheels' message conversion does,
+    after ``good`` spins that do nothing (the glitch is not reproducible on demand)."""
+
+    def __init__(self, good: int = 0) -> None:
+        self.good, self.spins = good, 0
+
+    def spin_once(self, timeout_sec: float) -> None:
+        self.spins += 1
+        if self.spins > self.good:
+            raise RuntimeError("Unable to convert call argument '0' to Python object")
+
+
+def test_a_signal_lost_in_rclpy_s_message_conversion_still_stops_the_session(tmp_path) -> None:
+    session = Session(SessionOptions(out=tmp_path), env={})
+    # Without a signal a conversion glitch is a lost message: the wait goes on.
+    executor = GlitchingExecutor()
+    with pytest.raises(Exception, match="timed out after 0 s waiting for nothing"):
+        _wait(executor, session, lambda: False, 0.3, "nothing")
+    assert executor.spins >= 3
+    # The handler's stop raised inside the conversion comes out as the glitch: it is raised
+    # again, as the signal it was.
+    with pytest.raises(BaseException) as stop:
+        session.on_signal(signal.SIGINT, None)
+    executor = GlitchingExecutor(good=2)
+    with pytest.raises(type(stop.value)) as again:
+        _wait(executor, session, lambda: False, 60.0, "nothing")
+    assert again.value.signum == signal.SIGINT and executor.spins == 3
