@@ -4,6 +4,7 @@ in, the power kick's limits, the CLI prints it."""
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 
@@ -15,10 +16,19 @@ from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import BallRefused, Workspace, sole_clearance, strike_geometry
-from dmp_kick.core.plan import KickPlanner, KickUnreachable, PlanOptions, TargetRefused, plan_kick
+from dmp_kick.core.plan import (
+    KickPlanner,
+    KickUnreachable,
+    PlanOptions,
+    TargetRefused,
+    plan_foot,
+    plan_kick,
+)
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.core.rotations import quaternion_to_matrix
 from dmp_kick.model import load_pinocchio_model
 from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull
+from dmp_kick.model.shapes import FOOT_SHELL_HEIGHT
 from dmp_kick.resources import default_calibration_file, default_primitive_file
 
 PRIMITIVE = load_primitive(default_primitive_file())
@@ -206,6 +216,43 @@ def test_a_kick_whose_sole_would_strike_the_support_foot_is_refused_by_name() ->
     KickPlanner(PRIMITIVE, overlapping, calibration=CALIBRATION, warm_up=False).plan(
         np.array([0.18, -0.02, BALL_RADIUS])
     )
+
+
+def test_an_inward_kick_follows_through_straight_ahead_past_the_support_foot() -> None:
+    """From in front of the support foot towards +45° (inward): followed through along the
+    strike, the sole would sweep 5.1 mm into the support foot 70 ms after contact; the planner
+    then follows through straight ahead, which passes. Where the strike's own follow-through
+    passes (an outward kick), it is kept."""
+    wide = Workspace(0.12, 0.24, -0.12, 0.12)
+    options = PlanOptions(kick_foot="right", workspace=wide, max_direction=math.radians(60.0))
+    planner = KickPlanner(PRIMITIVE, options, calibration=CALIBRATION)
+
+    def feet(ball: tuple[float, float], degrees: float):
+        """The planned foot, checked against plan_foot, and the strike-long follow-through."""
+        position = np.array([*ball, BALL_RADIUS])
+        turn = math.radians(degrees)
+        target = (ball[0] + math.cos(turn), ball[1] + math.sin(turn))
+        plan = planner.plan(position, target=target)  # planned, not refused
+        request = planner.request(position, target)
+        strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
+        common = (PRIMITIVE, request.ball_in_support, strike, request.contact_speed, 0.01, 1.0)
+        foot = plan_foot(*common, plan.follow_through)
+        np.testing.assert_allclose(foot.position, plan.foot, atol=1e-12)
+        return foot, plan_foot(*common), strike
+
+    def least_gap(foot) -> float:
+        rotation = quaternion_to_matrix(foot.orientation)
+        gaps = sole_clearance(foot.position, np.arctan2(rotation[:, 1, 0], rotation[:, 0, 0]))
+        return float(np.min(gaps[foot.position[:, 2] < FOOT_SHELL_HEIGHT]))
+
+    inward, along, strike = feet((0.16, 0.02), 45.0)
+    assert strike.swing_direction > 0.0
+    assert least_gap(along) < -0.004  # 5.1 mm into the support foot
+    assert least_gap(inward) >= 0.0
+    np.testing.assert_allclose(inward.settings.retract_frame, np.eye(3), atol=1e-12)
+    outward, along, _ = feet((0.16, -0.11), -30.0)
+    np.testing.assert_array_equal(outward.position, along.position)
+    np.testing.assert_allclose(outward.settings.retract_frame, outward.settings.frame, atol=1e-12)
 
 
 def test_a_ball_on_the_resting_kicking_toe_is_refused_and_one_clear_of_it_planned() -> None:

@@ -52,7 +52,7 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 7.0
+  '-45': 12.0
   '-30': 20.0
   '-20': 35.0
   '-10': 31.0
@@ -66,9 +66,9 @@ codes:
   - oosssssssssssssssss
   - oosssssssssssssssss
   - oosssssssssssssssss
-  - aasssssssssssssssss
-  - aasssssssssssssssss
-  - aasssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
+  - oasssssssssssssssss
   - oaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss

@@ -196,6 +196,10 @@ class KickPlan:
     planning_time: float = 0.0  # s
     #: (T,3) the eq. 5 pelvis plan before the COM correction moved it (None: not recorded)
     model_pelvis: Array | None = None
+    #: The direction (rad, S of a right kick) the foot follows through along after contact
+    #: (``plan_foot``): the strike's swing, or straight ahead where that would sweep the sole
+    #: into the support foot.
+    follow_through: float = 0.0
 
     @property
     def contact_speed(self) -> float:
@@ -242,6 +246,9 @@ class StrikeSettings(NamedTuple):
     duration: float
     retract_duration: float
     retract_scale: Array
+    #: The retraction's frame (rows: its axes in S): the kick frame, or straight ahead after an
+    #: inward strike (``plan_foot``).
+    retract_frame: Array
 
 
 def plan_foot(
@@ -251,9 +258,11 @@ def plan_foot(
     contact_speed: float,
     dt: float,
     time_scale: float,
+    follow_through: float | None = None,
 ) -> FootPlan:
     """The strike driven to meet the ball as ``strike`` says at ``contact_speed``, then the
-    retraction from the strike's end state back to rest (right kick, S).
+    retraction from the strike's end state back to rest (right kick, S), followed through
+    along ``follow_through`` (rad, S; None: along the strike's swing).
 
     Both DMPs of the foot run in the kick's frame: S turned about the vertical by the ball's
     direction (turning a DMP's inputs and outputs by a rotation about z is exact for the
@@ -350,27 +359,37 @@ def plan_foot(
     # heights and times (scaled, the foot hovered 1-5 mm above the floor after its planned
     # touch-down, unloaded, while the plan already counted on it).
     retract_scale = scale * np.array([1.0, 1.0, 0.0]) + np.array([0.0, 0.0, 1.0])
+    follow = strike.swing_direction if follow_through is None else follow_through
+    retract_frame = quaternion_to_matrix(about_z(follow)).T
+    into_retract = retract_frame @ frame.T
     back = primitive.foot_retract.rollout(
         dt=dt,
-        start=swing.position[-1],
-        goal=frame @ start,
+        start=into_retract @ swing.position[-1],
+        goal=retract_frame @ start,
         duration=retract_duration,
-        initial_velocity=swing.velocity[-1],
+        initial_velocity=into_retract @ swing.velocity[-1],
         forcing_scale=retract_scale,
     )
-    position = np.vstack([swing.position, back.position[1:]]) @ frame
+    position = np.vstack([swing.position @ frame, back.position[1:] @ retract_frame])
     # Once back at rest the foot is on the floor: never plan it below the floor.
     position[:, 2] = np.maximum(position[:, 2], 0.0)
     return FootPlan(
         position=position,
-        velocity=np.vstack([swing.velocity, back.velocity[1:]]) @ frame,
-        acceleration=np.vstack([swing.acceleration, back.acceleration[1:]]) @ frame,
+        velocity=np.vstack([swing.velocity @ frame, back.velocity[1:] @ retract_frame]),
+        acceleration=np.vstack([swing.acceleration @ frame, back.acceleration[1:] @ retract_frame]),
         orientation=orientation,
         angular_velocity=angular_velocity,
         contact=strike_steps,
         strike_velocity=strike_velocity,
         settings=StrikeSettings(
-            frame, frame @ start, meet, scale, strike_duration, retract_duration, retract_scale
+            frame,
+            frame @ start,
+            meet,
+            scale,
+            strike_duration,
+            retract_duration,
+            retract_scale,
+            retract_frame,
         ),
     )
 
@@ -628,12 +647,27 @@ class KickPlanner:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
         strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
+        follow_through = strike.swing_direction
         foot_plan = plan_foot(
             self.primitive, request.ball_in_support, strike, speed, options.dt, options.time_scale
         )
-        foot = foot_plan.position
         foot_rotation = quaternion_to_matrix(foot_plan.orientation)
-        self._check_sole_clearance(where, foot, foot_rotation)
+        try:
+            self._check_sole_clearance(where, foot_plan.position, foot_rotation)
+        except KickUnreachable:
+            if strike.swing_direction <= 0.0:
+                raise
+            # Followed through along an inward strike from in front of the support foot, the
+            # sole swept 2-25 mm into the support foot 40-70 ms after contact, below the
+            # shell's top: straight ahead it may pass.
+            follow_through = 0.0
+            foot_plan = plan_foot(
+                *(self.primitive, request.ball_in_support, strike, speed),
+                *(options.dt, options.time_scale, follow_through),
+            )
+            foot_rotation = quaternion_to_matrix(foot_plan.orientation)
+            self._check_sole_clearance(where, foot_plan.position, foot_rotation)
+        foot = foot_plan.position
         samples = len(foot)
         times = np.arange(samples) * options.dt
         if samples not in self._patterns:
@@ -730,6 +764,7 @@ class KickPlanner:
             predicted_rest=predicted,
             target=None if request.target is None else request.target.copy(),
             model_pelvis=mirror_if_left(pelvis_plan.position, side),
+            follow_through=follow_through,
         )
 
     def _check_sole_clearance(self, where: str, foot: Array, foot_rotation: Array) -> None:

@@ -128,7 +128,8 @@ class Replanner:
 
         def foot_for(ball_in_support: Array) -> FootPlan:
             return plan_foot(
-                planner.primitive, ball_in_support, strike, speed, dt, options.time_scale
+                *(planner.primitive, ball_in_support, strike, speed),
+                *(dt, options.time_scale, plan.follow_through),
             )
 
         planned, wanted = foot_for(running.ball_in_support), foot_for(moved.ball_in_support)
@@ -216,17 +217,23 @@ class Replanner:
         for _ in range(contact - switch - 1):
             states.append(stepper.step(dt))
         swing_end = states[-1]
+        retract_frame = settings.retract_frame
+        into_retract = retract_frame @ frame.T
         back = primitive.foot_retract.rollout(
             dt=dt,
-            start=swing_end.position,
-            goal=settings.start,
+            start=into_retract @ swing_end.position,
+            goal=into_retract @ settings.start,
             duration=settings.retract_duration,
-            initial_velocity=swing_end.velocity,
+            initial_velocity=into_retract @ swing_end.velocity,
             forcing_scale=settings.retract_scale,
         )
         new = [
-            np.vstack([np.array([getattr(s, name) for s in states]), getattr(back, name)[1:]])
-            @ frame
+            np.vstack(
+                [
+                    np.array([getattr(s, name) for s in states]) @ frame,
+                    getattr(back, name)[1:] @ retract_frame,
+                ]
+            )
             for name in ("position", "velocity", "acceleration")
         ]
         position = planned.position.copy()
