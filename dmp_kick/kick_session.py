@@ -28,6 +28,8 @@ import numpy as np
 import rclpy
 
 from dmp_kick.nodes.parent import PARENT_PID_ENV
+from dmp_kick.nodes.recorder import CLOSE_TIMEOUT
+from dmp_kick.nodes.spin import TEARDOWN_TIMEOUT
 from dmp_kick.resources import config_file
 from dmp_kick.session_node import SessionError, drive_kick
 from dmp_kick.sim.kick_run import KickRecord
@@ -81,10 +83,6 @@ def _signals(handler: Callable[[int, FrameType | None], None]) -> Iterator[None]
             signal.signal(signum, old)
 
 
-def _raise_signal(signum: int, _frame: FrameType | None) -> None:
-    raise _Signal(signum)
-
-
 @dataclass
 class SessionOptions:
     ball: tuple[float, float] = (0.17, -0.05)
@@ -122,6 +120,21 @@ class Session:
     options: SessionOptions
     env: dict[str, str]
     processes: list[NodeProcess] = field(default_factory=list)
+    #: The SIGINT/SIGTERM that stopped the session, once one came.
+    signum: int | None = None
+
+    def on_signal(self, signum: int, _frame: FrameType | None) -> None:
+        """The session's signal handler: it stops whatever the main thread is doing."""
+        self.signum = signum
+        raise _Signal(signum)
+
+    def raise_if_signalled(self) -> None:
+        """Raise the signal's stop again if one came: its exception raised inside rclpy's
+        conversion of a taken message comes out of ``spin_once`` as pybind11's RuntimeError
+        ("Unable to convert call argument"), and the stop would be lost (1 of 5 Ctrl-C runs
+        beside three busy loops ended with exit code 1 and that traceback)."""
+        if self.signum is not None:
+            raise _Signal(self.signum)
 
     def start(self, name: str, *parameters: str, node_name: str | None = None) -> NodeProcess:
         """Start node module ``name`` with its config file, ``parameters`` (``key:=value``)
@@ -148,8 +161,9 @@ class Session:
                     f"node {node.name} exited with {node.process.returncode}: " + " | ".join(tail)
                 )
 
-    def stop(self, name: str | None = None, timeout: float = 10.0) -> None:
-        """SIGINT (what Ctrl-C in a launch does), then SIGKILL for one that hangs."""
+    def stop(self, name: str | None = None, timeout: float = TEARDOWN_TIMEOUT) -> None:
+        """SIGINT (what Ctrl-C in a launch does), then SIGKILL for one that hangs (a node
+        ends itself once its teardown takes longer than that, nodes/spin.py)."""
         for node in [n for n in self.processes if name in (None, n.name)]:
             if node.process.poll() is None:
                 node.process.send_signal(signal.SIGINT)
@@ -192,7 +206,7 @@ def run_session(options: SessionOptions) -> dict[str, Any]:
         raise SessionError(f"bridge must be one of {BRIDGES}, got {options.bridge!r}")
     session = Session(options, env)
     try:
-        with _signals(_raise_signal):
+        with _signals(session.on_signal):
             return _run(session, options)
     except _Signal as stop:
         bag = options.out / "bag"
@@ -254,7 +268,7 @@ def _run(session: Session, options: SessionOptions) -> dict[str, Any]:
             if not interrupted:
                 text = "closing the bag (recorder SIGINT) and stopping the nodes"
                 _progress(options, 6, total, text)
-            session.stop("recorder", timeout=30.0)
+            session.stop("recorder", timeout=CLOSE_TIMEOUT)
             session.stop()
     video = ", rendering its video" if options.video else ""
     _progress(options, 7, total, f"measuring the kick from the bag{video}")

@@ -223,11 +223,32 @@ def test_a_region_ball_drawn_into_the_toe_moves_ahead_until_it_clears_it():
 
 def test_the_direction_section_counts_its_requests(quick):
     _, data, markdown = quick
+    from dmp_kick.core.workspace_map import load_workspace_map
+    from dmp_kick.resources import default_workspace_file
+
+    workspace = load_workspace_map(default_workspace_file())
     rows = data["directions"]
-    per_foot = len(data["meta"]["workspace"]["direction_balls"])
-    assert len(rows) == per_foot * len(evaluation.DIRECTION_DEGREES) * len(
-        evaluation.DIRECTION_DISTANCES
-    ) * len(evaluation.DIRECTION_METHODS)
+    drawn = data["meta"]["workspace"]["direction_balls"]
+    groups = [(d, r) for d in evaluation.DIRECTION_DEGREES for r in evaluation.DIRECTION_DISTANCES]
+    assert list(drawn) == [f"{d:+d} {r:g}" for d, r in groups]
+    methods = len(evaluation.DIRECTION_METHODS)
+    assert len(rows) == methods * sum(len(b) for feet in drawn.values() for b in feet.values())
+    # Each group's requests are kicked, by the foot it was drawn for, from the balls drawn
+    # where the map serves that direction (a left kick's mirrored: right-kick frame).
+    for (degrees, distance), feet in zip(groups, drawn.values(), strict=True):
+        for foot, balls in feet.items():
+            mirror = 1 if foot == "right" else -1
+            index = evaluation.mapped_direction(workspace, degrees * mirror)
+            for x, y in balls:
+                assert workspace.code(index, (x, mirror * y)) == "o"
+            asked = [
+                r
+                for r in rows
+                if math.isclose(r["requested_direction"], math.radians(degrees))
+                and r["requested_distance"] == distance
+                and r["kick_side"] == foot
+            ]
+            assert sorted({(r["ball_x"], r["ball_y"]) for r in asked}) == sorted(map(tuple, balls))
     header, body = table_after(markdown, evaluation.DIRECTION_METHOD_HEADING)
     assert [r[0] for r in body] == list(evaluation.DIRECTION_METHODS)
     for row in body:
