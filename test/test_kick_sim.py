@@ -79,7 +79,8 @@ def test_no_servo_is_at_its_torque_limit_before_the_strike(ball) -> None:
     """docs/MODEL.md, "Servo torque saturation": with the support ankle's torque fed forward at
     1.2 the support ankle no longer reaches its limit as the weight comes onto it (at 1.0 it
     did for 6-8 control periods of these kicks, 4.7-6.8 % of the kick in all); what is left is
-    the kicking hip pitch, 0.15-0.18 s after the strike (2.7 % of the kick)."""
+    the kicking hip pitch 0.15-0.18 s after the strike, for the first physics step after each
+    new target (2.7 % of the kick)."""
     plan, record, outcome = _run(ball)
     before = set().union(*record.saturated[: plan.contact_index])
     print(

@@ -109,9 +109,9 @@ class BalanceGains:
     #: sweep (docs/MODEL.md), successful of 84: 0: 39, 0.7: 83, 1.0: 84, 1.2: 84, 1.3: 84.
     #: 1.2, not 1: the support knee and hip sag too, and with them the body tipped up to
     #: 26 mrad forward as the weight came onto the support foot; the pitch feedback's answer
-    #: drove the support ankle to its torque limit there in every straight kick (202 control
+    #: drove the support ankle to its torque limit there in every straight kick (206 control
     #: periods over the saturation sweep's 34 kicks); at 1.2 the tip is 20 mrad and no period
-    #: (1.1: 41; 1.3, 1.4: none, but more periods after the strike), all 34 still successful
+    #: (1.1: 30; 1.3, 1.4: none, but more periods after the strike), all 34 still successful
     #: (docs/MODEL.md, "Servo torque saturation").
     ankle_torque_ff: float = 1.2
 
