@@ -167,12 +167,15 @@ def box_poses(count: int, seed: int, roll: float = 0.0):
 
 
 def reachable_samples(ik: KickIK, pelvis, foot, rotation) -> np.ndarray:
-    """Indices of the samples within reach and within every joint limit."""
+    """Indices of the samples within reach and within every joint limit as solved (not set
+    onto a limit from within LIMIT_TOLERANCE: those are exact only to that)."""
     report = ik.solve(pelvis, foot, rotation, verify=False).report
-    beyond = {violation.sample for violation in report.limit_violations}
-    return np.array(
-        [i for i in range(len(pelvis)) if report.out_of_reach[i] == 0.0 and i not in beyond]
-    )
+    limits = joint_limits()
+    lower = np.array([limits[name][0] for name in ik.joint_names])
+    upper = np.array([limits[name][1] for name in ik.joint_names])
+    angles = ik.joint_angles(pelvis, foot, rotation)
+    inside = np.all((angles >= lower) & (angles <= upper), axis=1)
+    return np.array([i for i in range(len(pelvis)) if report.out_of_reach[i] == 0.0 and inside[i]])
 
 
 def rotation_error(a: np.ndarray, b: np.ndarray) -> float:
