@@ -22,7 +22,15 @@ from dmp_kick.core.distance import (
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS
 from dmp_kick.resources import default_calibration_file, default_primitive_file
-from dmp_kick.sim.calibration import floor_of
+from dmp_kick.sim.calibration import (
+    CALIBRATION_CASES,
+    FASTEST_SPEED_RESOLUTION,
+    STRAIGHT_SPEEDS,
+    _planner,
+    _plans,
+    case_speeds,
+    floor_of,
+)
 
 PRIMITIVE = load_primitive(default_primitive_file())
 FLOOR = FloorParameters(0.3, 0.8, 0.55, 0.01)
@@ -165,3 +173,21 @@ def test_the_shipped_calibration_holds_for_the_shipped_kick_and_floor() -> None:
     assert np.degrees(np.max(np.abs(model.direction_residuals()))) < 5.0
     low, high = np.degrees(model.directions(1.0))
     assert low < -30.0 and high > 40.0
+
+
+def test_a_straight_case_is_also_kicked_at_the_fastest_speed_its_joints_allow() -> None:
+    """From (0.15, -0.03) the hip refuses 1.35 m/s: the case adds the fastest speed the
+    planner plans there, within 0.01 m/s below the refused one; a case whose every speed
+    plans, or an aimed one, keeps its speeds."""
+    inner = next(c for c in CALIBRATION_CASES if c.ball == (0.15, -0.03))
+    speeds = case_speeds(PRIMITIVE, inner)
+    assert speeds[: len(STRAIGHT_SPEEDS)] == STRAIGHT_SPEEDS and len(speeds) == 9
+    planner = _planner(PRIMITIVE, inner)
+    fastest = speeds[-1]
+    refused = min(v for v in STRAIGHT_SPEEDS if v > fastest)
+    assert _plans(planner, inner, fastest) and not _plans(planner, inner, refused)
+    assert not _plans(planner, inner, fastest + 2 * FASTEST_SPEED_RESOLUTION)
+    middle = next(c for c in CALIBRATION_CASES if c.ball == (0.17, -0.05))
+    assert case_speeds(PRIMITIVE, middle) == STRAIGHT_SPEEDS
+    aimed = next(c for c in CALIBRATION_CASES if c.aim != 0.0)
+    assert case_speeds(PRIMITIVE, aimed) == aimed.speeds
