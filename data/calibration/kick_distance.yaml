@@ -1,35 +1,35 @@
 format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.035138010913511104
-- 1.0965166993417714
-- 0.04712294737210698
-- 1.168864911626668
-- 0.008003292288921876
-- -0.1517331850691687
-- -0.21175686435212052
-- -0.04124740848688463
-- -0.12218463568522227
-- -15.362577154508458
-- 3.5103577435722446
-- 10.270293445989422
-- -1.4022784559928247
+- 0.051130357142616115
+- 1.0371490125602838
+- 0.08957575276445084
+- -0.16430740837135377
+- -0.33305121017388084
+- -0.11034533638622901
+- -0.2520830475215048
+- -0.03944739371146146
+- -0.12850404785515104
+- -10.39465045180315
+- 4.610551684383292
+- 7.211129620431087
+- -2.145215251449857
 direction_coefficients:
-- 0.03239406336145438
-- 0.8782538333952291
-- -0.024831596783803218
-- -0.04826424623079062
+- 0.03449676186688664
+- 0.8771165877396538
+- -0.018129476207358254
+- -0.049325016873291494
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.1719511895606742
+direction_residual_max_deg: 2.252799924920122
 min_speed: 0.3
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.22611666482396234
-max_distance: 5.315967636205017
+min_distance: 0.2285823394921043
+max_distance: 5.4505134991707935
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -113,1219 +113,1247 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.16568195931202137
-residual_max: 0.5966013987761736
-relative_residual_max: 0.33148637953545046
+residual_rms: 0.15318128986622326
+residual_max: 0.5971577592459587
+relative_residual_max: 0.3099525866021636
 kicks:
 - contact_speed: 0.3
-  distance: 0.3585970246098099
+  distance: 0.3488759132242736
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.013165251544165205
+  direction: 0.015611048071147115
 - contact_speed: 0.4
-  distance: 0.5422487773462676
+  distance: 0.5402465999641834
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.004925667632074505
+  direction: 0.006764219475347277
 - contact_speed: 0.6
-  distance: 1.0949341285817176
+  distance: 0.9565061097304911
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.006631476704574828
+  direction: -0.003860772814191872
 - contact_speed: 0.8
-  distance: 1.8506442754377894
+  distance: 1.8690712980924733
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.013727290503862514
+  direction: -0.012563559732892044
 - contact_speed: 1.0
-  distance: 2.8054353056442913
+  distance: 2.758971891126595
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.02020746051458216
+  direction: -0.019470949507299003
 - contact_speed: 1.2
-  distance: 4.220272946902099
+  distance: 3.8475878843188114
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.026449765956767648
+  direction: -0.02462576026125534
 - contact_speed: 1.34
-  distance: 4.273813330670595
+  distance: 4.442843100883011
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.028262358456627758
+  direction: -0.027225508090821103
 - contact_speed: 0.3
-  distance: 0.18194717187068224
+  distance: 0.18204288796364074
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.019902538074153733
+  direction: 0.021264219307321343
 - contact_speed: 0.4
-  distance: 0.3033061065743674
+  distance: 0.3027839468464435
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.007031476629861507
+  direction: 0.008892786431751641
 - contact_speed: 0.6
-  distance: 0.7194744385127857
+  distance: 0.736062482893503
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.006012811386295176
+  direction: -0.005700863302590084
 - contact_speed: 0.8
-  distance: 1.2734094367024085
+  distance: 1.2957558397932107
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.01082947450762345
+  direction: -0.01075415374676613
 - contact_speed: 1.0
-  distance: 2.2101042685953884
+  distance: 2.331861205270768
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.017294962365387672
+  direction: -0.01632256178399228
 - contact_speed: 1.2
-  distance: 3.256213764748527
+  distance: 3.171875962055902
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.020351690880770056
+  direction: -0.01994987632522394
 - contact_speed: 0.3
-  distance: 0.2853378071783371
+  distance: 0.283571475331188
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.04291907219258408
+  direction: 0.04411069605226704
 - contact_speed: 0.4
-  distance: 0.4447585048714139
+  distance: 0.44650560207778944
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.02948911473372411
+  direction: 0.0302273492983205
 - contact_speed: 0.6
-  distance: 0.9227478591935757
+  distance: 0.9531658140955893
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.003339197440936516
-- contact_speed: 0.66
-  distance: 1.2144247121434308
+  direction: 0.004320430252266716
+- contact_speed: 0.71
+  distance: 1.1806737561754188
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: -0.004445123488908899
+  direction: -0.004310665200492431
+- contact_speed: 0.4
+  distance: 0.25190301609408716
+  ball:
+  - 0.19
+  - -0.07
+  aim: 0.0
+  direction: 0.042917839430919355
+- contact_speed: 0.6
+  distance: 0.6252936017709321
+  ball:
+  - 0.19
+  - -0.07
+  aim: 0.0
+  direction: 0.0026094526199398707
 - contact_speed: 0.3
-  distance: 0.3168887069217805
+  distance: 0.30575501697117896
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: 0.01452477433731672
+  direction: 0.016454096825383582
 - contact_speed: 0.4
-  distance: 0.4945476134316844
+  distance: 0.4892007408067014
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: 0.005142509443576866
+  direction: 0.006878936850558264
 - contact_speed: 0.6
-  distance: 1.0189814408906166
+  distance: 1.03164416701251
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.008632689940940762
+  direction: -0.006807640220677894
 - contact_speed: 0.8
-  distance: 1.6467915936419943
+  distance: 1.7577205520320427
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.015725756686119086
+  direction: -0.013636539595975293
 - contact_speed: 1.0
-  distance: 2.9684823073844897
+  distance: 2.663533732747422
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.022938714559523926
+  direction: -0.020633619956584637
 - contact_speed: 1.2
-  distance: 4.204339072088331
+  distance: 3.7444021856394505
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02782883891757347
+  direction: -0.02578824866801541
 - contact_speed: 1.35
-  distance: 4.381248745391729
+  distance: 4.734584633743238
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.029482616568448177
+  direction: -0.028700656280310845
 - contact_speed: 1.41
-  distance: 4.323643552532572
+  distance: 4.489683514182003
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.030538499527364454
-- contact_speed: 0.3
-  distance: 0.2462896265809741
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: 0.01881752058752432
+  direction: -0.029632445668683293
 - contact_speed: 0.4
-  distance: 0.38541142652938193
+  distance: 0.24996758983818468
   ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: 0.008685289481288027
+  - 0.19
+  - -0.07
+  aim: -0.0
+  direction: 0.04239673542355066
 - contact_speed: 0.6
-  distance: 0.828915212523438
+  distance: 0.6218488906856695
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.0
+  direction: 0.0010478862616624958
+- contact_speed: 0.3
+  distance: 0.26284246302655256
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.004876116645912605
+  direction: 0.016379803195256674
+- contact_speed: 0.4
+  distance: 0.38548362765103533
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: 0.009332126260816363
+- contact_speed: 0.6
+  distance: 0.8437744192929969
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.004668804888362238
 - contact_speed: 0.8
-  distance: 1.450487344286272
+  distance: 1.469559553929966
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.010910891892070947
+  direction: -0.010861681821200841
 - contact_speed: 1.0
-  distance: 2.427138889558568
+  distance: 2.4596809304387914
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.018192301942828244
+  direction: -0.016863113486389202
 - contact_speed: 1.2
-  distance: 3.8449819978062307
+  distance: 3.853696236103865
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.02345967950779678
+  direction: -0.023146337761449903
 - contact_speed: 1.35
-  distance: 4.682362122414502
+  distance: 5.004127016990967
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.027265220888150532
+  direction: -0.02596224193085809
 - contact_speed: 1.5
-  distance: 4.91021704271699
+  distance: 5.325394068986891
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.029144868843259415
+  direction: -0.027463812073578397
 - contact_speed: 0.3
-  distance: 0.27533094609481595
+  distance: 0.2681928019260366
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.015304952971052208
+  direction: 0.016511428608018595
 - contact_speed: 0.4
-  distance: 0.44520480721753036
+  distance: 0.44314681468489564
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.004960368672149284
+  direction: 0.006252560755268147
 - contact_speed: 0.6
-  distance: 0.841997822529461
+  distance: 0.8379548290609848
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.006772325062058453
+  direction: -0.005056106146228276
 - contact_speed: 0.8
-  distance: 1.6042789163287776
+  distance: 1.7117615892575848
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.014534173299680748
+  direction: -0.013340895662973872
 - contact_speed: 1.0
-  distance: 2.4712052778000397
+  distance: 2.4225599612069786
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.020799356770863843
+  direction: -0.019929352206345702
 - contact_speed: 1.2
-  distance: 3.6285025427287607
+  distance: 3.660346880565686
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.025696778137216696
+  direction: -0.024848338574053244
 - contact_speed: 1.35
-  distance: 4.324675533911537
+  distance: 4.276589024471751
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.029543201190707205
+  direction: -0.029382480116325282
 - contact_speed: 1.5
-  distance: 5.186219455501309
+  distance: 5.670064768883335
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.030573238137027014
+  direction: -0.030095590871711906
 - contact_speed: 0.3
-  distance: 0.23912808151639553
+  distance: 0.2338616394992179
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.03549781799686955
+  direction: 0.03711074168272894
 - contact_speed: 0.4
-  distance: 0.38913729438004613
+  distance: 0.38935825726461093
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.01700669164802011
+  direction: 0.017386627461321982
 - contact_speed: 0.6
-  distance: 0.7487757826090904
+  distance: 0.759363701123033
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.0013093265480935497
+  direction: 0.0008520179546165048
 - contact_speed: 0.8
-  distance: 1.44917589879209
+  distance: 1.551281964551217
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.012869677147546207
+  direction: -0.012677292264383104
 - contact_speed: 1.0
-  distance: 2.2044538019675413
+  distance: 2.2315183959224623
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.020119714146844842
+  direction: -0.018679975324673675
 - contact_speed: 1.2
-  distance: 3.2459295268385877
+  distance: 3.2678539054218416
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.028485277697327175
+  direction: -0.027401281786857593
 - contact_speed: 1.35
-  distance: 4.2431324301586475
+  distance: 4.450983551282951
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03329587323904609
+  direction: -0.031396055159442084
 - contact_speed: 1.5
-  distance: 4.871984182918939
+  distance: 5.127152574010164
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03630764861187593
+  direction: -0.034670413639336595
 - contact_speed: 0.3
-  distance: 0.2823032837434973
+  distance: 0.27642441131249545
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.018646835507918076
+  direction: 0.02016858779688267
 - contact_speed: 0.4
-  distance: 0.4511762073530897
+  distance: 0.44776594425635086
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.007243769306970047
+  direction: 0.008484337747725721
 - contact_speed: 0.6
-  distance: 0.8250294677534808
+  distance: 0.841769719641127
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.003202676187521954
+  direction: -0.002976281362729698
 - contact_speed: 0.8
-  distance: 1.6126967630174909
+  distance: 1.7179575964352147
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.013137781262250995
+  direction: -0.012561261674184697
 - contact_speed: 1.0
-  distance: 2.3993311864229176
+  distance: 2.4036657660367626
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.020172783413773744
+  direction: -0.01899758442018705
 - contact_speed: 1.2
-  distance: 3.6687691990278357
+  distance: 3.686520778815136
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02542409644234396
+  direction: -0.02462303653872907
 - contact_speed: 1.35
-  distance: 4.362204044620397
+  distance: 4.660623351287274
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.029933578816931226
+  direction: -0.028049976323517776
 - contact_speed: 1.5
-  distance: 5.876609606663305
+  distance: 4.945467443794652
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.031170220486761234
+  direction: -0.03018957348275807
 - contact_speed: 0.3
-  distance: 0.20228282331813718
+  distance: 0.196392668713524
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.050241432690707216
+  direction: 0.05278209138688605
 - contact_speed: 0.4
-  distance: 0.3327083905563702
+  distance: 0.33194732538374505
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.024118216312271883
+  direction: 0.02445701190983772
 - contact_speed: 0.6
-  distance: 0.6729710108546052
+  distance: 0.690248333391391
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.0035196656056940283
+  direction: 0.002650722078943213
 - contact_speed: 0.8
-  distance: 1.3409336235781506
+  distance: 1.2365550041657174
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.010697108415164518
+  direction: -0.007406222259136303
 - contact_speed: 1.0
-  distance: 1.9840821733340719
+  distance: 2.001291366351127
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.019436190656145456
+  direction: -0.01768354887427086
 - contact_speed: 1.2
-  distance: 3.03833874913682
+  distance: 3.0790565347955363
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.027968925854073703
+  direction: -0.02737010841186236
 - contact_speed: 1.35
-  distance: 4.041000936352008
+  distance: 4.230476033878186
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03472171709950153
+  direction: -0.03271271493362981
 - contact_speed: 1.4
-  distance: 4.583620203858087
+  distance: 4.6066475679270225
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.035398913166220465
+  direction: -0.03490604547042579
 - contact_speed: 0.3
-  distance: 0.2997331157023805
+  distance: 0.2989013862447601
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.03582644206053861
+  direction: 0.036405732794984325
 - contact_speed: 0.4
-  distance: 0.4310231702552908
+  distance: 0.47645066249351437
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.02436484897707674
+  direction: 0.018467236029331265
 - contact_speed: 0.6
-  distance: 0.8531618320915609
+  distance: 0.8588934238404775
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.0018454014553668163
+  direction: 0.0009960082585377486
 - contact_speed: 0.8
-  distance: 1.7245224611690755
+  distance: 1.459735856293354
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.014213434447673244
+  direction: -0.011256294299140794
 - contact_speed: 1.0
-  distance: 2.358168123064516
+  distance: 2.392408486766064
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.023141612556921133
+  direction: -0.02185259429513011
 - contact_speed: 1.2
-  distance: 3.5857320813869373
+  distance: 3.7927090265194594
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.0323316234510299
+  direction: -0.031013047532321654
 - contact_speed: 1.35
-  distance: 4.504259296217619
+  distance: 4.627776027202038
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03658842018129509
+  direction: -0.0365765570218207
 - contact_speed: 1.5
-  distance: 4.663213543229018
+  distance: 4.908071532029834
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03793632042110496
+  direction: -0.03721417319179955
 - contact_speed: 0.3
-  distance: 0.29447764744031146
+  distance: 0.29441303615729825
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.0290886736166942
+  direction: 0.03057370298843798
 - contact_speed: 0.4
-  distance: 0.45567577752753763
+  distance: 0.45783097886232105
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.01512658672654676
+  direction: 0.016111313157178533
 - contact_speed: 0.6
-  distance: 0.9292618348118384
+  distance: 0.9429556246623276
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.004920244119170307
+  direction: -0.003447942236281854
 - contact_speed: 0.8
-  distance: 1.5302075032718858
+  distance: 1.6207116234970351
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.01511444735892162
+  direction: -0.01280018105429062
 - contact_speed: 1.0
-  distance: 2.7019248290111983
+  distance: 2.740076168073246
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.023346868797959292
+  direction: -0.022721276753996298
 - contact_speed: 1.2
-  distance: 4.090721549431106
+  distance: 3.655180462906747
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.030502309068954306
+  direction: -0.027180395997044558
 - contact_speed: 1.35
-  distance: 4.794042232292289
+  distance: 4.960432726489037
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.033442477087180705
+  direction: -0.0333490298969106
 - contact_speed: 1.49
-  distance: 4.636847893047678
+  distance: 5.073851645736073
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.0347476142698834
+  direction: -0.03313574387357221
 - contact_speed: 0.3
-  distance: 0.1713137260021151
+  distance: 0.17003869346425143
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.04473278350965596
+  direction: 0.04586793869033748
 - contact_speed: 0.4
-  distance: 0.2798948325897259
+  distance: 0.2822201063323729
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.020528731874576697
+  direction: 0.02072685546053849
 - contact_speed: 0.6
-  distance: 0.6707518688595431
+  distance: 0.6875786257915988
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.0026788356385168853
+  direction: -0.002914821786975492
 - contact_speed: 0.8
-  distance: 1.197391184255036
+  distance: 1.2128314745630075
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.010483262811342101
+  direction: -0.009688763966842122
 - contact_speed: 1.0
-  distance: 2.019489785633648
+  distance: 2.1525213412075908
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.019507014790749313
+  direction: -0.01857577905695707
 - contact_speed: 1.13
-  distance: 2.8871208443619465
+  distance: 2.633926948895811
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.02436671043620942
+  direction: -0.019202318739601685
 - contact_speed: 0.3
-  distance: 0.19269831337754187
+  distance: 0.19242244928637972
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.03199793579895121
+  direction: 0.03282571280168188
 - contact_speed: 0.4
-  distance: 0.3109928560686465
+  distance: 0.31196301909917884
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.01485883235742099
+  direction: 0.01577526333025937
 - contact_speed: 0.6
-  distance: 0.7164178694419323
+  distance: 0.7294806596820486
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.003704988659396805
+  direction: -0.0038136119966701303
 - contact_speed: 0.8
-  distance: 1.2506824315602165
+  distance: 1.2511557419874881
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.01046740415479559
+  direction: -0.011535765331782048
 - contact_speed: 1.0
-  distance: 2.1048385273465233
+  distance: 2.2350976584026387
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.019727313114718408
+  direction: -0.017977228870557357
 - contact_speed: 1.2
-  distance: 3.511739986577391
+  distance: 3.528336111830116
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02559078987564067
+  direction: -0.02518031658540894
 - contact_speed: 1.32
-  distance: 3.9790377470540785
+  distance: 3.932822019394385
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.026701565391288467
+  direction: -0.02494782012937363
 - contact_speed: 0.3
-  distance: 0.23147162224917522
+  distance: 0.22873254042586327
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.03846034989260061
+  direction: 0.03664917815913401
 - contact_speed: 0.4
-  distance: 0.37293370385990776
+  distance: 0.3770085747065087
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.01853218072733977
+  direction: 0.018166754613540767
 - contact_speed: 0.6
-  distance: 0.8496768437210157
+  distance: 0.7388139011148314
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.005920229352763552
+  direction: 0.00048501833169596885
 - contact_speed: 0.8
-  distance: 1.411405157069567
+  distance: 1.4497943580159627
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.014162575869554087
+  direction: -0.012583199069247639
 - contact_speed: 1.0
-  distance: 2.5002019428100466
+  distance: 2.2472039282271994
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.023931439390451663
+  direction: -0.019152184925771257
 - contact_speed: 1.2
-  distance: 3.2341760821883483
+  distance: 3.1959874623454003
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.029177442715919287
+  direction: -0.028491726766091133
 - contact_speed: 1.35
-  distance: 4.12621410849332
+  distance: 4.338337085213123
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.034304627260590394
+  direction: -0.031925524730101074
 - contact_speed: 1.5
-  distance: 4.939180089590806
+  distance: 4.936775611645958
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03595357398289553
+  direction: -0.034381695002592715
 - contact_speed: 0.3
-  distance: 0.22570761871854372
+  distance: 0.22116590728271132
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.02649615048716094
+  direction: 0.027907560920995358
 - contact_speed: 0.4
-  distance: 0.3773583618867828
+  distance: 0.37854930682034577
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.009894839890763266
+  direction: 0.010468512301742207
 - contact_speed: 0.6
-  distance: 0.7417188599375037
+  distance: 0.7497528712393866
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.005283694492480233
+  direction: -0.0031969585595948403
 - contact_speed: 0.8
-  distance: 1.4668580378413918
+  distance: 1.3702606672024928
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.014239623758117928
+  direction: -0.01168198675439441
 - contact_speed: 1.0
-  distance: 2.164924160396352
+  distance: 2.207456177704999
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.021689446714221537
+  direction: -0.01971356005029189
 - contact_speed: 1.2
-  distance: 3.432881627124303
+  distance: 3.451360443253823
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.02720029565442896
+  direction: -0.026591154324712235
 - contact_speed: 1.35
-  distance: 4.508933717436049
+  distance: 4.737374512103209
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03157432582066069
+  direction: -0.03008420693689289
 - contact_speed: 1.5
-  distance: 5.1919363026683225
+  distance: 5.412821684324006
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.0330442245442036
+  direction: -0.03206544235734975
 - contact_speed: 0.3
-  distance: 0.27899094735383984
+  distance: 0.27901783625521404
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.03292824702592538
+  direction: 0.032968257851527266
 - contact_speed: 0.4
-  distance: 0.408779155243378
+  distance: 0.40500262845882573
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.02015432174679256
+  direction: 0.023938132774574523
 - contact_speed: 0.6
-  distance: 0.8468670244946817
+  distance: 0.8538428074299894
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.0019972734829418787
+  direction: -0.0011143052441409855
 - contact_speed: 0.8
-  distance: 1.434134696956746
+  distance: 1.3996913999860123
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.013601081246949375
+  direction: -0.013261030519524139
 - contact_speed: 1.0
-  distance: 2.4062827091205126
+  distance: 2.4247774829995223
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.023345981663622933
+  direction: -0.022672658809720195
 - contact_speed: 1.2
-  distance: 3.7157371497214116
+  distance: 3.919172887887724
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03280164006770178
+  direction: -0.031100848550314038
 - contact_speed: 1.35
-  distance: 4.7428967554922306
+  distance: 4.853461897148913
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03652490226389873
+  direction: -0.03644767903407511
 - contact_speed: 1.5
-  distance: 5.004469779318912
+  distance: 5.182963785541121
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03677616765241176
+  direction: -0.03733320429354799
 - contact_speed: 0.3
-  distance: 0.19952264913753637
+  distance: 0.19572006250767596
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.03147941980169518
+  direction: 0.032342894622434906
 - contact_speed: 0.4
-  distance: 0.3036734130612234
+  distance: 0.30291578382461676
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.018200410601925697
+  direction: 0.018849971344770823
 - contact_speed: 0.6
-  distance: 0.6855182948754724
+  distance: 0.7051601280841634
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.0031208880222046314
+  direction: -0.0038717846198118738
 - contact_speed: 0.8
-  distance: 1.2226064182822594
+  distance: 1.2298343445590991
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.01104319706811817
+  direction: -0.012242915630374445
 - contact_speed: 1.0
-  distance: 2.0010949396937683
+  distance: 2.129719297232717
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.021683722365324135
+  direction: -0.019162859626954045
 - contact_speed: 1.2
-  distance: 3.315003820264875
+  distance: 3.3372899189584637
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.02734300123994647
+  direction: -0.026919829710321322
 - contact_speed: 1.3
-  distance: 4.043711830497525
+  distance: 4.200921372563683
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.0311500429823789
+  direction: -0.02884712700727546
 - contact_speed: 0.5
-  distance: 0.31999362194782865
+  distance: 0.3299588736941323
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8425354293924473
+  direction: -0.8437801093239357
 - contact_speed: 0.7
-  distance: 0.593541578646644
+  distance: 0.6780191068268945
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8171706131399035
+  direction: -0.8388065112439009
 - contact_speed: 0.9
-  distance: 1.1156947040636558
+  distance: 1.0936296768138034
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8428835898349273
+  direction: -0.840221191897133
 - contact_speed: 1.1
-  distance: 1.6539933642118212
+  distance: 1.6828141210385597
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8371592603802371
+  direction: -0.8464684023407654
 - contact_speed: 0.5
-  distance: 0.3327973962902225
+  distance: 0.32931966284764963
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7306342959260835
+  direction: -0.7320810776724427
 - contact_speed: 0.7
-  distance: 0.7196531670927813
+  distance: 0.7128911244958633
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7325132948580043
+  direction: -0.7352019022940554
 - contact_speed: 0.9
-  distance: 1.1327346013154693
+  distance: 1.1060366247457734
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7230547250087003
+  direction: -0.7239572518571091
 - contact_speed: 1.1
-  distance: 1.8994472762984758
+  distance: 1.8842697780283415
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7431464692232785
+  direction: -0.7443048436413797
 - contact_speed: 0.5
-  distance: 0.3754548632720911
+  distance: 0.3744934230604702
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6007268864985083
+  direction: -0.6001627119434436
 - contact_speed: 0.7
-  distance: 0.748781968505938
+  distance: 0.7409403156757806
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5987075616254629
+  direction: -0.6017401573030228
 - contact_speed: 0.9
-  distance: 1.3114796454352127
+  distance: 1.281530314560538
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6114175079708954
+  direction: -0.6102846115320092
 - contact_speed: 0.5
-  distance: 0.4029453710168954
+  distance: 0.41238983438034355
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.46172284755876747
+  direction: -0.4610768606977232
 - contact_speed: 0.7
-  distance: 0.8262698369870203
+  distance: 0.8130450733819583
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.46216733679965155
+  direction: -0.4639580413457087
 - contact_speed: 0.9
-  distance: 1.4617420855751397
+  distance: 1.4789414963778138
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4681621269651207
+  direction: -0.47904131690663143
 - contact_speed: 1.1
-  distance: 2.379102296074042
+  distance: 2.3670732451475067
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4815477945615186
+  direction: -0.4843187704173285
 - contact_speed: 0.5
-  distance: 0.47475790864737966
+  distance: 0.4756275887708684
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.2986482154973475
+  direction: -0.2987504997236315
 - contact_speed: 0.7
-  distance: 0.9866949734276321
+  distance: 1.00447072348448
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3120404367278086
+  direction: -0.3130795522013258
 - contact_speed: 0.9
-  distance: 1.863554926533153
+  distance: 1.6104577481820677
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3258163634667307
+  direction: -0.31684519280097007
 - contact_speed: 1.1
-  distance: 2.577904602405487
+  distance: 2.4889818375617936
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3254169397529884
+  direction: -0.32480278165590054
 - contact_speed: 1.3
-  distance: 3.646351381958435
+  distance: 3.7811124813077535
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3302141924144408
+  direction: -0.3339834514068017
 - contact_speed: 0.5
-  distance: 0.3679731997881863
+  distance: 0.3730106382545165
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.28619698690709056
+  direction: 0.285913369930076
 - contact_speed: 0.7
-  distance: 0.7555653780206084
+  distance: 0.757502180702653
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.2902361658918574
+  direction: 0.29465786776470815
 - contact_speed: 0.9
-  distance: 1.3205625675305193
+  distance: 1.3235451798663271
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.29604672480542843
+  direction: 0.2959165555175229
 - contact_speed: 1.1
-  distance: 2.0132092343094365
+  distance: 1.9968874686136526
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.30247971991595984
+  direction: 0.30221966595765576
 - contact_speed: 1.3
-  distance: 3.286540565388684
+  distance: 3.266273597534749
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.3093347060128733
+  direction: 0.3099104356000652
 - contact_speed: 0.5
-  distance: 0.4800869314136514
+  distance: 0.47769793061210103
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6102233557245919
+  direction: 0.6175206323723982
 - contact_speed: 0.7
-  distance: 0.9245056611899631
+  distance: 0.9297982502459602
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5981548831609973
+  direction: 0.5993770956424394
 - contact_speed: 0.9
-  distance: 1.440628071087816
+  distance: 1.4872721152671797
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.588522197058981
+  direction: 0.5936257197737058
 - contact_speed: 1.1
-  distance: 2.1999668607612057
+  distance: 2.1356253015369075
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5791033832552818
+  direction: 0.5787144843108848
 - contact_speed: 1.3
-  distance: 3.120272612933393
+  distance: 3.1334224935064814
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5772478738375436
+  direction: 0.5816091643800846
 - contact_speed: 0.5
-  distance: 0.28950306710398876
+  distance: 0.29936876004292856
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8358752443301981
+  direction: 0.8384527869603482
 - contact_speed: 0.7
-  distance: 0.5827213527783136
+  distance: 0.5788565427138911
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.834575765740686
+  direction: 0.8345579699845974
 - contact_speed: 0.9
-  distance: 0.9916910873377612
+  distance: 0.9982450313055261
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8239368086198978
+  direction: 0.8252976780202097
 - contact_speed: 1.1
-  distance: 1.4688230151404125
+  distance: 1.4650875117068034
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8123691111785866
+  direction: 0.8129024274664909
 - contact_speed: 1.3
-  distance: 2.048589834845333
+  distance: 1.9873734461997883
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.7857504069585223
+  direction: 0.803409543772406
 - contact_speed: 0.5
-  distance: 0.40953703844985084
+  distance: 0.3733456192893234
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.615110952603006
+  direction: -0.6018948870009871
 - contact_speed: 0.7
-  distance: 0.747356367634632
+  distance: 0.7410055116051353
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6002914970519513
+  direction: -0.6001203443096299
 - contact_speed: 0.9
-  distance: 1.325240507336016
+  distance: 1.2991742866723548
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6137154425744586
+  direction: -0.6126210334202464
 - contact_speed: 0.5
-  distance: 0.5142660048040129
+  distance: 0.46843103402025993
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.30793528478957993
+  direction: -0.2997771181844321
 - contact_speed: 0.7
-  distance: 0.9596473360070571
+  distance: 0.9798191530929544
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31194461602526846
+  direction: -0.3131695868466515
 - contact_speed: 0.9
-  distance: 1.733705333264114
+  distance: 1.8404599988211896
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.32233474834621706
+  direction: -0.32645500387763215
 - contact_speed: 1.1
-  distance: 2.600626050775956
+  distance: 2.536617326778768
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3264410297021639
+  direction: -0.32600458266279453
 - contact_speed: 1.3
-  distance: 3.651915997602197
+  distance: 3.54671026402032
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.331168780313755
+  direction: -0.3304830045365254
 - contact_speed: 0.5
-  distance: 0.5145518285925081
+  distance: 0.4762181810132082
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6161635538162382
+  direction: 0.6171176196638631
 - contact_speed: 0.7
-  distance: 0.9000090990541927
+  distance: 0.9351158606251972
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5960015564584246
+  direction: 0.5988827202912502
 - contact_speed: 0.9
-  distance: 1.408943062694624
+  distance: 1.4465353175034976
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5853315308489903
+  direction: 0.5903783194392566
 - contact_speed: 1.1
-  distance: 2.471787093972647
+  distance: 2.144028445015675
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5881853255293107
+  direction: 0.5783172372611597
 - contact_speed: 1.3
-  distance: 3.1224821145796144
+  distance: 3.063362843637515
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5761514211495586
+  direction: 0.5776022170715459
 glancing: []

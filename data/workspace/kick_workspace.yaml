@@ -54,12 +54,12 @@ directions_deg:
 served_area_cm2:
   '-45': 12.0
   '-30': 20.0
-  '-20': 35.0
+  '-20': 36.0
   '-10': 31.0
   '+0': 50.0
-  '+10': 27.0
+  '+10': 26.0
   '+20': 18.0
-  '+30': 27.0
+  '+30': 33.0
   '+45': 6.0
 codes:
   '-45':
@@ -87,7 +87,7 @@ codes:
   '-20':
   - loooossssssssssssss
   - loooossssssssssssss
-  - loooossssssssssssss
+  - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
@@ -119,7 +119,7 @@ codes:
   - lllllooooosssssssss
   '+10':
   - llllllloooossssssss
-  - lllllllloooosssssss
+  - llllllllooossssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
@@ -132,8 +132,8 @@ codes:
   - llllllllaaoosssssss
   - lllllllaaaoosssssss
   - lllllllooooosssssss
-  - lllllllooooosssssss
   - llllllloooossssssss
+  - llllllooooossssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
@@ -145,11 +145,11 @@ codes:
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllooooossss
+  - llllllllllaaaaossss
+  - llllllllllaaaaossss
   - llllllllllaaaaassss
-  - llllllllllaaaaassss
-  - llllllllllaaaaassss
-  - lllllllllloaaaassss
-  - lllllllllloaaaassss
+  - lllllllllloooaassss
+  - lllllllllloooaassss
   '+45':
   - lllllllllllllloooss
   - lllllllllllllloaaas
@@ -158,7 +158,7 @@ codes:
   - lllllllllllllllaaas
   - lllllllllllllllaaaa
   - lllllllllllllllaaaa
-  - llllllllllllllllaaa
+  - lllllllllllllllaaaa
   - llllllllllllllllaaa
   - llllllllllllllllvaa
 strike:
@@ -240,7 +240,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.03239406336145438
-- 0.8782538333952291
-- -0.024831596783803218
-- -0.04826424623079062
+- 0.03449676186688664
+- 0.8771165877396538
+- -0.018129476207358254
+- -0.049325016873291494
