@@ -152,7 +152,11 @@ def test_link_poses_from_the_transforms_are_the_simulators(
     data = mujoco.MjData(model)
     robot = pin.buildModelFromXML(urdf, pin.JointModelFreeFlyer())
     robot_data = robot.createData()
-    stamps = sorted(moving)
+    # Stamps every topic has: each topic's recording starts when the recorder is matched to its
+    # publisher, and one matched later lacks the first few periods (a fresh clone's run had no
+    # /sim/com at 0.21 s, where its transforms began).
+    stamps = sorted(set(moving) & set(joints) & set(torso) & set(ball) & set(com))
+    assert len(stamps) > 0.9 * len(moving)
     bodies = [model.body(b).name for b in range(1, model.nbody)]
     bodies.remove("torso_hold_anchor")
     worst = 0.0
