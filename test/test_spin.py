@@ -123,14 +123,16 @@ SLOW_CALLBACK_NODE = textwrap.dedent(
 )
 
 
+def start_script(code: str) -> subprocess.Popen:
+    """A Python process running ``code``, its output piped as text."""
+    return subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+
+
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_a_signal_lets_the_callback_in_progress_finish_then_stops_the_node(signum):
-    process = subprocess.Popen(
-        [sys.executable, "-c", SLOW_CALLBACK_NODE],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    process = start_script(SLOW_CALLBACK_NODE)
     try:
         assert process.stdout.readline() == "begin\n"
         process.send_signal(signum)
@@ -208,12 +210,7 @@ BLOCKING_TEARDOWN_NODE = textwrap.dedent(
 
 
 def test_a_teardown_that_blocks_ends_the_process_with_its_stacks():
-    process = subprocess.Popen(
-        [sys.executable, "-c", BLOCKING_TEARDOWN_NODE],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    process = start_script(BLOCKING_TEARDOWN_NODE)
     try:
         assert process.stdout.readline() == "built\n"
         process.send_signal(signal.SIGINT)

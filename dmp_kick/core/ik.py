@@ -80,7 +80,7 @@ SIDES = ("left", "right")
 #: A joint angle at most this far (rad, 0.1°) beyond its limit is set onto the limit rather
 #: than refused: the servo stops there anyway, and the kicking sole moves by < 0.05 mm (the
 #: pinocchio check measures the angles so set). A closed-form solution ends that close to a
-#: limit at the edge of the workspace (RAnkleRoll 0.3980 for 0.3980 rad, beyond in the 5th digit).
+#: limit at the edge of the workspace (an eval ball's RAnkleRoll under 1 mrad past its 0.398 rad).
 LIMIT_TOLERANCE = 0.002
 
 

@@ -894,9 +894,8 @@ def run_evaluation(
     balls = (
         list(FIGURE_BALLS) if quick else region_balls(straight_places, cell, per_foot, GRID_SEED)
     )
-    # A direction of base_footprint is the right foot's direction and the mirror of the left's.
-    # Per direction and distance, the places each foot serves: the right foot's towards d, the
-    # left foot's (right-kick frame) towards -d.
+    # Per direction d (base_footprint) and distance, the places each foot serves: the right
+    # foot's towards d, the left foot's (right-kick frame, its mirror image) towards -d.
     direction_places = {
         (degrees, distance): kick_places(workspace, right_kick, degrees, (distance,))
         for degrees in {*DIRECTION_DEGREES, *(-d for d in DIRECTION_DEGREES)}

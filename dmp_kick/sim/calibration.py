@@ -179,8 +179,8 @@ def case_speeds(primitive: KickPrimitive, case: CalibrationCase) -> tuple[float,
     while high - low > FASTEST_SPEED_RESOLUTION:
         middle = 0.5 * (low + high)
         low, high = (middle, high) if _plans(planner, case, middle) else (low, middle)
-    fastest = math.floor(low / FASTEST_SPEED_RESOLUTION) * FASTEST_SPEED_RESOLUTION
-    fastest = round(fastest, 2)
+    # Rounded down onto the resolution's grid (its last bits off, so that it prints as such).
+    fastest = round(math.floor(low / FASTEST_SPEED_RESOLUTION) * FASTEST_SPEED_RESOLUTION, 9)
     return case.speeds if fastest <= planned[-1] else (*case.speeds, fastest)
 
 
