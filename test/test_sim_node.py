@@ -2,6 +2,8 @@
 
 import math
 import time
+from collections.abc import Iterable
+from typing import Any
 
 import numpy as np
 import pytest
@@ -126,6 +128,18 @@ def loop(context):
     sim.destroy_node()
 
 
+def one_per_stamp(messages: Iterable[Any]) -> list[Any]:
+    """The messages in order with republications dropped; a republication repeats its original."""
+    first: dict[int, Any] = {}
+    for message in messages:
+        when = stamp_ns(message.header.stamp)
+        if when in first:
+            assert message == first[when], f"a republication at {when} ns differs from its original"
+        else:
+            first[when] = message
+    return list(first.values())
+
+
 def double_support_polygon() -> np.ndarray:
     corners = [
         np.array(sole_hull(side)) + np.array([0.0, y])
@@ -150,7 +164,10 @@ def test_lockstep_holds_the_stance_for_exactly_one_second(loop):
     ticks = sorted({t for t in driver.clock if start < t <= end})
     assert len(ticks) == 100
     assert ticks == [start + k * PERIOD_NS for k in range(1, 101)]
-    states = [s for s in driver.states[first_state:] if stamp_ns(s.header.stamp) > start]
+    # A state the driver answers later than republish_period (a loaded machine) comes again.
+    sent = [s for s in driver.states[first_state:] if stamp_ns(s.header.stamp) > start]
+    states = one_per_stamp(sent)
+    print(f"{len(sent) - len(states)} state(s) republished")
     assert [stamp_ns(s.header.stamp) for s in states] == ticks
     last = states[-1]
     assert list(last.name) == list(joint_names())
@@ -162,7 +179,7 @@ def test_lockstep_holds_the_stance_for_exactly_one_second(loop):
     assert min(abs(last.effort[last.name.index(n)]) for n in ("LKneePitch", "RKneePitch")) > 0.1
     assert not any(driver.fallen[-100:])
     polygon = double_support_polygon()
-    zmp = [z for z in published_zmp if stamp_ns(z.header.stamp) > start]
+    zmp = one_per_stamp(z for z in published_zmp if stamp_ns(z.header.stamp) > start)
     assert len(zmp) == 100
     margins = [signed_distance((z.point.x, z.point.y), polygon)[0] for z in zmp]
     assert min(margins) > 0.02
