@@ -9,6 +9,7 @@ import pytest
 from dmp_kick.core.pelvis import central_differences
 from dmp_kick.core.plan import PlanOptions, plan_kick
 from dmp_kick.core.primitive_io import load_primitive
+from dmp_kick.core.workspace_map import REASONS, SERVED, WorkspaceMap
 from dmp_kick.report import figures, snapshots
 from dmp_kick.resources import default_primitive_file
 
@@ -142,6 +143,22 @@ def test_workspace_map_png_size(tmp_path):
         dpi=DPI,
     )
     width, height = figures.WORKSPACE_MAP_SIZE
+    assert png_shape(path)[:2] == (round(height * DPI), round(width * DPI))
+
+
+def test_workspace_codes_png_draws_every_code_the_map_may_hold(tmp_path):
+    codes = "".join((SERVED, *REASONS))
+    assert set(figures.CODE_COLOURS) == set(figures.CODE_NAMES) == set(codes)
+    workspace = WorkspaceMap(
+        xs=(0.15, 0.16),
+        ys=tuple(0.01 * k for k in range(len(codes))),
+        directions=(-0.1, 0.1),
+        codes=((codes, codes[::-1]), (codes[::-1], codes)),
+        strike=(0.0,),
+        direction_law=(0.0, 1.0, 0.0, 0.0),
+    )
+    path = figures.plot_workspace_codes(workspace, tmp_path / "codes.png", dpi=DPI)
+    width, height = figures.WORKSPACE_CODES_SIZE
     assert png_shape(path)[:2] == (round(height * DPI), round(width * DPI))
 
 

@@ -24,7 +24,8 @@ from dmp_kick.resources import (
     default_primitive_file,
     default_workspace_file,
 )
-from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, execute_plan, kick_outcome
+from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, KickOutcome, execute_plan, kick_outcome
+from dmp_kick.sim.workspace import CellRun, cell_code, kick_code
 from dmp_kick.sim.world import NaoWorld
 
 PRIMITIVE = load_primitive(default_primitive_file())
@@ -104,6 +105,51 @@ def test_the_shipped_map_serves_a_wider_region_than_the_old_box():
     for degrees in (-20, 20):
         index = int(np.argmin(np.abs(np.degrees(SHIPPED.directions) - degrees)))
         assert SHIPPED.served_area(index) > 0.0
+
+
+def outcome(**changes) -> KickOutcome:
+    """A kick that meets every rule of the evaluation's success."""
+    fields = dict(
+        fell=False,
+        foot_ball_error=0.004,
+        ball_travel=1.0,
+        ball_direction=0.0,
+        min_cop_margin=0.009,
+        cop_share_inside=1.0,
+        max_sole_tilt=math.radians(0.4),
+        single_support_samples=60,
+        servo_saturation=0.0,
+        saturated_servo="",
+    )
+    return KickOutcome(**(fields | changes))
+
+
+def test_a_simulated_kick_earns_the_code_of_the_first_rule_it_breaks():
+    assert kick_code(outcome(), math.radians(4.9)) == "o"
+    assert kick_code(outcome(), math.radians(5.1)) == "a"
+    assert kick_code(outcome(foot_ball_error=0.016), math.radians(9.0)) == "m"
+    assert kick_code(outcome(fell=True, foot_ball_error=0.03), 0.0) == "f"
+    # The 2 m kicks from the outermost -45° cells: direction and contact right, CoP 2.2 mm in
+    # (two samples under the margin); one sample under it is the success rule's slack, not the
+    # map's.
+    assert kick_code(outcome(min_cop_margin=0.0022, cop_share_inside=0.98), 0.0) == "b"
+    assert kick_code(outcome(min_cop_margin=0.0044, cop_share_inside=0.99), 0.0) == "b"
+    assert kick_code(outcome(min_cop_margin=0.0051), 0.0) == "o"
+    assert kick_code(outcome(max_sole_tilt=math.radians(1.5)), 0.0) == "b"
+    # The map rolls the ball for a second only: a slow kick's ball is still rolling.
+    assert kick_code(outcome(ball_travel=0.1), 0.0) == "o"
+
+
+def run(distance: float | None, code: str) -> CellRun:
+    return CellRun(0, 0, 0, (0.0, 0.0), distance, 0.9, code, False, 0.004, 0.0, 1.0, 0.009, 1.0)
+
+
+def test_a_cell_is_served_only_if_every_kick_simulated_from_it_is():
+    assert cell_code([run(1.0, "o"), run(2.0, "o")]) == "o"
+    assert cell_code([run(1.0, "o"), run(2.0, "b")]) == "b"
+    assert cell_code([run(1.0, "m"), run(2.0, "a")]) == "m"
+    assert cell_code([run(None, "o")]) == "o"
+    assert cell_code([run(None, "f")]) == "f"
 
 
 def planner() -> KickPlanner:

@@ -10,6 +10,7 @@ legend:
   f: the simulated kick from there fell
   m: the simulated kick from there missed its contact point
   a: "the simulated ball from there left more than 5\xB0 off its direction"
+  b: the simulated kick from there kept too little balance margin (CoP or sole tilt)
 xs:
 - 0.15
 - 0.16
@@ -52,34 +53,34 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 12.0
-  '-30': 20.0
-  '-20': 36.0
-  '-10': 31.0
-  '+0': 50.0
+  '-45': 6.0
+  '-30': 15.0
+  '-20': 39.0
+  '-10': 33.0
+  '+0': 49.0
   '+10': 26.0
-  '+20': 18.0
-  '+30': 33.0
-  '+45': 6.0
+  '+20': 26.0
+  '+30': 37.0
+  '+45': 9.0
 codes:
   '-45':
-  - oosssssssssssssssss
-  - oosssssssssssssssss
-  - oosssssssssssssssss
-  - oosssssssssssssssss
-  - oosssssssssssssssss
+  - bmsssssssssssssssss
+  - oasssssssssssssssss
+  - omsssssssssssssssss
+  - aasssssssssssssssss
+  - oasssssssssssssssss
   - oasssssssssssssssss
   - oaassssssssssssssss
-  - aaassssssssssssssss
+  - oaassssssssssssssss
   - aaassssssssssssssss
   - llvssssssssssssssss
   '-30':
+  - bbbosssssssssssssss
+  - bboosssssssssssssss
+  - oooasssssssssssssss
+  - oooasssssssssssssss
   - oooosssssssssssssss
-  - oooosssssssssssssss
-  - oooosssssssssssssss
-  - oooosssssssssssssss
-  - oooosssssssssssssss
-  - aaaasssssssssssssss
+  - oaoasssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
@@ -92,9 +93,9 @@ codes:
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
-  - oaaaassssssssssssss
-  - oaaaassssssssssssss
-  - oaaaassssssssssssss
+  - ooaaassssssssssssss
+  - ooaaassssssssssssss
+  - ooaaassssssssssssss
   '-10':
   - llloooossssssssssss
   - llloooossssssssssss
@@ -103,9 +104,9 @@ codes:
   - llloooossssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
+  - lllloooosssssssssss
   - lllloaaasssssssssss
-  - lllloaaasssssssssss
-  - lllloaaasssssssssss
+  - llllaaaasssssssssss
   '+0':
   - lllllooooosssssssss
   - lllllooooosssssssss
@@ -116,7 +117,7 @@ codes:
   - lllllooooosssssssss
   - lllllooooosssssssss
   - lllllooooosssssssss
-  - lllllooooosssssssss
+  - llllloooaosssssssss
   '+10':
   - llllllloooossssssss
   - llllllllooossssssss
@@ -129,12 +130,12 @@ codes:
   - lllllllllaaaassssss
   - lllllllllaaaassssss
   '+20':
-  - llllllllaaoosssssss
-  - lllllllaaaoosssssss
+  - llllllllaooosssssss
+  - lllllllooooosssssss
   - lllllllooooosssssss
   - llllllloooossssssss
   - llllllooooossssssss
-  - llllllaaaaassssssss
+  - llllllaoooossssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
@@ -145,14 +146,14 @@ codes:
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllooooossss
-  - llllllllllaaaaossss
-  - llllllllllaaaaossss
+  - llllllllllaaooossss
+  - llllllllllaaaoossss
   - llllllllllaaaaassss
   - lllllllllloooaassss
-  - lllllllllloooaassss
+  - llllllllllooooassss
   '+45':
   - lllllllllllllloooss
-  - lllllllllllllloaaas
+  - lllllllllllllloooos
   - lllllllllllllloaaas
   - lllllllllllllloaaas
   - lllllllllllllllaaas

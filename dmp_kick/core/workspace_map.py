@@ -4,8 +4,7 @@ The map is a grid over the ball's place (x, y in ``base_footprint`` as a right k
 left kick's y mirrored) and the ball's direction (rad, right-kick frame, positive inwards). Each
 cell holds one code: ``o`` the kick is served there, or why not (:data:`REASONS`). It is made
 by ``dmp-kick workspace`` (sim/workspace.py): every cell planned at the slowest calibrated speed,
-the planned cells simulated on a coarser grid, each planned cell taking the simulated outcome of
-its nearest simulated neighbour in the same direction.
+every planned cell simulated at the rest distances the map holds for.
 
 A ball is served in a direction when the nearest cell in place is ``o`` at both mapped
 directions around it. The map holds for the primitive and the distance calibration it was made
@@ -39,6 +38,7 @@ REASONS: dict[str, str] = {
     "f": "the simulated kick from there fell",
     "m": "the simulated kick from there missed its contact point",
     "a": "the simulated ball from there left more than 5° off its direction",
+    "b": "the simulated kick from there kept too little balance margin (CoP or sole tilt)",
 }
 
 

@@ -221,9 +221,9 @@ def kick_places(
 ) -> Array:
     """The map's cells served towards ``degrees`` (right-kick frame) from which the kick to
     each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
-    ``planner`` (a right kick): the map plans every cell at the slowest calibrated speed, and
-    a faster kick from a far ball may need more knee speed, or swing its sole into the support
-    foot's."""
+    ``planner`` (a right kick): a map cell serves the mapped distances whose kicks plan from
+    there, and a faster kick from a far ball may need more knee speed, or swing its sole into
+    the support foot's."""
     direction = math.radians(degrees)
     places = []
     for x, y in workspace.served_places(mapped_direction(workspace, degrees)):
@@ -1020,6 +1020,7 @@ def run_evaluation(
         progress_stream=stream,
     )
     evaluation.meta["robustness"] = study.meta
+    evaluation.meta["runtime_s"] = time.perf_counter() - started  # the robustness kicks too
     summary = summarize(study)
     data = evaluation.to_json() | {"robustness_study": {"config": config.to_dict(), **summary}}
     (out_dir / "evaluation.json").write_text(
@@ -1709,10 +1710,12 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         "(`data/workspace/kick_workspace.yaml`, read by the planner: a ball or direction outside "
         "it is refused with the cell's reason). Every place of a 1 cm grid (x 0.15..0.24 m, y "
         "-0.12..+0.06 m, right-kick frame) and direction was planned at the slowest calibrated "
-        "speed; the planned ones on a 2 cm grid were simulated at 0.8 m/s (about 1.5 m), served "
-        "if the robot stood, the foot met its contact point (15 mm) and the ball left within 5° "
-        "of its direction; the other planned cells take their nearest simulated neighbours' "
-        "outcome. The left foot's map is the mirror image. Served area per foot and direction: "
+        "speed; every planned one was simulated from its centre and 4 mm to either side kicking "
+        "1 m and 2 m (those the joints allow from there; none: the slowest kick from the "
+        "centre), served if every such kick stood, met its contact point (15 mm), sent the "
+        "ball within 5° of its direction, kept the CoP 5 mm inside the support sole in every "
+        "single-support sample (the grid's rule allows 1 %) and the sole's tilt under 1°. The "
+        "left foot's map is the mirror image. Served area per foot and direction: "
         + ", ".join(f"{d}°: {a:.0f} cm²" for d, a in areas.items())
         + f"; in any direction {meta['served_anywhere_cm2']:.0f} cm² (the old hand-set box: "
         "14 cm²).",
@@ -1723,7 +1726,7 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left) "
         f"and rest distance {', '.join(f'{d:g}' for d in distances)} m, up to {per_foot} balls "
         "per foot drawn over the places the map serves in that direction and from whose cell "
-        "centre that kick is planned (the map plans every cell at the slowest calibrated speed; "
+        "centre that kick is planned (a cell serves the distances whose kicks plan from there; "
         "a faster kick from a far ball may need more knee speed, and an inward one may follow "
         "through into the support foot): farthest-point picks among those cells, each moved "
         "within its cell (a region of fewer cells than balls holds several per cell; none where "

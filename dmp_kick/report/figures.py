@@ -61,6 +61,7 @@ CODE_COLOURS = {
     "f": "tab:red",
     "m": "tab:orange",
     "a": "gold",
+    "b": "tab:brown",
 }
 CODE_NAMES = {
     "o": "served",
@@ -72,6 +73,7 @@ CODE_NAMES = {
     "f": "fell (sim)",
     "m": "missed the contact point (sim)",
     "a": "ball > 5° off (sim)",
+    "b": "CoP or sole tilt (sim)",
 }
 #: Smallest y range of a Fig. 2 panel (m), so a trajectory that barely moves looks flat instead
 #: of showing its rounding noise magnified.

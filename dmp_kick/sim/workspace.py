@@ -3,16 +3,24 @@
 Every cell of the grid (ball place × ball direction, right-kick frame; the left foot is its
 mirror image, as the robot is) is planned with the default options at the slowest calibrated
 contact speed, struck along the aim the calibration's direction law gives; a refusal is the
-cell's code. Every planned cell on a grid twice as coarse is then simulated at
-:data:`SIMULATED_SPEED` (the joint trajectory with the balance feedback, as ``execute_plan``
-runs it, the ball rolling for a second after the kick): a kick that falls, misses its contact
-point (the success rule's foot–ball error) or sends the ball more than 5° off its direction is
-the cell's code, else it is served; the other planned cells take the outcome of their nearest
-simulated neighbours (the worst, if several are as near).
+cell's code. Every planned cell is then simulated from its centre and 4 mm from it along x and y
+(:data:`MAP_OFFSETS`) at each rest distance of :data:`MAP_DISTANCES` (the joint trajectory
+with the balance feedback, as ``execute_plan`` runs it, the ball rolling for a second after
+the kick), at the aim and speed the planner asks for that distance: a kick that falls, misses
+its contact point, sends the ball more than 5° off its direction, lets the CoP come nearer the
+sole's edge than the evaluation's margin in any single-support sample or tilts the sole past
+its limit is the cell's code, else it is served. A distance the calibration or the joints
+cannot serve from a place is not simulated (the planner refuses that request itself); a cell no
+mapped distance plans from is simulated from its centre at the slowest calibrated speed it was
+planned at.
 
-The simulated kick is held to standing, meeting the ball and its direction; its CoP margin is
-the evaluation's business (docs/EVALUATION.md reports it for every kick of the direction
-section).
+Why every cell, two distances and five places: mapped at 0.8 m/s on a grid twice as coarse,
+the other cells inheriting their neighbours' outcome, 19 of 435 kicks of the evaluation's
+direction section failed, all ±45° kicks from the outward edge: cells that had inherited a
+neighbour's success missed their contact point by 14-25 mm, and the 2 m kicks from the
+outermost cells left the CoP 2.2 mm from the sole's edge. Simulated from every cell's centre at
+1 and 2 m, 11 of 439 failed, from two -45° cells whose centre kick had passed, with balls 1-5 mm
+off the centre.
 """
 
 from __future__ import annotations
@@ -32,7 +40,14 @@ from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.workspace_map import SERVED, WorkspaceMap
 from dmp_kick.model.nao_table import BALL_RADIUS
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
-from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, execute_plan, kick_outcome
+from dmp_kick.sim.kick_run import (
+    MAX_FOOT_BALL_ERROR,
+    MAX_SOLE_TILT,
+    MIN_COP_MARGIN,
+    KickOutcome,
+    execute_plan,
+    kick_outcome,
+)
 from dmp_kick.sim.world import NaoWorld
 
 #: The grid (m, rad; right-kick frame): from the resting toe's clearance (x 0.15) to beyond the
@@ -40,23 +55,30 @@ from dmp_kick.sim.world import NaoWorld
 MAP_XS = tuple(round(0.15 + 0.01 * i, 3) for i in range(10))
 MAP_YS = tuple(round(-0.12 + 0.01 * i, 3) for i in range(19))
 MAP_DIRECTIONS = tuple(math.radians(d) for d in (-45, -30, -20, -10, 0, 10, 20, 30, 45))
-#: Contact speed (m/s) of the simulated kicks: about 1.5 m straight ahead.
-SIMULATED_SPEED = 0.8
+#: Rest distances (m) simulated from every planned cell: the evaluation's direction section
+#: asks 1 and 2 m, 2 m is the planner's default distance.
+MAP_DISTANCES = (1.0, 2.0)
+#: Ball places (m, x and y from the cell's centre) simulated per cell: a ball lies anywhere in
+#: its 1 cm cell. From the centres alone, a -45° kick 2 mm nearer the support foot left 8° off
+#: its direction, and 2 m kicks from 1-4 mm nearer the robot kept the CoP 2.2 mm inside the
+#: sole's edge against 4.4 mm from the centre (the evaluation's direction section).
+MAP_OFFSETS = ((0.0, 0.0), (-0.004, 0.0), (0.004, 0.0), (0.0, -0.004), (0.0, 0.004))
 #: Largest |measured − requested| ball direction of a served kick (rad): issue 13's target.
 MAX_DIRECTION_ERROR = math.radians(5.0)
-#: Every how many grid cells (in x and in y) a planned cell is simulated.
-SIMULATED_EVERY = 2
 #: The planner is asked about the legs only; the map is the workspace.
 _UNBOUNDED = Workspace(-1.0, 1.0, -1.0, 1.0)
 
 
 @dataclass(frozen=True)
 class CellRun:
-    """One simulated cell: its indices, what the kick did, and the code it earned."""
+    """One simulated kick of a cell: where and how far, what it did, the code it earned."""
 
     direction_index: int
     x_index: int
     y_index: int
+    offset: tuple[float, float]  # m, x and y of the ball from the cell's centre
+    distance: float | None  # m, requested rest distance; None: the slowest calibrated kick
+    contact_speed: float  # m/s
     code: str
     fell: bool
     foot_ball_error: float  # m
@@ -72,14 +94,9 @@ def _planner(primitive: KickPrimitive, calibration: DistanceModel) -> KickPlanne
 
 
 def _plan_cell(
-    planner: KickPlanner, place: tuple[float, float], direction: float, speed: float
+    planner: KickPlanner, place: tuple[float, float], speed: float, aim: float
 ) -> KickPlan | str:
-    """The cell's plan, or the code of its refusal."""
-    assert planner.calibration is not None
-    try:
-        aim = planner.calibration.aim_for(direction, speed)
-    except CalibrationError:
-        return "d"
+    """The cell's plan at ``speed`` along ``aim``, or the code of its refusal."""
     try:
         return planner.plan(np.array([*place, BALL_RADIUS]), contact_speed=speed, aim=aim)
     except KickUnreachable as error:
@@ -98,46 +115,80 @@ def _plan_row(task: tuple[dict, dict, int, int]) -> list[str]:
     planner = _planner(
         KickPrimitive.from_dict(primitive_data), DistanceModel.from_dict(calibration_data)
     )
+    assert planner.calibration is not None
     slowest = planner.calibration.min_speed
+    try:
+        aim = planner.calibration.aim_for(MAP_DIRECTIONS[direction_index], slowest)
+    except CalibrationError:
+        return ["d"] * len(MAP_YS)
     row = []
     for y in MAP_YS:
-        result = _plan_cell(planner, (MAP_XS[x_index], y), MAP_DIRECTIONS[direction_index], slowest)
+        result = _plan_cell(planner, (MAP_XS[x_index], y), slowest, aim)
         row.append(SERVED if isinstance(result, KickPlan) else result)
     return row
 
 
-def _simulate_cell(task: tuple[dict, dict, SimParameters, int, int, int]) -> CellRun:
+def _simulate_cell(task: tuple[dict, dict, SimParameters, int, int, int]) -> list[CellRun]:
+    """The simulated kicks of one planned cell (a worker's unit): from each ball place of
+    :data:`MAP_OFFSETS`, one per mapped distance the plan serves from there; none planned: the
+    slowest calibrated kick from the centre, the one the map planned."""
     primitive_data, calibration_data, params, d, i, j = task
     planner = _planner(
         KickPrimitive.from_dict(primitive_data), DistanceModel.from_dict(calibration_data)
     )
-    direction = MAP_DIRECTIONS[d]
-    plan = _plan_cell(planner, (MAP_XS[i], MAP_YS[j]), direction, SIMULATED_SPEED)
-    if not isinstance(plan, KickPlan):  # the faster kick is refused: simulate the slowest
-        plan = _plan_cell(planner, (MAP_XS[i], MAP_YS[j]), direction, planner.calibration.min_speed)
-    assert isinstance(plan, KickPlan)
-    outcome = kick_outcome(execute_plan(NaoWorld(params), plan, roll_time=1.0), plan)
-    error = math.remainder(outcome.ball_direction - direction, 2 * math.pi)
+    calibration = planner.calibration
+    assert calibration is not None
+    direction, centre = MAP_DIRECTIONS[d], (MAP_XS[i], MAP_YS[j])
+    plans: list[tuple[tuple[float, float], float | None, KickPlan]] = []
+    for offset in MAP_OFFSETS:
+        place = (centre[0] + offset[0], centre[1] + offset[1])
+        for distance in MAP_DISTANCES:
+            try:
+                aim, speed = calibration.strike_for(distance, direction, place)
+            except CalibrationError:
+                continue
+            plan = _plan_cell(planner, place, speed, aim)
+            if isinstance(plan, KickPlan):
+                plans.append((offset, distance, plan))
+    if not plans:
+        slowest = calibration.min_speed
+        plan = _plan_cell(planner, centre, slowest, calibration.aim_for(direction, slowest))
+        assert isinstance(plan, KickPlan), "the map planned this cell at the slowest speed"
+        plans.append(((0.0, 0.0), None, plan))
+    runs = []
+    for offset, distance, plan in plans:
+        outcome = kick_outcome(execute_plan(NaoWorld(params), plan, roll_time=1.0), plan)
+        error = math.remainder(outcome.ball_direction - direction, 2 * math.pi)
+        runs.append(
+            CellRun(
+                *(d, i, j, offset, distance, float(np.linalg.norm(plan.contact_velocity[:2]))),
+                kick_code(outcome, error),
+                *(outcome.fell, outcome.foot_ball_error, error, outcome.ball_travel),
+                *(outcome.min_cop_margin, outcome.cop_share_inside),
+            )
+        )
+    return runs
+
+
+def kick_code(outcome: KickOutcome, direction_error: float) -> str:
+    """A simulated kick's code: served, or the first rule it broke."""
     if outcome.fell:
-        code = "f"
-    elif outcome.foot_ball_error > MAX_FOOT_BALL_ERROR:
-        code = "m"
-    elif abs(error) > MAX_DIRECTION_ERROR:
-        code = "a"
-    else:
-        code = SERVED
-    return CellRun(
-        d,
-        i,
-        j,
-        code,
-        outcome.fell,
-        outcome.foot_ball_error,
-        error,
-        outcome.ball_travel,
-        outcome.min_cop_margin,
-        outcome.cop_share_inside,
-    )
+        return "f"
+    if outcome.foot_ball_error > MAX_FOOT_BALL_ERROR:
+        return "m"
+    if abs(direction_error) > MAX_DIRECTION_ERROR:
+        return "a"
+    # Every single-support sample, not the success rule's 99 %: one sample of ~100 is its
+    # slack, and 2 m kicks -45° from 1.4 mm apart in one cell kept one and two samples under it.
+    # Not the travel rule: the map rolls the ball for a second, a slow kick's ball is still going.
+    balanced = outcome.min_cop_margin >= MIN_COP_MARGIN and outcome.max_sole_tilt < MAX_SOLE_TILT
+    return SERVED if balanced else "b"
+
+
+def cell_code(runs: Sequence[CellRun]) -> str:
+    """A planned cell's code from its simulated kicks: the first failure, else served."""
+    failures = [run.code for run in runs if run.code != SERVED]
+    return failures[0] if failures else SERVED
 
 
 def _run_all(
@@ -158,26 +209,6 @@ def _run_all(
     return results
 
 
-def _inherit(planned: list[list[str]], runs: Sequence[CellRun], d: int) -> list[str]:
-    """One direction's rows: every planned cell takes the worst code of its nearest simulated
-    cells (a failure outranks a success), refusals stay."""
-    simulated = [(run.x_index, run.y_index, run.code) for run in runs if run.direction_index == d]
-    rows = []
-    for i, row in enumerate(planned):
-        codes = []
-        for j, code in enumerate(row):
-            if code != SERVED or not simulated:
-                codes.append(code)
-                continue
-            distances = [(i - a) ** 2 + (j - b) ** 2 for a, b, _ in simulated]
-            nearest = min(distances)
-            near = [c for (_, _, c), s in zip(simulated, distances, strict=True) if s == nearest]
-            failures = [c for c in near if c != SERVED]
-            codes.append(failures[0] if failures else SERVED)
-        rows.append("".join(codes))
-    return rows
-
-
 def map_workspace(
     primitive: KickPrimitive,
     calibration: DistanceModel,
@@ -185,7 +216,7 @@ def map_workspace(
     workers: int = 1,
     progress: Callable[[str, int, int], None] | None = None,
 ) -> tuple[WorkspaceMap, list[CellRun]]:
-    """Plan every cell, simulate the coarse grid's planned cells, and build the map."""
+    """Plan every cell, simulate every planned one (places × distances), build the map."""
     primitive_data, calibration_data = primitive.to_dict(), calibration.to_dict()
     plan_tasks = [
         (primitive_data, calibration_data, d, i)
@@ -207,15 +238,23 @@ def map_workspace(
 
     rows = _run_all(_plan_row, plan_tasks, workers, tick("plan", len(plan_tasks)))
     planned = [rows[d * len(MAP_XS) : (d + 1) * len(MAP_XS)] for d in range(len(MAP_DIRECTIONS))]
-    sim_tasks = [
-        (primitive_data, calibration_data, params, d, i, j)
+    cells = [
+        (d, i, j)
         for d in range(len(MAP_DIRECTIONS))
-        for i in range(0, len(MAP_XS), SIMULATED_EVERY)
-        for j in range(0, len(MAP_YS), SIMULATED_EVERY)
+        for i in range(len(MAP_XS))
+        for j in range(len(MAP_YS))
         if planned[d][i][j] == SERVED
     ]
-    runs = _run_all(_simulate_cell, sim_tasks, workers, tick("simulate", len(sim_tasks)))
-    codes = tuple(tuple(_inherit(planned[d], runs, d)) for d in range(len(MAP_DIRECTIONS)))
+    sim_tasks = [(primitive_data, calibration_data, params, d, i, j) for d, i, j in cells]
+    results = _run_all(_simulate_cell, sim_tasks, workers, tick("simulate", len(sim_tasks)))
+    codes_of = {cell: cell_code(runs) for cell, runs in zip(cells, results, strict=True)}
+    codes = tuple(
+        tuple(
+            "".join(codes_of.get((d, i, j), code) for j, code in enumerate(planned[d][i]))
+            for i in range(len(MAP_XS))
+        )
+        for d in range(len(MAP_DIRECTIONS))
+    )
     workspace = WorkspaceMap(
         xs=MAP_XS,
         ys=MAP_YS,
@@ -224,4 +263,4 @@ def map_workspace(
         strike=strike_signature(primitive),
         direction_law=calibration.direction_coefficients,
     )
-    return workspace, runs
+    return workspace, [run for runs in results for run in runs]
