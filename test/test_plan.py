@@ -17,6 +17,7 @@ from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import BallRefused, Workspace, sole_clearance, strike_geometry
 from dmp_kick.core.plan import (
+    INWARD_FOLLOW_THROUGHS,
     KickPlanner,
     KickUnreachable,
     PlanOptions,
@@ -221,8 +222,9 @@ def test_a_kick_whose_sole_would_strike_the_support_foot_is_refused_by_name() ->
 def test_an_inward_kick_follows_through_straight_ahead_past_the_support_foot() -> None:
     """From in front of the support foot towards +45° (inward): followed through along the
     strike, the sole would sweep 5.1 mm into the support foot 70 ms after contact; the planner
-    then follows through straight ahead, which passes. Where the strike's own follow-through
-    passes (an outward kick), it is kept."""
+    then follows through straight ahead, which passes, or further away from the support foot
+    where that does not. Where the strike's own follow-through passes (an outward kick), it is
+    kept."""
     wide = Workspace(0.12, 0.24, -0.12, 0.12)
     options = PlanOptions(kick_foot="right", workspace=wide, max_direction=math.radians(60.0))
     planner = KickPlanner(PRIMITIVE, options, calibration=CALIBRATION)
@@ -253,6 +255,17 @@ def test_an_inward_kick_follows_through_straight_ahead_past_the_support_foot() -
     outward, along, _ = feet((0.16, -0.11), -30.0)
     np.testing.assert_array_equal(outward.position, along.position)
     np.testing.assert_allclose(outward.settings.retract_frame, outward.settings.frame, atol=1e-12)
+    # Nearer the support foot, straight ahead and 0.2 rad away still sweep into it: the planner
+    # follows through 0.4 rad away from it.
+    position = np.array([0.1567, 0.0237, BALL_RADIUS])
+    target = (position[0] + math.cos(math.radians(45)), position[1] + math.sin(math.radians(45)))
+    assert planner.plan(position, target=target).follow_through == INWARD_FOLLOW_THROUGHS[-1]
+    request = planner.request(position, target)
+    strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
+    common = (PRIMITIVE, request.ball_in_support, strike, request.contact_speed, 0.01, 1.0)
+    assert least_gap(plan_foot(*common)) < -0.007
+    gaps = [least_gap(plan_foot(*common, turn)) for turn in INWARD_FOLLOW_THROUGHS]
+    assert gaps[0] < gaps[1] < 0.0 <= gaps[2]
 
 
 def test_a_ball_on_the_resting_kicking_toe_is_refused_and_one_clear_of_it_planned() -> None:

@@ -58,6 +58,12 @@ from dmp_kick.model.shapes import FOOT_SHELL_HEIGHT
 
 Array = NDArray[np.float64]
 
+#: Follow-through directions (rad, S of a right kick: < 0 away from the support foot) tried in
+#: turn after an inward strike whose own follow-through would sweep the sole into the support
+#: foot. Straight ahead alone left 37 of the evaluation's 45° inward requests 0.1-3 mm into it
+#: (30-40 ms after contact); 0.2 and 0.4 rad outward cleared 5 and 6 of 8 of them.
+INWARD_FOLLOW_THROUGHS = (0.0, -0.2, -0.4)
+
 
 class KickUnreachable(BallRefused):
     """The ball is in the workspace box but the planned kick breaks a joint limit or reach."""
@@ -197,8 +203,8 @@ class KickPlan:
     #: (T,3) the eq. 5 pelvis plan before the COM correction moved it (None: not recorded)
     model_pelvis: Array | None = None
     #: The direction (rad, S of a right kick) the foot follows through along after contact
-    #: (``plan_foot``): the strike's swing, or straight ahead where that would sweep the sole
-    #: into the support foot.
+    #: (``plan_foot``): the strike's swing, or straight ahead or turned away from the support
+    #: foot (``INWARD_FOLLOW_THROUGHS``) where that would sweep the sole into it.
     follow_through: float = 0.0
 
     @property
@@ -659,14 +665,19 @@ class KickPlanner:
                 raise
             # Followed through along an inward strike from in front of the support foot, the
             # sole swept 2-25 mm into the support foot 40-70 ms after contact, below the
-            # shell's top: straight ahead it may pass.
-            follow_through = 0.0
-            foot_plan = plan_foot(
-                *(self.primitive, request.ball_in_support, strike, speed),
-                *(options.dt, options.time_scale, follow_through),
-            )
-            foot_rotation = quaternion_to_matrix(foot_plan.orientation)
-            self._check_sole_clearance(where, foot_plan.position, foot_rotation)
+            # shell's top: straight ahead, or turned away from it, it may pass.
+            for follow_through in INWARD_FOLLOW_THROUGHS:
+                foot_plan = plan_foot(
+                    *(self.primitive, request.ball_in_support, strike, speed),
+                    *(options.dt, options.time_scale, follow_through),
+                )
+                foot_rotation = quaternion_to_matrix(foot_plan.orientation)
+                try:
+                    self._check_sole_clearance(where, foot_plan.position, foot_rotation)
+                    break
+                except KickUnreachable:
+                    if follow_through == INWARD_FOLLOW_THROUGHS[-1]:
+                        raise
         foot = foot_plan.position
         samples = len(foot)
         times = np.arange(samples) * options.dt
