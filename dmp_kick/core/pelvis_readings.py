@@ -65,7 +65,7 @@ HipRoll comes within 2 mrad of its limit): 0/50 successful kicks for ``paper-sta
 docs/EVALUATION.md shows in its own Fig. 2. With today's 1.47 s power kick asked for 2 m it
 succeeds on 43/50 (``qp`` 49/50): 6 of its 7 refusals are the farthest balls (x ≥ 0.19 m),
 whose kicking knee needs 6.97-7.79 rad/s at the strike, over its 6.96 limit. Its pelvis is
-further behind the pattern there (21 mm ahead of the ankle against qp's 27.5 and the pattern's
+further behind the pattern there (x 21 mm in the support frame against qp's 27.5 and the pattern's
 30 mm at (0.192, −0.043)), so the leg is more extended: pinned to the demonstration's ZMP where
 that is inside the bounds, the pelvis's deviation from the pattern evolves as the free pendulum
 and can only grow towards the phases where the ZMP rides a bound; ``qp`` uses the band's room
