@@ -61,7 +61,8 @@ Array = NDArray[np.float64]
 #: Follow-through directions (rad, S of a right kick: < 0 away from the support foot) tried in
 #: turn after an inward strike whose own follow-through would sweep the sole into the support
 #: foot. Straight ahead alone left 37 of the evaluation's 45° inward requests 0.1-3 mm into it
-#: (30-40 ms after contact); 0.2 and 0.4 rad outward cleared 5 and 6 of 8 of them.
+#: (30-40 ms after contact); with 0.2 and 0.4 rad outward tried after it, none of them (its
+#: direction section: 7 of 450 requests still graze the support foot, at the strike itself).
 INWARD_FOLLOW_THROUGHS = (0.0, -0.2, -0.4)
 
 

@@ -4,7 +4,7 @@ The map is a grid over the ball's place (x, y in ``base_footprint`` as a right k
 left kick's y mirrored) and the ball's direction (rad, right-kick frame, positive inwards). Each
 cell holds one code: ``o`` the kick is served there, or why not (:data:`REASONS`). It is made
 by ``dmp-kick workspace`` (sim/workspace.py): every cell planned at the slowest calibrated speed,
-every planned cell simulated at the rest distances the map holds for.
+every planned cell simulated from five ball places in it at the rest distances the map holds for.
 
 A ball is served in a direction when the nearest cell in place is ``o`` at both mapped
 directions around it. The map holds for the primitive and the distance calibration it was made
