@@ -52,8 +52,10 @@ def spinning(context: Context, *nodes: Node) -> Iterator[SingleThreadedExecutor]
         yield executor
     finally:
         stop.set()
-        executor.shutdown()
+        # The spin returns within its 0.1 s wait; shut down under it, the executor's guard
+        # condition was destroyed while spin_once still triggered it (InvalidHandle in the thread).
         thread.join(timeout=10)
+        executor.shutdown()
 
 
 def wait_for(condition: Callable[[], object], timeout: float, what: str) -> None:
