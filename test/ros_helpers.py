@@ -52,8 +52,8 @@ def spinning(context: Context, *nodes: Node) -> Iterator[SingleThreadedExecutor]
         yield executor
     finally:
         stop.set()
-        # The spin returns within its 0.1 s wait; shut down under it, the executor's guard
-        # condition was destroyed while spin_once still triggered it (InvalidHandle in the thread).
+        # Joined first (the spin returns within its 0.1 s wait): shut down while spin_once ran,
+        # the executor's guard condition was destroyed under it (InvalidHandle in the thread).
         thread.join(timeout=10)
         executor.shutdown()
 
