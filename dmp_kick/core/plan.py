@@ -654,31 +654,24 @@ class KickPlanner:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
         strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
-        follow_through = strike.swing_direction
-        foot_plan = plan_foot(
-            self.primitive, request.ball_in_support, strike, speed, options.dt, options.time_scale
-        )
-        foot_rotation = quaternion_to_matrix(foot_plan.orientation)
-        try:
-            self._check_sole_clearance(where, foot_plan.position, foot_rotation)
-        except KickUnreachable:
-            if strike.swing_direction <= 0.0:
-                raise
-            # Followed through along an inward strike from in front of the support foot, the
-            # sole swept 2-25 mm into the support foot 40-70 ms after contact, below the
-            # shell's top: straight ahead, or turned away from it, it may pass.
-            for follow_through in INWARD_FOLLOW_THROUGHS:
-                foot_plan = plan_foot(
-                    *(self.primitive, request.ball_in_support, strike, speed),
-                    *(options.dt, options.time_scale, follow_through),
-                )
-                foot_rotation = quaternion_to_matrix(foot_plan.orientation)
-                try:
-                    self._check_sole_clearance(where, foot_plan.position, foot_rotation)
-                    break
-                except KickUnreachable:
-                    if follow_through == INWARD_FOLLOW_THROUGHS[-1]:
-                        raise
+        # Followed through along an inward strike from in front of the support foot, the sole
+        # swept 2-25 mm into the support foot 40-70 ms after contact, below the shell's top:
+        # straight ahead, or turned away from it, it may pass.
+        tries = (strike.swing_direction,)
+        if strike.swing_direction > 0.0:
+            tries += INWARD_FOLLOW_THROUGHS
+        for attempt, follow_through in enumerate(tries, start=1):
+            foot_plan = plan_foot(
+                *(self.primitive, request.ball_in_support, strike, speed),
+                *(options.dt, options.time_scale, follow_through),
+            )
+            foot_rotation = quaternion_to_matrix(foot_plan.orientation)
+            try:
+                self._check_sole_clearance(where, foot_plan.position, foot_rotation)
+                break
+            except KickUnreachable:
+                if attempt == len(tries):
+                    raise
         foot = foot_plan.position
         samples = len(foot)
         times = np.arange(samples) * options.dt

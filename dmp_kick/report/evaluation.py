@@ -80,7 +80,7 @@ from dmp_kick.resources import (
     demonstration_bag,
 )
 from dmp_kick.sim import kick_run
-from dmp_kick.sim.kick_run import execute_plan, kick_outcome
+from dmp_kick.sim.kick_run import MAX_DIRECTION_ERROR, execute_plan, kick_outcome
 from dmp_kick.sim.world import NaoWorld
 
 Array = NDArray[np.float64]
@@ -103,8 +103,6 @@ DIRECTION_SEED = 20261218
 DIRECTION_DEGREES = (-45, -20, 0, 20, 45)
 DIRECTION_DISTANCES = (1.0, 2.0)
 DIRECTION_METHODS = ("qp", "none")
-#: Largest |measured − requested| ball direction of a kick that meets its direction (rad).
-MAX_DIRECTION_ERROR = math.radians(5.0)
 #: Model ZMP farther than this outside its bounds counts as outside (m); the QP meets the bounds
 #: to ~1e-14 m, so 1 µm only separates real excursions from rounding.
 ZMP_OUTSIDE_TOLERANCE = 1e-6

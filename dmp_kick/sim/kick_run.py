@@ -51,6 +51,9 @@ MAX_SOLE_TILT = np.radians(1.0)
 MIN_COP_MARGIN = 0.005  # m inside the support polygon edge
 MIN_COP_SHARE = 0.99  # of single-support samples
 MAX_FOOT_BALL_ERROR = 0.015  # m, closest approach of the kicking sole to its contact point
+#: Largest |measured − requested| ball direction of a kick that meets its direction (rad):
+#: issue 13's target, held by the direction section and the workspace map.
+MAX_DIRECTION_ERROR = np.radians(5.0)
 BALL_STOPPED_SPEED = 0.01  # m/s
 #: Horizontal distance (m) from the torso beyond which a ball rolling away is out of the robot's
 #: reach, fallen or not (the NAO is 0.57 m tall).

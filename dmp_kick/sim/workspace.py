@@ -41,6 +41,7 @@ from dmp_kick.core.workspace_map import SERVED, WorkspaceMap
 from dmp_kick.model.nao_table import BALL_RADIUS
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
 from dmp_kick.sim.kick_run import (
+    MAX_DIRECTION_ERROR,
     MAX_FOOT_BALL_ERROR,
     MAX_SOLE_TILT,
     MIN_COP_MARGIN,
@@ -63,8 +64,6 @@ MAP_DISTANCES = (1.0, 2.0)
 #: its direction, and 2 m kicks from 1-4 mm nearer the robot kept the CoP 2.2 mm inside the
 #: sole's edge against 4.4 mm from the centre (the evaluation's direction section).
 MAP_OFFSETS = ((0.0, 0.0), (-0.004, 0.0), (0.004, 0.0), (0.0, -0.004), (0.0, 0.004))
-#: Largest |measured − requested| ball direction of a served kick (rad): issue 13's target.
-MAX_DIRECTION_ERROR = math.radians(5.0)
 #: The planner is asked about the legs only; the map is the workspace.
 _UNBOUNDED = Workspace(-1.0, 1.0, -1.0, 1.0)
 
