@@ -103,6 +103,20 @@ def test_the_feedback_adds_the_offset_to_the_support_ankle_only() -> None:
     assert shifted["LAnkleRoll"] - plain["LAnkleRoll"] == pytest.approx(-0.02, abs=1e-15)
 
 
+def test_the_sole_is_levelled_against_the_floor_it_started_on() -> None:
+    """On a floor sloped by 1° the sole that lies flat on it is level: no correction; tipped a
+    further 0.5° (pitch) on it, the levelling turns the ankle back against that 0.5° alone."""
+    slope = pin.rpy.rpyToMatrix(0.0, np.radians(1.0), 0.0)
+    feedback = BalanceFeedback("left", BalanceGains(), PERIOD)
+    for _ in range(5):
+        assert np.max(np.abs(feedback.level_correction(slope, 0.0))) < 1e-15
+    tipped = slope @ pin.rpy.rpyToMatrix(0.0, np.radians(0.5), 0.0)
+    pitch, roll = feedback.level_correction(tipped, 0.0)
+    gain = BalanceGains().sole_level_i * PERIOD  # per period at full kicking-foot share
+    assert pitch == pytest.approx(-gain * np.radians(0.5), rel=1e-9)
+    assert roll == pytest.approx(0.0, abs=1e-12)
+
+
 @pytest.fixture(scope="module")
 def legs() -> LegKinematics:
     return LegKinematics()

@@ -7,10 +7,13 @@ from __future__ import annotations
 import json
 from typing import ClassVar
 
+import numpy as np
 import pytest
 
 from dmp_kick.cli import main
+from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.report.robustness import (
+    BallRegion,
     KickWorker,
     PoolBackend,
     RayBackend,
@@ -24,6 +27,8 @@ from dmp_kick.report.robustness import (
     summarize,
     worker_setup,
 )
+from dmp_kick.sim.kick_run import MAX_SOLE_TILT
+from dmp_kick.sim.randomize import RobotSample
 from dmp_kick.sim.trial import PUSH_DIRECTIONS, BallMove, KickTrial, Push
 
 # Kicks only, no pushes: the parts that need no bisection.
@@ -110,6 +115,43 @@ def test_a_recorded_kick_is_rerun_alone_with_the_same_outcome(straight, tmp_path
     assert result["reproduced"] and result["rerun"]["outcome"] == straight[0]["outcome"]
     assert main(["rerun", str(path), "no-such-kick"]) != 0
     assert "no kick 'no-such-kick' in the file (1 kicks)" in capsys.readouterr().err
+
+
+def test_a_kick_on_a_sloped_floor_keeps_its_support_sole_flat_on_it() -> None:
+    """A floor sloped by 0.86° and nothing else (randomised kick 112 of seed 1, its slope
+    alone): with the sole levelled against gravity, not the floor, it was tipped onto its edge
+    (31°) and the robot fell."""
+    trial = KickTrial((0.1646, -0.0451), "qp", RobotSample(floor_tilt=(-0.00557, 0.01391)))
+    _, row = KickWorker(worker_setup(["qp"])).run(Task("slope", "randomized", 0, trial))
+    assert row["success"], row
+    assert row["outcome"]["max_sole_tilt"] < 0.5 * MAX_SOLE_TILT
+
+
+def test_the_balls_lie_inside_the_served_region_by_the_margin() -> None:
+    """A 5 × 4 served block at 0° (1 cm cells, one unserved cell in it) eroded by 1 cm keeps the
+    cells whose 3 × 3 neighbourhood is served; drawn balls lie in them, both feet."""
+    rows = ["sooooss", "soooooo", "soooxoo", "soooooo", "soooooo"]
+    codes = tuple(tuple(r.replace("x", "s") for r in rows) if d == 0.0 else ("s" * 7,) * 5
+                  for d in (-0.5, 0.0, 0.5))  # fmt: skip
+    workspace_map = WorkspaceMap(
+        xs=(0.15, 0.16, 0.17, 0.18, 0.19),
+        ys=tuple(round(-0.07 + 0.01 * j, 2) for j in range(7)),
+        directions=(-0.5, 0.0, 0.5),
+        codes=codes,
+        strike=(),
+        direction_law=(),
+    )
+    region = BallRegion.from_map(workspace_map, 0.01)
+    assert set(region.centres) == {(0.16, -0.05), (0.17, -0.05), (0.18, -0.05)}
+    assert region.area == pytest.approx(3e-4)
+    assert BallRegion.from_map(workspace_map, 0.0).area == pytest.approx(27e-4)
+    rng = np.random.default_rng(3)
+    balls = [region.draw(rng) for _ in range(400)]
+    assert all(region.contains((x, -abs(y))) for x, y in balls)
+    assert 150 < sum(y > 0.0 for _, y in balls) < 250  # either foot
+    assert not region.contains((0.17, -0.04))
+    with pytest.raises(ValueError, match="region is empty"):
+        BallRegion.from_map(workspace_map, 0.03)
 
 
 def test_the_lower_bound_is_clopper_pearson() -> None:

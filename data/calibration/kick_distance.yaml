@@ -1,35 +1,35 @@
 format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.051130357142616115
-- 1.0371490125602838
-- 0.08957575276445084
-- -0.16430740837135377
-- -0.33305121017388084
-- -0.11034533638622901
-- -0.2520830475215048
-- -0.03944739371146146
-- -0.12850404785515104
-- -10.39465045180315
-- 4.610551684383292
-- 7.211129620431087
-- -2.145215251449857
+- 0.014848213813173769
+- 1.1435541831304168
+- 0.021533053682392334
+- 1.1896085877852125
+- -0.608320780288909
+- -0.13890486745240657
+- -0.2317074449786515
+- -0.05308396837167671
+- -0.11109600409475505
+- -14.795933869870462
+- 5.0532802430512405
+- 9.952846079547104
+- -2.2083541532262316
 direction_coefficients:
-- 0.03449676186688664
-- 0.8771165877396538
-- -0.018129476207358254
-- -0.049325016873291494
+- 0.03403179573170148
+- 0.8780218758585789
+- -0.022980396106626888
+- -0.04933507263989301
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.252799924920122
+direction_residual_max_deg: 2.595401231497184
 min_speed: 0.3
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.2285823394921043
-max_distance: 5.4505134991707935
+min_distance: 0.21582296858861683
+max_distance: 5.272534365190205
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -113,1247 +113,1247 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.15318128986622326
-residual_max: 0.5971577592459587
-relative_residual_max: 0.3099525866021636
+residual_rms: 0.17058390926377257
+residual_max: 0.7334083878183448
+relative_residual_max: 0.36586787951914496
 kicks:
 - contact_speed: 0.3
-  distance: 0.3488759132242736
+  distance: 0.3215017394394459
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.015611048071147115
+  direction: 0.016336358691831684
 - contact_speed: 0.4
-  distance: 0.5402465999641834
+  distance: 0.5361839791933305
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.006764219475347277
+  direction: 0.005520635281929598
 - contact_speed: 0.6
-  distance: 0.9565061097304911
+  distance: 1.0856064573203446
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.003860772814191872
+  direction: -0.005810833699994377
 - contact_speed: 0.8
-  distance: 1.8690712980924733
+  distance: 1.8360418185344431
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.012563559732892044
+  direction: -0.01274426853496251
 - contact_speed: 1.0
-  distance: 2.758971891126595
+  distance: 2.7912977947419058
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.019470949507299003
+  direction: -0.0196130029309348
 - contact_speed: 1.2
-  distance: 3.8475878843188114
+  distance: 4.368309197189708
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.02462576026125534
+  direction: -0.02575653652296686
 - contact_speed: 1.34
-  distance: 4.442843100883011
+  distance: 4.2402700902081385
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.027225508090821103
+  direction: -0.02792328488357946
 - contact_speed: 0.3
-  distance: 0.18204288796364074
+  distance: 0.1829146228469004
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.021264219307321343
+  direction: 0.01646359073335744
 - contact_speed: 0.4
-  distance: 0.3027839468464435
+  distance: 0.30513932530481785
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.008892786431751641
+  direction: 0.006417116559863909
 - contact_speed: 0.6
-  distance: 0.736062482893503
+  distance: 0.7193371550868678
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.005700863302590084
+  direction: -0.0050395241769610665
 - contact_speed: 0.8
-  distance: 1.2957558397932107
+  distance: 1.2753255180671454
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.01075415374676613
+  direction: -0.010369737486419799
 - contact_speed: 1.0
-  distance: 2.331861205270768
+  distance: 2.2805522410937273
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.01632256178399228
+  direction: -0.016410234544566117
 - contact_speed: 1.2
-  distance: 3.171875962055902
+  distance: 3.2140025522447977
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.01994987632522394
+  direction: -0.01995076931290634
 - contact_speed: 0.3
-  distance: 0.283571475331188
+  distance: 0.29094408584833115
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.04411069605226704
+  direction: 0.04751083364214182
 - contact_speed: 0.4
-  distance: 0.44650560207778944
+  distance: 0.45524782345516307
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.0302273492983205
+  direction: 0.028118591375011534
 - contact_speed: 0.6
-  distance: 0.9531658140955893
+  distance: 0.9217969893449584
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.004320430252266716
+  direction: 0.004197293772611035
 - contact_speed: 0.71
-  distance: 1.1806737561754188
+  distance: 1.1905407288601886
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: -0.004310665200492431
+  direction: -0.003932208579321171
 - contact_speed: 0.4
-  distance: 0.25190301609408716
+  distance: 0.25569283638311185
   ball:
   - 0.19
   - -0.07
   aim: 0.0
-  direction: 0.042917839430919355
+  direction: 0.03926431457326889
 - contact_speed: 0.6
-  distance: 0.6252936017709321
+  distance: 0.6127110992100312
   ball:
   - 0.19
   - -0.07
   aim: 0.0
-  direction: 0.0026094526199398707
+  direction: 0.004519627984087301
 - contact_speed: 0.3
-  distance: 0.30575501697117896
+  distance: 0.3151598975510265
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: 0.016454096825383582
+  direction: 0.013846062218606153
 - contact_speed: 0.4
-  distance: 0.4892007408067014
+  distance: 0.4925153005664899
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: 0.006878936850558264
+  direction: 0.005296499978860224
 - contact_speed: 0.6
-  distance: 1.03164416701251
+  distance: 1.0051990923529146
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.006807640220677894
+  direction: -0.006950704554713861
 - contact_speed: 0.8
-  distance: 1.7577205520320427
+  distance: 1.7210881946724574
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.013636539595975293
+  direction: -0.014051808371738242
 - contact_speed: 1.0
-  distance: 2.663533732747422
+  distance: 2.912928601818796
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.020633619956584637
+  direction: -0.02220106137805364
 - contact_speed: 1.2
-  distance: 3.7444021856394505
+  distance: 4.155172804373418
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02578824866801541
+  direction: -0.027525791805361632
 - contact_speed: 1.35
-  distance: 4.734584633743238
+  distance: 4.341259346019858
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.028700656280310845
+  direction: -0.02911850022016048
 - contact_speed: 1.41
-  distance: 4.489683514182003
+  distance: 4.29475787702002
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.029632445668683293
+  direction: -0.030323028569557015
 - contact_speed: 0.4
-  distance: 0.24996758983818468
+  distance: 0.250387770422884
   ball:
   - 0.19
   - -0.07
   aim: -0.0
-  direction: 0.04239673542355066
+  direction: 0.039353183172747025
 - contact_speed: 0.6
-  distance: 0.6218488906856695
+  distance: 0.6044726442548811
   ball:
   - 0.19
   - -0.07
   aim: -0.0
-  direction: 0.0010478862616624958
+  direction: 0.003799478553848613
 - contact_speed: 0.3
-  distance: 0.26284246302655256
+  distance: 0.23523301622882428
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: 0.016379803195256674
+  direction: 0.018565641009384678
 - contact_speed: 0.4
-  distance: 0.38548362765103533
+  distance: 0.372711339350285
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: 0.009332126260816363
+  direction: 0.008553510850265202
 - contact_speed: 0.6
-  distance: 0.8437744192929969
+  distance: 0.8305666065240861
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.004668804888362238
+  direction: -0.004265668689464525
 - contact_speed: 0.8
-  distance: 1.469559553929966
+  distance: 1.487620848548745
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.010861681821200841
+  direction: -0.010758264249595209
 - contact_speed: 1.0
-  distance: 2.4596809304387914
+  distance: 2.4031043185559735
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.016863113486389202
+  direction: -0.01762344112617632
 - contact_speed: 1.2
-  distance: 3.853696236103865
+  distance: 3.7965602845179625
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.023146337761449903
+  direction: -0.023031626812195023
 - contact_speed: 1.35
-  distance: 5.004127016990967
+  distance: 4.894701881049424
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.02596224193085809
+  direction: -0.02630598211693663
 - contact_speed: 1.5
-  distance: 5.325394068986891
+  distance: 4.917221739043892
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.027463812073578397
+  direction: -0.029067409111809956
 - contact_speed: 0.3
-  distance: 0.2681928019260366
+  distance: 0.25355762409761773
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.016511428608018595
+  direction: 0.017432641922704814
 - contact_speed: 0.4
-  distance: 0.44314681468489564
+  distance: 0.4446199951135506
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.006252560755268147
+  direction: 0.004555368706279452
 - contact_speed: 0.6
-  distance: 0.8379548290609848
+  distance: 0.838579171063349
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.005056106146228276
+  direction: -0.005956526840020223
 - contact_speed: 0.8
-  distance: 1.7117615892575848
+  distance: 1.604086983493298
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.013340895662973872
+  direction: -0.013676369245993275
 - contact_speed: 1.0
-  distance: 2.4225599612069786
+  distance: 2.437712282634284
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.019929352206345702
+  direction: -0.020302156372905472
 - contact_speed: 1.2
-  distance: 3.660346880565686
+  distance: 3.592616602704424
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.024848338574053244
+  direction: -0.02546018733027361
 - contact_speed: 1.35
-  distance: 4.276589024471751
+  distance: 4.242790557409046
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.029382480116325282
+  direction: -0.029384909765672713
 - contact_speed: 1.5
-  distance: 5.670064768883335
+  distance: 5.440656381899635
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.030095590871711906
+  direction: -0.030192574311111695
 - contact_speed: 0.3
-  distance: 0.2338616394992179
+  distance: 0.22496035206919293
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.03711074168272894
+  direction: 0.04077579221328809
 - contact_speed: 0.4
-  distance: 0.38935825726461093
+  distance: 0.3904304613995338
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.017386627461321982
+  direction: 0.015532510393119993
 - contact_speed: 0.6
-  distance: 0.759363701123033
+  distance: 0.7454732705418301
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.0008520179546165048
+  direction: -0.0005638476191414988
 - contact_speed: 0.8
-  distance: 1.551281964551217
+  distance: 1.4427138456273099
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.012677292264383104
+  direction: -0.012089244846311051
 - contact_speed: 1.0
-  distance: 2.2315183959224623
+  distance: 2.177177399174119
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.018679975324673675
+  direction: -0.019627327656179108
 - contact_speed: 1.2
-  distance: 3.2678539054218416
+  distance: 3.2108061220685635
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.027401281786857593
+  direction: -0.027981462359346336
 - contact_speed: 1.35
-  distance: 4.450983551282951
+  distance: 4.36481469801393
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.031396055159442084
+  direction: -0.03151906014639076
 - contact_speed: 1.5
-  distance: 5.127152574010164
+  distance: 4.9843090034431405
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.034670413639336595
+  direction: -0.034420447837176196
 - contact_speed: 0.3
-  distance: 0.27642441131249545
+  distance: 0.2507926950275334
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.02016858779688267
+  direction: 0.02342352838191219
 - contact_speed: 0.4
-  distance: 0.44776594425635086
+  distance: 0.3962962103517651
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.008484337747725721
+  direction: 0.011675649392423933
 - contact_speed: 0.6
-  distance: 0.841769719641127
+  distance: 0.8208700626284696
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.002976281362729698
+  direction: -0.0024586288812768575
 - contact_speed: 0.8
-  distance: 1.7179575964352147
+  distance: 1.6811635463796006
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.012561261674184697
+  direction: -0.012595734722791966
 - contact_speed: 1.0
-  distance: 2.4036657660367626
+  distance: 2.368462432254696
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.01899758442018705
+  direction: -0.01966905428241792
 - contact_speed: 1.2
-  distance: 3.686520778815136
+  distance: 3.6350034089255856
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02462303653872907
+  direction: -0.02500756064227875
 - contact_speed: 1.35
-  distance: 4.660623351287274
+  distance: 4.346329515635197
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.028049976323517776
+  direction: -0.02965691855677079
 - contact_speed: 1.5
-  distance: 4.945467443794652
+  distance: 5.013037920519833
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.03018957348275807
+  direction: -0.029847207675017487
 - contact_speed: 0.3
-  distance: 0.196392668713524
+  distance: 0.18865454337697019
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.05278209138688605
+  direction: 0.05910490556088331
 - contact_speed: 0.4
-  distance: 0.33194732538374505
+  distance: 0.3010597139560691
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.02445701190983772
+  direction: 0.03241953151693652
 - contact_speed: 0.6
-  distance: 0.690248333391391
+  distance: 0.6736979616911182
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.002650722078943213
+  direction: 0.004116926141965683
 - contact_speed: 0.8
-  distance: 1.2365550041657174
+  distance: 1.3472765072313533
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.007406222259136303
+  direction: -0.009954956973624626
 - contact_speed: 1.0
-  distance: 2.001291366351127
+  distance: 2.0241820066310785
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.01768354887427086
+  direction: -0.017310650594137833
 - contact_speed: 1.2
-  distance: 3.0790565347955363
+  distance: 3.021538269169868
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.02737010841186236
+  direction: -0.027416416571678
 - contact_speed: 1.35
-  distance: 4.230476033878186
+  distance: 4.16026493298476
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03271271493362981
+  direction: -0.03278112022419438
 - contact_speed: 1.4
-  distance: 4.6066475679270225
+  distance: 4.542152362044013
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03490604547042579
+  direction: -0.03515672884141963
 - contact_speed: 0.3
-  distance: 0.2989013862447601
+  distance: 0.2742732131528277
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.036405732794984325
+  direction: 0.043142096787146485
 - contact_speed: 0.4
-  distance: 0.47645066249351437
+  distance: 0.4198364685008091
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.018467236029331265
+  direction: 0.02739366513780464
 - contact_speed: 0.6
-  distance: 0.8588934238404775
+  distance: 0.8414811330489534
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.0009960082585377486
+  direction: 0.0011586547680154775
 - contact_speed: 0.8
-  distance: 1.459735856293354
+  distance: 1.7196819993921646
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.011256294299140794
+  direction: -0.013584340346519062
 - contact_speed: 1.0
-  distance: 2.392408486766064
+  distance: 2.33452923625673
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.02185259429513011
+  direction: -0.02246349906559497
 - contact_speed: 1.2
-  distance: 3.7927090265194594
+  distance: 3.5487924191973037
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.031013047532321654
+  direction: -0.03191616334056995
 - contact_speed: 1.35
-  distance: 4.627776027202038
+  distance: 4.471429292051571
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.0365765570218207
+  direction: -0.03643347767303655
 - contact_speed: 1.5
-  distance: 4.908071532029834
+  distance: 4.5232919696202645
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03721417319179955
+  direction: -0.038385409082137556
 - contact_speed: 0.3
-  distance: 0.29441303615729825
+  distance: 0.29770010869284913
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.03057370298843798
+  direction: 0.027490297518204206
 - contact_speed: 0.4
-  distance: 0.45783097886232105
+  distance: 0.4610732943687972
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.016111313157178533
+  direction: 0.014847480287409195
 - contact_speed: 0.6
-  distance: 0.9429556246623276
+  distance: 0.915262944220555
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.003447942236281854
+  direction: -0.0034893933789097407
 - contact_speed: 0.8
-  distance: 1.6207116234970351
+  distance: 1.5239371412109568
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.01280018105429062
+  direction: -0.014319189251904306
 - contact_speed: 1.0
-  distance: 2.740076168073246
+  distance: 2.673646624547208
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.022721276753996298
+  direction: -0.022830915902996123
 - contact_speed: 1.2
-  distance: 3.655180462906747
+  distance: 4.245419282064248
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.027180395997044558
+  direction: -0.029508798955262025
 - contact_speed: 1.35
-  distance: 4.960432726489037
+  distance: 4.7763773939251
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.0333490298969106
+  direction: -0.033109048785631694
 - contact_speed: 1.49
-  distance: 5.073851645736073
+  distance: 4.636554912975046
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.03313574387357221
+  direction: -0.03462997764700767
 - contact_speed: 0.3
-  distance: 0.17003869346425143
+  distance: 0.16354395904398394
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.04586793869033748
+  direction: 0.04551124349074783
 - contact_speed: 0.4
-  distance: 0.2822201063323729
+  distance: 0.28559399384740203
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.02072685546053849
+  direction: 0.018585358240820193
 - contact_speed: 0.6
-  distance: 0.6875786257915988
+  distance: 0.6738109071355932
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.002914821786975492
+  direction: -0.0017322431369580717
 - contact_speed: 0.8
-  distance: 1.2128314745630075
+  distance: 1.1851951849068003
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.009688763966842122
+  direction: -0.010342188254273972
 - contact_speed: 1.0
-  distance: 2.1525213412075908
+  distance: 2.0951318483508783
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.01857577905695707
+  direction: -0.018320590385624672
 - contact_speed: 1.13
-  distance: 2.633926948895811
+  distance: 2.86580236005467
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.019202318739601685
+  direction: -0.024012642836890367
 - contact_speed: 0.3
-  distance: 0.19242244928637972
+  distance: 0.19214515278835817
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.03282571280168188
+  direction: 0.02881150567986978
 - contact_speed: 0.4
-  distance: 0.31196301909917884
+  distance: 0.3091526226954096
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.01577526333025937
+  direction: 0.013912984024991514
 - contact_speed: 0.6
-  distance: 0.7294806596820486
+  distance: 0.7140258983414955
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.0038136119966701303
+  direction: -0.0028258664845435314
 - contact_speed: 0.8
-  distance: 1.2511557419874881
+  distance: 1.2449173876204518
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.011535765331782048
+  direction: -0.009992260463810083
 - contact_speed: 1.0
-  distance: 2.2350976584026387
+  distance: 2.181136338816632
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.017977228870557357
+  direction: -0.01793328126502833
 - contact_speed: 1.2
-  distance: 3.528336111830116
+  distance: 3.4758611764130714
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02518031658540894
+  direction: -0.02525616507934852
 - contact_speed: 1.32
-  distance: 3.932822019394385
+  distance: 3.9341153663251203
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02494782012937363
+  direction: -0.02618982373009256
 - contact_speed: 0.3
-  distance: 0.22873254042586327
+  distance: 0.23076161606985438
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.03664917815913401
+  direction: 0.034696496993839254
 - contact_speed: 0.4
-  distance: 0.3770085747065087
+  distance: 0.3766123404623155
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.018166754613540767
+  direction: 0.01675095344400112
 - contact_speed: 0.6
-  distance: 0.7388139011148314
+  distance: 0.8428141929829389
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.00048501833169596885
+  direction: -0.005093015701363594
 - contact_speed: 0.8
-  distance: 1.4497943580159627
+  distance: 1.4040951720422254
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.012583199069247639
+  direction: -0.013388187396225572
 - contact_speed: 1.0
-  distance: 2.2472039282271994
+  distance: 2.4637125291863984
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.019152184925771257
+  direction: -0.02348162921429478
 - contact_speed: 1.2
-  distance: 3.1959874623454003
+  distance: 3.1766110654866675
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.028491726766091133
+  direction: -0.028754994705320638
 - contact_speed: 1.35
-  distance: 4.338337085213123
+  distance: 4.080313987902395
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.031925524730101074
+  direction: -0.034110344957468376
 - contact_speed: 1.5
-  distance: 4.936775611645958
+  distance: 4.820474399681969
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.034381695002592715
+  direction: -0.03619525969285208
 - contact_speed: 0.3
-  distance: 0.22116590728271132
+  distance: 0.21440703363991775
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.027907560920995358
+  direction: 0.030063920747759657
 - contact_speed: 0.4
-  distance: 0.37854930682034577
+  distance: 0.34369659422272014
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.010468512301742207
+  direction: 0.014167951064499435
 - contact_speed: 0.6
-  distance: 0.7497528712393866
+  distance: 0.7382491153924639
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.0031969585595948403
+  direction: -0.004446386572647892
 - contact_speed: 0.8
-  distance: 1.3702606672024928
+  distance: 1.4662277735271727
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.01168198675439441
+  direction: -0.013428511616492783
 - contact_speed: 1.0
-  distance: 2.207456177704999
+  distance: 2.212491663007844
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.01971356005029189
+  direction: -0.020083354188450496
 - contact_speed: 1.2
-  distance: 3.451360443253823
+  distance: 3.4008262903404907
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.026591154324712235
+  direction: -0.026691164551726338
 - contact_speed: 1.35
-  distance: 4.737374512103209
+  distance: 4.634849494971511
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03008420693689289
+  direction: -0.03032549628409956
 - contact_speed: 1.5
-  distance: 5.412821684324006
+  distance: 5.202630577395561
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03206544235734975
+  direction: -0.032964719168533635
 - contact_speed: 0.3
-  distance: 0.27901783625521404
+  distance: 0.2565384299486384
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.032968257851527266
+  direction: 0.03907614680645897
 - contact_speed: 0.4
-  distance: 0.40500262845882573
+  distance: 0.3990634005984265
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.023938132774574523
+  direction: 0.023303795746638538
 - contact_speed: 0.6
-  distance: 0.8538428074299894
+  distance: 0.8340506691610629
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.0011143052441409855
+  direction: -0.001019052476313714
 - contact_speed: 0.8
-  distance: 1.3996913999860123
+  distance: 1.420878542281475
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.013261030519524139
+  direction: -0.012881525565597829
 - contact_speed: 1.0
-  distance: 2.4247774829995223
+  distance: 2.358509053553682
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.022672658809720195
+  direction: -0.022657005594237684
 - contact_speed: 1.2
-  distance: 3.919172887887724
+  distance: 3.852214613212397
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.031100848550314038
+  direction: -0.031278283544859155
 - contact_speed: 1.35
-  distance: 4.853461897148913
+  distance: 4.708744752724403
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03644767903407511
+  direction: -0.03640613905353231
 - contact_speed: 1.5
-  distance: 5.182963785541121
+  distance: 4.989364183684493
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03733320429354799
+  direction: -0.03688406455987004
 - contact_speed: 0.3
-  distance: 0.19572006250767596
+  distance: 0.18245759926470262
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.032342894622434906
+  direction: 0.03767259734922011
 - contact_speed: 0.4
-  distance: 0.30291578382461676
+  distance: 0.29532138375809275
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.018849971344770823
+  direction: 0.017661423119487582
 - contact_speed: 0.6
-  distance: 0.7051601280841634
+  distance: 0.6857416569155198
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.0038717846198118738
+  direction: -0.002226866480211424
 - contact_speed: 0.8
-  distance: 1.2298343445590991
+  distance: 1.2116140491069727
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.012242915630374445
+  direction: -0.010471261879679075
 - contact_speed: 1.0
-  distance: 2.129719297232717
+  distance: 2.0702590964021756
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.019162859626954045
+  direction: -0.019391125202583664
 - contact_speed: 1.2
-  distance: 3.3372899189584637
+  distance: 3.2774501932790967
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.026919829710321322
+  direction: -0.02697430693277069
 - contact_speed: 1.3
-  distance: 4.200921372563683
+  distance: 4.128841222089607
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.02884712700727546
+  direction: -0.029045399835113915
 - contact_speed: 0.5
-  distance: 0.3299588736941323
+  distance: 0.30411429836779075
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8437801093239357
+  direction: -0.835215886424527
 - contact_speed: 0.7
-  distance: 0.6780191068268945
+  distance: 0.5896833257720064
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8388065112439009
+  direction: -0.8180809425575601
 - contact_speed: 0.9
-  distance: 1.0936296768138034
+  distance: 1.0631084031345674
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.840221191897133
+  direction: -0.8388976777496452
 - contact_speed: 1.1
-  distance: 1.6828141210385597
+  distance: 1.6009206101365037
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8464684023407654
+  direction: -0.8315577642333031
 - contact_speed: 0.5
-  distance: 0.32931966284764963
+  distance: 0.35002732290310157
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7320810776724427
+  direction: -0.7502965556923505
 - contact_speed: 0.7
-  distance: 0.7128911244958633
+  distance: 0.6788898523717031
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7352019022940554
+  direction: -0.7355802309919159
 - contact_speed: 0.9
-  distance: 1.1060366247457734
+  distance: 1.1292119908902796
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7239572518571091
+  direction: -0.7272566111885269
 - contact_speed: 1.1
-  distance: 1.8842697780283415
+  distance: 1.8284567694135894
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7443048436413797
+  direction: -0.740678134349605
 - contact_speed: 0.5
-  distance: 0.3744934230604702
+  distance: 0.3785403138830246
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6001627119434436
+  direction: -0.598983934461626
 - contact_speed: 0.7
-  distance: 0.7409403156757806
+  distance: 0.7459502576051296
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6017401573030228
+  direction: -0.5981001165921752
 - contact_speed: 0.9
-  distance: 1.281530314560538
+  distance: 1.2977238689246529
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6102846115320092
+  direction: -0.610893574317625
 - contact_speed: 0.5
-  distance: 0.41238983438034355
+  distance: 0.43418837829668633
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4610768606977232
+  direction: -0.4693205046621447
 - contact_speed: 0.7
-  distance: 0.8130450733819583
+  distance: 0.9003814712539666
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4639580413457087
+  direction: -0.4775849910100953
 - contact_speed: 0.9
-  distance: 1.4789414963778138
+  distance: 1.44288829837956
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.47904131690663143
+  direction: -0.4737778415937619
 - contact_speed: 1.1
-  distance: 2.3670732451475067
+  distance: 2.3258090365597863
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4843187704173285
+  direction: -0.4827486780239353
 - contact_speed: 0.5
-  distance: 0.4756275887708684
+  distance: 0.4753255832826419
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.2987504997236315
+  direction: -0.2977158547248342
 - contact_speed: 0.7
-  distance: 1.00447072348448
+  distance: 0.9881060326385268
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3130795522013258
+  direction: -0.3117559434760195
 - contact_speed: 0.9
-  distance: 1.6104577481820677
+  distance: 1.6204646925145234
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31684519280097007
+  direction: -0.3166560527374653
 - contact_speed: 1.1
-  distance: 2.4889818375617936
+  distance: 2.5278780626955997
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.32480278165590054
+  direction: -0.3248946002381362
 - contact_speed: 1.3
-  distance: 3.7811124813077535
+  distance: 3.5968635313419135
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3339834514068017
+  direction: -0.3303056054325609
 - contact_speed: 0.5
-  distance: 0.3730106382545165
+  distance: 0.35149470811561323
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.285913369930076
+  direction: 0.26957599892616024
 - contact_speed: 0.7
-  distance: 0.757502180702653
+  distance: 0.7649853879107653
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.29465786776470815
+  direction: 0.28426921445769554
 - contact_speed: 0.9
-  distance: 1.3235451798663271
+  distance: 1.336553644898881
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.2959165555175229
+  direction: 0.28649660547062744
 - contact_speed: 1.1
-  distance: 1.9968874686136526
+  distance: 2.007757274062633
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.30221966595765576
+  direction: 0.29269085480935636
 - contact_speed: 1.3
-  distance: 3.266273597534749
+  distance: 3.2777017416010876
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.3099104356000652
+  direction: 0.3053666055087259
 - contact_speed: 0.5
-  distance: 0.47769793061210103
+  distance: 0.47128280084381624
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6175206323723982
+  direction: 0.6180728378590912
 - contact_speed: 0.7
-  distance: 0.9297982502459602
+  distance: 0.9330396008794967
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5993770956424394
+  direction: 0.5995708728903476
 - contact_speed: 0.9
-  distance: 1.4872721152671797
+  distance: 1.4367456257461528
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5936257197737058
+  direction: 0.5897337425108603
 - contact_speed: 1.1
-  distance: 2.1356253015369075
+  distance: 2.1806031739457015
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5787144843108848
+  direction: 0.5796043522555103
 - contact_speed: 1.3
-  distance: 3.1334224935064814
+  distance: 3.089115543614073
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5816091643800846
+  direction: 0.5778606671584048
 - contact_speed: 0.5
-  distance: 0.29936876004292856
+  distance: 0.27589853520936963
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8384527869603482
+  direction: 0.8286436254080823
 - contact_speed: 0.7
-  distance: 0.5788565427138911
+  distance: 0.6086265574612154
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8345579699845974
+  direction: 0.8383735403459871
 - contact_speed: 0.9
-  distance: 0.9982450313055261
+  distance: 0.9243319099840042
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8252976780202097
+  direction: 0.8147225520837658
 - contact_speed: 1.1
-  distance: 1.4650875117068034
+  distance: 1.5111877481733724
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8129024274664909
+  direction: 0.8157473854437878
 - contact_speed: 1.3
-  distance: 1.9873734461997883
+  distance: 1.9867295960703593
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.803409543772406
+  direction: 0.8032015700056401
 - contact_speed: 0.5
-  distance: 0.3733456192893234
+  distance: 0.4081712565604962
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6018948870009871
+  direction: -0.6134414153861626
 - contact_speed: 0.7
-  distance: 0.7410055116051353
+  distance: 0.7451646148838089
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6001203443096299
+  direction: -0.5996608958985186
 - contact_speed: 0.9
-  distance: 1.2991742866723548
+  distance: 1.314273959933889
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6126210334202464
+  direction: -0.6132292809551902
 - contact_speed: 0.5
-  distance: 0.46843103402025993
+  distance: 0.5122742022044878
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.2997771181844321
+  direction: -0.30680346460747027
 - contact_speed: 0.7
-  distance: 0.9798191530929544
+  distance: 0.9592028195480434
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3131695868466515
+  direction: -0.31164463414562543
 - contact_speed: 0.9
-  distance: 1.8404599988211896
+  distance: 1.8058938542268321
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.32645500387763215
+  direction: -0.3258930331748107
 - contact_speed: 1.1
-  distance: 2.536617326778768
+  distance: 2.562172328920671
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.32600458266279453
+  direction: -0.32589860496241463
 - contact_speed: 1.3
-  distance: 3.54671026402032
+  distance: 3.5825204399358874
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3304830045365254
+  direction: -0.33066354650889807
 - contact_speed: 0.5
-  distance: 0.4762181810132082
+  distance: 0.46792963734136717
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6171176196638631
+  direction: 0.6171254446929425
 - contact_speed: 0.7
-  distance: 0.9351158606251972
+  distance: 0.9053942202533575
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5988827202912502
+  direction: 0.5972329784062518
 - contact_speed: 0.9
-  distance: 1.4465353175034976
+  distance: 1.4032456960135353
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5903783194392566
+  direction: 0.5865478176275221
 - contact_speed: 1.1
-  distance: 2.144028445015675
+  distance: 2.4703537742718007
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5783172372611597
+  direction: 0.5889961623874379
 - contact_speed: 1.3
-  distance: 3.063362843637515
+  distance: 3.0773021213022322
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5776022170715459
+  direction: 0.5759726355005537
 glancing: []

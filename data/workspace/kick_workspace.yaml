@@ -53,35 +53,35 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 6.0
-  '-30': 15.0
-  '-20': 39.0
+  '-45': 11.0
+  '-30': 14.0
+  '-20': 40.0
   '-10': 33.0
   '+0': 49.0
-  '+10': 26.0
-  '+20': 26.0
-  '+30': 37.0
-  '+45': 9.0
+  '+10': 27.0
+  '+20': 25.0
+  '+30': 40.0
+  '+45': 8.0
 codes:
   '-45':
   - bmsssssssssssssssss
   - oasssssssssssssssss
-  - omsssssssssssssssss
-  - aasssssssssssssssss
   - oasssssssssssssssss
+  - oosssssssssssssssss
+  - oosssssssssssssssss
   - oasssssssssssssssss
-  - oaassssssssssssssss
-  - oaassssssssssssssss
+  - ooassssssssssssssss
+  - ooassssssssssssssss
   - aaassssssssssssssss
   - llvssssssssssssssss
   '-30':
-  - bbbosssssssssssssss
+  - bbbbsssssssssssssss
   - bboosssssssssssssss
   - oooasssssssssssssss
   - oooasssssssssssssss
   - oooosssssssssssssss
-  - oaoasssssssssssssss
-  - aaaasssssssssssssss
+  - oaaasssssssssssssss
+  - oaaasssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
@@ -93,7 +93,7 @@ codes:
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
-  - ooaaassssssssssssss
+  - oooaassssssssssssss
   - ooaaassssssssssssss
   - ooaaassssssssssssss
   '-10':
@@ -104,8 +104,8 @@ codes:
   - llloooossssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
-  - lllloooosssssssssss
-  - lllloaaasssssssssss
+  - lllloooasssssssssss
+  - llllooaasssssssssss
   - llllaaaasssssssssss
   '+0':
   - lllllooooosssssssss
@@ -117,10 +117,10 @@ codes:
   - lllllooooosssssssss
   - lllllooooosssssssss
   - lllllooooosssssssss
-  - llllloooaosssssssss
+  - lllllooooasssssssss
   '+10':
   - llllllloooossssssss
-  - llllllllooossssssss
+  - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
@@ -133,9 +133,9 @@ codes:
   - llllllllaooosssssss
   - lllllllooooosssssss
   - lllllllooooosssssss
+  - lllllllooooosssssss
   - llllllloooossssssss
-  - llllllooooossssssss
-  - llllllaoooossssssss
+  - llllllaaooossssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
@@ -148,18 +148,18 @@ codes:
   - llllllllllooooossss
   - llllllllllaaooossss
   - llllllllllaaaoossss
-  - llllllllllaaaaassss
-  - lllllllllloooaassss
+  - llllllllllaooaassss
+  - llllllllllooooassss
   - llllllllllooooassss
   '+45':
   - lllllllllllllloooss
-  - lllllllllllllloooos
+  - lllllllllllllloooas
   - lllllllllllllloaaas
   - lllllllllllllloaaas
   - lllllllllllllllaaas
   - lllllllllllllllaaaa
   - lllllllllllllllaaaa
-  - lllllllllllllllaaaa
+  - llllllllllllllllaaa
   - llllllllllllllllaaa
   - llllllllllllllllvaa
 strike:
@@ -241,7 +241,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.03449676186688664
-- 0.8771165877396538
-- -0.018129476207358254
-- -0.049325016873291494
+- 0.03403179573170148
+- 0.8780218758585789
+- -0.022980396106626888
+- -0.04933507263989301

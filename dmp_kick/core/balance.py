@@ -46,7 +46,12 @@ of :mod:`dmp_kick.sim.kick_run`).
   support foot carries as little as 2-10 N; its sole then follows the leg rather than the floor
   and tilts by 1.3-1.9 deg. In double support the support ankle therefore integrates the measured
   sole tilt away, in proportion to the share of the weight the schedule gives the kicking foot;
-  the integral fades (0.1 s) once the support foot carries the body again.
+  the integral fades (0.1 s) once the support foot carries the body again. The tilt is measured
+  against the floor as the sole lay on it at the first period, both feet flat (IMU and leg
+  kinematics sense the sole against gravity, not against the floor): levelled against gravity,
+  the sole on a floor sloped by up to 1 deg was driven onto its edge, and 114 of 200 kicks of
+  the randomised robustness study failed on the sole's tilt (with the floor's slope alone, 4 of
+  12 of those robots; with every other parameter but the slope, 1 of 12).
 
 Corrections are bounded, so feedback can never command a large jump.
 """
@@ -211,6 +216,7 @@ class BalanceFeedback:
         self._previous: tuple[float, float] | None = None
         self._hip_roll_integral = 0.0
         self._level = np.zeros(2)  # (pitch, roll) sole-levelling integral, rad
+        self._floor: NDArray[np.float64] | None = None  # the sole's attitude at the start
 
     def correction(self, torso_rotation: NDArray[np.float64]) -> tuple[float, float]:
         """Support ankle (pitch, roll) corrections from the torso tilt and its rate, rad."""
@@ -246,9 +252,12 @@ class BalanceFeedback:
 
     def level_correction(self, sole_rotation: NDArray[np.float64], weight: float) -> Array:
         """Support ankle (pitch, roll) that levels the sole while the kicking foot carries the
-        share ``1 - weight`` of the body, rad; it fades while the support foot carries it."""
+        share ``1 - weight`` of the body, rad; it fades while the support foot carries it. The
+        first ``sole_rotation`` is the floor's: the tilt is the sole's against it."""
         kick_share = 1.0 - weight
-        tilt = np.array(sole_pitch_roll(sole_rotation))
+        if self._floor is None:
+            self._floor = np.asarray(sole_rotation, dtype=float).copy()
+        tilt = np.array(sole_pitch_roll(self._floor.T @ sole_rotation))
         self._level -= self.gains.sole_level_i * kick_share * tilt * self.period
         self._level *= math.exp(-self.period * weight / _LEVEL_FADE)
         self._level = np.clip(self._level, -self.gains.limit, self.gains.limit)

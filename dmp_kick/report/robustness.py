@@ -1,13 +1,14 @@
 """The robustness study (issue 14): randomised robots, a servo delay, pushes and a moved ball.
 
 Parts, each a set of independent kicks (:class:`~dmp_kick.sim.trial.KickTrial`) with balls drawn
-uniformly over the workspace box of either foot, planned with the nominal planner:
+uniformly over the region the workspace map serves the straight kick in, :data:`BALL_MARGIN`
+inside its edge (:class:`BallRegion`), of either foot, planned with the nominal planner:
 
 * ``randomized``: every parameter of :mod:`dmp_kick.sim.randomize` drawn anew per kick (robot,
   floor, ball, and the planner's σ 5 mm ball error);
 * ``delay``: the nominal robot with its servos 20 ms late, nothing else changed;
 * ``moved``: the nominal robot; after the plan the ball moves by up to 3 cm (to a place inside
-  the workspace) at an instant at least 150 ms before the planned contact, the planner hears of
+  the same region) at an instant at least 150 ms before the planned contact, the planner hears of
   it then, and its re-plan (``core/replan.py``) reaches the robot 50 ms later;
 * ``push``: the nominal robot, an impulse on the torso at a random instant of single support,
   front, back, outward and inward (sideways away from / towards the kicking leg). Per method
@@ -49,11 +50,12 @@ from scipy.stats import beta
 
 from dmp_kick.core.cart_table import ComModel
 from dmp_kick.core.com_calibration import calibrated_com_model
-from dmp_kick.core.kick_geometry import Workspace
+from dmp_kick.core.kick_geometry import foot_overlap
 from dmp_kick.core.plan import KickPlanner, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.replan import Replanner
+from dmp_kick.core.workspace_map import SERVED, WorkspaceMap
 from dmp_kick.kick_data import load_kick_data
 from dmp_kick.model.nao_table import leg_joints
 from dmp_kick.progress import progress_bar
@@ -61,6 +63,7 @@ from dmp_kick.resources import default_primitive_file
 from dmp_kick.sim import kick_run
 from dmp_kick.sim.randomize import (
     NOMINAL,
+    RANGES,
     RandomizedWorld,
     RobotSample,
     draw_robot,
@@ -79,11 +82,14 @@ MOVE_LEAD = 0.15
 SURVIVAL_SHARE = 0.95
 #: One-sided confidence of the success rates' lower bounds.
 CONFIDENCE = 0.95
-STREAM_FORMAT = 1
+STREAM_FORMAT = 2
 #: Kicks of each part run before the pushes (the rest after them).
 EARLY_KICKS = 150
-#: The planner's default workspace box, the one the balls are drawn from.
-WORKSPACE = Workspace()
+#: m: how far inside the edge of the straight kick's served region the balls lie. A robot
+#: walks up to a ball to put it in its kick region with its perception error in mind: 2σ of
+#: the planner's ball error inside the edge, the ball it is told of lies beyond one edge of
+#: the served region with 2.3 % at most.
+BALL_MARGIN = 2.0 * RANGES.ball_noise
 
 
 @dataclass(frozen=True)
@@ -136,26 +142,87 @@ class Task:
 # --- sampling -------------------------------------------------------------------------------
 
 
-def draw_ball(rng: np.random.Generator, workspace: Workspace) -> tuple[float, float]:
-    """A ball uniformly in the right-kick box or its left mirror (either with probability ½)."""
-    x = rng.uniform(workspace.x_min, workspace.x_max)
-    y = rng.uniform(workspace.y_min, workspace.y_max)
-    return (float(x), float(y) if rng.integers(2) == 0 else float(-y))
+@dataclass(frozen=True)
+class BallRegion:
+    """Where the study's balls lie (m, right-kick frame; a left kick's mirrored): the cells of
+    the workspace map that serve the straight kick the study asks for, kept only where every
+    place within ``margin`` of the cell is served too (an erosion of the served region by
+    ``margin``), each cell a ``spacing`` rectangle around its centre."""
+
+    centres: tuple[tuple[float, float], ...]
+    spacing: tuple[float, float]
+
+    def __post_init__(self) -> None:
+        if not self.centres:
+            raise ValueError("the ball region is empty: the workspace map serves no ball there")
+
+    @classmethod
+    def from_map(cls, workspace_map: WorkspaceMap, margin: float) -> BallRegion:
+        direction = int(np.argmin(np.abs(np.asarray(workspace_map.directions))))
+        served = np.array(
+            [[c == SERVED for c in row] for row in workspace_map.codes[direction]], dtype=bool
+        )
+        spacing = (
+            workspace_map.xs[1] - workspace_map.xs[0],
+            workspace_map.ys[1] - workspace_map.ys[0],
+        )
+        # A cell grown by the margin reaches this many neighbours each way (the grid's
+        # outside is not served).
+        reach = [math.ceil(margin / step - 1e-9) for step in spacing]
+        padded = np.pad(served, [(r, r) for r in reach], constant_values=False)
+        kept = np.ones_like(served)
+        for dx in range(-reach[0], reach[0] + 1):
+            for dy in range(-reach[1], reach[1] + 1):
+                kept &= padded[
+                    reach[0] + dx : reach[0] + dx + served.shape[0],
+                    reach[1] + dy : reach[1] + dy + served.shape[1],
+                ]
+        centres = tuple(
+            (float(workspace_map.xs[i]), float(workspace_map.ys[j])) for i, j in np.argwhere(kept)
+        )
+        return cls(centres, spacing)
+
+    @property
+    def area(self) -> float:
+        """m² of one foot's region."""
+        return len(self.centres) * self.spacing[0] * self.spacing[1]
+
+    def contains(self, ball_right: tuple[float, float]) -> bool:
+        """Whether a (right-kick frame) place lies in a cell of the region."""
+        return any(
+            abs(ball_right[0] - x) <= 0.5 * self.spacing[0]
+            and abs(ball_right[1] - y) <= 0.5 * self.spacing[1]
+            for x, y in self.centres
+        )
+
+    def draw(self, rng: np.random.Generator) -> tuple[float, float]:
+        """A ball uniformly over the region of the right foot or its left mirror (either with
+        probability ½); a place in a resting foot (a cell at the toe) is drawn again."""
+        while True:
+            x, y = self.centres[int(rng.integers(len(self.centres)))]
+            x += float(rng.uniform(-0.5, 0.5)) * self.spacing[0]
+            y += float(rng.uniform(-0.5, 0.5)) * self.spacing[1]
+            if foot_overlap(np.array([x, y]), "right") is None:
+                break
+        return (float(x), float(y) if rng.integers(2) == 0 else float(-y))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"centres": [list(c) for c in self.centres], "spacing": list(self.spacing)}
 
 
 def draw_move(
-    rng: np.random.Generator, workspace: Workspace, contact_time: float
+    rng: np.random.Generator, region: BallRegion, contact_time: float
 ) -> tuple[tuple[float, float], BallMove]:
-    """A ball and its move of ≤ ``MOVE_DISTANCE`` to a place in the same box, at an instant
+    """A ball and its move of ≤ ``MOVE_DISTANCE`` to a place in the same region, at an instant
     uniform in [0, contact − ``MOVE_LEAD``]."""
-    ball = draw_ball(rng, workspace)
-    sign = 1.0 if ball[1] < 0.0 else -1.0  # the right box in y < 0
+    ball = region.draw(rng)
+    sign = 1.0 if ball[1] < 0.0 else -1.0  # the right region in y < 0
     while True:
         distance = MOVE_DISTANCE * math.sqrt(rng.uniform())  # uniform over the disc
         heading = rng.uniform(-math.pi, math.pi)
         offset = (distance * math.cos(heading), distance * math.sin(heading))
-        x, y = ball[0] + offset[0], sign * (ball[1] + offset[1])
-        if workspace.x_min <= x <= workspace.x_max and workspace.y_min <= y <= workspace.y_max:
+        moved = (ball[0] + offset[0], sign * (ball[1] + offset[1]))
+        if region.contains(moved) and foot_overlap(np.array(moved), "right") is None:
             break
     instant = rng.uniform(0.0, contact_time - MOVE_LEAD)
     return ball, BallMove((float(offset[0]), float(offset[1])), float(instant))
@@ -167,23 +234,28 @@ def part_trial(
     index: int,
     actuators: tuple[str, ...],
     contact_time: float,
-    workspace: Workspace = WORKSPACE,
+    region: BallRegion,
 ) -> KickTrial:
     """Sample ``index`` of ``part`` (its method ``"?"``, set per task)."""
     rng = sample_rng(config.seed, _STREAM[part], index)
     if part == "randomized":
-        ball = draw_ball(rng, workspace)
+        ball = region.draw(rng)
         return KickTrial(ball, "?", draw_robot(rng, actuators))
     if part == "delay":
-        return KickTrial(draw_ball(rng, workspace), "?", RobotSample(delay=DELAY))
+        return KickTrial(region.draw(rng), "?", RobotSample(delay=DELAY))
     if part == "moved":
-        ball, move = draw_move(rng, workspace, contact_time)
+        ball, move = draw_move(rng, region, contact_time)
         return KickTrial(ball, "?", NOMINAL, move=move)
     raise ValueError(f"no independent samples in part {part!r}")
 
 
 def push_trial(
-    config: StudyConfig, direction: str, index: int, impulse: float, method: str
+    config: StudyConfig,
+    direction: str,
+    index: int,
+    impulse: float,
+    method: str,
+    region: BallRegion,
 ) -> KickTrial:
     """Kick ``index`` of a push level: its ball and instant are the same at every impulse."""
     rng = np.random.default_rng(
@@ -191,12 +263,12 @@ def push_trial(
             config.seed, spawn_key=(_STREAM["push"], PUSH_DIRECTIONS.index(direction), index)
         )
     )
-    ball = draw_ball(rng, WORKSPACE)
+    ball = region.draw(rng)
     return KickTrial(ball, method, NOMINAL, push=Push(direction, impulse, float(rng.uniform())))
 
 
 def independent_tasks(
-    config: StudyConfig, actuators: tuple[str, ...], contact_time: float
+    config: StudyConfig, actuators: tuple[str, ...], contact_time: float, region: BallRegion
 ) -> list[Task]:
     tasks = []
     for part, count, methods in (
@@ -205,7 +277,7 @@ def independent_tasks(
         ("moved", config.moved, config.moved_methods),
     ):
         for index in range(count):
-            trial = part_trial(config, part, index, actuators, contact_time)
+            trial = part_trial(config, part, index, actuators, contact_time, region)
             for method in methods:
                 key = f"{part}:{method}:{index}"
                 tasks.append(Task(key, part, index, dataclasses.replace(trial, method=method)))
@@ -486,11 +558,17 @@ def run_study(
     primitive = load_primitive(default_primitive_file())
     # What a recorded kick depends on: a stream of the same settings but other counts is
     # resumed too (a larger study reuses the kicks of a smaller one).
-    settings = {"seed": config.seed, "push_max": config.push_max, "format": STREAM_FORMAT}
+    region = BallRegion.from_map(load_kick_data(primitive).workspace_map, BALL_MARGIN)
+    settings = {
+        "seed": config.seed,
+        "push_max": config.push_max,
+        "format": STREAM_FORMAT,
+        "ball_region": region.to_dict(),
+    }
     stream = ResultStream(stream_path, {"settings": settings, "config": config.to_dict()}, resume)
     contact_time = primitive.contact_time * PlanOptions().time_scale
     actuators = _actuators()
-    tasks = independent_tasks(config, actuators, contact_time)
+    tasks = independent_tasks(config, actuators, contact_time, region)
     push_total = (
         4 * len(config.push_methods) * config.push_trials * (config.push_steps + 1)
         if config.push_trials
@@ -517,7 +595,7 @@ def run_study(
             for _, row in backend.run(early):
                 stream.add(row)
                 bar.update(1)
-            pushes = _push_bisections(config, stream, backend, bar)
+            pushes = _push_bisections(config, stream, backend, bar, region)
             for _, row in backend.run(late):
                 stream.add(row)
                 bar.update(1)
@@ -531,6 +609,7 @@ def run_study(
         "workers": workers,
         "address": address,
         "resumed_kicks": resumed,
+        "ball_region_area": region.area,
         "runtime_s": time.perf_counter() - started,
         "stream": str(stream_path),
     }
@@ -545,7 +624,7 @@ def _actuators() -> tuple[str, ...]:
 
 
 def _push_bisections(
-    config: StudyConfig, stream: ResultStream, backend: Backend, bar: Any
+    config: StudyConfig, stream: ResultStream, backend: Backend, bar: Any, region: BallRegion
 ) -> dict[str, dict[str, Any]]:
     """Per method and direction: the largest impulse (a bisection over [0, push_max]) that
     ``SURVIVAL_SHARE`` of the level's kicks survive. All bisections advance one level per
@@ -578,7 +657,14 @@ def _push_bisections(
                 push_key(searches[name]["direction"], searches[name]["method"], level, i),
                 "push",
                 i,
-                push_trial(config, searches[name]["direction"], i, level, searches[name]["method"]),
+                push_trial(
+                    config,
+                    searches[name]["direction"],
+                    i,
+                    level,
+                    searches[name]["method"],
+                    region,
+                ),
             )
             for name, level in levels.items()
             for i in range(config.push_trials)
@@ -850,11 +936,15 @@ def render_markdown(
         f" N·s); ran on a {meta.get('backend', '?')} of {meta.get('workers', '?')} workers in "
         f"{meta.get('runtime_s', 0.0):.0f} s"
         + (f" (resumed after {meta['resumed_kicks']} kicks)" if meta.get("resumed_kicks") else "")
-        + ". Balls uniform over the workspace box of either foot, each asked for the default "
-        "2 m straight kick, planned with the planner's nominal model (`KickPlanner`), run in "
-        "MuJoCo (`execute_plan`, 2 s after the kick) with the success rule of the grid "
-        "(dmp_kick/report/robustness.py, dmp_kick/sim/randomize.py, dmp_kick/sim/trial.py say "
-        "what each part changes). Lower bound: one-sided 95 % Clopper-Pearson.",
+        + ". Balls uniform over the region of the workspace map (data/workspace) that serves "
+        f"the straight kick, {1000.0 * BALL_MARGIN:.0f} mm inside its edge (2σ of the ball error: "
+        "a robot puts the ball it walks up to inside its kick region with its perception error "
+        f"in mind; {1e4 * meta.get('ball_region_area', 0.0):.0f} cm² per foot), of either foot, "
+        "each asked for the default 2 m straight kick, planned with the planner's nominal model "
+        "(`KickPlanner`), run in MuJoCo (`execute_plan`, 2 s after the kick) with the success "
+        "rule of the grid (dmp_kick/report/robustness.py, dmp_kick/sim/randomize.py, "
+        "dmp_kick/sim/trial.py say what each part changes). Lower bound: one-sided 95 % "
+        "Clopper-Pearson.",
         "",
         f"{sub} Targets (issue 14, method `qp`)",
         "",
