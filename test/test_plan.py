@@ -257,7 +257,7 @@ def test_an_inward_kick_follows_through_straight_ahead_past_the_support_foot() -
     np.testing.assert_allclose(outward.settings.retract_frame, outward.settings.frame, atol=1e-12)
     # Nearer the support foot, straight ahead and 0.2 rad away still sweep into it: the planner
     # follows through 0.4 rad away from it.
-    position = np.array([0.1567, 0.0237, BALL_RADIUS])
+    position = np.array([0.158, 0.024, BALL_RADIUS])
     target = (position[0] + math.cos(math.radians(45)), position[1] + math.sin(math.radians(45)))
     assert planner.plan(position, target=target).follow_through == INWARD_FOLLOW_THROUGHS[-1]
     request = planner.request(position, target)
