@@ -13,6 +13,7 @@ from dmp_kick.core.kick_geometry import Workspace, foot_overlap
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.report import evaluation
 from dmp_kick.sim.kick_run import KickOutcome
+from dmp_kick.sim.workspace import mapped_direction
 
 OUTCOME_FIELDS = [f.name for f in dataclasses.fields(KickOutcome)]
 
@@ -238,7 +239,7 @@ def test_the_direction_section_counts_its_requests(quick):
     for (degrees, distance), feet in zip(groups, drawn.values(), strict=True):
         for foot, balls in feet.items():
             mirror = 1 if foot == "right" else -1
-            index = evaluation.mapped_direction(workspace, degrees * mirror)
+            index = mapped_direction(workspace, degrees * mirror)
             for x, y in balls:
                 assert workspace.code(index, (x, mirror * y)) == "o"
             asked = [

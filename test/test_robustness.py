@@ -128,8 +128,8 @@ def test_a_kick_on_a_sloped_floor_keeps_its_support_sole_flat_on_it() -> None:
 
 
 def test_the_balls_lie_inside_the_served_region_by_the_margin() -> None:
-    """A 5 × 4 served block at 0° (1 cm cells, one unserved cell in it) eroded by 1 cm keeps the
-    cells whose 3 × 3 neighbourhood is served; drawn balls lie in them, both feet."""
+    """The cells a kick plans from (27 of a 1 cm grid, one hole) eroded by 1 cm keep those whose
+    3 × 3 neighbourhood is all such cells; drawn balls lie in them, both feet."""
     rows = ["sooooss", "soooooo", "soooxoo", "soooooo", "soooooo"]
     codes = tuple(tuple(r.replace("x", "s") for r in rows) if d == 0.0 else ("s" * 7,) * 5
                   for d in (-0.5, 0.0, 0.5))  # fmt: skip
@@ -141,17 +141,21 @@ def test_the_balls_lie_inside_the_served_region_by_the_margin() -> None:
         strike=(),
         direction_law=(),
     )
-    region = BallRegion.from_map(workspace_map, 0.01)
+    places = np.array(
+        [(x, y) for i, x in enumerate(workspace_map.xs) for j, y in enumerate(workspace_map.ys)
+         if rows[i][j] == "o"]
+    )  # fmt: skip
+    region = BallRegion.from_places(workspace_map, places, 0.01)
     assert set(region.centres) == {(0.16, -0.05), (0.17, -0.05), (0.18, -0.05)}
     assert region.area == pytest.approx(3e-4)
-    assert BallRegion.from_map(workspace_map, 0.0).area == pytest.approx(27e-4)
+    assert BallRegion.from_places(workspace_map, places, 0.0).area == pytest.approx(27e-4)
     rng = np.random.default_rng(3)
     balls = [region.draw(rng) for _ in range(400)]
     assert all(region.contains((x, -abs(y))) for x, y in balls)
     assert 150 < sum(y > 0.0 for _, y in balls) < 250  # either foot
     assert not region.contains((0.17, -0.04))
     with pytest.raises(ValueError, match="region is empty"):
-        BallRegion.from_map(workspace_map, 0.03)
+        BallRegion.from_places(workspace_map, places, 0.03)
 
 
 def test_the_lower_bound_is_clopper_pearson() -> None:

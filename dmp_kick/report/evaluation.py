@@ -81,6 +81,7 @@ from dmp_kick.resources import (
 )
 from dmp_kick.sim import kick_run
 from dmp_kick.sim.kick_run import MAX_DIRECTION_ERROR, execute_plan, kick_outcome
+from dmp_kick.sim.workspace import kick_places
 from dmp_kick.sim.world import NaoWorld
 
 Array = NDArray[np.float64]
@@ -200,42 +201,6 @@ def foot_balls(
             ball_x = round(ball_x + 0.0005, 4)
         balls.append((ball_x, round(mirror * ball_y, 4)))
     return balls
-
-
-def mapped_direction(workspace: WorkspaceMap, degrees: float) -> int:
-    """The index of the map's direction ``degrees`` (base_footprint, of a right kick; the left
-    foot's map is its mirror image)."""
-    index = int(np.argmin(np.abs(np.degrees(workspace.directions) - degrees)))
-    if not math.isclose(math.degrees(workspace.directions[index]), degrees, abs_tol=1e-9):
-        raise ValueError(f"the workspace map has no direction {degrees:+g}°")
-    return index
-
-
-def kick_places(
-    workspace: WorkspaceMap,
-    planner: KickPlanner,
-    degrees: float = 0.0,
-    distances: Sequence[float | None] = (None,),
-) -> Array:
-    """The map's cells served towards ``degrees`` (right-kick frame) from which the kick to
-    each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
-    ``planner`` (a right kick): a map cell serves the mapped distances whose kicks plan from
-    there, and a faster kick from a far ball may need more knee speed, or swing its sole into
-    the support foot's."""
-    direction = math.radians(degrees)
-    places = []
-    for x, y in workspace.served_places(mapped_direction(workspace, degrees)):
-        ball = np.array([x, y, BALL_RADIUS])
-        try:
-            for distance in distances:
-                reach = planner.options.default_distance if distance is None else distance
-                planner.plan(
-                    ball, (x + reach * math.cos(direction), y + reach * math.sin(direction))
-                )
-        except ValueError:
-            continue
-        places.append((x, y))
-    return np.array(places).reshape(-1, 2)
 
 
 class LegMassErrorIK(KickIK):

@@ -55,7 +55,7 @@ from dmp_kick.core.plan import KickPlanner, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.replan import Replanner
-from dmp_kick.core.workspace_map import SERVED, WorkspaceMap
+from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.kick_data import load_kick_data
 from dmp_kick.model.nao_table import leg_joints
 from dmp_kick.progress import progress_bar
@@ -70,6 +70,7 @@ from dmp_kick.sim.randomize import (
     sample_rng,
 )
 from dmp_kick.sim.trial import PUSH_DIRECTIONS, BallMove, KickTrial, Push, run_trial
+from dmp_kick.sim.workspace import kick_places
 
 PARTS = ("randomized", "delay", "moved", "push")
 _STREAM = {part: i + 1 for i, part in enumerate(PARTS)}
@@ -145,9 +146,10 @@ class Task:
 @dataclass(frozen=True)
 class BallRegion:
     """Where the study's balls lie (m, right-kick frame; a left kick's mirrored): the cells of
-    the workspace map that serve the straight kick the study asks for, kept only where every
-    place within ``margin`` of the cell is served too (an erosion of the served region by
-    ``margin``), each cell a ``spacing`` rectangle around its centre."""
+    the workspace map that serve the straight kick and from whose centre the default 2 m kick
+    the study asks for is planned (the map serves a cell at the distances whose kicks plan from
+    there), kept only where every place within ``margin`` of the cell is such a cell too (an
+    erosion by ``margin``), each cell a ``spacing`` rectangle around its centre."""
 
     centres: tuple[tuple[float, float], ...]
     spacing: tuple[float, float]
@@ -157,15 +159,16 @@ class BallRegion:
             raise ValueError("the ball region is empty: the workspace map serves no ball there")
 
     @classmethod
-    def from_map(cls, workspace_map: WorkspaceMap, margin: float) -> BallRegion:
-        direction = int(np.argmin(np.abs(np.asarray(workspace_map.directions))))
-        served = np.array(
-            [[c == SERVED for c in row] for row in workspace_map.codes[direction]], dtype=bool
-        )
-        spacing = (
-            workspace_map.xs[1] - workspace_map.xs[0],
-            workspace_map.ys[1] - workspace_map.ys[0],
-        )
+    def from_places(
+        cls, workspace_map: WorkspaceMap, places: np.ndarray, margin: float
+    ) -> BallRegion:
+        """The region of ``places`` (cell centres of the map's grid, m, right-kick frame:
+        ``sim.workspace.kick_places``) eroded by ``margin`` (m)."""
+        xs, ys = np.asarray(workspace_map.xs), np.asarray(workspace_map.ys)
+        served = np.zeros((len(xs), len(ys)), dtype=bool)
+        for x, y in places:
+            served[int(np.argmin(np.abs(xs - x))), int(np.argmin(np.abs(ys - y)))] = True
+        spacing = (float(xs[1] - xs[0]), float(ys[1] - ys[0]))
         # A cell grown by the margin reaches this many neighbours each way (the grid's
         # outside is not served).
         reach = [math.ceil(margin / step - 1e-9) for step in spacing]
@@ -177,9 +180,7 @@ class BallRegion:
                     reach[0] + dx : reach[0] + dx + served.shape[0],
                     reach[1] + dy : reach[1] + dy + served.shape[1],
                 ]
-        centres = tuple(
-            (float(workspace_map.xs[i]), float(workspace_map.ys[j])) for i, j in np.argwhere(kept)
-        )
+        centres = tuple((float(xs[i]), float(ys[j])) for i, j in np.argwhere(kept))
         return cls(centres, spacing)
 
     @property
@@ -558,7 +559,7 @@ def run_study(
     primitive = load_primitive(default_primitive_file())
     # What a recorded kick depends on: a stream of the same settings but other counts is
     # resumed too (a larger study reuses the kicks of a smaller one).
-    region = BallRegion.from_map(load_kick_data(primitive).workspace_map, BALL_MARGIN)
+    region = study_region(primitive)
     settings = {
         "seed": config.seed,
         "push_max": config.push_max,
@@ -614,6 +615,22 @@ def run_study(
         "stream": str(stream_path),
     }
     return Study(config, rows, pushes, meta)
+
+
+def study_region(primitive: KickPrimitive) -> BallRegion:
+    """The :class:`BallRegion` of the shipped calibration and workspace map."""
+    data = load_kick_data(primitive)
+    if data.workspace_map is None:
+        raise ValueError(f"{'; '.join(data.problems)}: run dmp-kick workspace first")
+    right_kick = KickPlanner(
+        primitive,
+        PlanOptions(kick_foot="right"),
+        calibration=data.calibration,
+        workspace_map=data.workspace_map,
+        com_model=calibrated_com_model()[0],
+    )
+    places = kick_places(data.workspace_map, right_kick)
+    return BallRegion.from_places(data.workspace_map, places, BALL_MARGIN)
 
 
 def _actuators() -> tuple[str, ...]:
@@ -937,7 +954,8 @@ def render_markdown(
         f"{meta.get('runtime_s', 0.0):.0f} s"
         + (f" (resumed after {meta['resumed_kicks']} kicks)" if meta.get("resumed_kicks") else "")
         + ". Balls uniform over the region of the workspace map (data/workspace) that serves "
-        f"the straight kick, {1000.0 * BALL_MARGIN:.0f} mm inside its edge (2σ of the ball error: "
+        "the straight kick and from whose cells the default 2 m kick is planned (the workspace "
+        f"grid's), {1000.0 * BALL_MARGIN:.0f} mm inside its edge (2σ of the ball error: "
         "a robot puts the ball it walks up to inside its kick region with its perception error "
         f"in mind; {1e4 * meta.get('ball_region_area', 0.0):.0f} cm² per foot), of either foot, "
         "each asked for the default 2 m straight kick, planned with the planner's nominal model "

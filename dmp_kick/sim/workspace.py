@@ -169,6 +169,42 @@ def _simulate_cell(task: tuple[dict, dict, SimParameters, int, int, int]) -> lis
     return runs
 
 
+def mapped_direction(workspace: WorkspaceMap, degrees: float) -> int:
+    """The index of the map's direction ``degrees`` (base_footprint, of a right kick; the left
+    foot's map is its mirror image)."""
+    index = int(np.argmin(np.abs(np.degrees(workspace.directions) - degrees)))
+    if not math.isclose(math.degrees(workspace.directions[index]), degrees, abs_tol=1e-9):
+        raise ValueError(f"the workspace map has no direction {degrees:+g}°")
+    return index
+
+
+def kick_places(
+    workspace: WorkspaceMap,
+    planner: KickPlanner,
+    degrees: float = 0.0,
+    distances: Sequence[float | None] = (None,),
+) -> np.ndarray:
+    """The map's cells served towards ``degrees`` (right-kick frame) from which the kick to
+    each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
+    ``planner`` (a right kick): a map cell serves the mapped distances whose kicks plan from
+    there, and a faster kick from a far ball may need more knee speed, or swing its sole into
+    the support foot's."""
+    direction = math.radians(degrees)
+    places = []
+    for x, y in workspace.served_places(mapped_direction(workspace, degrees)):
+        ball = np.array([x, y, BALL_RADIUS])
+        try:
+            for distance in distances:
+                reach = planner.options.default_distance if distance is None else distance
+                planner.plan(
+                    ball, (x + reach * math.cos(direction), y + reach * math.sin(direction))
+                )
+        except ValueError:
+            continue
+        places.append((x, y))
+    return np.array(places).reshape(-1, 2)
+
+
 def kick_code(outcome: KickOutcome, direction_error: float) -> str:
     """A simulated kick's code: served, or the first rule it broke."""
     if outcome.fell:
