@@ -38,4 +38,4 @@ sim_bridge:
     # Share of the support ankle's torque, from the trajectory's own ZMP, added to its targets as
     #   the servo's static error (torque / kp); 0 turns it off.
     # range [0.0, 2.0]
-    feedforward_ankle_torque: 1.2
+    feedforward_ankle_torque: 1.4

@@ -117,8 +117,13 @@ class BalanceGains:
     #: drove the support ankle to its torque limit there in every straight kick (206 control
     #: periods over the saturation sweep's 34 kicks); at 1.2 the tip is 20 mrad and no period
     #: (1.1: 30; 1.3, 1.4: none, but more periods after the strike), all 34 still successful
-    #: (docs/MODEL.md, "Servo torque saturation").
-    ankle_torque_ff: float = 1.2
+    #: (docs/MODEL.md, "Servo torque saturation"). 1.4 since the sole is levelled against the
+    #: floor it started on: levelled against gravity, the integral had wound up ~0.8 deg of
+    #: toe-down against a sole held flat in double support (a 0.05 deg contact tilt integrated
+    #: at sole_level_i), more feed-forward in effect; without it, periods with the support
+    #: ankle at its limit before the contact, 1.2: 221, 1.3: 38, 1.4 and 1.5: none (1.5: 41 %
+    #: more after it than 1.4).
+    ankle_torque_ff: float = 1.4
 
     def __post_init__(self) -> None:
         for item in fields(self):
