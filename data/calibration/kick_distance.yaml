@@ -1,35 +1,35 @@
 format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.014848213813173769
-- 1.1435541831304168
-- 0.021533053682392334
-- 1.1896085877852125
-- -0.608320780288909
-- -0.13890486745240657
-- -0.2317074449786515
-- -0.05308396837167671
-- -0.11109600409475505
-- -14.795933869870462
-- 5.0532802430512405
-- 9.952846079547104
-- -2.2083541532262316
+- 0.05397840286299764
+- 1.0238895889354005
+- 0.10288816569906534
+- -0.12727126962943486
+- -0.9479743775216064
+- -0.09679851330269418
+- -0.27196984560360904
+- -0.0346374128815419
+- -0.13095042959627368
+- -10.261509286474867
+- 6.111754548437149
+- 6.835420865754684
+- -2.9325477915454483
 direction_coefficients:
-- 0.03403179573170148
-- 0.8780218758585789
-- -0.022980396106626888
-- -0.04933507263989301
+- 0.03381832687071827
+- 0.8727590917872639
+- -0.011271195623814304
+- -0.049054843274180304
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.595401231497184
+direction_residual_max_deg: 2.461480987656859
 min_speed: 0.3
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.21582296858861683
-max_distance: 5.272534365190205
+min_distance: 0.2286667048276511
+max_distance: 5.5286238970368355
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -113,1247 +113,1247 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.17058390926377257
-residual_max: 0.7334083878183448
-relative_residual_max: 0.36586787951914496
+residual_rms: 0.15033369064265073
+residual_max: 0.6566652740479073
+relative_residual_max: 0.3896376211330957
 kicks:
 - contact_speed: 0.3
-  distance: 0.3215017394394459
+  distance: 0.35292530929712607
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.016336358691831684
+  direction: 0.015107147275468937
 - contact_speed: 0.4
-  distance: 0.5361839791933305
+  distance: 0.5413460382404391
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.005520635281929598
+  direction: 0.007027088969574338
 - contact_speed: 0.6
-  distance: 1.0856064573203446
+  distance: 1.0019298360970927
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.005810833699994377
+  direction: -0.004527729157551143
 - contact_speed: 0.8
-  distance: 1.8360418185344431
+  distance: 1.8799293145574185
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.01274426853496251
+  direction: -0.012436524686025416
 - contact_speed: 1.0
-  distance: 2.7912977947419058
+  distance: 2.761475348756307
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.0196130029309348
+  direction: -0.019487159081826688
 - contact_speed: 1.2
-  distance: 4.368309197189708
+  distance: 3.851679220110418
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.02575653652296686
+  direction: -0.024686575388737347
 - contact_speed: 1.34
-  distance: 4.2402700902081385
+  distance: 4.757646939265923
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.02792328488357946
+  direction: -0.02723014081026408
 - contact_speed: 0.3
-  distance: 0.1829146228469004
+  distance: 0.1804261025372156
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.01646359073335744
+  direction: 0.02024031155986365
 - contact_speed: 0.4
-  distance: 0.30513932530481785
+  distance: 0.3082070361933214
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.006417116559863909
+  direction: 0.008572224929864414
 - contact_speed: 0.6
-  distance: 0.7193371550868678
+  distance: 0.7505074300346303
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.0050395241769610665
+  direction: -0.005609169024447553
 - contact_speed: 0.8
-  distance: 1.2753255180671454
+  distance: 1.2850890744319141
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.010369737486419799
+  direction: -0.010228419553953094
 - contact_speed: 1.0
-  distance: 2.2805522410937273
+  distance: 2.3394018209638174
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.016410234544566117
+  direction: -0.01635463932096363
 - contact_speed: 1.2
-  distance: 3.2140025522447977
+  distance: 3.1389120390007355
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.01995076931290634
+  direction: -0.02008151662930432
 - contact_speed: 0.3
-  distance: 0.29094408584833115
+  distance: 0.29255163801627787
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.04751083364214182
+  direction: 0.04810734063616495
 - contact_speed: 0.4
-  distance: 0.45524782345516307
+  distance: 0.4528480362786207
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.028118591375011534
+  direction: 0.02967316286552129
 - contact_speed: 0.6
-  distance: 0.9217969893449584
+  distance: 1.010971642977038
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.004197293772611035
+  direction: 0.0014252119118567169
 - contact_speed: 0.71
-  distance: 1.1905407288601886
+  distance: 1.2254139534241668
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: -0.003932208579321171
+  direction: -0.0039762537473350635
 - contact_speed: 0.4
-  distance: 0.25569283638311185
+  distance: 0.2550700816585059
   ball:
   - 0.19
   - -0.07
   aim: 0.0
-  direction: 0.03926431457326889
+  direction: 0.04148893737174753
 - contact_speed: 0.6
-  distance: 0.6127110992100312
+  distance: 0.6425592070578078
   ball:
   - 0.19
   - -0.07
   aim: 0.0
-  direction: 0.004519627984087301
+  direction: 0.0017117543146415795
 - contact_speed: 0.3
-  distance: 0.3151598975510265
+  distance: 0.31288823522743586
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: 0.013846062218606153
+  direction: 0.01578108151372211
 - contact_speed: 0.4
-  distance: 0.4925153005664899
+  distance: 0.4928936260200106
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: 0.005296499978860224
+  direction: 0.006987635397084969
 - contact_speed: 0.6
-  distance: 1.0051990923529146
+  distance: 1.0393797019405784
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.006950704554713861
+  direction: -0.006391538577012521
 - contact_speed: 0.8
-  distance: 1.7210881946724574
+  distance: 1.7675936146576017
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.014051808371738242
+  direction: -0.013579534563650344
 - contact_speed: 1.0
-  distance: 2.912928601818796
+  distance: 2.6700444454868135
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02220106137805364
+  direction: -0.02065820382219362
 - contact_speed: 1.2
-  distance: 4.155172804373418
+  distance: 3.720167515096618
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.027525791805361632
+  direction: -0.02576705441280786
 - contact_speed: 1.35
-  distance: 4.341259346019858
+  distance: 4.844987366634796
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02911850022016048
+  direction: -0.02894769396078105
 - contact_speed: 1.41
-  distance: 4.29475787702002
+  distance: 4.875969117174564
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.030323028569557015
+  direction: -0.02918246537779565
 - contact_speed: 0.4
-  distance: 0.250387770422884
+  distance: 0.25195552819196315
   ball:
   - 0.19
   - -0.07
   aim: -0.0
-  direction: 0.039353183172747025
+  direction: 0.04208459354906082
 - contact_speed: 0.6
-  distance: 0.6044726442548811
+  distance: 0.6328210706313291
   ball:
   - 0.19
   - -0.07
   aim: -0.0
-  direction: 0.003799478553848613
+  direction: 0.0007481416606480426
 - contact_speed: 0.3
-  distance: 0.23523301622882428
+  distance: 0.24086936742465895
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: 0.018565641009384678
+  direction: 0.020072252543496115
 - contact_speed: 0.4
-  distance: 0.372711339350285
+  distance: 0.384030037854257
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: 0.008553510850265202
+  direction: 0.009861177813167634
 - contact_speed: 0.6
-  distance: 0.8305666065240861
+  distance: 0.8548471411306039
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.004265668689464525
+  direction: -0.00477965575727703
 - contact_speed: 0.8
-  distance: 1.487620848548745
+  distance: 1.457572540144016
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.010758264249595209
+  direction: -0.011020911092274445
 - contact_speed: 1.0
-  distance: 2.4031043185559735
+  distance: 2.466427078680723
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.01762344112617632
+  direction: -0.016875339453548913
 - contact_speed: 1.2
-  distance: 3.7965602845179625
+  distance: 4.034202206987319
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.023031626812195023
+  direction: -0.022596075831875152
 - contact_speed: 1.35
-  distance: 4.894701881049424
+  distance: 5.155885158624192
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.02630598211693663
+  direction: -0.024896031956358717
 - contact_speed: 1.5
-  distance: 4.917221739043892
+  distance: 5.5541525498271955
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.029067409111809956
+  direction: -0.02719209084896853
 - contact_speed: 0.3
-  distance: 0.25355762409761773
+  distance: 0.2725886821050663
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.017432641922704814
+  direction: 0.015348669947352183
 - contact_speed: 0.4
-  distance: 0.4446199951135506
+  distance: 0.4475312051993576
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.004555368706279452
+  direction: 0.0060194618760870825
 - contact_speed: 0.6
-  distance: 0.838579171063349
+  distance: 0.8512981943063322
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.005956526840020223
+  direction: -0.004843040915496239
 - contact_speed: 0.8
-  distance: 1.604086983493298
+  distance: 1.723539892884291
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.013676369245993275
+  direction: -0.013357757245736299
 - contact_speed: 1.0
-  distance: 2.437712282634284
+  distance: 2.4303074572123546
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.020302156372905472
+  direction: -0.019876196522841918
 - contact_speed: 1.2
-  distance: 3.592616602704424
+  distance: 3.6982152773425643
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.02546018733027361
+  direction: -0.024687994659345014
 - contact_speed: 1.35
-  distance: 4.242790557409046
+  distance: 4.5697242640283235
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.029384909765672713
+  direction: -0.027981958023550118
 - contact_speed: 1.5
-  distance: 5.440656381899635
+  distance: 5.024902784725687
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.030192574311111695
+  direction: -0.029580923810095566
 - contact_speed: 0.3
-  distance: 0.22496035206919293
+  distance: 0.23957195759248814
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.04077579221328809
+  direction: 0.03420003264874377
 - contact_speed: 0.4
-  distance: 0.3904304613995338
+  distance: 0.3932136283735104
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.015532510393119993
+  direction: 0.0168023235186184
 - contact_speed: 0.6
-  distance: 0.7454732705418301
+  distance: 0.7701203015730789
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.0005638476191414988
+  direction: 0.00033521781726685143
 - contact_speed: 0.8
-  distance: 1.4427138456273099
+  distance: 1.5548225997927254
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.012089244846311051
+  direction: -0.012938792732281374
 - contact_speed: 1.0
-  distance: 2.177177399174119
+  distance: 2.225483013562892
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.019627327656179108
+  direction: -0.018956544085685898
 - contact_speed: 1.2
-  distance: 3.2108061220685635
+  distance: 3.285901123071929
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.027981462359346336
+  direction: -0.027529284775276754
 - contact_speed: 1.35
-  distance: 4.36481469801393
+  distance: 4.498886020975018
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03151906014639076
+  direction: -0.031546423753376164
 - contact_speed: 1.5
-  distance: 4.9843090034431405
+  distance: 5.246487665170565
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.034420447837176196
+  direction: -0.0354177726265236
 - contact_speed: 0.3
-  distance: 0.2507926950275334
+  distance: 0.255731543800185
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.02342352838191219
+  direction: 0.023149129776819342
 - contact_speed: 0.4
-  distance: 0.3962962103517651
+  distance: 0.4087470687570035
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.011675649392423933
+  direction: 0.012253763734179602
 - contact_speed: 0.6
-  distance: 0.8208700626284696
+  distance: 0.8578246277997891
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.0024586288812768575
+  direction: -0.0031948459083807933
 - contact_speed: 0.8
-  distance: 1.6811635463796006
+  distance: 1.508963721954042
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.012595734722791966
+  direction: -0.010919147477683605
 - contact_speed: 1.0
-  distance: 2.368462432254696
+  distance: 2.4086978803073795
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.01966905428241792
+  direction: -0.018905425252303844
 - contact_speed: 1.2
-  distance: 3.6350034089255856
+  distance: 3.87630890225771
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02500756064227875
+  direction: -0.02416496288059545
 - contact_speed: 1.35
-  distance: 4.346329515635197
+  distance: 4.814110498384217
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02965691855677079
+  direction: -0.027995041826166408
 - contact_speed: 1.5
-  distance: 5.013037920519833
+  distance: 5.102836542824624
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.029847207675017487
+  direction: -0.029466750494082452
 - contact_speed: 0.3
-  distance: 0.18865454337697019
+  distance: 0.20282888981014185
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.05910490556088331
+  direction: 0.04861584611564394
 - contact_speed: 0.4
-  distance: 0.3010597139560691
+  distance: 0.30777152995173046
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.03241953151693652
+  direction: 0.03305136102581237
 - contact_speed: 0.6
-  distance: 0.6736979616911182
+  distance: 0.701481660429769
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.004116926141965683
+  direction: 0.0014141633244691243
 - contact_speed: 0.8
-  distance: 1.3472765072313533
+  distance: 1.2276158402714739
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.009954956973624626
+  direction: -0.007983067766342122
 - contact_speed: 1.0
-  distance: 2.0241820066310785
+  distance: 2.0133183818688902
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.017310650594137833
+  direction: -0.018051089437133985
 - contact_speed: 1.2
-  distance: 3.021538269169868
+  distance: 3.113686382142991
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.027416416571678
+  direction: -0.027879657585016912
 - contact_speed: 1.35
-  distance: 4.16026493298476
+  distance: 4.282335626032216
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03278112022419438
+  direction: -0.032903216806702475
 - contact_speed: 1.4
-  distance: 4.542152362044013
+  distance: 4.698416914194639
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03515672884141963
+  direction: -0.03380769737777419
 - contact_speed: 0.3
-  distance: 0.2742732131528277
+  distance: 0.2772381487435261
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.043142096787146485
+  direction: 0.04291571581647813
 - contact_speed: 0.4
-  distance: 0.4198364685008091
+  distance: 0.4310761455610593
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.02739366513780464
+  direction: 0.025303382562343955
 - contact_speed: 0.6
-  distance: 0.8414811330489534
+  distance: 0.8620805707851675
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.0011586547680154775
+  direction: 0.0010035902934853902
 - contact_speed: 0.8
-  distance: 1.7196819993921646
+  distance: 1.4569528319006129
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.013584340346519062
+  direction: -0.011533214247379048
 - contact_speed: 1.0
-  distance: 2.33452923625673
+  distance: 2.4012213858003855
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.02246349906559497
+  direction: -0.022142607426353864
 - contact_speed: 1.2
-  distance: 3.5487924191973037
+  distance: 3.8257811291386465
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03191616334056995
+  direction: -0.03131278087300003
 - contact_speed: 1.35
-  distance: 4.471429292051571
+  distance: 4.704298010817588
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03643347767303655
+  direction: -0.037015928937499616
 - contact_speed: 1.5
-  distance: 4.5232919696202645
+  distance: 5.063647260284216
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.038385409082137556
+  direction: -0.038352798316647604
 - contact_speed: 0.3
-  distance: 0.29770010869284913
+  distance: 0.29807622558504515
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.027490297518204206
+  direction: 0.02872178930983897
 - contact_speed: 0.4
-  distance: 0.4610732943687972
+  distance: 0.4578541283271889
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.014847480287409195
+  direction: 0.016035375112492162
 - contact_speed: 0.6
-  distance: 0.915262944220555
+  distance: 0.9475599217604542
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.0034893933789097407
+  direction: -0.003304828606658828
 - contact_speed: 0.8
-  distance: 1.5239371412109568
+  distance: 1.6282063387620966
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.014319189251904306
+  direction: -0.012769657238759675
 - contact_speed: 1.0
-  distance: 2.673646624547208
+  distance: 2.752431016501325
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.022830915902996123
+  direction: -0.02289095621340891
 - contact_speed: 1.2
-  distance: 4.245419282064248
+  distance: 3.646742316895524
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.029508798955262025
+  direction: -0.027426605504416165
 - contact_speed: 1.35
-  distance: 4.7763773939251
+  distance: 5.065936583063924
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.033109048785631694
+  direction: -0.033625200216750556
 - contact_speed: 1.49
-  distance: 4.636554912975046
+  distance: 5.2307624776786685
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.03462997764700767
+  direction: -0.033731888122043294
 - contact_speed: 0.3
-  distance: 0.16354395904398394
+  distance: 0.17109951777125043
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.04551124349074783
+  direction: 0.04269406475959578
 - contact_speed: 0.4
-  distance: 0.28559399384740203
+  distance: 0.2893650990940611
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.018585358240820193
+  direction: 0.019951404567839132
 - contact_speed: 0.6
-  distance: 0.6738109071355932
+  distance: 0.7029742343466098
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.0017322431369580717
+  direction: -0.0030557167340437737
 - contact_speed: 0.8
-  distance: 1.1851951849068003
+  distance: 1.2216094066421608
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.010342188254273972
+  direction: -0.009768824273052262
 - contact_speed: 1.0
-  distance: 2.0951318483508783
+  distance: 2.1603764840592814
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.018320590385624672
+  direction: -0.01886404754907859
 - contact_speed: 1.13
-  distance: 2.86580236005467
+  distance: 2.629732154098083
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.024012642836890367
+  direction: -0.01942820985651983
 - contact_speed: 0.3
-  distance: 0.19214515278835817
+  distance: 0.1913947114432208
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.02881150567986978
+  direction: 0.0321008232976278
 - contact_speed: 0.4
-  distance: 0.3091526226954096
+  distance: 0.31305379839462455
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.013912984024991514
+  direction: 0.0156851043840206
 - contact_speed: 0.6
-  distance: 0.7140258983414955
+  distance: 0.7402782125435913
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.0028258664845435314
+  direction: -0.004200281917869663
 - contact_speed: 0.8
-  distance: 1.2449173876204518
+  distance: 1.2522282445466106
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.009992260463810083
+  direction: -0.01157456829344164
 - contact_speed: 1.0
-  distance: 2.181136338816632
+  distance: 2.2461077520381645
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.01793328126502833
+  direction: -0.018177948104984624
 - contact_speed: 1.2
-  distance: 3.4758611764130714
+  distance: 3.189001865226434
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02525616507934852
+  direction: -0.021803519087537093
 - contact_speed: 1.32
-  distance: 3.9341153663251203
+  distance: 3.907385536213371
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02618982373009256
+  direction: -0.02508191029190515
 - contact_speed: 0.3
-  distance: 0.23076161606985438
+  distance: 0.2282860249244517
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.034696496993839254
+  direction: 0.03651096187033451
 - contact_speed: 0.4
-  distance: 0.3766123404623155
+  distance: 0.3798041960525138
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.01675095344400112
+  direction: 0.017691014720009515
 - contact_speed: 0.6
-  distance: 0.8428141929829389
+  distance: 0.7445376962683204
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.005093015701363594
+  direction: 0.00036004607600248977
 - contact_speed: 0.8
-  distance: 1.4040951720422254
+  distance: 1.517348076126097
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.013388187396225572
+  direction: -0.013575503426970007
 - contact_speed: 1.0
-  distance: 2.4637125291863984
+  distance: 2.2433522678467224
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.02348162921429478
+  direction: -0.019462692226744044
 - contact_speed: 1.2
-  distance: 3.1766110654866675
+  distance: 3.2168445265279737
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.028754994705320638
+  direction: -0.0286258105670146
 - contact_speed: 1.35
-  distance: 4.080313987902395
+  distance: 4.393540474074796
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.034110344957468376
+  direction: -0.03217919765517584
 - contact_speed: 1.5
-  distance: 4.820474399681969
+  distance: 5.05587711125422
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03619525969285208
+  direction: -0.03539226999085153
 - contact_speed: 0.3
-  distance: 0.21440703363991775
+  distance: 0.22757154095166615
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.030063920747759657
+  direction: 0.02563270743360962
 - contact_speed: 0.4
-  distance: 0.34369659422272014
+  distance: 0.38109773067467556
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.014167951064499435
+  direction: 0.010000390790368689
 - contact_speed: 0.6
-  distance: 0.7382491153924639
+  distance: 0.7577657331152925
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.004446386572647892
+  direction: -0.003271640187182671
 - contact_speed: 0.8
-  distance: 1.4662277735271727
+  distance: 1.367869237992774
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.013428511616492783
+  direction: -0.01188015272052991
 - contact_speed: 1.0
-  distance: 2.212491663007844
+  distance: 2.219808275930343
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.020083354188450496
+  direction: -0.019645519628853716
 - contact_speed: 1.2
-  distance: 3.4008262903404907
+  distance: 3.4865329482584726
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.026691164551726338
+  direction: -0.026775199943211
 - contact_speed: 1.35
-  distance: 4.634849494971511
+  distance: 4.797101778491577
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03032549628409956
+  direction: -0.03012409632264269
 - contact_speed: 1.5
-  distance: 5.202630577395561
+  distance: 5.624429810489979
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.032964719168533635
+  direction: -0.03252487544460157
 - contact_speed: 0.3
-  distance: 0.2565384299486384
+  distance: 0.28090555523899796
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.03907614680645897
+  direction: 0.03168758607068185
 - contact_speed: 0.4
-  distance: 0.3990634005984265
+  distance: 0.40509481027222893
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.023303795746638538
+  direction: 0.02352492969901211
 - contact_speed: 0.6
-  distance: 0.8340506691610629
+  distance: 0.8584678670813621
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.001019052476313714
+  direction: -0.0010923574362529753
 - contact_speed: 0.8
-  distance: 1.420878542281475
+  distance: 1.4779453481804756
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.012881525565597829
+  direction: -0.012026787861780996
 - contact_speed: 1.0
-  distance: 2.358509053553682
+  distance: 2.4420244653694745
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.022657005594237684
+  direction: -0.022778998111990165
 - contact_speed: 1.2
-  distance: 3.852214613212397
+  distance: 3.9475463931978934
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.031278283544859155
+  direction: -0.03129412334808941
 - contact_speed: 1.35
-  distance: 4.708744752724403
+  distance: 4.281275546882265
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03640613905353231
+  direction: -0.03377242708235411
 - contact_speed: 1.5
-  distance: 4.989364183684493
+  distance: 5.385837884323958
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03688406455987004
+  direction: -0.03835186197039314
 - contact_speed: 0.3
-  distance: 0.18245759926470262
+  distance: 0.1862572150963235
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.03767259734922011
+  direction: 0.038683668931608406
 - contact_speed: 0.4
-  distance: 0.29532138375809275
+  distance: 0.30546114152777964
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.017661423119487582
+  direction: 0.019003729388762623
 - contact_speed: 0.6
-  distance: 0.6857416569155198
+  distance: 0.7084922346769322
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.002226866480211424
+  direction: -0.0037503336167949153
 - contact_speed: 0.8
-  distance: 1.2116140491069727
+  distance: 1.2271008213269676
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.010471261879679075
+  direction: -0.012464049925953074
 - contact_speed: 1.0
-  distance: 2.0702590964021756
+  distance: 2.1333979473827935
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.019391125202583664
+  direction: -0.019379595136487546
 - contact_speed: 1.2
-  distance: 3.2774501932790967
+  distance: 3.3573293041767527
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.02697430693277069
+  direction: -0.02712680904055046
 - contact_speed: 1.3
-  distance: 4.128841222089607
+  distance: 4.229319647605262
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.029045399835113915
+  direction: -0.028998549462533895
 - contact_speed: 0.5
-  distance: 0.30411429836779075
+  distance: 0.32582427468537273
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.835215886424527
+  direction: -0.8419007172791109
 - contact_speed: 0.7
-  distance: 0.5896833257720064
+  distance: 0.6699957763592543
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8180809425575601
+  direction: -0.8403251648043821
 - contact_speed: 0.9
-  distance: 1.0631084031345674
+  distance: 1.0606075617231816
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8388976777496452
+  direction: -0.8353261545310988
 - contact_speed: 1.1
-  distance: 1.6009206101365037
+  distance: 1.6646434037769051
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8315577642333031
+  direction: -0.8437708981215326
 - contact_speed: 0.5
-  distance: 0.35002732290310157
+  distance: 0.35549941437930166
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7502965556923505
+  direction: -0.7541611246589834
 - contact_speed: 0.7
-  distance: 0.6788898523717031
+  distance: 0.6746659250715622
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7355802309919159
+  direction: -0.7453709617963481
 - contact_speed: 0.9
-  distance: 1.1292119908902796
+  distance: 1.1110882279990766
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7272566111885269
+  direction: -0.7266026569829833
 - contact_speed: 1.1
-  distance: 1.8284567694135894
+  distance: 1.8363416846402911
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.740678134349605
+  direction: -0.7440506992805653
 - contact_speed: 0.5
-  distance: 0.3785403138830246
+  distance: 0.3753180511130997
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.598983934461626
+  direction: -0.5992480348686318
 - contact_speed: 0.7
-  distance: 0.7459502576051296
+  distance: 0.7446429845679547
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5981001165921752
+  direction: -0.6015562194907836
 - contact_speed: 0.9
-  distance: 1.2977238689246529
+  distance: 1.273452661936145
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.610893574317625
+  direction: -0.609730840475833
 - contact_speed: 0.5
-  distance: 0.43418837829668633
+  distance: 0.4164968434434073
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4693205046621447
+  direction: -0.46421410338047114
 - contact_speed: 0.7
-  distance: 0.9003814712539666
+  distance: 0.8128789762142811
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4775849910100953
+  direction: -0.4642820686005722
 - contact_speed: 0.9
-  distance: 1.44288829837956
+  distance: 1.468061835512656
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4737778415937619
+  direction: -0.4830131596827069
 - contact_speed: 1.1
-  distance: 2.3258090365597863
+  distance: 2.371719081729835
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4827486780239353
+  direction: -0.48701398709603116
 - contact_speed: 0.5
-  distance: 0.4753255832826419
+  distance: 0.4785787272685555
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.2977158547248342
+  direction: -0.29887014408589685
 - contact_speed: 0.7
-  distance: 0.9881060326385268
+  distance: 1.0077350272548362
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3117559434760195
+  direction: -0.31303169349180726
 - contact_speed: 0.9
-  distance: 1.6204646925145234
+  distance: 1.5976398014843531
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3166560527374653
+  direction: -0.3166602819003544
 - contact_speed: 1.1
-  distance: 2.5278780626955997
+  distance: 2.461891732391467
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3248946002381362
+  direction: -0.3247411045418005
 - contact_speed: 1.3
-  distance: 3.5968635313419135
+  distance: 3.821640376605573
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3303056054325609
+  direction: -0.33387613968500085
 - contact_speed: 0.5
-  distance: 0.35149470811561323
+  distance: 0.3524348373082637
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.26957599892616024
+  direction: 0.270500958662441
 - contact_speed: 0.7
-  distance: 0.7649853879107653
+  distance: 0.7847140782998966
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.28426921445769554
+  direction: 0.28234765092223535
 - contact_speed: 0.9
-  distance: 1.336553644898881
+  distance: 1.368588399514517
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.28649660547062744
+  direction: 0.2858655352262095
 - contact_speed: 1.1
-  distance: 2.007757274062633
+  distance: 2.0315108800136854
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.29269085480935636
+  direction: 0.2920986967897745
 - contact_speed: 1.3
-  distance: 3.2777017416010876
+  distance: 3.341913582147708
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.3053666055087259
+  direction: 0.3046987077071808
 - contact_speed: 0.5
-  distance: 0.47128280084381624
+  distance: 0.48704115767250417
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6180728378590912
+  direction: 0.6172052013789756
 - contact_speed: 0.7
-  distance: 0.9330396008794967
+  distance: 0.9726728154840176
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5995708728903476
+  direction: 0.6009027042535937
 - contact_speed: 0.9
-  distance: 1.4367456257461528
+  distance: 1.505615126417768
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5897337425108603
+  direction: 0.5938215911199584
 - contact_speed: 1.1
-  distance: 2.1806031739457015
+  distance: 2.1257872460592977
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5796043522555103
+  direction: 0.5774923737565691
 - contact_speed: 1.3
-  distance: 3.089115543614073
+  distance: 3.1519837687845005
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5778606671584048
+  direction: 0.5822331652205449
 - contact_speed: 0.5
-  distance: 0.27589853520936963
+  distance: 0.2756956929369868
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8286436254080823
+  direction: 0.8287248302609435
 - contact_speed: 0.7
-  distance: 0.6086265574612154
+  distance: 0.6182867820847249
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8383735403459871
+  direction: 0.8392404476960429
 - contact_speed: 0.9
-  distance: 0.9243319099840042
+  distance: 1.0374873223891226
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8147225520837658
+  direction: 0.8278865119027025
 - contact_speed: 1.1
-  distance: 1.5111877481733724
+  distance: 1.5252495806945097
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8157473854437878
+  direction: 0.815652961421456
 - contact_speed: 1.3
-  distance: 1.9867295960703593
+  distance: 1.9751471321165244
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8032015700056401
+  direction: 0.8012687991510351
 - contact_speed: 0.5
-  distance: 0.4081712565604962
+  distance: 0.37481212196732444
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6134414153861626
+  direction: -0.600951329987343
 - contact_speed: 0.7
-  distance: 0.7451646148838089
+  distance: 0.7349149227628323
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5996608958985186
+  direction: -0.6022663927523961
 - contact_speed: 0.9
-  distance: 1.314273959933889
+  distance: 1.2907904320688632
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6132292809551902
+  direction: -0.6120108875210064
 - contact_speed: 0.5
-  distance: 0.5122742022044878
+  distance: 0.4693472680033232
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.30680346460747027
+  direction: -0.29955490058764916
 - contact_speed: 0.7
-  distance: 0.9592028195480434
+  distance: 0.9736061014929526
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31164463414562543
+  direction: -0.31353910470445945
 - contact_speed: 0.9
-  distance: 1.8058938542268321
+  distance: 1.607086337610158
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3258930331748107
+  direction: -0.31760815452463914
 - contact_speed: 1.1
-  distance: 2.562172328920671
+  distance: 2.511722954005475
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.32589860496241463
+  direction: -0.325717751551797
 - contact_speed: 1.3
-  distance: 3.5825204399358874
+  distance: 3.714480692377433
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.33066354650889807
+  direction: -0.3343352444053524
 - contact_speed: 0.5
-  distance: 0.46792963734136717
+  distance: 0.47418175301625554
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6171254446929425
+  direction: 0.615689748145485
 - contact_speed: 0.7
-  distance: 0.9053942202533575
+  distance: 0.9394877750474375
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5972329784062518
+  direction: 0.5981387805979619
 - contact_speed: 0.9
-  distance: 1.4032456960135353
+  distance: 1.4646872722626894
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5865478176275221
+  direction: 0.590599015907278
 - contact_speed: 1.1
-  distance: 2.4703537742718007
+  distance: 2.1401484310213172
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5889961623874379
+  direction: 0.5770833383576723
 - contact_speed: 1.3
-  distance: 3.0773021213022322
+  distance: 3.0883303516253227
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5759726355005537
+  direction: 0.5784364949671703
 glancing: []

@@ -53,25 +53,25 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 11.0
-  '-30': 14.0
-  '-20': 40.0
-  '-10': 33.0
-  '+0': 49.0
+  '-45': 4.0
+  '-30': 12.0
+  '-20': 36.0
+  '-10': 31.0
+  '+0': 50.0
   '+10': 27.0
-  '+20': 25.0
-  '+30': 40.0
-  '+45': 8.0
+  '+20': 24.0
+  '+30': 35.0
+  '+45': 9.0
 codes:
   '-45':
   - bmsssssssssssssssss
   - oasssssssssssssssss
+  - omsssssssssssssssss
+  - aasssssssssssssssss
   - oasssssssssssssssss
-  - oosssssssssssssssss
-  - oosssssssssssssssss
   - oasssssssssssssssss
-  - ooassssssssssssssss
-  - ooassssssssssssssss
+  - aaassssssssssssssss
+  - aaassssssssssssssss
   - aaassssssssssssssss
   - llvssssssssssssssss
   '-30':
@@ -80,8 +80,8 @@ codes:
   - oooasssssssssssssss
   - oooasssssssssssssss
   - oooosssssssssssssss
-  - oaaasssssssssssssss
-  - oaaasssssssssssssss
+  - aaaasssssssssssssss
+  - aaaasssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
@@ -93,9 +93,9 @@ codes:
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
-  - oooaassssssssssssss
-  - ooaaassssssssssssss
-  - ooaaassssssssssssss
+  - oaaaassssssssssssss
+  - oaaaassssssssssssss
+  - oaaaassssssssssssss
   '-10':
   - llloooossssssssssss
   - llloooossssssssssss
@@ -105,7 +105,7 @@ codes:
   - lllloooosssssssssss
   - lllloooosssssssssss
   - lllloooasssssssssss
-  - llllooaasssssssssss
+  - llllaaaasssssssssss
   - llllaaaasssssssssss
   '+0':
   - lllllooooosssssssss
@@ -117,7 +117,7 @@ codes:
   - lllllooooosssssssss
   - lllllooooosssssssss
   - lllllooooosssssssss
-  - lllllooooasssssssss
+  - lllllooooosssssssss
   '+10':
   - llllllloooossssssss
   - lllllllloooosssssss
@@ -131,7 +131,7 @@ codes:
   - lllllllllaaaassssss
   '+20':
   - llllllllaooosssssss
-  - lllllllooooosssssss
+  - lllllllaoooosssssss
   - lllllllooooosssssss
   - lllllllooooosssssss
   - llllllloooossssssss
@@ -147,19 +147,19 @@ codes:
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllaaooossss
-  - llllllllllaaaoossss
-  - llllllllllaooaassss
-  - llllllllllooooassss
-  - llllllllllooooassss
+  - llllllllllaaaaossss
+  - llllllllllaaaaossss
+  - llllllllllooaaassss
+  - lllllllllloooaassss
   '+45':
-  - lllllllllllllloooss
+  - lllllllllllllooooss
   - lllllllllllllloooas
   - lllllllllllllloaaas
   - lllllllllllllloaaas
   - lllllllllllllllaaas
   - lllllllllllllllaaaa
   - lllllllllllllllaaaa
-  - llllllllllllllllaaa
+  - lllllllllllllllaaaa
   - llllllllllllllllaaa
   - llllllllllllllllvaa
 strike:
@@ -241,7 +241,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.03403179573170148
-- 0.8780218758585789
-- -0.022980396106626888
-- -0.04933507263989301
+- 0.03381832687071827
+- 0.8727590917872639
+- -0.011271195623814304
+- -0.049054843274180304
