@@ -255,17 +255,17 @@ def test_an_inward_kick_follows_through_straight_ahead_past_the_support_foot() -
     outward, along, _ = feet((0.16, -0.11), -30.0)
     np.testing.assert_array_equal(outward.position, along.position)
     np.testing.assert_allclose(outward.settings.retract_frame, outward.settings.frame, atol=1e-12)
-    # Nearer the support foot, straight ahead and 0.2 rad away still sweep into it: the planner
-    # follows through 0.4 rad away from it.
-    position = np.array([0.158, 0.024, BALL_RADIUS])
+    # Nearer the support foot, straight ahead still sweeps into it: the planner follows through
+    # 0.2 rad away from it; each turn further away clears it by more.
+    position = np.array([0.165, 0.022, BALL_RADIUS])
     target = (position[0] + math.cos(math.radians(45)), position[1] + math.sin(math.radians(45)))
-    assert planner.plan(position, target=target).follow_through == INWARD_FOLLOW_THROUGHS[-1]
+    assert planner.plan(position, target=target).follow_through == INWARD_FOLLOW_THROUGHS[1]
     request = planner.request(position, target)
     strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
     common = (PRIMITIVE, request.ball_in_support, strike, request.contact_speed, 0.01, 1.0)
-    assert least_gap(plan_foot(*common)) < -0.007
+    assert least_gap(plan_foot(*common)) < 0.0
     gaps = [least_gap(plan_foot(*common, turn)) for turn in INWARD_FOLLOW_THROUGHS]
-    assert gaps[0] < gaps[1] < 0.0 <= gaps[2]
+    assert gaps[0] < 0.0 <= gaps[1] < gaps[2]
 
 
 def test_a_ball_on_the_resting_kicking_toe_is_refused_and_one_clear_of_it_planned() -> None:
