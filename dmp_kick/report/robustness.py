@@ -1,8 +1,9 @@
 """The robustness study (issue 14): randomised robots, a servo delay, pushes and a moved ball.
 
 Parts, each a set of independent kicks (:class:`~dmp_kick.sim.trial.KickTrial`) with balls drawn
-uniformly over the region the workspace map serves the straight kick in, :data:`BALL_MARGIN`
-inside its edge (:class:`BallRegion`), of either foot, planned with the nominal planner:
+uniformly over the cells of the workspace map the default 2 m straight kick is served and
+planned from, :data:`BALL_MARGIN` inside their edge (:class:`BallRegion`), of either foot,
+planned with the nominal planner:
 
 * ``randomized``: every parameter of :mod:`dmp_kick.sim.randomize` drawn anew per kick (robot,
   floor, ball, and the planner's σ 5 mm ball error);
