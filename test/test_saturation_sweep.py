@@ -34,8 +34,9 @@ def test_a_kick_row_has_the_plan_s_torques_and_the_saturated_periods() -> None:
 
 def test_a_trace_splits_the_support_ankle_s_target_and_torque() -> None:
     """In single support the plan needs about 2 N m of the support ankle (its ZMP held at 0.7
-    of the effort), and the feed-forward adds 1.2 of that (its ZMP's torque, a few per cent
-    above RNEA's: it leaves out the floor's shear force times the ankle's height) over kp."""
+    of the effort), and the feed-forward adds ``ankle_torque_ff`` of that (its ZMP's torque, a
+    few per cent above RNEA's: it leaves out the floor's shear force times the ankle's height)
+    over kp."""
     rows = trace((0.17, -0.03), 1.0, "LAnklePitch", BalanceGains())
     single = [r for r in rows if r["weight"] >= 1.0]
     assert len(single) > 70  # of about 150 periods: 0.7 s on one foot
@@ -43,7 +44,8 @@ def test_a_trace_splits_the_support_ankle_s_target_and_torque() -> None:
     assert planned == pytest.approx(0.7 * joint("LAnklePitch").effort, rel=0.1)
     kp = DEFAULT_SIM_PARAMETERS.kp(joint("LAnklePitch"))
     ratio = np.median([r["feedforward"] for r in single]) * kp / planned
-    assert 1.2 < ratio < 1.35
+    share = BalanceGains().ankle_torque_ff
+    assert share < ratio < 1.12 * share
 
 
 def test_periods_are_counted_by_role_and_phase() -> None:

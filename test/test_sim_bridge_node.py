@@ -170,7 +170,11 @@ def test_trajectory_sampled_with_hermite_and_feedback_then_done(robot):
         )
     )
     wait_for(lambda: any(robot.values(s)["state"] == "executing" for s in robot.status), 5, "go")
-    commands = {ns: robot.step(ns) for ns in range(910 * MS, 1600 * MS, 10 * MS)}
+    # The torso (and with it the sensed sole, both feet down) tips a further TILT at 1.25 s.
+    tipped_ns = 1250 * MS
+    commands = {ns: robot.step(ns) for ns in range(910 * MS, tipped_ns, 10 * MS)}
+    robot.pitch = 2 * TILT
+    commands |= {ns: robot.step(ns) for ns in range(tipped_ns, 1600 * MS, 10 * MS)}
     # From the held stance (at rest) to the first point, then through both points.
     reference = CubicHermiteSpline(
         [0.0, *times],
@@ -187,8 +191,13 @@ def test_trajectory_sampled_with_hermite_and_feedback_then_done(robot):
         assert abs(got["HeadYaw"] - expected[0]) < 1e-9
         assert abs(got["HeadPitch"] - expected[1]) < 1e-9
         # Both feet stay down (the trajectory moves the head): only the support ankle's bounded
-        # corrections (levelling the measured sole tilt) act; the other ankle holds.
-        assert got["LAnklePitch"] != STANCE["LAnklePitch"]
+        # corrections act, levelling the sole against its attitude at the start: none while it
+        # lies as it lay, once it is tipped (a state later) against the tip; the other ankle
+        # holds.
+        if ns < tipped_ns:
+            assert abs(got["LAnklePitch"] - STANCE["LAnklePitch"]) < 1e-12
+        elif ns >= tipped_ns + 20 * MS:
+            assert STANCE["LAnklePitch"] - got["LAnklePitch"] > 0.01  # toe up, against the tip
         assert abs(got["LAnklePitch"] - STANCE["LAnklePitch"]) <= 0.15 + 1e-12
         assert got["RAnklePitch"] == STANCE["RAnklePitch"]
         others = set(NAMES) - {"HeadYaw", "HeadPitch", "LAnklePitch", "LAnkleRoll"}
