@@ -25,6 +25,12 @@ class KickData:
     workspace_map: WorkspaceMap | None
     problems: list[str] = field(default_factory=list)
 
+    def required_map(self) -> WorkspaceMap:
+        """The workspace map, for a command that cannot run without one (evaluation, study)."""
+        if self.workspace_map is None:
+            raise ValueError(f"{'; '.join(self.problems)}: run dmp-kick workspace first")
+        return self.workspace_map
+
 
 def load_kick_data(
     primitive: KickPrimitive,

@@ -18,6 +18,7 @@ from dmp_kick.core.workspace_map import (
     load_workspace_map,
     save_workspace_map,
 )
+from dmp_kick.kick_data import KickData
 from dmp_kick.model.nao_table import BALL_RADIUS
 from dmp_kick.resources import (
     default_calibration_file,
@@ -192,3 +193,11 @@ def test_a_served_ball_is_kicked_as_asked_in_the_simulator():
     assert not outcome.fell
     assert outcome.foot_ball_error <= MAX_FOOT_BALL_ERROR
     assert abs(math.degrees(outcome.ball_direction - heading)) <= 5.0
+
+
+def test_a_command_that_needs_the_map_says_why_it_has_none() -> None:
+    data = KickData(None, None, ["no workspace map (file missing)"])
+    with pytest.raises(
+        ValueError, match=r"no workspace map \(file missing\): run dmp-kick workspace"
+    ):
+        data.required_map()

@@ -839,10 +839,7 @@ def run_evaluation(
             f"the shipped distance calibration does not hold ({stale}): run "
             "dmp-kick calibrate first"
         )
-    data = load_kick_data(primitive)
-    if data.workspace_map is None:
-        raise ValueError(f"{'; '.join(data.problems)}: run dmp-kick workspace first")
-    workspace = data.workspace_map
+    workspace = load_kick_data(primitive).required_map()
     nominal_model, fit = calibrated_com_model()
     cell = (workspace.xs[1] - workspace.xs[0], workspace.ys[1] - workspace.ys[0])
     per_foot = 2 if quick else REGION_BALLS_PER_FOOT

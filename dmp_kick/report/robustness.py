@@ -621,17 +621,16 @@ def run_study(
 def study_region(primitive: KickPrimitive) -> BallRegion:
     """The :class:`BallRegion` of the shipped calibration and workspace map."""
     data = load_kick_data(primitive)
-    if data.workspace_map is None:
-        raise ValueError(f"{'; '.join(data.problems)}: run dmp-kick workspace first")
+    workspace_map = data.required_map()
     right_kick = KickPlanner(
         primitive,
         PlanOptions(kick_foot="right"),
         calibration=data.calibration,
-        workspace_map=data.workspace_map,
+        workspace_map=workspace_map,
         com_model=calibrated_com_model()[0],
     )
-    places = kick_places(data.workspace_map, right_kick)
-    return BallRegion.from_places(data.workspace_map, places, BALL_MARGIN)
+    places = kick_places(workspace_map, right_kick)
+    return BallRegion.from_places(workspace_map, places, BALL_MARGIN)
 
 
 def _actuators() -> tuple[str, ...]:
