@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from dmp_kick.cli import main
+from dmp_kick.core.kick_geometry import foot_overlap
 from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.report.robustness import (
     BallRegion,
@@ -129,7 +130,8 @@ def test_a_kick_on_a_sloped_floor_keeps_its_support_sole_flat_on_it() -> None:
 
 def test_the_balls_lie_inside_the_served_region_by_the_margin() -> None:
     """The cells a kick plans from (27 of a 1 cm grid, one hole) eroded by 1 cm keep those whose
-    3 × 3 neighbourhood is all such cells; drawn balls lie in them, both feet."""
+    3 × 3 neighbourhood is all such cells; drawn balls lie in them, 1 cm clear of the resting
+    toe too, both feet."""
     rows = ["sooooss", "soooooo", "soooxoo", "soooooo", "soooooo"]
     codes = tuple(tuple(r.replace("x", "s") for r in rows) if d == 0.0 else ("s" * 7,) * 5
                   for d in (-0.5, 0.0, 0.5))  # fmt: skip
@@ -147,11 +149,17 @@ def test_the_balls_lie_inside_the_served_region_by_the_margin() -> None:
     )  # fmt: skip
     region = BallRegion.from_places(workspace_map, places, 0.01)
     assert set(region.centres) == {(0.16, -0.05), (0.17, -0.05), (0.18, -0.05)}
-    assert region.area == pytest.approx(3e-4)
-    assert BallRegion.from_places(workspace_map, places, 0.0).area == pytest.approx(27e-4)
+    # The kicking foot's toe is 50 mm (the ball's radius) from a ball at x = 0.1492 m:
+    # 10 mm more keeps x ≥ 0.1592, 4 mm of the first cell's 10 along x.
+    assert region.area == pytest.approx(3e-4 - 0.4e-4)
+    assert region.clear_of_feet((0.1595, -0.05)) and not region.clear_of_feet((0.158, -0.05))
+    assert foot_overlap(np.array([0.158, -0.05]), "right") is None  # clear without the margin
+    # Not eroded: 27 cells, less the parts of those at x = 0.15 the toes reach into.
+    assert BallRegion.from_places(workspace_map, places, 0.0).area == pytest.approx(25.46e-4)
     rng = np.random.default_rng(3)
     balls = [region.draw(rng) for _ in range(400)]
     assert all(region.contains((x, -abs(y))) for x, y in balls)
+    assert min(x for x, _ in balls) >= 0.159
     assert 150 < sum(y > 0.0 for _, y in balls) < 250  # either foot
     assert not region.contains((0.17, -0.04))
     with pytest.raises(ValueError, match="region is empty"):

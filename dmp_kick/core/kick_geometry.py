@@ -88,11 +88,11 @@ def choose_kick_side(ball_y: float, kick_foot: str) -> str:
     return "right" if ball_y <= 0.0 else "left"
 
 
-def foot_overlap(ball_xy_right: Array, kick_side: str) -> str | None:
+def foot_overlap(ball_xy_right: Array, kick_side: str, margin: float = 0.0) -> str | None:
     """How a ball (right-kick frame, m) overlaps a resting foot of a ``kick_side`` kick, or None
     if it clears both: a ball whose centre is nearer a sole outline than its radius lies on or
     in the foot, and the foot would push it away before the kick (MuJoCo does, out of the
-    penetration)."""
+    penetration). ``margin`` (m) > 0 asks for that much more clearance."""
     support = "left" if kick_side == "right" else "right"
     # In the right-kick frame the support sole is the left one, the kicking sole the right.
     for foot, hull, sole_y in (
@@ -101,12 +101,13 @@ def foot_overlap(ball_xy_right: Array, kick_side: str) -> str | None:
     ):
         centre = np.asarray(ball_xy_right, dtype=float) - np.array([0.0, sole_y])
         clearance = -float(signed_distance(centre, hull)[0])
-        if clearance < BALL_RADIUS:
+        if clearance < BALL_RADIUS + margin:
             role = "support" if foot == support else "kicking"
             where = (
                 "inside the sole"
                 if clearance <= 0.0
                 else f"{1000 * clearance:.1f} mm from the sole outline, less than the ball radius"
+                + (f" and {1000 * margin:.0f} mm" if margin > 0.0 else "")
             )
             return f"overlaps the {role} foot ({foot} sole): its centre is {where}"
     return None

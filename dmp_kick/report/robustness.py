@@ -84,7 +84,7 @@ MOVE_LEAD = 0.15
 SURVIVAL_SHARE = 0.95
 #: One-sided confidence of the success rates' lower bounds.
 CONFIDENCE = 0.95
-STREAM_FORMAT = 2
+STREAM_FORMAT = 3
 #: Kicks of each part run before the pushes (the rest after them).
 EARLY_KICKS = 150
 #: m: how far inside the edge of the straight kick's served region the balls lie. A robot
@@ -150,10 +150,12 @@ class BallRegion:
     the workspace map that serve the straight kick and from whose centre the default 2 m kick
     the study asks for is planned (the map serves a cell at the distances whose kicks plan from
     there), kept only where every place within ``margin`` of the cell is such a cell too (an
-    erosion by ``margin``), each cell a ``spacing`` rectangle around its centre."""
+    erosion by ``margin``), each cell a ``spacing`` rectangle around its centre; a ball is
+    drawn ``margin`` clear of the resting feet too (:meth:`draw`)."""
 
     centres: tuple[tuple[float, float], ...]
     spacing: tuple[float, float]
+    margin: float = 0.0
 
     def __post_init__(self) -> None:
         if not self.centres:
@@ -182,12 +184,22 @@ class BallRegion:
                     reach[1] + dy : reach[1] + dy + served.shape[1],
                 ]
         centres = tuple((float(xs[i]), float(ys[j])) for i, j in np.argwhere(kept))
-        return cls(centres, spacing)
+        return cls(centres, spacing, margin)
 
     @property
     def area(self) -> float:
-        """m² of one foot's region."""
-        return len(self.centres) * self.spacing[0] * self.spacing[1]
+        """m² of one foot's region: of its cells, the share of a 1 mm lattice :meth:`draw` keeps."""
+        steps = [max(1, round(s / 1e-3)) for s in self.spacing]
+        offsets = [
+            ((np.arange(n) + 0.5) / n - 0.5) * s for n, s in zip(steps, self.spacing, strict=True)
+        ]
+        kept = sum(
+            self.clear_of_feet((x + dx, y + dy))
+            for x, y in self.centres
+            for dx in offsets[0]
+            for dy in offsets[1]
+        )
+        return kept / (steps[0] * steps[1]) * self.spacing[0] * self.spacing[1]
 
     def contains(self, ball_right: tuple[float, float]) -> bool:
         """Whether a (right-kick frame) place lies in a cell of the region."""
@@ -199,17 +211,28 @@ class BallRegion:
 
     def draw(self, rng: np.random.Generator) -> tuple[float, float]:
         """A ball uniformly over the region of the right foot or its left mirror (either with
-        probability ½); a place in a resting foot (a cell at the toe) is drawn again."""
+        probability ½); a place less than ``margin`` clear of a resting foot (a cell at the toe)
+        is drawn again: the map's cells do not follow the toe's outline, and a ball the
+        planner is told lies in the toe is refused (20 of the 68 failures of the study of
+        6b63f7c, drawn clear of the toe by less than the ball error)."""
         while True:
             x, y = self.centres[int(rng.integers(len(self.centres)))]
             x += float(rng.uniform(-0.5, 0.5)) * self.spacing[0]
             y += float(rng.uniform(-0.5, 0.5)) * self.spacing[1]
-            if foot_overlap(np.array([x, y]), "right") is None:
+            if self.clear_of_feet((x, y)):
                 break
         return (float(x), float(y) if rng.integers(2) == 0 else float(-y))
 
+    def clear_of_feet(self, ball_right: tuple[float, float]) -> bool:
+        """Whether a (right-kick frame) place lies ``margin`` clear of both resting feet."""
+        return foot_overlap(np.array(ball_right), "right", self.margin) is None
+
     def to_dict(self) -> dict[str, Any]:
-        return {"centres": [list(c) for c in self.centres], "spacing": list(self.spacing)}
+        return {
+            "centres": [list(c) for c in self.centres],
+            "spacing": list(self.spacing),
+            "margin": self.margin,
+        }
 
 
 def draw_move(
@@ -224,7 +247,7 @@ def draw_move(
         heading = rng.uniform(-math.pi, math.pi)
         offset = (distance * math.cos(heading), distance * math.sin(heading))
         moved = (ball[0] + offset[0], sign * (ball[1] + offset[1]))
-        if region.contains(moved) and foot_overlap(np.array(moved), "right") is None:
+        if region.contains(moved) and region.clear_of_feet(moved):
             break
     instant = rng.uniform(0.0, contact_time - MOVE_LEAD)
     return ball, BallMove((float(offset[0]), float(offset[1])), float(instant))
@@ -955,9 +978,10 @@ def render_markdown(
         + (f" (resumed after {meta['resumed_kicks']} kicks)" if meta.get("resumed_kicks") else "")
         + ". Balls uniform over the region of the workspace map (data/workspace) that serves "
         "the straight kick and from whose cells the default 2 m kick is planned (the workspace "
-        f"grid's), {1000.0 * BALL_MARGIN:.0f} mm inside its edge (2σ of the ball error: "
-        "a robot puts the ball it walks up to inside its kick region with its perception error "
-        f"in mind; {1e4 * meta.get('ball_region_area', 0.0):.0f} cm² per foot), of either foot, "
+        f"grid's), {1000.0 * BALL_MARGIN:.0f} mm inside its edge and as far clear of the "
+        "resting feet (2σ of the ball error: a robot puts the ball it walks up to inside its "
+        "kick region with its perception error in mind; "
+        f"{1e4 * meta.get('ball_region_area', 0.0):.0f} cm² per foot), of either foot, "
         "each asked for the default 2 m straight kick, planned with the planner's nominal model "
         "(`KickPlanner`), run in MuJoCo (`execute_plan`, 2 s after the kick) with the success "
         "rule of the grid (dmp_kick/report/robustness.py, dmp_kick/sim/randomize.py, "
