@@ -113,6 +113,20 @@ def test_the_power_kick_is_fast_and_within_the_motors() -> None:
 
 
 @pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("zmp_margin", -0.001, "zmp_margin must be non-negative"),
+        ("support_transition", -0.1, "support_transition must be >= 0"),
+        ("landing_margin", -0.001, "landing_margin must be >= 0"),
+        ("time_scale", 5.0, "time_scale must be within 0.25 .. 4"),
+    ],
+)
+def test_plan_options_refuse_values_out_of_range(field, value, message) -> None:
+    with pytest.raises(ValueError, match=message):
+        PlanOptions(**{field: value})
+
+
+@pytest.mark.parametrize(
     ("target", "message"),
     [
         ((np.nan, 0.0), "target is not a finite point"),

@@ -191,6 +191,38 @@ def test_bounds_transition_is_smooth_and_safe(left_sole, right_sole):
         assert np.all(support.signed_distance(box_corners(lo, hi), hull) >= margin - 1e-12)
 
 
+def test_the_landing_margin_narrows_the_bounds_from_the_touch_down_on(left_sole, right_sole):
+    heights = kick_heights()
+    positions = np.tile(RIGHT_SOLE_REST, (len(heights), 1))
+    margin, landing = 0.010, 0.008
+    plain = support.zmp_bounds(
+        heights, left_sole, right_sole, positions, margin, transition_samples=20
+    )
+    landed = support.zmp_bounds(
+        heights, left_sole, right_sole, positions, margin, transition_samples=20,
+        landing_margin=landing,
+    )  # fmt: skip
+    # Up to the touch-down (sample 140) nothing changes.
+    for plain_bound, landed_bound in zip(plain, landed, strict=True):
+        np.testing.assert_array_equal(landed_bound[:140], plain_bound[:140])
+    # From it on: the boxes of margin + landing, blended as before.
+    single = support.support_box(left_sole, margin + landing)
+    double = support.support_box(
+        support.double_support_polygon(left_sole, right_sole, RIGHT_SOLE_REST), margin + landing
+    )
+    np.testing.assert_allclose(landed[0][140], single[0], atol=5e-4)  # the blend's first step
+    np.testing.assert_allclose(landed[1][-1], double[1], atol=1e-12)
+    # Narrower (each inscribed box is chosen anew, so not by the landing margin on each side).
+    assert np.all(landed[0][140:] >= plain[0][140:]) and np.all(landed[1][140:] <= plain[1][140:])
+    assert np.all(landed[1][140:, 1] - landed[0][140:, 1] < plain[1][140:, 1] - plain[0][140:, 1])
+    hull = support.double_support_polygon(left_sole, right_sole, RIGHT_SOLE_REST)
+    for lo, hi in zip(landed[0][140:], landed[1][140:], strict=True):
+        corners = box_corners(lo, hi)
+        assert np.all(support.signed_distance(corners, hull) >= margin + landing - 1e-12)
+    with pytest.raises(ValueError, match="landing_margin must be non-negative"):
+        support.zmp_bounds(heights, left_sole, right_sole, positions, margin, landing_margin=-1.0)
+
+
 def test_bounds_with_creeping_contact_stay_inside_every_placement(left_sole, right_sole):
     heights = kick_heights()
     positions = np.tile(RIGHT_SOLE_REST, (len(heights), 1))

@@ -126,6 +126,16 @@ class PlanOptions:
     #: support ankle's torque fed forward every served kick of the power-kick sweep succeeds
     #: (docs/MODEL.md: 0.2 s and 0.3 s lose kicks to the CoP share).
     support_transition: float = 0.35
+    #: Margin (m) the ZMP keeps from the support polygons from the touch-down on, beyond
+    #: ``zmp_margin``. The landing foot is late on a slower robot (servos 20 ms late: 6
+    #: periods after its planned touch-down, against 0-1 on time), while the plan uses the
+    #: blend's single-support box to its edge to bring the weight back within the kick; the
+    #: support sole's CoP then overshot the plan by up to 15 mm, 4-5 mm from the edge, and 27
+    #: of the 2000 randomised robots of the study of 6b63f7c missed the CoP share. With 10 mm
+    #: more, 13 of the 13 listed of them kept it, 6-28 mm from the edge (5 mm: 10; 10 mm on
+    #: the single-support box alone: 13, 4.5-7 mm from it), their strike unchanged; the
+    #: pelvis ends 9 mm from its demonstrated rest sideways instead of 6.
+    landing_margin: float = 0.01
     com_correction: bool = True
     com_correction_iterations: int = 3
     verify_ik: bool = True
@@ -144,6 +154,8 @@ class PlanOptions:
             raise ValueError("com_correction_iterations must be non-negative")
         if self.support_transition < 0.0:
             raise ValueError(f"support_transition must be >= 0, got {self.support_transition}")
+        if self.landing_margin < 0.0:
+            raise ValueError(f"landing_margin must be >= 0, got {self.landing_margin}")
         if self.momentum_correction_iterations < 0:
             raise ValueError("momentum_correction_iterations must be non-negative")
         if not 0.0 <= self.strike_height < 0.035:
@@ -403,7 +415,8 @@ def plan_foot(
 
 def kick_zmp_bounds(foot: Array, options: PlanOptions) -> tuple[Array, Array]:
     """The eq. 6 ZMP bounds (T,2 each, S) of a right kick's foot path (T,3) under ``options``:
-    support polygons and boxes by the foot's height, the ankle's reach, the support transition."""
+    support polygons and boxes by the foot's height, the ankle's reach, the support transition,
+    the landing margin."""
     return zmp_bounds(
         foot[:, 2],
         np.array(sole_hull("left")),
@@ -413,6 +426,7 @@ def kick_zmp_bounds(foot: Array, options: PlanOptions) -> tuple[Array, Array]:
         lift_height=options.lift_height,
         ankle_reach=ankle_reach(options.ankle_torque_share),
         transition_samples=round(options.support_transition / options.dt),
+        landing_margin=options.landing_margin,
     )
 
 

@@ -466,6 +466,7 @@ def zmp_bounds(
     lift_height: float = 0.005,
     transition_samples: int = 0,
     ankle_reach: tuple[float, float] | None = None,
+    landing_margin: float = 0.0,
 ) -> tuple[Array, Array]:
     """Time-varying eq. 6 bounds: (lower (T,2), upper (T,2)).
 
@@ -489,6 +490,8 @@ def zmp_bounds(
     * ``transition_samples`` > 0 blends the two boxes smoothly over that many samples, only
       inside double support (before each lift-off, after each touch-down). A blend of two boxes
       that both lie in the convex double-support polygon lies in it too, so the blend is safe.
+    * ``landing_margin``: from the first touch-down on, both boxes are those of ``margin +
+      landing_margin``: every point of them that far from the polygon's edges.
     """
     raw = np.asarray(kick_foot_heights_or_contact)
     contact = raw.astype(bool) if raw.dtype == bool else raw.astype(float) <= lift_height
@@ -500,25 +503,37 @@ def zmp_bounds(
         )
     if transition_samples < 0:
         raise ValueError(f"transition_samples must be non-negative, got {transition_samples}")
+    if not landing_margin >= 0.0:
+        raise ValueError(f"landing_margin must be non-negative, got {landing_margin}")
 
     support = _polygon_key(support_polygon)
     kick = _polygon_key(kick_polygon)
-    single_lower, single_upper = (np.array(bound) for bound in _single_box(support, margin))
-    if ankle_reach is not None:
-        reach = np.asarray(ankle_reach, dtype=float)
-        single_lower = np.maximum(single_lower, -reach)
-        single_upper = np.minimum(single_upper, reach)
-        if np.any(single_lower >= single_upper):
-            raise ValueError(f"ankle_reach {ankle_reach} leaves no room in the support box")
+
+    def single_box(box_margin: float) -> tuple[Array, Array]:
+        box_lower, box_upper = (np.array(bound) for bound in _single_box(support, box_margin))
+        if ankle_reach is not None:
+            reach = np.asarray(ankle_reach, dtype=float)
+            box_lower = np.maximum(box_lower, -reach)
+            box_upper = np.minimum(box_upper, reach)
+            if np.any(box_lower >= box_upper):
+                raise ValueError(f"ankle_reach {ankle_reach} leaves no room in the support box")
+        return box_lower, box_upper
+
+    single_lower, single_upper = single_box(margin)
     lower = np.tile(single_lower, (n, 1))
     upper = np.tile(single_upper, (n, 1))
-    for start, stop in _contact_segments(contact):
+    segments = _contact_segments(contact)
+    touch_downs = [start for start, _ in segments if start > 0]
+    if landing_margin > 0.0 and touch_downs:
+        lower[touch_downs[0] :], upper[touch_downs[0] :] = single_box(margin + landing_margin)
+    for start, stop in segments:
         run = positions[start:stop]
         centre = np.round(0.5 * (run.min(axis=0) + run.max(axis=0)) / _PLACEMENT_GRID)
         centre *= _PLACEMENT_GRID
         creep = float(np.max(np.linalg.norm(run - centre, axis=1)))
         creep = _PLACEMENT_GRID * max(0.0, np.ceil(creep / _PLACEMENT_GRID - 1e-3))
-        double = _double_box(support, kick, (float(centre[0]), float(centre[1])), creep, margin)
+        run_margin = margin + (landing_margin if start > 0 else 0.0)
+        double = _double_box(support, kick, (float(centre[0]), float(centre[1])), creep, run_margin)
         if double is None:
             continue
         k = np.arange(start, stop)
@@ -530,6 +545,6 @@ def zmp_bounds(
             if start > 0:  # this run starts with a touch-down
                 weight = np.maximum(weight, _smoothstep(1.0 - (k - start + 1) / ramp))
         w = weight[:, None]
-        lower[start:stop] = (1.0 - w) * np.array(double[0]) + w * single_lower
-        upper[start:stop] = (1.0 - w) * np.array(double[1]) + w * single_upper
+        lower[start:stop] = (1.0 - w) * np.array(double[0]) + w * lower[start:stop]
+        upper[start:stop] = (1.0 - w) * np.array(double[1]) + w * upper[start:stop]
     return lower, upper
