@@ -1,35 +1,35 @@
 format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.05397840286299764
-- 1.0238895889354005
-- 0.10288816569906534
-- -0.12727126962943486
-- -0.9479743775216064
-- -0.09679851330269418
-- -0.27196984560360904
-- -0.0346374128815419
-- -0.13095042959627368
-- -10.261509286474867
-- 6.111754548437149
-- 6.835420865754684
-- -2.9325477915454483
+- 0.05347397689627623
+- 1.0276505610360551
+- 0.10058070386275164
+- -0.2218723648893709
+- -0.9733183242073001
+- -0.096242489521141
+- -0.27381393549660094
+- -0.025109876358807567
+- -0.13487715506048512
+- -9.760728217061953
+- 5.9162450310922825
+- 6.48878367193433
+- -2.790157112478113
 direction_coefficients:
-- 0.03381832687071827
-- 0.8727590917872639
-- -0.011271195623814304
-- -0.049054843274180304
+- 0.03643035999706214
+- 0.873517251057357
+- -0.01207252306100199
+- -0.05148364287686258
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 2.461480987656859
+direction_residual_max_deg: 3.348863493136762
 min_speed: 0.3
 max_speed: 1.5
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.2286667048276511
-max_distance: 5.5286238970368355
+min_distance: 0.22918086173753624
+max_distance: 5.528291470569307
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -113,1247 +113,1275 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.15033369064265073
-residual_max: 0.6566652740479073
-relative_residual_max: 0.3896376211330957
+residual_rms: 0.14959004324159078
+residual_max: 0.6614753735103669
+relative_residual_max: 0.4006371592378793
 kicks:
 - contact_speed: 0.3
-  distance: 0.35292530929712607
+  distance: 0.3532209711152564
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.015107147275468937
+  direction: 0.014932553439025763
 - contact_speed: 0.4
-  distance: 0.5413460382404391
+  distance: 0.5413757787993215
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: 0.007027088969574338
+  direction: 0.00700045685635317
 - contact_speed: 0.6
-  distance: 1.0019298360970927
+  distance: 1.0012785294710884
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.004527729157551143
+  direction: -0.004550274112110694
 - contact_speed: 0.8
-  distance: 1.8799293145574185
+  distance: 1.8802169281468235
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.012436524686025416
+  direction: -0.012437282547033114
 - contact_speed: 1.0
-  distance: 2.761475348756307
+  distance: 2.759577801100902
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.019487159081826688
+  direction: -0.019496051093057742
 - contact_speed: 1.2
-  distance: 3.851679220110418
+  distance: 3.8498272059839387
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.024686575388737347
+  direction: -0.024699416130419583
 - contact_speed: 1.34
-  distance: 4.757646939265923
+  distance: 4.761395203029162
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.02723014081026408
+  direction: -0.02724954694421803
 - contact_speed: 0.3
-  distance: 0.1804261025372156
+  distance: 0.1804362677482363
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.02024031155986365
+  direction: 0.020279152624012888
 - contact_speed: 0.4
-  distance: 0.3082070361933214
+  distance: 0.3084961947636259
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: 0.008572224929864414
+  direction: 0.008489604863681641
 - contact_speed: 0.6
-  distance: 0.7505074300346303
+  distance: 0.7506524537754972
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.005609169024447553
+  direction: -0.0056004738100244806
 - contact_speed: 0.8
-  distance: 1.2850890744319141
+  distance: 1.2851052478124765
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.010228419553953094
+  direction: -0.01022450443878739
 - contact_speed: 1.0
-  distance: 2.3394018209638174
+  distance: 2.338467483367353
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.01635463932096363
+  direction: -0.016354502345215738
 - contact_speed: 1.2
-  distance: 3.1389120390007355
+  distance: 3.140213039077377
   ball:
   - 0.19
   - -0.03
   aim: 0.0
-  direction: -0.02008151662930432
+  direction: -0.02008066140053006
 - contact_speed: 0.3
-  distance: 0.29255163801627787
+  distance: 0.2930247421167971
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.04810734063616495
+  direction: 0.04791330979001239
 - contact_speed: 0.4
-  distance: 0.4528480362786207
+  distance: 0.45346664823958827
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.02967316286552129
+  direction: 0.029520803830910297
 - contact_speed: 0.6
-  distance: 1.010971642977038
+  distance: 1.0135747868576492
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: 0.0014252119118567169
-- contact_speed: 0.71
-  distance: 1.2254139534241668
+  direction: 0.0013176956041557012
+- contact_speed: 0.72
+  distance: 1.2645026742505125
   ball:
   - 0.15
   - -0.07
   aim: 0.0
-  direction: -0.0039762537473350635
-- contact_speed: 0.4
-  distance: 0.2550700816585059
-  ball:
-  - 0.19
-  - -0.07
-  aim: 0.0
-  direction: 0.04148893737174753
-- contact_speed: 0.6
-  distance: 0.6425592070578078
-  ball:
-  - 0.19
-  - -0.07
-  aim: 0.0
-  direction: 0.0017117543146415795
+  direction: -0.004879827297956276
 - contact_speed: 0.3
-  distance: 0.31288823522743586
+  distance: 0.15794094201378062
   ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: 0.01578108151372211
+  - 0.19
+  - -0.07
+  aim: 0.0
+  direction: 0.07633646553127015
 - contact_speed: 0.4
-  distance: 0.4928936260200106
+  distance: 0.2554705934906969
   ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: 0.006987635397084969
+  - 0.19
+  - -0.07
+  aim: 0.0
+  direction: 0.041323176088480386
 - contact_speed: 0.6
-  distance: 1.0393797019405784
+  distance: 0.6439441657102429
+  ball:
+  - 0.19
+  - -0.07
+  aim: 0.0
+  direction: 0.0016580414574433443
+- contact_speed: 0.61
+  distance: 0.6705659924545533
+  ball:
+  - 0.19
+  - -0.07
+  aim: 0.0
+  direction: 0.00037416764205516404
+- contact_speed: 0.3
+  distance: 0.31290310399742455
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.006391538577012521
+  direction: 0.015671019082180344
+- contact_speed: 0.4
+  distance: 0.49300872674203877
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: 0.006946425068950972
+- contact_speed: 0.6
+  distance: 1.0399293850085978
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.0
+  direction: -0.006403709662014622
 - contact_speed: 0.8
-  distance: 1.7675936146576017
+  distance: 1.7680639440509949
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.013579534563650344
+  direction: -0.013580743811552805
 - contact_speed: 1.0
-  distance: 2.6700444454868135
+  distance: 2.668897132551742
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02065820382219362
+  direction: -0.020664460301977373
 - contact_speed: 1.2
-  distance: 3.720167515096618
+  distance: 3.7181702481997636
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02576705441280786
+  direction: -0.02577882313010989
 - contact_speed: 1.35
-  distance: 4.844987366634796
+  distance: 4.846404332052198
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02894769396078105
+  direction: -0.028961279805477712
 - contact_speed: 1.41
-  distance: 4.875969117174564
+  distance: 4.877797648282396
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.02918246537779565
-- contact_speed: 0.4
-  distance: 0.25195552819196315
+  direction: -0.029197616043412943
+- contact_speed: 0.3
+  distance: 0.1546357599054872
   ball:
   - 0.19
   - -0.07
   aim: -0.0
-  direction: 0.04208459354906082
-- contact_speed: 0.6
-  distance: 0.6328210706313291
+  direction: 0.07943396128907838
+- contact_speed: 0.4
+  distance: 0.25194680702564526
   ball:
   - 0.19
   - -0.07
   aim: -0.0
-  direction: 0.0007481416606480426
-- contact_speed: 0.3
-  distance: 0.24086936742465895
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: 0.020072252543496115
-- contact_speed: 0.4
-  distance: 0.384030037854257
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: 0.009861177813167634
+  direction: 0.04154209127590125
 - contact_speed: 0.6
-  distance: 0.8548471411306039
+  distance: 0.6339922523265143
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.0
+  direction: 0.0007061640448414615
+- contact_speed: 0.61
+  distance: 0.6602689190328309
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.0
+  direction: -0.0004754879914408243
+- contact_speed: 0.3
+  distance: 0.24119780436543514
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.00477965575727703
+  direction: 0.020100277849438575
+- contact_speed: 0.4
+  distance: 0.38406553130086185
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: 0.009844305761217394
+- contact_speed: 0.6
+  distance: 0.8547522446973215
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0
+  direction: -0.004774494494708205
 - contact_speed: 0.8
-  distance: 1.457572540144016
+  distance: 1.457240763427854
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.011020911092274445
+  direction: -0.011023934963708893
 - contact_speed: 1.0
-  distance: 2.466427078680723
+  distance: 2.4654438494383815
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.016875339453548913
+  direction: -0.016879662291412263
 - contact_speed: 1.2
-  distance: 4.034202206987319
+  distance: 4.0322654566441924
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.022596075831875152
+  direction: -0.022604787428294294
 - contact_speed: 1.35
-  distance: 5.155885158624192
+  distance: 5.153623983196853
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.024896031956358717
+  direction: -0.024904385202244077
 - contact_speed: 1.5
-  distance: 5.5541525498271955
+  distance: 5.550858199836642
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.02719209084896853
+  direction: -0.027196677603055608
 - contact_speed: 0.3
-  distance: 0.2725886821050663
+  distance: 0.2726434919968944
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.015348669947352183
+  direction: 0.015317678922829462
 - contact_speed: 0.4
-  distance: 0.4475312051993576
+  distance: 0.4475223752232502
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: 0.0060194618760870825
+  direction: 0.006006832352249915
 - contact_speed: 0.6
-  distance: 0.8512981943063322
+  distance: 0.8515065215872815
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.004843040915496239
+  direction: -0.004840979659879574
 - contact_speed: 0.8
-  distance: 1.723539892884291
+  distance: 1.7234150520524056
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.013357757245736299
+  direction: -0.013358416963952846
 - contact_speed: 1.0
-  distance: 2.4303074572123546
+  distance: 2.429753758256335
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.019876196522841918
+  direction: -0.019880610378479883
 - contact_speed: 1.2
-  distance: 3.6982152773425643
+  distance: 3.696595447419203
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.024687994659345014
+  direction: -0.0246955521364157
 - contact_speed: 1.35
-  distance: 4.5697242640283235
+  distance: 4.568816345983587
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.027981958023550118
+  direction: -0.027989558036931178
 - contact_speed: 1.5
-  distance: 5.024902784725687
+  distance: 5.023715894909752
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.029580923810095566
+  direction: -0.029590175945040795
 - contact_speed: 0.3
-  distance: 0.23957195759248814
+  distance: 0.23982022902662484
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.03420003264874377
+  direction: 0.03426863788414866
 - contact_speed: 0.4
-  distance: 0.3932136283735104
+  distance: 0.3936249230541785
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.0168023235186184
+  direction: 0.016703434286775537
 - contact_speed: 0.6
-  distance: 0.7701203015730789
+  distance: 0.7710061278831509
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: 0.00033521781726685143
+  direction: 0.00029449466754128225
 - contact_speed: 0.8
-  distance: 1.5548225997927254
+  distance: 1.5572359549503882
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.012938792732281374
+  direction: -0.01294760707155134
 - contact_speed: 1.0
-  distance: 2.225483013562892
+  distance: 2.2223079100776038
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.018956544085685898
+  direction: -0.019001878524154758
 - contact_speed: 1.2
-  distance: 3.285901123071929
+  distance: 3.2930714501971234
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.027529284775276754
+  direction: -0.02747948455769153
 - contact_speed: 1.35
-  distance: 4.498886020975018
+  distance: 4.507084915641663
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.031546423753376164
+  direction: -0.031523607254143
 - contact_speed: 1.5
-  distance: 5.246487665170565
+  distance: 5.261460252377095
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.0354177726265236
+  direction: -0.03555783900878732
 - contact_speed: 0.3
-  distance: 0.255731543800185
+  distance: 0.256054737900213
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.023149129776819342
+  direction: 0.023232317862438234
 - contact_speed: 0.4
-  distance: 0.4087470687570035
+  distance: 0.4085821400090099
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: 0.012253763734179602
+  direction: 0.012230866082611523
 - contact_speed: 0.6
-  distance: 0.8578246277997891
+  distance: 0.8585662599095343
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.0031948459083807933
+  direction: -0.003130263343815247
 - contact_speed: 0.8
-  distance: 1.508963721954042
+  distance: 1.5086512875325733
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.010919147477683605
+  direction: -0.010921517899209006
 - contact_speed: 1.0
-  distance: 2.4086978803073795
+  distance: 2.405949132809111
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.018905425252303844
+  direction: -0.018859616748739823
 - contact_speed: 1.2
-  distance: 3.87630890225771
+  distance: 3.878480545218906
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02416496288059545
+  direction: -0.024148749462143657
 - contact_speed: 1.35
-  distance: 4.814110498384217
+  distance: 4.8176291558099935
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.027995041826166408
+  direction: -0.02797727380216988
 - contact_speed: 1.5
-  distance: 5.102836542824624
+  distance: 5.106679633461235
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.029466750494082452
+  direction: -0.02946648467936584
 - contact_speed: 0.3
-  distance: 0.20282888981014185
+  distance: 0.20328531532865704
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.04861584611564394
+  direction: 0.048256442157304257
 - contact_speed: 0.4
-  distance: 0.30777152995173046
+  distance: 0.30810956771765424
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.03305136102581237
+  direction: 0.03283822548621657
 - contact_speed: 0.6
-  distance: 0.701481660429769
+  distance: 0.7024126463575886
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: 0.0014141633244691243
+  direction: 0.0012659164903439024
 - contact_speed: 0.8
-  distance: 1.2276158402714739
+  distance: 1.2272408951067832
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.007983067766342122
+  direction: -0.008042839721629775
 - contact_speed: 1.0
-  distance: 2.0133183818688902
+  distance: 2.0173517816624384
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.018051089437133985
+  direction: -0.01801712616545647
 - contact_speed: 1.2
-  distance: 3.113686382142991
+  distance: 3.1206971575923594
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.027879657585016912
+  direction: -0.027866549193607856
 - contact_speed: 1.35
-  distance: 4.282335626032216
+  distance: 4.289111195851896
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.032903216806702475
+  direction: -0.03288348678046739
 - contact_speed: 1.4
-  distance: 4.698416914194639
+  distance: 4.704918979123715
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03380769737777419
+  direction: -0.03376509287872648
 - contact_speed: 0.3
-  distance: 0.2772381487435261
+  distance: 0.27728227288653706
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.04291571581647813
+  direction: 0.04273441362049842
 - contact_speed: 0.4
-  distance: 0.4310761455610593
+  distance: 0.4308245342473486
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.025303382562343955
+  direction: 0.02513512636611201
 - contact_speed: 0.6
-  distance: 0.8620805707851675
+  distance: 0.8637068632504145
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: 0.0010035902934853902
+  direction: 0.0009389544769851942
 - contact_speed: 0.8
-  distance: 1.4569528319006129
+  distance: 1.455526335052032
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.011533214247379048
+  direction: -0.011594484473245417
 - contact_speed: 1.0
-  distance: 2.4012213858003855
+  distance: 2.40717776384465
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.022142607426353864
+  direction: -0.02209346460752535
 - contact_speed: 1.2
-  distance: 3.8257811291386465
+  distance: 3.8333457440906407
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03131278087300003
+  direction: -0.03129934005238803
 - contact_speed: 1.35
-  distance: 4.704298010817588
+  distance: 4.716413441499453
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.037015928937499616
+  direction: -0.03702942079893973
 - contact_speed: 1.5
-  distance: 5.063647260284216
+  distance: 5.064093608272993
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.038352798316647604
+  direction: -0.03825509795356473
 - contact_speed: 0.3
-  distance: 0.29807622558504515
+  distance: 0.2988787864229327
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.02872178930983897
+  direction: 0.028361780046367652
 - contact_speed: 0.4
-  distance: 0.4578541283271889
+  distance: 0.4586430842885765
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: 0.016035375112492162
+  direction: 0.015924325242723518
 - contact_speed: 0.6
-  distance: 0.9475599217604542
+  distance: 0.94997928298893
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.003304828606658828
+  direction: -0.0033263282188048114
 - contact_speed: 0.8
-  distance: 1.6282063387620966
+  distance: 1.630375862886064
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.012769657238759675
+  direction: -0.01274008396941254
 - contact_speed: 1.0
-  distance: 2.752431016501325
+  distance: 2.757084037082129
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.02289095621340891
+  direction: -0.022885915542670117
 - contact_speed: 1.2
-  distance: 3.646742316895524
+  distance: 3.6412322395372883
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.027426605504416165
+  direction: -0.02744814726534142
 - contact_speed: 1.35
-  distance: 5.065936583063924
+  distance: 5.0775994298694105
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.033625200216750556
+  direction: -0.03359894601968081
 - contact_speed: 1.49
-  distance: 5.2307624776786685
+  distance: 5.242425034657282
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.033731888122043294
+  direction: -0.0337313576115889
 - contact_speed: 0.3
-  distance: 0.17109951777125043
+  distance: 0.17127041701911055
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.04269406475959578
+  direction: 0.042541641110499885
 - contact_speed: 0.4
-  distance: 0.2893650990940611
+  distance: 0.2897445949177791
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: 0.019951404567839132
+  direction: 0.01983649427282497
 - contact_speed: 0.6
-  distance: 0.7029742343466098
+  distance: 0.703748126203704
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.0030557167340437737
+  direction: -0.00305290474628487
 - contact_speed: 0.8
-  distance: 1.2216094066421608
+  distance: 1.222373727168043
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.009768824273052262
+  direction: -0.009733513795120583
 - contact_speed: 1.0
-  distance: 2.1603764840592814
+  distance: 2.162802556807796
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.01886404754907859
+  direction: -0.01883852428890907
 - contact_speed: 1.13
-  distance: 2.629732154098083
+  distance: 2.6303694101578055
   ball:
   - 0.19
   - -0.05
   aim: 0.0
-  direction: -0.01942820985651983
+  direction: -0.019449187754737713
 - contact_speed: 0.3
-  distance: 0.1913947114432208
+  distance: 0.19115428017570224
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.0321008232976278
+  direction: 0.03185730709502664
 - contact_speed: 0.4
-  distance: 0.31305379839462455
+  distance: 0.31329825417206375
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: 0.0156851043840206
+  direction: 0.01569779104125731
 - contact_speed: 0.6
-  distance: 0.7402782125435913
+  distance: 0.7407066482514061
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.004200281917869663
+  direction: -0.004208100140314247
 - contact_speed: 0.8
-  distance: 1.2522282445466106
+  distance: 1.2528349322160883
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.01157456829344164
+  direction: -0.011538913994557332
 - contact_speed: 1.0
-  distance: 2.2461077520381645
+  distance: 2.2478967560543035
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.018177948104984624
+  direction: -0.018150124133800856
 - contact_speed: 1.2
-  distance: 3.189001865226434
+  distance: 3.1896136574516802
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.021803519087537093
+  direction: -0.021798945223022288
 - contact_speed: 1.32
-  distance: 3.907385536213371
+  distance: 3.907687801610982
   ball:
   - 0.185
   - -0.04
   aim: 0.0
-  direction: -0.02508191029190515
+  direction: -0.025058637614055506
 - contact_speed: 0.3
-  distance: 0.2282860249244517
+  distance: 0.22900280706681972
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.03651096187033451
+  direction: 0.0362233539478769
 - contact_speed: 0.4
-  distance: 0.3798041960525138
+  distance: 0.3798804079069281
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.017691014720009515
+  direction: 0.017640302908544802
 - contact_speed: 0.6
-  distance: 0.7445376962683204
+  distance: 0.7456864190245424
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: 0.00036004607600248977
+  direction: 0.00031562987209267373
 - contact_speed: 0.8
-  distance: 1.517348076126097
+  distance: 1.5207509234263694
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.013575503426970007
+  direction: -0.013599211473646775
 - contact_speed: 1.0
-  distance: 2.2433522678467224
+  distance: 2.2419091416707846
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.019462692226744044
+  direction: -0.019500426972169325
 - contact_speed: 1.2
-  distance: 3.2168445265279737
+  distance: 3.222673296067016
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.0286258105670146
+  direction: -0.028585604803084495
 - contact_speed: 1.35
-  distance: 4.393540474074796
+  distance: 4.400982978071823
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03217919765517584
+  direction: -0.03218303397196972
 - contact_speed: 1.5
-  distance: 5.05587711125422
+  distance: 5.065012671900902
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03539226999085153
+  direction: -0.03536197659726733
 - contact_speed: 0.3
-  distance: 0.22757154095166615
+  distance: 0.22758841088233828
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.02563270743360962
+  direction: 0.025598913856810752
 - contact_speed: 0.4
-  distance: 0.38109773067467556
+  distance: 0.38132210614260725
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: 0.010000390790368689
+  direction: 0.009985730943502543
 - contact_speed: 0.6
-  distance: 0.7577657331152925
+  distance: 0.7584554713395529
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.003271640187182671
+  direction: -0.00328886466613475
 - contact_speed: 0.8
-  distance: 1.367869237992774
+  distance: 1.367640341104066
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.01188015272052991
+  direction: -0.011877516600767253
 - contact_speed: 1.0
-  distance: 2.219808275930343
+  distance: 2.221734699246361
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.019645519628853716
+  direction: -0.01962047742107911
 - contact_speed: 1.2
-  distance: 3.4865329482584726
+  distance: 3.4896515198437097
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.026775199943211
+  direction: -0.026759294536589137
 - contact_speed: 1.35
-  distance: 4.797101778491577
+  distance: 4.800552787130136
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03012409632264269
+  direction: -0.03010180985547291
 - contact_speed: 1.5
-  distance: 5.624429810489979
+  distance: 5.627582517932257
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03252487544460157
+  direction: -0.03247696915876245
 - contact_speed: 0.3
-  distance: 0.28090555523899796
+  distance: 0.281129439003144
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.03168758607068185
+  direction: 0.03138434916682259
 - contact_speed: 0.4
-  distance: 0.40509481027222893
+  distance: 0.40464453741395884
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: 0.02352492969901211
+  direction: 0.0233385988255453
 - contact_speed: 0.6
-  distance: 0.8584678670813621
+  distance: 0.8598478312377623
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.0010923574362529753
+  direction: -0.0011165111378679824
 - contact_speed: 0.8
-  distance: 1.4779453481804756
+  distance: 1.4795001482886978
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.012026787861780996
+  direction: -0.012024910615746424
 - contact_speed: 1.0
-  distance: 2.4420244653694745
+  distance: 2.446534382378556
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.022778998111990165
+  direction: -0.022799005847405625
 - contact_speed: 1.2
-  distance: 3.9475463931978934
+  distance: 3.9572919721001503
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03129412334808941
+  direction: -0.03129196334242015
 - contact_speed: 1.35
-  distance: 4.281275546882265
+  distance: 4.281559026426098
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03377242708235411
+  direction: -0.03379633673146456
 - contact_speed: 1.5
-  distance: 5.385837884323958
+  distance: 5.393583420696509
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03835186197039314
+  direction: -0.03830877403228347
 - contact_speed: 0.3
-  distance: 0.1862572150963235
+  distance: 0.18632518331684217
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.038683668931608406
+  direction: 0.03857549271399743
 - contact_speed: 0.4
-  distance: 0.30546114152777964
+  distance: 0.30562745291627447
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: 0.019003729388762623
+  direction: 0.01889046706735877
 - contact_speed: 0.6
-  distance: 0.7084922346769322
+  distance: 0.7088059466171444
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.0037503336167949153
+  direction: -0.003717870462980782
 - contact_speed: 0.8
-  distance: 1.2271008213269676
+  distance: 1.227669359079674
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.012464049925953074
+  direction: -0.012448169103004843
 - contact_speed: 1.0
-  distance: 2.1333979473827935
+  distance: 2.1357220489893916
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.019379595136487546
+  direction: -0.01937614774465211
 - contact_speed: 1.2
-  distance: 3.3573293041767527
+  distance: 3.3616569590399155
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.02712680904055046
+  direction: -0.027098511454098105
 - contact_speed: 1.3
-  distance: 4.229319647605262
+  distance: 4.23606725385603
   ball:
   - 0.185
   - -0.045
   aim: -0.0
-  direction: -0.028998549462533895
+  direction: -0.028978270796743012
 - contact_speed: 0.5
-  distance: 0.32582427468537273
+  distance: 0.3249486614609326
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8419007172791109
+  direction: -0.8405304128241554
 - contact_speed: 0.7
-  distance: 0.6699957763592543
+  distance: 0.6716575801450269
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8403251648043821
+  direction: -0.8405448730824386
 - contact_speed: 0.9
-  distance: 1.0606075617231816
+  distance: 1.0626391971922926
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8353261545310988
+  direction: -0.8354613570390462
 - contact_speed: 1.1
-  distance: 1.6646434037769051
+  distance: 1.666011941437803
   ball:
   - 0.15
   - -0.12
   aim: -0.9599310885968813
-  direction: -0.8437708981215326
+  direction: -0.8438487350966035
 - contact_speed: 0.5
-  distance: 0.35549941437930166
+  distance: 0.3554725249401269
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7541611246589834
+  direction: -0.7541445254397696
 - contact_speed: 0.7
-  distance: 0.6746659250715622
+  distance: 0.6737683063551497
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7453709617963481
+  direction: -0.7452928904616519
 - contact_speed: 0.9
-  distance: 1.1110882279990766
+  distance: 1.1114000974206464
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7266026569829833
+  direction: -0.7268190528401453
 - contact_speed: 1.1
-  distance: 1.8363416846402911
+  distance: 1.8301109646273879
   ball:
   - 0.15
   - -0.12
   aim: -0.8726646259971648
-  direction: -0.7440506992805653
+  direction: -0.7440308975593911
 - contact_speed: 0.5
-  distance: 0.3753180511130997
+  distance: 0.3753961556491863
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.5992480348686318
+  direction: -0.5993095437470931
 - contact_speed: 0.7
-  distance: 0.7446429845679547
+  distance: 0.7454868783275155
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6015562194907836
+  direction: -0.6016065772460225
 - contact_speed: 0.9
-  distance: 1.273452661936145
+  distance: 1.273265261502417
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.609730840475833
+  direction: -0.6096892512584713
 - contact_speed: 0.5
-  distance: 0.4164968434434073
+  distance: 0.4181266101063543
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.46421410338047114
+  direction: -0.464447947734726
 - contact_speed: 0.7
-  distance: 0.8128789762142811
+  distance: 0.8137544854041204
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4642820686005722
+  direction: -0.46413403044745616
 - contact_speed: 0.9
-  distance: 1.468061835512656
+  distance: 1.4711218346088908
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.4830131596827069
+  direction: -0.48310669839313897
 - contact_speed: 1.1
-  distance: 2.371719081729835
+  distance: 2.3785482162133817
   ball:
   - 0.17
   - -0.1
   aim: -0.5235987755982988
-  direction: -0.48701398709603116
+  direction: -0.4870930710577316
 - contact_speed: 0.5
-  distance: 0.4785787272685555
+  distance: 0.4792676094758119
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.29887014408589685
+  direction: -0.29881423371982735
 - contact_speed: 0.7
-  distance: 1.0077350272548362
+  distance: 1.0092618327298142
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31303169349180726
+  direction: -0.31307017343902815
 - contact_speed: 0.9
-  distance: 1.5976398014843531
+  distance: 1.596946706938652
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3166602819003544
+  direction: -0.3166582278259346
 - contact_speed: 1.1
-  distance: 2.461891732391467
+  distance: 2.463313951583132
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3247411045418005
+  direction: -0.3248158377439434
 - contact_speed: 1.3
-  distance: 3.821640376605573
+  distance: 3.82746166541234
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.33387613968500085
+  direction: -0.3338800816642008
 - contact_speed: 0.5
-  distance: 0.3524348373082637
+  distance: 0.35292563226857526
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.270500958662441
+  direction: 0.2707695309888091
 - contact_speed: 0.7
-  distance: 0.7847140782998966
+  distance: 0.7835964503725048
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.28234765092223535
+  direction: 0.2826245557497798
 - contact_speed: 0.9
-  distance: 1.368588399514517
+  distance: 1.372444215289936
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.2858655352262095
+  direction: 0.28605701924214283
 - contact_speed: 1.1
-  distance: 2.0315108800136854
+  distance: 2.0321805698142112
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.2920986967897745
+  direction: 0.292157659909501
 - contact_speed: 1.3
-  distance: 3.341913582147708
+  distance: 3.329290662809807
   ball:
   - 0.17
   - -0.035
   aim: 0.3490658503988659
-  direction: 0.3046987077071808
+  direction: 0.3045916385894899
 - contact_speed: 0.5
-  distance: 0.48704115767250417
+  distance: 0.4870396414967168
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6172052013789756
+  direction: 0.6172477976363757
 - contact_speed: 0.7
-  distance: 0.9726728154840176
+  distance: 0.9722716656518093
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.6009027042535937
+  direction: 0.6008477034455204
 - contact_speed: 0.9
-  distance: 1.505615126417768
+  distance: 1.5053843740422366
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5938215911199584
+  direction: 0.5938174729795138
 - contact_speed: 1.1
-  distance: 2.1257872460592977
+  distance: 2.1259039503969066
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5774923737565691
+  direction: 0.5774776043463336
 - contact_speed: 1.3
-  distance: 3.1519837687845005
+  distance: 3.1574311715118966
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5822331652205449
+  direction: 0.5823489375728105
 - contact_speed: 0.5
-  distance: 0.2756956929369868
+  distance: 0.27560699127644134
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8287248302609435
+  direction: 0.8286832314955326
 - contact_speed: 0.7
-  distance: 0.6182867820847249
+  distance: 0.6178086915114204
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8392404476960429
+  direction: 0.839085477784468
 - contact_speed: 0.9
-  distance: 1.0374873223891226
+  distance: 1.036988120220962
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8278865119027025
+  direction: 0.8277601828159964
 - contact_speed: 1.1
-  distance: 1.5252495806945097
+  distance: 1.5252849150293013
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.815652961421456
+  direction: 0.815598052577895
 - contact_speed: 1.3
-  distance: 1.9751471321165244
+  distance: 1.9751178965055547
   ball:
   - 0.16
   - 0.01
   aim: 0.9599310885968813
-  direction: 0.8012687991510351
+  direction: 0.8012220005350833
 - contact_speed: 0.5
-  distance: 0.37481212196732444
+  distance: 0.3749311595097737
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.600951329987343
+  direction: -0.6010131406564985
 - contact_speed: 0.7
-  distance: 0.7349149227628323
+  distance: 0.7351027168960923
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6022663927523961
+  direction: -0.6022633544044655
 - contact_speed: 0.9
-  distance: 1.2907904320688632
+  distance: 1.2912025181522924
   ball:
   - 0.17
   - -0.1
   aim: -0.6981317007977318
-  direction: -0.6120108875210064
+  direction: -0.6119914820614738
 - contact_speed: 0.5
-  distance: 0.4693472680033232
+  distance: 0.4698887058350505
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.29955490058764916
+  direction: -0.29950191562768486
 - contact_speed: 0.7
-  distance: 0.9736061014929526
+  distance: 0.9749201882887739
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31353910470445945
+  direction: -0.3135821962514695
 - contact_speed: 0.9
-  distance: 1.607086337610158
+  distance: 1.606991185300652
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.31760815452463914
+  direction: -0.31761521064598225
 - contact_speed: 1.1
-  distance: 2.511722954005475
+  distance: 2.510268052354186
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.325717751551797
+  direction: -0.32572960771574655
 - contact_speed: 1.3
-  distance: 3.714480692377433
+  distance: 3.718893441374348
   ball:
   - 0.17
   - -0.08
   aim: -0.3490658503988659
-  direction: -0.3343352444053524
+  direction: -0.3343409893343106
 - contact_speed: 0.5
-  distance: 0.47418175301625554
+  distance: 0.4747020907476274
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.615689748145485
+  direction: 0.6158168438265408
 - contact_speed: 0.7
-  distance: 0.9394877750474375
+  distance: 0.9390320264948205
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5981387805979619
+  direction: 0.5980918013541372
 - contact_speed: 0.9
-  distance: 1.4646872722626894
+  distance: 1.4643161494488555
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.590599015907278
+  direction: 0.5905843293385188
 - contact_speed: 1.1
-  distance: 2.1401484310213172
+  distance: 2.1432314473995624
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5770833383576723
+  direction: 0.5771297637311606
 - contact_speed: 1.3
-  distance: 3.0883303516253227
+  distance: 3.0884157187494545
   ball:
   - 0.16
   - 0.02
   aim: 0.6981317007977318
-  direction: 0.5784364949671703
+  direction: 0.5784849544582816
 glancing: []

@@ -53,23 +53,23 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 4.0
-  '-30': 12.0
+  '-45': 3.0
+  '-30': 13.0
   '-20': 36.0
   '-10': 31.0
-  '+0': 50.0
+  '+0': 49.0
   '+10': 27.0
-  '+20': 24.0
+  '+20': 23.0
   '+30': 35.0
-  '+45': 9.0
+  '+45': 10.0
 codes:
   '-45':
   - bmsssssssssssssssss
-  - oasssssssssssssssss
+  - omsssssssssssssssss
   - omsssssssssssssssss
   - aasssssssssssssssss
   - oasssssssssssssssss
-  - oasssssssssssssssss
+  - aasssssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
@@ -78,7 +78,7 @@ codes:
   - bbbbsssssssssssssss
   - bboosssssssssssssss
   - oooasssssssssssssss
-  - oooasssssssssssssss
+  - oooosssssssssssssss
   - oooosssssssssssssss
   - aaaasssssssssssssss
   - aaaasssssssssssssss
@@ -95,16 +95,16 @@ codes:
   - ooooossssssssssssss
   - oaaaassssssssssssss
   - oaaaassssssssssssss
-  - oaaaassssssssssssss
+  - oaaasssssssssssssss
   '-10':
   - llloooossssssssssss
   - llloooossssssssssss
   - llloooossssssssssss
   - llloooossssssssssss
   - llloooossssssssssss
+  - lllooooosssssssssss
   - lllloooosssssssssss
-  - lllloooosssssssssss
-  - lllloooasssssssssss
+  - llllooaasssssssssss
   - llllaaaasssssssssss
   - llllaaaasssssssssss
   '+0':
@@ -117,10 +117,10 @@ codes:
   - lllllooooosssssssss
   - lllllooooosssssssss
   - lllllooooosssssssss
-  - lllllooooosssssssss
+  - llllloooaosssssssss
   '+10':
   - llllllloooossssssss
-  - lllllllloooosssssss
+  - llllllloooossssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
@@ -133,8 +133,8 @@ codes:
   - llllllllaooosssssss
   - lllllllaoooosssssss
   - lllllllooooosssssss
-  - lllllllooooosssssss
   - llllllloooossssssss
+  - llllllaoooossssssss
   - llllllaaooossssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
@@ -147,13 +147,13 @@ codes:
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllaaooossss
-  - llllllllllaaaaossss
-  - llllllllllaaaaossss
+  - llllllllllaaaoossss
+  - llllllllllaaaaassss
   - llllllllllooaaassss
   - lllllllllloooaassss
   '+45':
   - lllllllllllllooooss
-  - lllllllllllllloooas
+  - lllllllllllllloooos
   - lllllllllllllloaaas
   - lllllllllllllloaaas
   - lllllllllllllllaaas
@@ -241,7 +241,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.03381832687071827
-- 0.8727590917872639
-- -0.011271195623814304
-- -0.049054843274180304
+- 0.03643035999706214
+- 0.873517251057357
+- -0.01207252306100199
+- -0.05148364287686258
