@@ -10,7 +10,7 @@ import pytest
 
 from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.kick_geometry import BallRefused
-from dmp_kick.core.plan import KickPlanner, PlanOptions
+from dmp_kick.core.plan import KickPlanner, KickUnreachable, PlanOptions
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.workspace_map import (
     WorkspaceMap,
@@ -26,7 +26,7 @@ from dmp_kick.resources import (
     default_workspace_file,
 )
 from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, KickOutcome, execute_plan, kick_outcome
-from dmp_kick.sim.workspace import CellRun, cell_code, kick_code
+from dmp_kick.sim.workspace import CellRun, cell_code, kick_code, kick_places
 from dmp_kick.sim.world import NaoWorld
 
 PRIMITIVE = load_primitive(default_primitive_file())
@@ -155,6 +155,32 @@ def test_a_cell_is_served_only_if_every_kick_simulated_from_it_is():
 
 def planner() -> KickPlanner:
     return KickPlanner(PRIMITIVE, PlanOptions(), calibration=CALIBRATION, workspace_map=SHIPPED)
+
+
+def test_kick_places_of_whole_cells_plan_from_their_corners_too():
+    """A ball lies anywhere in its cell: the evaluation's places may ask every corner. From
+    (0.16, -0.03) the straight 1 m kick plans from the centre, but 4.9 mm nearer the support
+    foot the kicking sole would graze it."""
+    workspace = small_map(
+        codes=(("oooo",) * 3,) * 3,
+        strike=SHIPPED.strike,
+        direction_law=CALIBRATION.direction_coefficients,
+    )
+    planner = KickPlanner(
+        PRIMITIVE,
+        PlanOptions(kick_foot="right"),
+        calibration=CALIBRATION,
+        workspace_map=workspace,
+    )
+    centres = {tuple(p) for p in kick_places(workspace, planner, 0.0, (1.0,)).round(3)}
+    whole = {
+        tuple(p) for p in kick_places(workspace, planner, 0.0, (1.0,), whole_cells=True).round(3)
+    }
+    assert (0.16, -0.03) in centres and (0.16, -0.03) not in whole
+    assert (0.17, -0.05) in whole
+    assert whole < centres
+    with pytest.raises(KickUnreachable, match="would overlap"):
+        planner.plan(np.array([0.16, -0.0251, BALL_RADIUS]), np.array([1.16, -0.0251]))
 
 
 def test_a_ball_outside_the_map_is_refused_with_its_reason():

@@ -850,14 +850,16 @@ def run_evaluation(
         workspace_map=workspace,
         com_model=nominal_model,
     )
-    straight_places = kick_places(workspace, right_kick)
+    straight_places = kick_places(workspace, right_kick, whole_cells=True)
     balls = (
         list(FIGURE_BALLS) if quick else region_balls(straight_places, cell, per_foot, GRID_SEED)
     )
     # Per direction d (base_footprint) and distance, the places each foot serves: the right
     # foot's towards d, the left foot's (right-kick frame, its mirror image) towards -d.
     direction_places = {
-        (degrees, distance): kick_places(workspace, right_kick, degrees, (distance,))
+        (degrees, distance): kick_places(
+            workspace, right_kick, degrees, (distance,), whole_cells=True
+        )
         for degrees in {*DIRECTION_DEGREES, *(-d for d in DIRECTION_DEGREES)}
         for distance in DIRECTION_DISTANCES
     }
@@ -1209,7 +1211,8 @@ def render_markdown(evaluation: Evaluation) -> str:
         "",
         f"Balls: {REGION_BALLS_PER_FOOT} per foot drawn over the measured workspace "
         "(`data/workspace/kick_workspace.yaml`, `dmp-kick workspace`: the section below) where "
-        "the default kick (straight ahead, 2 m) is served, "
+        "the default kick (straight ahead, 2 m) is served and planned from the cell's centre "
+        "and its corners (a ball lies anywhere in it), "
         f"{meta['workspace']['straight_default_places']} cells of 1 cm² per foot: farthest-point "
         "picks among those cells, so the balls span the region, each moved by a uniform random "
         f"offset within its cell (seed {meta['workspace']['seeds']['grid']}); the left foot's "
@@ -1687,7 +1690,8 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         f"{', '.join(f'{d:+d}°' for d in degrees)} (base_footprint: positive to the robot's left) "
         f"and rest distance {', '.join(f'{d:g}' for d in distances)} m, up to {per_foot} balls "
         "per foot drawn over the places the map serves in that direction and from whose cell "
-        "centre that kick is planned (a cell serves the distances whose kicks plan from there; "
+        "centre and corners that kick is planned (a cell serves the distances whose kicks plan "
+        "from there, and a ball lies anywhere in its cell; "
         "a faster kick from a far ball may need more knee speed, and an inward one may follow "
         "through into the support foot): farthest-point picks among those cells, each moved "
         "within its cell (a region of fewer cells than balls holds several per cell; none where "

@@ -977,8 +977,8 @@ def render_markdown(
         f"{meta.get('runtime_s', 0.0):.0f} s"
         + (f" (resumed after {meta['resumed_kicks']} kicks)" if meta.get("resumed_kicks") else "")
         + ". Balls uniform over the region of the workspace map (data/workspace) that serves "
-        "the straight kick and from whose cells the default 2 m kick is planned (the workspace "
-        f"grid's), {1000.0 * BALL_MARGIN:.0f} mm inside its edge and as far clear of the "
+        "the straight kick and from whose cells' centres the default 2 m kick is planned, "
+        f"{1000.0 * BALL_MARGIN:.0f} mm inside its edge and as far clear of the "
         "resting feet (2σ of the ball error: a robot puts the ball it walks up to inside its "
         "kick region with its perception error in mind; "
         f"{1e4 * meta.get('ball_region_area', 0.0):.0f} cm² per foot), of either foot, "

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dmp_kick.core.distance import CalibrationError, DistanceModel, strike_signature
-from dmp_kick.core.kick_geometry import BallRefused, Workspace
+from dmp_kick.core.kick_geometry import BallRefused, Workspace, foot_overlap
 from dmp_kick.core.pelvis import PelvisPlanRefused
 from dmp_kick.core.plan import KickPlan, KickPlanner, KickUnreachable, PlanOptions
 from dmp_kick.core.primitive import KickPrimitive
@@ -178,27 +178,44 @@ def mapped_direction(workspace: WorkspaceMap, degrees: float) -> int:
     return index
 
 
+#: Share of a cell's half-size at which :func:`kick_places` tries its corners: the evaluation
+#: draws its balls that far from the centre at most.
+CELL_REACH = 0.98
+
+
 def kick_places(
     workspace: WorkspaceMap,
     planner: KickPlanner,
     degrees: float = 0.0,
     distances: Sequence[float | None] = (None,),
+    whole_cells: bool = False,
 ) -> np.ndarray:
     """The map's cells served towards ``degrees`` (right-kick frame) from which the kick to
     each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
     ``planner`` (a right kick): a map cell serves the mapped distances whose kicks plan from
     there, and a faster kick from a far ball may need more knee speed, or swing its sole into
-    the support foot's."""
+    the support foot's. ``whole_cells``: planned from the cell's four corners too
+    (:data:`CELL_REACH` of the way), for balls anywhere in it: of 450 requests of the
+    evaluation's direction section, balls in cells whose centre plans, 18 were refused, the
+    kicking knee 0.01-0.3 rad/s too fast, the sole 0-1.5 mm into the support foot's or the
+    ankle roll 3-23 mrad past its limit a few mm from the centre."""
     direction = math.radians(degrees)
+    xs, ys = workspace.xs, workspace.ys
+    half = 0.5 * CELL_REACH * np.array([xs[1] - xs[0], ys[1] - ys[0]])
+    corners = [(0.0, 0.0)]
+    if whole_cells:
+        corners += [(sx * half[0], sy * half[1]) for sx in (-1.0, 1.0) for sy in (-1.0, 1.0)]
     places = []
     for x, y in workspace.served_places(mapped_direction(workspace, degrees)):
-        ball = np.array([x, y, BALL_RADIUS])
         try:
             for distance in distances:
                 reach = planner.options.default_distance if distance is None else distance
-                planner.plan(
-                    ball, (x + reach * math.cos(direction), y + reach * math.sin(direction))
-                )
+                aim = (reach * math.cos(direction), reach * math.sin(direction))
+                for dx, dy in corners:
+                    ball = np.array([x + dx, y + dy, BALL_RADIUS])
+                    if (dx or dy) and foot_overlap(ball[:2], "right") is not None:
+                        continue  # no ball lies there (a cell at the toe)
+                    planner.plan(ball, (ball[0] + aim[0], ball[1] + aim[1]))
         except ValueError:
             continue
         places.append((x, y))
