@@ -829,6 +829,7 @@ def run_evaluation(
     grid_methods = [m for m in METHODS if m in methods or m == "qp"]
     started = time.perf_counter()
     machine = machine_info()  # before the run, so the load average is the competing load
+    commit = _git_commit()  # before the run writes its own (tracked) outputs
     out_dir = Path(out_dir)
     image_dir = out_dir / "img"
     image_dir.mkdir(parents=True, exist_ok=True)
@@ -856,13 +857,17 @@ def run_evaluation(
     )
     # Per direction d (base_footprint) and distance, the places each foot serves: the right
     # foot's towards d, the left foot's (right-kick frame, its mirror image) towards -d.
-    direction_places = {
-        (degrees, distance): kick_places(
-            workspace, right_kick, degrees, (distance,), whole_cells=True
-        )
+    groups = [
+        (degrees, distance)
         for degrees in {*DIRECTION_DEGREES, *(-d for d in DIRECTION_DEGREES)}
         for distance in DIRECTION_DISTANCES
+    ]
+    direction_places = {
+        g: kick_places(workspace, right_kick, g[0], (g[1],), whole_cells=True) for g in groups
     }
+    # Reported beside them: the cells whose centre alone plans the kick (a ball elsewhere in
+    # them may be refused).
+    centre_places = {g: kick_places(workspace, right_kick, g[0], (g[1],)) for g in groups}
     direction_balls: dict[tuple[int, float], dict[str, list[tuple[float, float]]]] = {}
     for index, (degrees, distance) in enumerate(
         itertools.product(DIRECTION_DEGREES, DIRECTION_DISTANCES)
@@ -922,7 +927,7 @@ def run_evaluation(
 
     meta = {
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
-        "commit": _git_commit(),
+        "commit": commit,
         "machine": machine,
         "command": command,
         "quick": quick,
@@ -946,6 +951,13 @@ def run_evaluation(
         "direction_places_cm2": {
             f"{d:+d} {distance:g}": {
                 foot: 1e4 * workspace.cell_area * len(direction_places[sign * d, distance])
+                for foot, sign in (("right", 1), ("left", -1))
+            }
+            for d, distance in direction_balls
+        },
+        "direction_centre_places_cm2": {
+            f"{d:+d} {distance:g}": {
+                foot: 1e4 * workspace.cell_area * len(centre_places[sign * d, distance])
                 for foot, sign in (("right", 1), ("left", -1))
             }
             for d, distance in direction_balls
@@ -1696,14 +1708,20 @@ def _direction_section(evaluation: Evaluation) -> list[str]:
         "through into the support foot): farthest-point picks among those cells, each moved "
         "within its cell (a region of fewer cells than balls holds several per cell; none where "
         f"no cell serves the kick), seed {meta['seeds']['direction']} + the group's index. Those "
-        "regions, per foot (right / left, cm²): "
+        "regions, per foot (right / left, cm²; in brackets the cells whose centre alone plans "
+        "the kick, where a ball off the centre may be refused): "
         + "; ".join(
-            f"{key.replace(' ', '° ')} m: {area['right']:.0f} / {area['left']:.0f}"
-            for key, area in meta["direction_places_cm2"].items()
+            f"{key.replace(' ', '° ')} m: {area['right']:.0f} [{centre['right']:.0f}] / "
+            f"{area['left']:.0f} [{centre['left']:.0f}]"
+            for (key, area), centre in zip(
+                meta["direction_places_cm2"].items(),
+                meta["direction_centre_places_cm2"].values(),
+                strict=True,
+            )
         )
         + f". Methods {', '.join(f'`{m}`' for m in methods)}; the target is the point that far "
-        "along that direction from the ball. A request the planner does not serve (the ball "
-        "moved off its cell's centre) is refused with its reason and not simulated; the others "
+        "along that direction from the ball. A request the planner does not serve is refused "
+        "with its reason and not simulated; the others "
         "are kicked in MuJoCo and rolled until the ball rests. Direction error: the ball's "
         "measured direction (start to rest) minus the requested one. Success as in the grid.",
         "",

@@ -61,8 +61,11 @@ class CalibrationCase:
 
 #: Planned contact speeds of the straight kicks (m/s); the fastest the joints refuse are left
 #: out. 0.3 m/s rolls the ball about 0.3 m: a 0.5 m kick lies inside the calibration from every
-#: ball.
-STRAIGHT_SPEEDS = (0.3, 0.4, 0.6, 0.8, 1.0, 1.2, 1.35, 1.5)
+#: ball. The fastest, 1.4 m/s, is the planner's: up to 1.5 m/s, 6 of the 46 largest kicks of
+#: the evaluation (of commit fa5dd6e, at 1.5 m/s from balls x 0.149-0.157 m) kept the CoP 5 mm
+#: inside the support sole in only 97-98 % of single support (the support foot rocking onto
+#: its toe after the strike); each of them kicked at 1.4 m/s kept it (4.4-5.1 m).
+STRAIGHT_SPEEDS = (0.3, 0.4, 0.6, 0.8, 1.0, 1.2, 1.3, 1.4)
 #: Speeds of the aimed kicks: a turned swing reaches the joints' speed limits sooner.
 AIMED_SPEEDS = (0.5, 0.7, 0.9, 1.1, 1.3)
 #: Straight kicks from over the straight workspace, both feet: the ball's place along the foot
