@@ -101,7 +101,8 @@ def test_the_power_kick_is_fast_and_within_the_motors() -> None:
     """Issue 12: from the start of the weight shift to both soles flat and the weight back
     in <= 1.5 s, every joint within its V6 speed at the fastest calibrated speed."""
     planner = KickPlanner(PRIMITIVE, calibration=CALIBRATION)
-    plan = planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), contact_speed=1.45)
+    plan = planner.plan(np.array([0.17, -0.05, BALL_RADIUS]), contact_speed=CALIBRATION.max_speed)
+    assert CALIBRATION.max_speed >= 1.4
     assert plan.times[-1] <= 1.5
     limits = np.array([joint(name).velocity for name in plan.joint_names])
     assert np.abs(plan.joint_velocities).max(axis=0) == pytest.approx(

@@ -1,35 +1,35 @@
 format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.05347397689627623
-- 1.0276505610360551
-- 0.10058070386275164
-- -0.2218723648893709
-- -0.9733183242073001
-- -0.096242489521141
-- -0.27381393549660094
-- -0.025109876358807567
-- -0.13487715506048512
-- -9.760728217061953
-- 5.9162450310922825
-- 6.48878367193433
-- -2.790157112478113
+- 0.0848552223725409
+- 0.9191268686874677
+- 0.17647999903674882
+- -1.4101261484807197
+- -0.9590503555981458
+- -0.05271724230563765
+- -0.3232509115620421
+- -0.01662030901137874
+- -0.1456162790796195
+- -5.516584228881131
+- 5.818893412432374
+- 3.404750423300941
+- -2.7212858742565884
 direction_coefficients:
-- 0.03643035999706214
-- 0.873517251057357
-- -0.01207252306100199
-- -0.05148364287686258
+- 0.037354841373586294
+- 0.8734540732398639
+- -0.011885006260444395
+- -0.05288840924133853
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 3.348863493136762
+direction_residual_max_deg: 3.3200407671894054
 min_speed: 0.3
-max_speed: 1.5
+max_speed: 1.4
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.22918086173753624
-max_distance: 5.528291470569307
+min_distance: 0.2362242369513285
+max_distance: 4.916536321689915
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -113,9 +113,9 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.14959004324159078
-residual_max: 0.6614753735103669
-relative_residual_max: 0.4006371592378793
+residual_rms: 0.1308855675016189
+residual_max: 0.6709930601021341
+relative_residual_max: 0.3970540723359735
 kicks:
 - contact_speed: 0.3
   distance: 0.3532209711152564
@@ -159,13 +159,20 @@ kicks:
   - -0.03
   aim: 0.0
   direction: -0.024699416130419583
-- contact_speed: 1.34
-  distance: 4.761395203029162
+- contact_speed: 1.3
+  distance: 4.741507294804907
   ball:
   - 0.15
   - -0.03
   aim: 0.0
-  direction: -0.02724954694421803
+  direction: -0.02708695587357573
+- contact_speed: 1.33
+  distance: 4.7574397620369355
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0
+  direction: -0.02718262627363312
 - contact_speed: 0.3
   distance: 0.1804362677482363
   ball:
@@ -306,20 +313,20 @@ kicks:
   - -0.03
   aim: -0.0
   direction: -0.02577882313010989
-- contact_speed: 1.35
-  distance: 4.846404332052198
+- contact_speed: 1.3
+  distance: 4.819765089522973
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.028961279805477712
-- contact_speed: 1.41
-  distance: 4.877797648282396
+  direction: -0.028969531585484865
+- contact_speed: 1.4
+  distance: 4.867810486311804
   ball:
   - 0.155
   - -0.03
   aim: -0.0
-  direction: -0.029197616043412943
+  direction: -0.02913934746185886
 - contact_speed: 0.3
   distance: 0.1546357599054872
   ball:
@@ -390,20 +397,20 @@ kicks:
   - -0.03
   aim: 0.0
   direction: -0.022604787428294294
-- contact_speed: 1.35
-  distance: 5.153623983196853
+- contact_speed: 1.3
+  distance: 4.787120814846051
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.024904385202244077
-- contact_speed: 1.5
-  distance: 5.550858199836642
+  direction: -0.024824624209290023
+- contact_speed: 1.4
+  distance: 5.352136043150108
   ball:
   - 0.17
   - -0.03
   aim: 0.0
-  direction: -0.027196677603055608
+  direction: -0.02638735695689296
 - contact_speed: 0.3
   distance: 0.2726434919968944
   ball:
@@ -446,20 +453,20 @@ kicks:
   - -0.03
   aim: -0.0
   direction: -0.0246955521364157
-- contact_speed: 1.35
-  distance: 4.568816345983587
+- contact_speed: 1.3
+  distance: 4.416381251894544
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.027989558036931178
-- contact_speed: 1.5
-  distance: 5.023715894909752
+  direction: -0.026535976099303565
+- contact_speed: 1.4
+  distance: 4.477831723272006
   ball:
   - 0.165
   - -0.03
   aim: -0.0
-  direction: -0.029590175945040795
+  direction: -0.030182786739448145
 - contact_speed: 0.3
   distance: 0.23982022902662484
   ball:
@@ -502,20 +509,20 @@ kicks:
   - -0.05
   aim: 0.0
   direction: -0.02747948455769153
-- contact_speed: 1.35
-  distance: 4.507084915641663
+- contact_speed: 1.3
+  distance: 4.145821007812623
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.031523607254143
-- contact_speed: 1.5
-  distance: 5.261460252377095
+  direction: -0.029852855944457708
+- contact_speed: 1.4
+  distance: 4.842245870803282
   ball:
   - 0.17
   - -0.05
   aim: 0.0
-  direction: -0.03555783900878732
+  direction: -0.033062336060093
 - contact_speed: 0.3
   distance: 0.256054737900213
   ball:
@@ -558,20 +565,20 @@ kicks:
   - -0.035
   aim: 0.0
   direction: -0.024148749462143657
-- contact_speed: 1.35
-  distance: 4.8176291558099935
+- contact_speed: 1.3
+  distance: 4.553473796474714
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02797727380216988
-- contact_speed: 1.5
-  distance: 5.106679633461235
+  direction: -0.026676221223334746
+- contact_speed: 1.4
+  distance: 4.945086236597291
   ball:
   - 0.165
   - -0.035
   aim: 0.0
-  direction: -0.02946648467936584
+  direction: -0.02922239890010624
 - contact_speed: 0.3
   distance: 0.20328531532865704
   ball:
@@ -614,13 +621,13 @@ kicks:
   - -0.06
   aim: 0.0
   direction: -0.027866549193607856
-- contact_speed: 1.35
-  distance: 4.289111195851896
+- contact_speed: 1.3
+  distance: 3.9262177145589034
   ball:
   - 0.18
   - -0.06
   aim: 0.0
-  direction: -0.03288348678046739
+  direction: -0.030595540209928062
 - contact_speed: 1.4
   distance: 4.704918979123715
   ball:
@@ -670,20 +677,20 @@ kicks:
   - -0.06
   aim: 0.0
   direction: -0.03129934005238803
-- contact_speed: 1.35
-  distance: 4.716413441499453
+- contact_speed: 1.3
+  distance: 4.499805557416089
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03702942079893973
-- contact_speed: 1.5
-  distance: 5.064093608272993
+  direction: -0.03542158118806869
+- contact_speed: 1.4
+  distance: 4.8861653408378265
   ball:
   - 0.155
   - -0.06
   aim: 0.0
-  direction: -0.03825509795356473
+  direction: -0.03816242555620675
 - contact_speed: 0.3
   distance: 0.2988787864229327
   ball:
@@ -726,20 +733,20 @@ kicks:
   - -0.045
   aim: 0.0
   direction: -0.02744814726534142
-- contact_speed: 1.35
-  distance: 5.0775994298694105
+- contact_speed: 1.3
+  distance: 4.202524417408374
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.03359894601968081
-- contact_speed: 1.49
-  distance: 5.242425034657282
+  direction: -0.03046951022195761
+- contact_speed: 1.4
+  distance: 5.164602382164279
   ball:
   - 0.155
   - -0.045
   aim: 0.0
-  direction: -0.0337313576115889
+  direction: -0.033743653061731146
 - contact_speed: 0.3
   distance: 0.17127041701911055
   ball:
@@ -824,6 +831,13 @@ kicks:
   - -0.04
   aim: 0.0
   direction: -0.021798945223022288
+- contact_speed: 1.3
+  distance: 3.7467192849409057
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0
+  direction: -0.026006365594138044
 - contact_speed: 1.32
   distance: 3.907687801610982
   ball:
@@ -873,20 +887,20 @@ kicks:
   - -0.05
   aim: -0.0
   direction: -0.028585604803084495
-- contact_speed: 1.35
-  distance: 4.400982978071823
+- contact_speed: 1.3
+  distance: 4.058712304465
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03218303397196972
-- contact_speed: 1.5
-  distance: 5.065012671900902
+  direction: -0.03051266824393321
+- contact_speed: 1.4
+  distance: 4.700078860574611
   ball:
   - 0.17
   - -0.05
   aim: -0.0
-  direction: -0.03536197659726733
+  direction: -0.03348029506035166
 - contact_speed: 0.3
   distance: 0.22758841088233828
   ball:
@@ -929,20 +943,20 @@ kicks:
   - -0.04
   aim: -0.0
   direction: -0.026759294536589137
-- contact_speed: 1.35
-  distance: 4.800552787130136
+- contact_speed: 1.3
+  distance: 4.409177955567529
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03010180985547291
-- contact_speed: 1.5
-  distance: 5.627582517932257
+  direction: -0.028945513783899552
+- contact_speed: 1.4
+  distance: 5.165404706950346
   ball:
   - 0.175
   - -0.04
   aim: -0.0
-  direction: -0.03247696915876245
+  direction: -0.030365781506393085
 - contact_speed: 0.3
   distance: 0.281129439003144
   ball:
@@ -985,20 +999,20 @@ kicks:
   - -0.055
   aim: -0.0
   direction: -0.03129196334242015
-- contact_speed: 1.35
-  distance: 4.281559026426098
+- contact_speed: 1.3
+  distance: 4.015411731162539
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03379633673146456
-- contact_speed: 1.5
-  distance: 5.393583420696509
+  direction: -0.03204078839921658
+- contact_speed: 1.4
+  distance: 5.160450513484602
   ball:
   - 0.16
   - -0.055
   aim: -0.0
-  direction: -0.03830877403228347
+  direction: -0.03811462163479992
 - contact_speed: 0.3
   distance: 0.18632518331684217
   ball:

@@ -55,21 +55,21 @@ directions_deg:
 served_area_cm2:
   '-45': 3.0
   '-30': 13.0
-  '-20': 36.0
-  '-10': 31.0
+  '-20': 37.0
+  '-10': 33.0
   '+0': 49.0
   '+10': 27.0
-  '+20': 23.0
-  '+30': 35.0
+  '+20': 24.0
+  '+30': 36.0
   '+45': 10.0
 codes:
   '-45':
   - bmsssssssssssssssss
+  - oasssssssssssssssss
   - omsssssssssssssssss
-  - omsssssssssssssssss
+  - aasssssssssssssssss
   - aasssssssssssssssss
   - oasssssssssssssssss
-  - aasssssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
@@ -87,7 +87,7 @@ codes:
   - aaaasssssssssssssss
   '-20':
   - loooossssssssssssss
-  - loooossssssssssssss
+  - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
   - ooooossssssssssssss
@@ -104,7 +104,7 @@ codes:
   - llloooossssssssssss
   - lllooooosssssssssss
   - lllloooosssssssssss
-  - llllooaasssssssssss
+  - lllloooosssssssssss
   - llllaaaasssssssssss
   - llllaaaasssssssssss
   '+0':
@@ -131,7 +131,7 @@ codes:
   - lllllllllaaaassssss
   '+20':
   - llllllllaooosssssss
-  - lllllllaoooosssssss
+  - lllllllooooosssssss
   - lllllllooooosssssss
   - llllllloooossssssss
   - llllllaoooossssssss
@@ -149,8 +149,8 @@ codes:
   - llllllllllaaooossss
   - llllllllllaaaoossss
   - llllllllllaaaaassss
-  - llllllllllooaaassss
   - lllllllllloooaassss
+  - llllllllllaoooassss
   '+45':
   - lllllllllllllooooss
   - lllllllllllllloooos
@@ -241,7 +241,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.03643035999706214
-- 0.873517251057357
-- -0.01207252306100199
-- -0.05148364287686258
+- 0.037354841373586294
+- 0.8734540732398639
+- -0.011885006260444395
+- -0.05288840924133853
