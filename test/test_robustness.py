@@ -154,6 +154,8 @@ def test_the_balls_lie_inside_the_served_region_by_the_margin() -> None:
     assert region.area == pytest.approx(3e-4 - 0.4e-4)
     assert region.clear_of_feet((0.1595, -0.05)) and not region.clear_of_feet((0.158, -0.05))
     assert foot_overlap(np.array([0.158, -0.05]), "right") is None  # clear without the margin
+    why = foot_overlap(np.array([0.158, -0.05]), "right", 0.01)
+    assert why is not None and "less than the ball radius and 10 mm" in why
     # Not eroded: 27 cells, less the parts of those at x = 0.15 the toes reach into.
     assert BallRegion.from_places(workspace_map, places, 0.0).area == pytest.approx(25.46e-4)
     rng = np.random.default_rng(3)

@@ -134,7 +134,9 @@ class PlanOptions:
     #: of the 2000 randomised robots of the study of 6b63f7c missed the CoP share. With 10 mm
     #: more, 13 of the 13 listed of them kept it, 6-28 mm from the edge (5 mm: 10; 10 mm on
     #: the single-support box alone: 13, 4.5-7 mm from it), their strike unchanged; the
-    #: pelvis ends 9 mm from its demonstrated rest sideways instead of 6.
+    #: pelvis ends 9 mm from its demonstrated rest sideways instead of 6. The study's 2000
+    #: robots again (balls off the toe, the same map): CoP-share misses 29 -> 2, success
+    #: 1947 -> 1976, no kick newly failing.
     landing_margin: float = 0.01
     com_correction: bool = True
     com_correction_iterations: int = 3
