@@ -835,12 +835,17 @@ def test_node_processes_refuse_bad_start_values_with_exit_code_1():
         )
         for node, value in bad.items()
     }
-    for node, run in runs.items():
-        _, err = run.communicate(timeout=60)
-        assert run.returncode == 1, (node, err)
-        assert f"node '{node}' refuses to start, invalid parameters:" in err
-        assert f"'{bad[node].split(':=')[0]}'" in err
-        assert "Traceback" not in err
+    try:
+        for node, run in runs.items():
+            _, err = run.communicate(timeout=60)
+            assert run.returncode == 1, (node, err)
+            assert f"node '{node}' refuses to start, invalid parameters:" in err
+            assert f"'{bad[node].split(':=')[0]}'" in err
+            assert "Traceback" not in err
+    finally:
+        for run in runs.values():  # none left behind if one hangs
+            run.kill()
+            run.wait()
 
 
 # --- faults: the simulator diverging --------------------------------------------------------

@@ -225,3 +225,43 @@ def test_a_teardown_that_blocks_ends_the_process_with_its_stacks():
     # faulthandler's dump: where the teardown was stuck.
     assert "Timeout (0:00:02)!" in stderr, stderr
     assert "in destroy_node" in stderr and "in tear_down" in stderr, stderr
+
+
+# A node that refuses to start, and a context shutdown that then blocks in native code with the
+# GIL held, as rcl once did under a half-built node.
+BLOCKING_REFUSAL_NODE = textwrap.dedent(
+    """
+    import ctypes, sys
+    import rclpy
+    from rclpy.node import Node
+    from dmp_kick.nodes.spin import run_node
+
+    def blocking_shutdown():
+        print("shutting down", flush=True)
+        libc = ctypes.PyDLL(None)
+        while True:
+            libc.sleep(60)
+
+    class Refused(Node):
+        def __init__(self):
+            super().__init__("refused")
+            raise ValueError("bad start value")
+
+    rclpy.try_shutdown = blocking_shutdown
+    sys.exit(run_node("refused", Refused, (ValueError,), teardown_timeout=2.0))
+    """
+)
+
+
+def test_a_refused_start_whose_shutdown_blocks_still_exits_1():
+    process = start_script(BLOCKING_REFUSAL_NODE)
+    started = time.monotonic()
+    try:
+        stdout, stderr = process.communicate(timeout=30)
+    finally:
+        process.kill()
+    elapsed = time.monotonic() - started
+    assert process.returncode == 1
+    assert "shutting down" in stdout
+    assert "bad start value" in stderr and "Timeout (0:00:02)!" in stderr, stderr
+    assert elapsed < 20.0

@@ -96,9 +96,9 @@ def run_node(
     """The ``main`` of every dmp_kick node process; returns the process exit code.
 
     A node that cannot be built (bad parameter, unreadable file: one of ``startup_errors``) logs
-    the reason as fatal and exits 1. Otherwise it spins until SIGINT/SIGTERM, then exits 0. A
-    node that ``dmp-kick kick`` started also gets SIGTERM when the driver dies
-    (:mod:`dmp_kick.nodes.parent`).
+    the reason as fatal and exits 1, its context shut down within ``teardown_timeout`` s.
+    Otherwise it spins until SIGINT/SIGTERM, then exits 0. A node that ``dmp-kick kick`` started
+    also gets SIGTERM when the driver dies (:mod:`dmp_kick.nodes.parent`).
 
     SIGINT and SIGTERM only ask the spin loop to stop. rclpy's own handlers would also raise
     KeyboardInterrupt wherever the main thread happens to be: inside a callback (a simulation
@@ -124,7 +124,14 @@ def run_node(
         node = make_node()
     except startup_errors as error:
         rclpy.logging.get_logger(name).fatal(str(error))
-        rclpy.try_shutdown()
+        # The half-built node's rcl handle outlives its constructor; shutting the context down
+        # under it once spun in rcl for minutes (a planner refusing a bad method, four nodes
+        # starting at once): bounded as a teardown is, and such a process exits 1 either way.
+        faulthandler.dump_traceback_later(teardown_timeout, exit=True)
+        try:
+            rclpy.try_shutdown()
+        finally:
+            faulthandler.cancel_dump_traceback_later()
         return 1
     executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
