@@ -26,7 +26,7 @@ from dmp_kick.resources import (
     default_workspace_file,
 )
 from dmp_kick.sim.kick_run import MAX_FOOT_BALL_ERROR, KickOutcome, execute_plan, kick_outcome
-from dmp_kick.sim.workspace import CellRun, cell_code, kick_code, kick_places
+from dmp_kick.sim.workspace import CellRun, cell_code, kick_code, kick_places, whole_cells
 from dmp_kick.sim.world import NaoWorld
 
 PRIMITIVE = load_primitive(default_primitive_file())
@@ -172,10 +172,9 @@ def test_kick_places_of_whole_cells_plan_from_their_corners_too():
         calibration=CALIBRATION,
         workspace_map=workspace,
     )
-    centres = {tuple(p) for p in kick_places(workspace, planner, 0.0, (1.0,)).round(3)}
-    whole = {
-        tuple(p) for p in kick_places(workspace, planner, 0.0, (1.0,), whole_cells=True).round(3)
-    }
+    planned = kick_places(workspace, planner, 0.0, (1.0,))
+    centres = {tuple(p) for p in planned.round(3)}
+    whole = {tuple(p) for p in whole_cells(workspace, planner, planned, 0.0, (1.0,)).round(3)}
     assert (0.16, -0.03) in centres and (0.16, -0.03) not in whole
     assert (0.17, -0.05) in whole
     assert whole < centres

@@ -9,7 +9,8 @@ import os
 import signal
 import sys
 import threading
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 
 import rclpy
 from rclpy.context import Context
@@ -77,11 +78,19 @@ def tear_down(executor: Executor, node: Node, timeout: float = TEARDOWN_TIMEOUT)
     (0:00:10)!" and the stacks) and ends the process with exit code 1. A node told to stop
     stops either way; the exit code says whether its teardown finished.
     """
-    faulthandler.dump_traceback_later(timeout, exit=True)
-    try:
+    with watchdog(timeout):
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
+
+
+@contextmanager
+def watchdog(timeout: float) -> Iterator[None]:
+    """End the process (exit code 1, every thread's stack in the log) if the block has not
+    finished within ``timeout`` s, even while native code holds the GIL (:func:`tear_down`)."""
+    faulthandler.dump_traceback_later(timeout, exit=True)
+    try:
+        yield
     finally:
         faulthandler.cancel_dump_traceback_later()
 
@@ -127,11 +136,8 @@ def run_node(
         # The half-built node's rcl handle outlives its constructor; shutting the context down
         # under it once spun in rcl for minutes (a planner refusing a bad method, four nodes
         # starting at once): bounded as a teardown is, and such a process exits 1 either way.
-        faulthandler.dump_traceback_later(teardown_timeout, exit=True)
-        try:
+        with watchdog(teardown_timeout):
             rclpy.try_shutdown()
-        finally:
-            faulthandler.cancel_dump_traceback_later()
         return 1
     executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)

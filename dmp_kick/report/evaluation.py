@@ -81,7 +81,7 @@ from dmp_kick.resources import (
 )
 from dmp_kick.sim import kick_run
 from dmp_kick.sim.kick_run import MAX_DIRECTION_ERROR, execute_plan, kick_outcome
-from dmp_kick.sim.workspace import kick_places
+from dmp_kick.sim.workspace import kick_places, whole_cells
 from dmp_kick.sim.world import NaoWorld
 
 Array = NDArray[np.float64]
@@ -851,7 +851,7 @@ def run_evaluation(
         workspace_map=workspace,
         com_model=nominal_model,
     )
-    straight_places = kick_places(workspace, right_kick, whole_cells=True)
+    straight_places = whole_cells(workspace, right_kick, kick_places(workspace, right_kick))
     balls = (
         list(FIGURE_BALLS) if quick else region_balls(straight_places, cell, per_foot, GRID_SEED)
     )
@@ -862,12 +862,12 @@ def run_evaluation(
         for degrees in {*DIRECTION_DEGREES, *(-d for d in DIRECTION_DEGREES)}
         for distance in DIRECTION_DISTANCES
     ]
-    direction_places = {
-        g: kick_places(workspace, right_kick, g[0], (g[1],), whole_cells=True) for g in groups
-    }
-    # Reported beside them: the cells whose centre alone plans the kick (a ball elsewhere in
-    # them may be refused).
+    # Reported beside the whole cells: those whose centre alone plans the kick (a ball elsewhere
+    # in them may be refused).
     centre_places = {g: kick_places(workspace, right_kick, g[0], (g[1],)) for g in groups}
+    direction_places = {
+        g: whole_cells(workspace, right_kick, centre_places[g], g[0], (g[1],)) for g in groups
+    }
     direction_balls: dict[tuple[int, float], dict[str, list[tuple[float, float]]]] = {}
     for index, (degrees, distance) in enumerate(
         itertools.product(DIRECTION_DEGREES, DIRECTION_DISTANCES)

@@ -188,38 +188,61 @@ def kick_places(
     planner: KickPlanner,
     degrees: float = 0.0,
     distances: Sequence[float | None] = (None,),
-    whole_cells: bool = False,
 ) -> np.ndarray:
-    """The map's cells served towards ``degrees`` (right-kick frame) from which the kick to
-    each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
+    """The map's cells served towards ``degrees`` (right-kick frame) from whose centre the kick
+    to each of ``distances`` (m; None: the planner's ``default_distance``) is planned too, with
     ``planner`` (a right kick): a map cell serves the mapped distances whose kicks plan from
     there, and a faster kick from a far ball may need more knee speed, or swing its sole into
-    the support foot's. ``whole_cells``: planned from the cell's four corners too
-    (:data:`CELL_REACH` of the way), for balls anywhere in it: of 450 requests of the
-    evaluation's direction section, balls in cells whose centre plans, 18 were refused, the
+    the support foot's."""
+    places = workspace.served_places(mapped_direction(workspace, degrees))
+    return _planned(planner, places, [(0.0, 0.0)], degrees, distances, skip_feet=False)
+
+
+def whole_cells(
+    workspace: WorkspaceMap,
+    planner: KickPlanner,
+    places: np.ndarray,
+    degrees: float = 0.0,
+    distances: Sequence[float | None] = (None,),
+) -> np.ndarray:
+    """Of ``places`` (cell centres, :func:`kick_places` of the same request), those from whose
+    four corners (:data:`CELL_REACH` of the way) the kick plans too, for balls anywhere in the
+    cell; a corner inside a resting foot is skipped (no ball lies there). Of 450 requests of
+    the evaluation's direction section, balls in cells whose centre plans, 18 were refused, the
     kicking knee 0.01-0.3 rad/s too fast, the sole 0-1.5 mm into the support foot's or the
     ankle roll 3-23 mrad past its limit a few mm from the centre."""
-    direction = math.radians(degrees)
     xs, ys = workspace.xs, workspace.ys
     half = 0.5 * CELL_REACH * np.array([xs[1] - xs[0], ys[1] - ys[0]])
-    corners = [(0.0, 0.0)]
-    if whole_cells:
-        corners += [(sx * half[0], sy * half[1]) for sx in (-1.0, 1.0) for sy in (-1.0, 1.0)]
-    places = []
-    for x, y in workspace.served_places(mapped_direction(workspace, degrees)):
+    corners = [(sx * half[0], sy * half[1]) for sx in (-1.0, 1.0) for sy in (-1.0, 1.0)]
+    return _planned(planner, places, corners, degrees, distances, skip_feet=True)
+
+
+def _planned(
+    planner: KickPlanner,
+    places: np.ndarray,
+    offsets: Sequence[tuple[float, float]],
+    degrees: float,
+    distances: Sequence[float | None],
+    skip_feet: bool,
+) -> np.ndarray:
+    """The ``places`` from every ``offset`` of which every distance's kick plans; ``skip_feet``:
+    an offset ball in a resting foot is not asked."""
+    direction = math.radians(degrees)
+    kept = []
+    for x, y in places:
         try:
             for distance in distances:
                 reach = planner.options.default_distance if distance is None else distance
                 aim = (reach * math.cos(direction), reach * math.sin(direction))
-                for dx, dy in corners:
+                for dx, dy in offsets:
                     ball = np.array([x + dx, y + dy, BALL_RADIUS])
-                    if (dx or dy) and foot_overlap(ball[:2], "right") is not None:
-                        continue  # no ball lies there (a cell at the toe)
+                    if skip_feet and foot_overlap(ball[:2], "right") is not None:
+                        continue
                     planner.plan(ball, (ball[0] + aim[0], ball[1] + aim[1]))
         except ValueError:
             continue
-        places.append((x, y))
-    return np.array(places).reshape(-1, 2)
+        kept.append((x, y))
+    return np.array(kept).reshape(-1, 2)
 
 
 def kick_code(outcome: KickOutcome, direction_error: float) -> str:
