@@ -57,6 +57,12 @@ def children(pid: int) -> list[int]:
     return found
 
 
+def module(pid: int) -> str:
+    """The node module a ``python -m`` process runs."""
+    argv = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+    return argv[argv.index(b"-m") + 1].decode()
+
+
 def running(pid: int) -> bool:
     """Alive and not a zombie (an exited child that its new parent has not reaped yet)."""
     try:
@@ -102,6 +108,7 @@ def test_every_node_exits_within_2_s_of_a_sigkill_of_the_driver(tmp_path: Path) 
         wait_for_step(driver, "[3/7]")  # every node is up and spinning
         nodes = children(driver.pid)
         assert len(nodes) == NODE_PROCESSES
+        names = {pid: module(pid) for pid in nodes}
         driver.kill()
         driver.wait()
         killed = time.monotonic()
@@ -111,7 +118,7 @@ def test_every_node_exits_within_2_s_of_a_sigkill_of_the_driver(tmp_path: Path) 
     finally:
         for pid in (pid for pid in nodes if running(pid)):
             os.kill(pid, signal.SIGKILL)
-    assert not left, f"{len(left)} node processes still running 2 s after the driver's SIGKILL"
+    assert not left, f"still running 2 s after the driver's SIGKILL: {[names[pid] for pid in left]}"
     # They stopped cleanly (SIGTERM from the kernel): the recorder closed its bag.
     with BagReader(tmp_path / "run" / "bag", topics=["/joint_states"]) as bag:
         assert bag.topics["/joint_states"].count > 0

@@ -144,6 +144,70 @@ def test_a_signal_lets_the_callback_in_progress_finish_then_stops_the_node(signu
     assert "Traceback" not in stderr and "KeyboardInterrupt" not in stderr, stderr
 
 
+# A node whose SIGTERM handler is itself interrupted by SIGTERM at every line it runs, in every
+# function it calls, up to NESTED_SIGNALS times: what a burst of signals does by chance.
+INTERRUPTED_HANDLER_NODE = textwrap.dedent(
+    """
+    import os, signal, sys
+    from rclpy.node import Node
+    from dmp_kick.nodes.spin import run_node
+
+    NESTED_SIGNALS = 20
+    sent, depth = 0, 0
+
+    def interrupt(frame, event, arg):
+        global sent
+        if event == "line" and sent < NESTED_SIGNALS:
+            sent += 1
+            os.kill(os.getpid(), signal.SIGTERM)
+        return interrupt
+
+    def handler_frames(frame, event, arg):
+        global depth
+        if event == "return":
+            depth -= 1
+        return handler_frames
+
+    def trace(frame, event, arg):
+        global depth
+        handler = signal.getsignal(signal.SIGTERM)
+        if frame.f_code is getattr(handler, "__code__", None):
+            depth += 1
+            interrupt(frame, "line", None)
+            return handler_frames
+        return interrupt if depth else None
+
+    class Idle(Node):
+        def __init__(self):
+            super().__init__("idle")
+            print("built", flush=True)
+
+    sys.settrace(trace)
+    code = run_node("idle", Idle, (), sys.argv[1:])
+    print(f"exit {code} after {sent} nested SIGTERMs", flush=True)
+    sys.exit(code)
+    """
+)
+
+
+def test_a_signal_handler_interrupted_by_signals_still_stops_the_node():
+    """What a node of a SIGKILLed driver gets: one parent-death SIGTERM per exiting driver
+    thread, so the handler runs again inside itself. One that took a lock (threading.Event)
+    blocked for good there."""
+    process = start_script(INTERRUPTED_HANDLER_NODE)
+    try:
+        assert process.stdout.readline() == "built\n"
+        time.sleep(0.3)  # spinning
+        process.send_signal(signal.SIGTERM)
+        stdout, stderr = process.communicate(timeout=20)
+    finally:
+        process.kill()
+    exited = re.fullmatch(r"exit 0 after (\d+) nested SIGTERMs\n", stdout)
+    assert exited is not None, stdout + stderr
+    assert int(exited.group(1)) >= 1, "the handler was never interrupted"
+    assert process.returncode == 0
+
+
 def test_sim_bridge_stopped_while_it_starts_exits_0_without_spinning(tmp_path):
     """SIGINT while the bridge compiles its feed-forward's kernels (an empty numba cache, as on
     a fresh clone): the construction finishes, the node never spins and is torn down."""

@@ -33,11 +33,33 @@ CONVERSION_GLITCH = "Unable to convert call argument"
 TEARDOWN_TIMEOUT = 10.0
 
 
+class StopRequest:
+    """Set by the SIGINT/SIGTERM handler, read by the spin loop: a bare flag.
+
+    The handler runs again inside itself when signals come in a burst, and they do: the kernel
+    sends the parent-death signal (:mod:`dmp_kick.nodes.parent`) each time the parent thread
+    that holds the node dies and the node passes to another thread of the same process, so a
+    SIGKILLed driver's node gets one SIGTERM per exiting driver thread. ``threading.Event.set``
+    takes a lock that the interrupted ``set`` below it holds: a node stopped that way blocked
+    for good in nested handlers (3 of 13 driver SIGKILLs here, py-spy). An attribute store cannot
+    block.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+
+    def set(self) -> None:
+        self.requested = True
+
+    def is_set(self) -> bool:
+        return self.requested
+
+
 def spin_until_stopped(
     executor: Executor,
     context: Context,
     logger: RcutilsLogger,
-    stop: threading.Event | None = None,
+    stop: threading.Event | StopRequest | None = None,
 ) -> None:
     """Spin ``executor`` until ``context`` shuts down or ``stop`` is set.
 
@@ -122,7 +144,7 @@ def run_node(
     faulthandler.enable()
     # `kill -USR1 <pid>` writes the Python stack of every thread to the log: for a node that hangs.
     faulthandler.register(signal.SIGUSR1, all_threads=True)
-    stop = threading.Event()
+    stop = StopRequest()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
     rclpy.init(
