@@ -15,7 +15,13 @@ import pytest
 from dmp_kick.core.com_calibration import calibrated_com_model
 from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.ik import KickIK
-from dmp_kick.core.kick_geometry import BallRefused, Workspace, sole_clearance, strike_geometry
+from dmp_kick.core.kick_geometry import (
+    BallRefused,
+    Workspace,
+    inward_strike_offset,
+    sole_clearance,
+    strike_geometry,
+)
 from dmp_kick.core.plan import (
     INWARD_FOLLOW_THROUGHS,
     KickPlanner,
@@ -281,6 +287,46 @@ def test_an_inward_kick_follows_through_straight_ahead_past_the_support_foot() -
     assert least_gap(plan_foot(*common)) < 0.0
     gaps = [least_gap(plan_foot(*common, turn)) for turn in INWARD_FOLLOW_THROUGHS]
     assert gaps[0] < 0.0 <= gaps[1] < gaps[2]
+
+
+def test_a_slow_kick_that_would_graze_the_support_foot_meets_the_ball_off_the_edge_middle():
+    """A 0.5 m kick of a ball in front of the support foot's inner edge: met with the middle of
+    the straight front edge, the sole grazes the support foot at the strike; met 3.4 mm from
+    the middle towards the inner side (the same edge, so the same direction), it clears it,
+    and the strike point still passes the contact point, checked through the kinematics."""
+    wide = PlanOptions(workspace=Workspace(0.15, 0.2, -0.06, -0.01))
+    planner = KickPlanner(PRIMITIVE, wide, calibration=CALIBRATION)
+    ball = np.array([0.1878, -0.0259, BALL_RADIUS])
+    target = (ball[0] + 0.5, ball[1])
+    plan = planner.plan(ball, target)
+    assert plan.inward_strike and plan.kick_side == "right"
+    request = planner.request(ball, target)
+    options = planner.options
+    middle, inward = (
+        strike_geometry(request.aim, options.strike_height, options.swing_share, inward=inward)
+        for inward in (False, True)
+    )
+    assert inward.edge == middle.edge and inward.foot_yaw == middle.foot_yaw
+    shift = inward.strike_point - middle.strike_point
+    assert np.linalg.norm(shift) == pytest.approx(inward_strike_offset(0.5 * 0.0189), abs=2e-4)
+    assert shift[1] > 0.003  # towards the support foot: the kicking sole 3.4 mm farther out
+
+    def least_gap(strike) -> float:
+        foot = plan_foot(
+            PRIMITIVE, request.ball_in_support, strike, request.contact_speed, 0.01, 1.0
+        )
+        rotation = quaternion_to_matrix(foot.orientation)
+        gaps = sole_clearance(foot.position, np.arctan2(rotation[:, 1, 0], rotation[:, 0, 0]))
+        return float(np.min(gaps[foot.position[:, 2] < FOOT_SHELL_HEIGHT]))
+
+    assert -0.002 < least_gap(middle) < 0.0
+    assert least_gap(inward) > 0.0015
+    path = strike_point_by_kinematics(plan, inward.strike_point)
+    normal = np.array([np.cos(request.aim), np.sin(request.aim), 0.0])
+    contact = request.ball_in_support - BALL_RADIUS * normal
+    assert np.linalg.norm(path[plan.contact_index] - contact) < 1e-3
+    # The 2 m kick of the same ball, struck with a more turned sole, passes with the middle.
+    assert not planner.plan(ball, (ball[0] + 2.0, ball[1])).inward_strike
 
 
 def test_a_ball_on_the_resting_kicking_toe_is_refused_and_one_clear_of_it_planned() -> None:

@@ -16,6 +16,7 @@ from dmp_kick.core.balance import BalanceGains, support_schedule
 from dmp_kick.core.distance import load_calibration
 from dmp_kick.core.feedback_inputs import LegKinematics
 from dmp_kick.core.kick_control import SWITCH_TOLERANCE, KickController, initial_posture
+from dmp_kick.core.kick_geometry import Workspace
 from dmp_kick.core.plan import KickPlanner, PlanOptions
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.replan import Replanner, ReplanRefused
@@ -57,6 +58,22 @@ def test_the_same_ball_replans_to_the_running_foot(planner, plan) -> None:
     assert np.array_equal(again.joint_positions[: switch + 1], plan.joint_positions[: switch + 1])
     assert np.max(np.abs(again.pelvis - plan.pelvis)) < 5e-5
     assert np.max(np.abs(again.joint_positions - plan.joint_positions)) < 5e-4
+
+
+def test_a_kick_struck_off_the_edge_middle_replans_with_that_strike() -> None:
+    """A slow kick near the support foot, met off the edge's middle (test_plan.py): the
+    re-plan steps on with the same strike point."""
+    planner = KickPlanner(
+        load_primitive(default_primitive_file()),
+        PlanOptions(workspace=Workspace(0.15, 0.2, -0.06, -0.01)),
+        calibration=load_calibration(default_calibration_file()),
+    )
+    ball = np.array([0.1878, -0.0259, 0.05])
+    plan = planner.plan(ball, (ball[0] + 0.5, ball[1]))
+    assert plan.inward_strike
+    switch = plan.contact_index - 30
+    again = Replanner(planner).replan(plan, ball, switch)
+    assert np.max(np.abs(again.foot - plan.foot)) < 1e-9
 
 
 def test_a_moved_ball_is_met_where_it_lies_without_a_jump(planner, plan) -> None:

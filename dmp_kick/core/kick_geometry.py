@@ -12,7 +12,11 @@ ball is met with the middle of one of the front edges of the outline, turned (th
 until that edge faces the requested direction; of the edges at least ``MIN_STRIKE_EDGE`` long,
 the one needing the least yaw is used. The foot then moves along that direction at contact, so
 that no sliding friction between shell and ball pulls the ball aside. The point of the edge that
-touches the ball is at ``strike_height`` above the sole, the ball's centre height.
+touches the ball is at ``strike_height`` above the sole, the ball's centre height. Where the sole
+so placed would graze the support foot (a ball in front of its inner edge), the planner meets the
+ball off the middle instead, towards the sole's inner side (``inward``): on the same edge, so
+along the same normal, as far as leaves the corner the room the shortest strike edge's middle
+has.
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -165,6 +170,8 @@ class StrikeGeometry:
     strike_point: Array
     #: The direction (S, rad) the foot moves in at contact.
     swing_direction: float = 0.0
+    #: Struck off the edge's middle towards the sole's inner side (:func:`strike_geometry`).
+    inward: bool = False
 
     @property
     def unit(self) -> Array:
@@ -177,8 +184,16 @@ class StrikeGeometry:
         return np.array([np.cos(self.swing_direction), np.sin(self.swing_direction), 0.0])
 
 
-def _front_edges() -> list[tuple[int, float, Array]]:
-    """(index, outward normal angle, midpoint) of the right sole's outline edges long enough."""
+class _Edge(NamedTuple):
+    index: int
+    normal: float  # outward normal angle (rad)
+    middle: Array  # (2,) m
+    along: Array  # (2,) unit vector, counter-clockwise: from the outer side to the inner one
+    half_length: float  # m
+
+
+def _front_edges() -> list[_Edge]:
+    """The right sole's outline edges long enough to strike with and facing forward."""
     hull = np.array(sole_hull("right"))
     edges = []
     for index, (a, b) in enumerate(zip(hull, np.roll(hull, -1, axis=0), strict=True)):
@@ -187,7 +202,7 @@ def _front_edges() -> list[tuple[int, float, Array]]:
         # Counter-clockwise outline: the outward normal is the edge turned clockwise.
         normal = np.arctan2(-along[0], along[1])
         if length >= MIN_STRIKE_EDGE and abs(normal) < np.pi / 2:
-            edges.append((index, float(normal), 0.5 * (a + b)))
+            edges.append(_Edge(index, float(normal), 0.5 * (a + b), along / length, 0.5 * length))
     return edges
 
 
@@ -195,18 +210,30 @@ _FRONT_EDGES = _front_edges()
 
 
 def strike_geometry(
-    direction: float, strike_height: float, swing_share: float = 1.0
+    direction: float, strike_height: float, swing_share: float = 1.0, inward: bool = False
 ) -> StrikeGeometry:
     """The edge, sole yaw and strike point for a ball sent along ``direction`` (module doc),
-    the foot swinging along ``swing_share`` of that direction."""
-    index, normal, middle = min(_FRONT_EDGES, key=lambda edge: abs(direction - edge[1]))
+    the foot swinging along ``swing_share`` of that direction. ``inward``: the strike point is
+    not the edge's middle but :func:`inward_strike_offset` from it along the outline towards
+    the sole's inner side: the same edge, so the same direction, with the kicking sole that
+    much farther out (on the front edges) for the same ball."""
+    edge = min(_FRONT_EDGES, key=lambda edge: abs(direction - edge.normal))
+    point = edge.middle + (inward_strike_offset(edge.half_length) if inward else 0.0) * edge.along
     return StrikeGeometry(
         direction=float(direction),
-        foot_yaw=float(direction - normal),
-        edge=index,
-        strike_point=np.array([middle[0], middle[1], strike_height]),
+        foot_yaw=float(direction - edge.normal),
+        edge=edge.index,
+        strike_point=np.array([point[0], point[1], strike_height]),
         swing_direction=float(swing_share * direction),
+        inward=inward,
     )
+
+
+def inward_strike_offset(half_length: float) -> float:
+    """How far (m) from an edge's middle an inward strike meets the ball: as far as leaves the
+    corner the room the middle of the shortest strike edge has (``MIN_STRIKE_EDGE`` / 2) for a
+    ball off its place; 3.4 mm on the straight front edge (19 mm long)."""
+    return max(half_length - 0.5 * MIN_STRIKE_EDGE, 0.0)
 
 
 def sole_clearance(foot: Array, foot_yaw: Array) -> Array:

@@ -221,6 +221,9 @@ class KickPlan:
     #: (``plan_foot``): the strike's swing, or straight ahead or turned away from the support
     #: foot (``INWARD_FOLLOW_THROUGHS``) where that would sweep the sole into it.
     follow_through: float = 0.0
+    #: Whether the ball was met off the edge's middle, towards the sole's inner side
+    #: (``strike_geometry``), because the middle would have grazed the support foot.
+    inward_strike: bool = False
 
     @property
     def contact_speed(self) -> float:
@@ -669,26 +672,28 @@ class KickPlanner:
     def _plan(self, ball: Array, request: KickRequest, speed: float) -> KickPlan:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
-        strike = strike_geometry(request.aim, options.strike_height, options.swing_share)
         # Followed through along an inward strike from in front of the support foot, the sole
         # swept 2-25 mm into the support foot 40-70 ms after contact, below the shell's top:
-        # straight ahead, or turned away from it, it may pass.
-        tries = (strike.swing_direction,)
-        if strike.swing_direction > 0.0:
-            tries += INWARD_FOLLOW_THROUGHS
-        for attempt, follow_through in enumerate(tries, start=1):
-            foot_plan = plan_foot(
-                *(self.primitive, request.ball_in_support, strike, speed),
-                *(options.dt, options.time_scale, follow_through),
+        # straight ahead, or turned away from it, it may pass. Failing that, the ball is met off
+        # the edge's middle, towards the inner side: slow kicks of balls in front of the support
+        # foot's inner edge, struck with the sole less turned than fast ones, grazed it by
+        # 0.1-1.5 mm at the strike itself.
+        refusal: KickUnreachable | None = None
+        for inward in (False, True):
+            strike = strike_geometry(
+                request.aim, options.strike_height, options.swing_share, inward=inward
             )
-            foot_rotation = quaternion_to_matrix(foot_plan.orientation)
+            tries = (strike.swing_direction,)
+            if strike.swing_direction > 0.0:
+                tries += INWARD_FOLLOW_THROUGHS
             try:
-                self._check_sole_clearance(where, foot_plan.position, foot_rotation)
+                foot_plan, follow_through = self._clear_foot(where, request, strike, speed, tries)
                 break
-            except KickUnreachable:
-                if attempt == len(tries):
-                    raise
-        foot = foot_plan.position
+            except KickUnreachable as error:
+                refusal = refusal or error  # the ball met with the edge's middle says why
+        else:
+            raise refusal
+        foot, foot_rotation = foot_plan.position, quaternion_to_matrix(foot_plan.orientation)
         samples = len(foot)
         times = np.arange(samples) * options.dt
         if samples not in self._patterns:
@@ -786,29 +791,52 @@ class KickPlanner:
             target=None if request.target is None else request.target.copy(),
             model_pelvis=mirror_if_left(pelvis_plan.position, side),
             follow_through=follow_through,
+            inward_strike=strike.inward,
         )
 
-    def _check_sole_clearance(self, where: str, foot: Array, foot_rotation: Array) -> None:
-        """KickUnreachable if the kicking sole passes the support sole closer than
-        ``options.sole_clearance`` while lower than the foot shell."""
+    def _clear_foot(
+        self,
+        where: str,
+        request: KickRequest,
+        strike: StrikeGeometry,
+        speed: float,
+        follow_throughs: tuple[float, ...],
+    ) -> tuple[FootPlan, float]:
+        """The foot plan of the first of ``follow_throughs`` whose sole clears the support
+        foot, and that follow-through; KickUnreachable (the last one's reason) if none does."""
+        options = self.options
+        for follow_through in follow_throughs:
+            foot_plan = plan_foot(
+                *(self.primitive, request.ball_in_support, strike, speed),
+                *(options.dt, options.time_scale, follow_through),
+            )
+            refusal = self._sole_refusal(
+                where, foot_plan.position, quaternion_to_matrix(foot_plan.orientation)
+            )
+            if refusal is None:
+                return foot_plan, follow_through
+        raise KickUnreachable(refusal)
+
+    def _sole_refusal(self, where: str, foot: Array, foot_rotation: Array) -> str | None:
+        """Why the kicking sole may not pass the support sole so (closer than
+        ``options.sole_clearance`` while lower than the foot shell), or None."""
         low = np.flatnonzero(foot[:, 2] < FOOT_SHELL_HEIGHT)
         if len(low) == 0:
-            return
+            return None
         yaw = np.arctan2(foot_rotation[low, 1, 0], foot_rotation[low, 0, 0])
         gaps = sole_clearance(foot[low], yaw)
         nearest = int(np.argmin(gaps))
         gap = float(gaps[nearest])
-        if gap < self.options.sole_clearance:
-            passes = (
-                f"pass {1000 * gap:.1f} mm from"
-                if gap >= 0.0
-                else f"overlap by {-1000 * gap:.1f} mm"
-            )
-            raise KickUnreachable(
-                f"{where}: the kicking sole would {passes} the support foot at "
-                f"{low[nearest] * self.options.dt:.2f} s (the shells need "
-                f"{1000 * self.options.sole_clearance:.0f} mm)"
-            )
+        if gap >= self.options.sole_clearance:
+            return None
+        passes = (
+            f"pass {1000 * gap:.1f} mm from" if gap >= 0.0 else f"overlap by {-1000 * gap:.1f} mm"
+        )
+        return (
+            f"{where}: the kicking sole would {passes} the support foot at "
+            f"{low[nearest] * self.options.dt:.2f} s (the shells need "
+            f"{1000 * self.options.sole_clearance:.0f} mm)"
+        )
 
     def _slower(self, request: KickRequest, speed: float, excess: VelocityExcess) -> str:
         """What a slower kick would reach, for a refusal that names a joint speed: the joint

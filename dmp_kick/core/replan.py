@@ -124,7 +124,9 @@ class Replanner:
             raise ReplanRefused(
                 f"the moved ball asks for a {moved.kick_side} kick, a {plan.kick_side} one runs"
             )
-        strike = strike_geometry(aim, options.strike_height, options.swing_share)
+        strike = strike_geometry(
+            aim, options.strike_height, options.swing_share, inward=plan.inward_strike
+        )
 
         def foot_for(ball_in_support: Array) -> FootPlan:
             return plan_foot(
