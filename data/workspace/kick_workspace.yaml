@@ -55,11 +55,11 @@ directions_deg:
 served_area_cm2:
   '-45': 3.0
   '-30': 13.0
-  '-20': 37.0
-  '-10': 33.0
+  '-20': 38.0
+  '-10': 35.0
   '+0': 49.0
-  '+10': 27.0
-  '+20': 24.0
+  '+10': 30.0
+  '+20': 28.0
   '+30': 36.0
   '+45': 10.0
 codes:
@@ -68,8 +68,8 @@ codes:
   - oasssssssssssssssss
   - omsssssssssssssssss
   - aasssssssssssssssss
-  - aasssssssssssssssss
-  - oasssssssssssssssss
+  - aaassssssssssssssss
+  - oaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
@@ -95,13 +95,13 @@ codes:
   - ooooossssssssssssss
   - oaaaassssssssssssss
   - oaaaassssssssssssss
-  - oaaasssssssssssssss
+  - oaaaossssssssssssss
   '-10':
   - llloooossssssssssss
   - llloooossssssssssss
   - llloooossssssssssss
-  - llloooossssssssssss
-  - llloooossssssssssss
+  - lllooooosssssssssss
+  - lllooooosssssssssss
   - lllooooosssssssssss
   - lllloooosssssssssss
   - lllloooosssssssssss
@@ -119,24 +119,24 @@ codes:
   - lllllooooosssssssss
   - llllloooaosssssssss
   '+10':
-  - llllllloooossssssss
-  - llllllloooossssssss
+  - lllllllooooosssssss
+  - lllllllooooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
   - lllllllloooosssssss
-  - lllllllllooosssssss
-  - lllllllllaaasssssss
+  - llllllllloooassssss
+  - lllllllllaaaossssss
   - lllllllllaaaassssss
   - lllllllllaaaassssss
   '+20':
   - llllllllaooosssssss
   - lllllllooooosssssss
   - lllllllooooosssssss
-  - llllllloooossssssss
-  - llllllaoooossssssss
-  - llllllaaooossssssss
-  - llllllaaaaassssssss
+  - lllllllooooosssssss
+  - llllllaooooosssssss
+  - llllllaaoooosssssss
+  - llllllaaaaaosssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
   - llllllaaaaassssssss
