@@ -159,8 +159,9 @@ def planner() -> KickPlanner:
 
 def test_kick_places_of_whole_cells_plan_from_their_corners_too():
     """A ball lies anywhere in its cell: the evaluation's places may ask every corner. From
-    (0.16, -0.03) the straight 1 m kick plans from the centre, but 4.9 mm nearer the support
-    foot the kicking sole would graze it."""
+    (0.17, -0.04) the +20° 1 m kick plans from the centre, but 4.9 mm farther out the kicking
+    ankle's roll leaves its range. From (0.16, -0.03) the straight 1 m kick plans from every
+    corner: 4.9 mm nearer the support foot the sole meets the ball off its edge's middle."""
     workspace = small_map(
         codes=(("oooo",) * 3,) * 3,
         strike=SHIPPED.strike,
@@ -172,14 +173,19 @@ def test_kick_places_of_whole_cells_plan_from_their_corners_too():
         calibration=CALIBRATION,
         workspace_map=workspace,
     )
-    planned = kick_places(workspace, planner, 0.0, (1.0,))
+    turn = math.radians(20.0)
+    planned = kick_places(workspace, planner, 20.0, (1.0,))
     centres = {tuple(p) for p in planned.round(3)}
-    whole = {tuple(p) for p in whole_cells(workspace, planner, planned, 0.0, (1.0,)).round(3)}
-    assert (0.16, -0.03) in centres and (0.16, -0.03) not in whole
-    assert (0.17, -0.05) in whole
+    whole = {tuple(p) for p in whole_cells(workspace, planner, planned, 20.0, (1.0,)).round(3)}
+    assert (0.17, -0.04) in centres and (0.17, -0.04) not in whole
     assert whole < centres
-    with pytest.raises(KickUnreachable, match="would overlap"):
-        planner.plan(np.array([0.16, -0.0251, BALL_RADIUS]), np.array([1.16, -0.0251]))
+    corner = np.array([0.17 + 0.0049, -0.04 - 0.0049, BALL_RADIUS])
+    with pytest.raises(KickUnreachable, match="RAnkleRoll"):
+        planner.plan(corner, corner[:2] + np.array([math.cos(turn), math.sin(turn)]))
+    straight = kick_places(workspace, planner, 0.0, (1.0,))
+    assert (0.16, -0.03) in {tuple(p) for p in whole_cells(workspace, planner, straight).round(3)}
+    inner = np.array([0.16, -0.0251, BALL_RADIUS])
+    assert planner.plan(inner, inner[:2] + np.array([1.0, 0.0])).inward_strike
 
 
 def test_a_ball_outside_the_map_is_refused_with_its_reason():
