@@ -18,6 +18,7 @@ from dmp_kick.core.ik import KickIK
 from dmp_kick.core.kick_geometry import (
     BallRefused,
     Workspace,
+    foot_overlap,
     inward_strike_offset,
     sole_clearance,
     strike_geometry,
@@ -33,8 +34,9 @@ from dmp_kick.core.plan import (
 )
 from dmp_kick.core.primitive_io import load_primitive
 from dmp_kick.core.rotations import quaternion_to_matrix
+from dmp_kick.core.support import signed_distance
 from dmp_kick.model import load_pinocchio_model
-from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull
+from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y, joint, sole_hull
 from dmp_kick.model.shapes import FOOT_SHELL_HEIGHT
 from dmp_kick.resources import default_calibration_file, default_primitive_file
 
@@ -327,6 +329,22 @@ def test_a_slow_kick_that_would_graze_the_support_foot_meets_the_ball_off_the_ed
     assert np.linalg.norm(path[plan.contact_index] - contact) < 1e-3
     # The 2 m kick of the same ball, struck with a more turned sole, passes with the middle.
     assert not planner.plan(ball, (ball[0] + 2.0, ball[1])).inward_strike
+
+
+def test_a_ball_overlaps_a_resting_foot_where_its_centre_is_nearer_the_outline_than_its_radius():
+    """foot_overlap (the compiled single-point depth) against the general signed distance to
+    both resting soles, on 2000 random ball centres around the feet, with and without margin."""
+    rng = np.random.default_rng(7)
+    centres = np.column_stack([rng.uniform(-0.08, 0.2, 2000), rng.uniform(-0.15, 0.15, 2000)])
+    support_sole = np.array(sole_hull("left")) + np.array([0.0, HIP_OFFSET_Y])
+    kicking_sole = np.array(sole_hull("right")) - np.array([0.0, HIP_OFFSET_Y])
+    clearance = -np.maximum(
+        signed_distance(centres, support_sole), signed_distance(centres, kicking_sole)
+    )
+    for margin in (0.0, 0.01):
+        overlapping = [foot_overlap(centre, "right", margin) is not None for centre in centres]
+        np.testing.assert_array_equal(overlapping, clearance < BALL_RADIUS + margin)
+    assert 200 < sum(overlapping) < 1800  # both outcomes are tried
 
 
 def test_a_ball_on_the_resting_kicking_toe_is_refused_and_one_clear_of_it_planned() -> None:

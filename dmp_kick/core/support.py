@@ -418,7 +418,16 @@ _PLACEMENT_GRID = 1e-3
 
 
 def _polygon_key(polygon: ArrayLike) -> Polygon:
-    return tuple((float(x), float(y)) for x, y in ccw_polygon(polygon))
+    vertices = np.ascontiguousarray(polygon, dtype=float)
+    return _validated_polygon(vertices.tobytes(), vertices.shape)
+
+
+@lru_cache(maxsize=32)
+def _validated_polygon(data: bytes, shape: tuple[int, ...]) -> Polygon:
+    """The CCW polygon of these vertices, validated once: every plan passes the same two soles
+    (validating them took 0.2 of the 0.46 ms of a plan's bounds)."""
+    vertices = np.frombuffer(data, dtype=float).reshape(shape)
+    return tuple((float(x), float(y)) for x, y in ccw_polygon(vertices))
 
 
 @lru_cache(maxsize=16)
