@@ -672,28 +672,21 @@ class KickPlanner:
     def _plan(self, ball: Array, request: KickRequest, speed: float) -> KickPlan:
         options, model, solver = self.options, self.com_model, self.ik
         where = f"kick to ball {np.round(ball, 3).tolist()}"
-        # Followed through along an inward strike from in front of the support foot, the sole
-        # swept 2-25 mm into the support foot 40-70 ms after contact, below the shell's top:
-        # straight ahead, or turned away from it, it may pass. Failing that, the ball is met off
-        # the edge's middle, towards the inner side: slow kicks of balls in front of the support
-        # foot's inner edge, struck with the sole less turned than fast ones, grazed it by
-        # 0.1-1.5 mm at the strike itself.
-        refusal: KickUnreachable | None = None
-        for inward in (False, True):
-            strike = strike_geometry(
-                request.aim, options.strike_height, options.swing_share, inward=inward
+        # Failing with the edge's middle, the ball is met off it, towards the inner side: slow
+        # kicks of balls in front of the support foot's inner edge, struck with the sole less
+        # turned than fast ones, grazed it by 0.1-1.5 mm at the strike itself.
+        try:
+            strike, foot_plan, foot_rotation, follow_through = self._clear_foot(
+                where, request, speed, inward=False
             )
-            tries = (strike.swing_direction,)
-            if strike.swing_direction > 0.0:
-                tries += INWARD_FOLLOW_THROUGHS
+        except KickUnreachable as centred:
             try:
-                foot_plan, follow_through = self._clear_foot(where, request, strike, speed, tries)
-                break
-            except KickUnreachable as error:
-                refusal = refusal or error  # the ball met with the edge's middle says why
-        else:
-            raise refusal
-        foot, foot_rotation = foot_plan.position, quaternion_to_matrix(foot_plan.orientation)
+                strike, foot_plan, foot_rotation, follow_through = self._clear_foot(
+                    where, request, speed, inward=True
+                )
+            except KickUnreachable:
+                raise centred from None  # the ball met with the edge's middle says why
+        foot = foot_plan.position
         samples = len(foot)
         times = np.arange(samples) * options.dt
         if samples not in self._patterns:
@@ -795,26 +788,31 @@ class KickPlanner:
         )
 
     def _clear_foot(
-        self,
-        where: str,
-        request: KickRequest,
-        strike: StrikeGeometry,
-        speed: float,
-        follow_throughs: tuple[float, ...],
-    ) -> tuple[FootPlan, float]:
-        """The foot plan of the first of ``follow_throughs`` whose sole clears the support
-        foot, and that follow-through; KickUnreachable (the last one's reason) if none does."""
+        self, where: str, request: KickRequest, speed: float, inward: bool
+    ) -> tuple[StrikeGeometry, FootPlan, Array, float]:
+        """The strike (``inward``: off the edge's middle), the first foot plan whose sole clears
+        the support foot, its sole rotations and its follow-through; KickUnreachable (the last
+        follow-through's reason) if none does.
+
+        Followed through along an inward strike from in front of the support foot, the sole
+        swept 2-25 mm into the support foot 40-70 ms after contact, below the shell's top:
+        straight ahead, or turned away from it (``INWARD_FOLLOW_THROUGHS``), it may pass."""
         options = self.options
+        strike = strike_geometry(
+            request.aim, options.strike_height, options.swing_share, inward=inward
+        )
+        follow_throughs = (strike.swing_direction,)
+        if strike.swing_direction > 0.0:
+            follow_throughs += INWARD_FOLLOW_THROUGHS
         for follow_through in follow_throughs:
             foot_plan = plan_foot(
                 *(self.primitive, request.ball_in_support, strike, speed),
                 *(options.dt, options.time_scale, follow_through),
             )
-            refusal = self._sole_refusal(
-                where, foot_plan.position, quaternion_to_matrix(foot_plan.orientation)
-            )
+            rotation = quaternion_to_matrix(foot_plan.orientation)
+            refusal = self._sole_refusal(where, foot_plan.position, rotation)
             if refusal is None:
-                return foot_plan, follow_through
+                return strike, foot_plan, rotation, follow_through
         raise KickUnreachable(refusal)
 
     def _sole_refusal(self, where: str, foot: Array, foot_rotation: Array) -> str | None:
