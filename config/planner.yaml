@@ -48,6 +48,11 @@ planner:
     # Largest angle from straight ahead that a target may ask for, rad.
     # range [0.0, 1.5707963267948966]
     max_direction: 0.7853981633974483
+    # Share of the requested distance a kick may fall short by when the joints cannot swing it as
+    #   fast as the distance asks: it is then struck as fast as they allow; 0: such a kick is
+    #   refused.
+    # range [0.0, 0.49]
+    joint_speed_slack: 0.05
     # A /kick/target older than this (by its stamp) is ignored: the ball is then kicked straight,
     #   default_distance far, s.
     # range [0.0, 3600.0]

@@ -142,6 +142,7 @@ def plan_summary(plan: KickPlan) -> dict[str, object]:
         "direction": plan.direction,
         "aim": plan.aim,
         "predicted_rest": plan.predicted_rest.tolist(),
+        "speed_limited_by": plan.speed_limited_by,
         "duration": float(plan.times[-1]),
         "samples": len(plan.times),
         "zmp_violation": plan.zmp_violation,

@@ -25,6 +25,7 @@ from dmp_kick.core.kick_geometry import (
 )
 from dmp_kick.core.plan import (
     INWARD_FOLLOW_THROUGHS,
+    JointSpeedExceeded,
     KickPlanner,
     KickUnreachable,
     PlanOptions,
@@ -128,6 +129,7 @@ def test_the_power_kick_is_fast_and_within_the_motors() -> None:
         ("support_transition", -0.1, "support_transition must be >= 0"),
         ("landing_margin", -0.001, "landing_margin must be >= 0"),
         ("time_scale", 5.0, "time_scale must be within 0.25 .. 4"),
+        ("joint_speed_slack", 0.5, "joint_speed_slack must be within 0 .. 0.5"),
     ],
 )
 def test_plan_options_refuse_values_out_of_range(field, value, message) -> None:
@@ -329,6 +331,57 @@ def test_a_slow_kick_that_would_graze_the_support_foot_meets_the_ball_off_the_ed
     assert np.linalg.norm(path[plan.contact_index] - contact) < 1e-3
     # The 2 m kick of the same ball, struck with a more turned sole, passes with the middle.
     assert not planner.plan(ball, (ball[0] + 2.0, ball[1])).inward_strike
+
+
+def test_a_kick_a_little_too_fast_for_the_knee_is_struck_as_fast_as_the_knee_allows() -> None:
+    """The far grid ball that ``paper-nearest`` refused for 2 m (its kicking knee at 6.99 of
+    6.96 rad/s): struck a little slower, every joint within its speed limit, the predicted
+    rest within the 5 % slack short of the 2 m asked; without the slack, refused by the knee."""
+    ball = np.array([0.1945, -0.0308, BALL_RADIUS])
+    wide = Workspace(0.15, 0.2, -0.06, -0.025)
+    strict = KickPlanner(
+        PRIMITIVE,
+        PlanOptions(method="paper-nearest", workspace=wide, joint_speed_slack=0.0),
+        calibration=CALIBRATION,
+    )
+    with pytest.raises(JointSpeedExceeded, match=r"RKneePitch needs 6\.9[7-9] rad/s") as refused:
+        strict.plan(ball)
+    planner = KickPlanner(
+        PRIMITIVE, PlanOptions(method="paper-nearest", workspace=wide), calibration=CALIBRATION
+    )
+    plan = planner.plan(ball)
+    asked = planner.request(ball).contact_speed
+    assert plan.speed_limited_by == "RKneePitch"
+    ratio = refused.value.excess.limit / refused.value.excess.needed
+    assert ratio * asked > plan.contact_speed > 0.97 * asked
+    limits = np.array([joint(name).velocity for name in plan.joint_names])
+    assert np.all(np.abs(plan.joint_velocities) <= limits)
+    distance = float(np.hypot(*(plan.predicted_rest - ball[:2])))
+    assert 0.95 * 2.0 <= distance < 2.0
+    # A ball the kick serves as fast as asked is not slowed.
+    assert planner.plan(np.array([0.17, -0.05, BALL_RADIUS])).speed_limited_by is None
+
+
+def test_a_kick_too_fast_for_the_knee_beyond_the_slack_or_at_a_fixed_speed_is_refused() -> None:
+    """A ball 4.5 mm further in needs the knee 2 % beyond its limit: within its speed limit the
+    2 m kick would rest 5.7 % short, beyond the 5 % slack, so it is refused by the knee; a
+    10 % slack serves it. A contact speed fixed by hand is never slowed."""
+    ball = np.array([0.1945, -0.0353, BALL_RADIUS])
+    wide = Workspace(0.15, 0.2, -0.06, -0.025)
+
+    def planner(slack: float) -> KickPlanner:
+        options = PlanOptions(method="paper-nearest", workspace=wide, joint_speed_slack=slack)
+        return KickPlanner(PRIMITIVE, options, calibration=CALIBRATION)
+
+    with pytest.raises(JointSpeedExceeded, match=r"RKneePitch needs 7\.0[0-9] rad/s"):
+        planner(0.05).plan(ball)
+    looser = planner(0.1)
+    plan = looser.plan(ball)
+    assert plan.speed_limited_by == "RKneePitch"
+    assert 1.8 < float(np.hypot(*(plan.predicted_rest - ball[:2]))) < 0.95 * 2.0
+    asked = looser.request(ball).contact_speed
+    with pytest.raises(JointSpeedExceeded, match="RKneePitch"):
+        looser.plan(ball, contact_speed=asked)
 
 
 def test_a_ball_overlaps_a_resting_foot_where_its_centre_is_nearer_the_outline_than_its_radius():

@@ -414,9 +414,27 @@ def test_a_bad_target_is_refused_by_its_limit_and_the_next_good_one_is_served(
     assert status.values["state"] == "planned"
     rest = (float(status.values["predicted_rest_x"]), float(status.values["predicted_rest_y"]))
     assert rest == pytest.approx((3.17, -0.05), abs=1e-3)
+    assert status.values["speed_limited_by"] == "none"
     speed = float(status.values["contact_speed"])
     _, planned = CALIBRATION.strike_for(3.0, 0.0, DEFAULT_BALL)
     assert speed == pytest.approx(planned, abs=1e-4)
+
+
+def test_a_target_a_little_beyond_the_knee_is_served_slower_and_says_so(pipeline) -> None:
+    """From a far ball the knee's speed limits the 2 m straight kick to about 3.03 m: 3.15 m
+    asked is struck as fast as the knee allows, the ball predicted to rest within the 5 %
+    ``joint_speed_slack`` short of it, and the status names the joint."""
+    _, listener, status = pipeline
+    ball = (0.19, -0.04)
+    send_target(listener, ball[0] + 3.15, ball[1])
+    time.sleep(0.2)
+    listener.send_ball(*ball)
+    wait_for(lambda: listener.trajectories, 20, "the trajectory of the slowed kick")
+    assert status.values["state"] == "planned"
+    assert status.values["speed_limited_by"] == "RKneePitch"
+    assert "slowed to RKneePitch's speed limit" in status.message
+    rest = float(status.values["predicted_rest_x"]) - ball[0]
+    assert 0.95 * 3.15 <= rest < 3.1
 
 
 def test_a_stale_target_is_ignored_and_the_ball_kicked_the_default_distance(pipeline) -> None:

@@ -74,6 +74,14 @@ class TargetRefused(BallRefused):
     """A target the kick cannot serve (distance or direction); the message names the limit."""
 
 
+class JointSpeedExceeded(KickUnreachable):
+    """The planned kick drives a joint faster than its motor allows: ``excess`` says which."""
+
+    def __init__(self, message: str, excess: VelocityExcess) -> None:
+        super().__init__(message)
+        self.excess = excess
+
+
 @dataclass(frozen=True)
 class PlanOptions:
     """Everything ``plan_kick`` can be told; the defaults are the planner node's defaults."""
@@ -138,6 +146,13 @@ class PlanOptions:
     #: robots again (balls off the toe, the same map): CoP-share misses 29 -> 2, success
     #: 1947 -> 1976, no kick newly failing.
     landing_margin: float = 0.01
+    #: Share of the requested distance a kick may fall short by when the joints cannot swing
+    #: the strike as fast as the distance asks: it is then struck at the fastest contact speed
+    #: they allow (``KickPlan.speed_limited_by``); 0: refused. 5 %: a third of the ±15 % a kick
+    #: is judged by, which leaves the rest to the calibration's scatter. The farthest grid
+    #: balls of ``make eval`` (x 0.195 m) needed the kicking knee 0.1-2 % beyond its 6.96 rad/s
+    #: for a 2 m kick with the ``paper-nearest`` pelvis, which trails the demonstration there.
+    joint_speed_slack: float = 0.05
     com_correction: bool = True
     com_correction_iterations: int = 3
     verify_ik: bool = True
@@ -166,6 +181,10 @@ class PlanOptions:
             raise ValueError(f"default_distance must be positive, got {self.default_distance}")
         if not 0.0 <= self.max_direction <= math.pi / 2:
             raise ValueError(f"max_direction must be within 0 .. pi/2, got {self.max_direction}")
+        if not 0.0 <= self.joint_speed_slack < 0.5:
+            raise ValueError(
+                f"joint_speed_slack must be within 0 .. 0.5, got {self.joint_speed_slack}"
+            )
         if not 0.0 < self.ankle_torque_share <= 1.0:
             raise ValueError(
                 f"ankle_torque_share must be within (0, 1], got {self.ankle_torque_share}"
@@ -224,6 +243,10 @@ class KickPlan:
     #: Whether the ball was met off the edge's middle, towards the sole's inner side
     #: (``strike_geometry``), because the middle would have grazed the support foot.
     inward_strike: bool = False
+    #: The joint whose speed limit had the strike slowed below the speed the requested
+    #: distance asks (``PlanOptions.joint_speed_slack``; ``predicted_rest`` is the slower
+    #: kick's), or None.
+    speed_limited_by: str | None = None
 
     @property
     def contact_speed(self) -> float:
@@ -665,9 +688,50 @@ class KickPlanner:
         """
         started = time.perf_counter()
         request = self.request(ball_position, target, contact_speed=contact_speed, aim=aim)
-        plan = self._plan(np.asarray(ball_position, dtype=float), request, request.contact_speed)
+        ball = np.asarray(ball_position, dtype=float)
+        try:
+            plan = self._plan(ball, request, request.contact_speed)
+        except JointSpeedExceeded as too_fast:
+            if contact_speed is not None:
+                raise  # a speed fixed by hand is planned as asked or not at all
+            plan = self._slower_plan(ball, target, aim, request, too_fast)
         plan.planning_time = time.perf_counter() - started
         return plan
+
+    def _slower_plan(
+        self,
+        ball: Array,
+        target: ArrayLike | None,
+        aim: float | None,
+        request: KickRequest,
+        too_fast: JointSpeedExceeded,
+    ) -> KickPlan:
+        """The kick struck at the fastest contact speed the joints allow, if its predicted
+        distance stays within ``joint_speed_slack`` of the request; else ``too_fast``. Joint
+        speeds scale about with the contact speed (not exactly: the wind-up is scaled too), so
+        the speed is lowered by the excess ratio until the plan passes, at most three times."""
+        model, slack = self.calibration, self.options.joint_speed_slack
+        if model is None or slack == 0.0:
+            raise too_fast
+        shortest = (1.0 - slack) * request.distance
+        speed, excess = request.contact_speed, too_fast.excess
+        for _ in range(3):
+            # 0.1 % under the ratio: the sampled joint speeds are not exactly proportional.
+            speed *= 0.999 * excess.limit / excess.needed
+            try:
+                slower = self.request(ball, target, contact_speed=speed, aim=aim)
+            except TargetRefused:
+                raise too_fast from None  # the direction law leaves its aims at that speed
+            if model.rest_distance(speed, slower.place, slower.aim) < shortest:
+                raise too_fast
+            try:
+                plan = self._plan(ball, slower, speed)
+            except JointSpeedExceeded as again:
+                excess = again.excess
+                continue
+            plan.speed_limited_by = too_fast.excess.joint
+            return plan
+        raise too_fast
 
     def _plan(self, ball: Array, request: KickRequest, speed: float) -> KickPlan:
         options, model, solver = self.options, self.com_model, self.ik
@@ -732,8 +796,8 @@ class KickPlanner:
                 correction = multibody - pelvis_plan.zmp
         joint_velocities = np.gradient(solution.positions, options.dt, axis=0)
         if (too_fast := velocity_excess(solution.joint_names, joint_velocities)) is not None:
-            raise KickUnreachable(
-                f"{where}: {too_fast.describe()}{self._slower(request, speed, too_fast)}"
+            raise JointSpeedExceeded(
+                f"{where}: {too_fast.describe()}{self._slower(request, speed, too_fast)}", too_fast
             )
 
         side = request.kick_side

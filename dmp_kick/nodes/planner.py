@@ -148,6 +148,14 @@ PARAMETERS = ParameterTable(
             range=(0.0, 1.5707963267948966),
         ),
         ParameterSpec(
+            "joint_speed_slack",
+            _DEFAULTS.joint_speed_slack,
+            "Share of the requested distance a kick may fall short by when the joints cannot"
+            " swing it as fast as the distance asks: it is then struck as fast as they allow;"
+            " 0: such a kick is refused.",
+            range=(0.0, 0.49),
+        ),
+        ParameterSpec(
             "target_timeout",
             2.0,
             "A /kick/target older than this (by its stamp) is ignored: the ball is then kicked"
@@ -281,6 +289,7 @@ class Planner(Node):
             strike_height=p.get("strike_height", float),
             default_distance=p.get("default_distance", float),
             max_direction=p.get("max_direction", float),
+            joint_speed_slack=p.get("joint_speed_slack", float),
             com_correction=p.get("com_correction", bool),
             time_scale=p.get("time_scale", float),
             workspace=Workspace(
@@ -497,7 +506,12 @@ class Planner(Node):
             DiagnosticStatus.OK,
             f"planned a {plan.kick_side} kick ({plan.method}) to ball "
             f"({ball[0]:.3f}, {ball[1]:.3f}) at {plan.contact_speed:.2f} m/s in "
-            f"{1000 * plan.planning_time:.1f} ms",
+            f"{1000 * plan.planning_time:.1f} ms"
+            + (
+                ""
+                if plan.speed_limited_by is None
+                else f" (slowed to {plan.speed_limited_by}'s speed limit)"
+            ),
             state="planned",
             kick_side=plan.kick_side,
             method=plan.method,
@@ -510,6 +524,7 @@ class Planner(Node):
             aim=f"{plan.aim:.5f}",
             predicted_rest_x=f"{rest[0]:.4f}",
             predicted_rest_y=f"{rest[1]:.4f}",
+            speed_limited_by=plan.speed_limited_by or "none",
             target="none" if target is None else f"{target[0]:.4f},{target[1]:.4f}",
         )
 

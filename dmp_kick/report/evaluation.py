@@ -303,9 +303,11 @@ def largest_distance(
     straight ahead as every power kick is: the calibration's longest in that direction, or the
     longest the joints allow (bisection on the distance, ``steps`` plans); None if not even the
     shortest calibrated kick is planned."""
+    # Without the joint-speed slack: the longest kick struck at the speed its distance asks,
+    # not one the planner would slow (and roll up to the slack short).
     planner = KickPlanner(
         primitive,
-        PlanOptions(),
+        PlanOptions(joint_speed_slack=0.0),
         calibration=calibration,
         workspace_map=workspace,
         com_model=model,
