@@ -23,6 +23,7 @@ SECTIONS = (
     "## Simulator real-time factor",
     "## Recorder: sustained rate and CPU",
     "## Memory: peak RSS of each node during a kick",
+    "## Idle CPU of every node at its default settings",
 )
 
 #: One row per target check in the Targets table (the items the issue names).
@@ -44,6 +45,8 @@ TARGET_ITEMS = (
     "recorder, zero loss",
     "recorder CPU",
     "peak RSS per node",
+    "idle CPU, sim and sim_bridge",
+    "idle CPU, every other node",
 )
 
 

@@ -7,6 +7,7 @@
 * ``simulation``: physics-only and lock-step ROS real-time factors.
 * ``recorder``: the largest zero-loss JointState rate for a minute, and the recorder's CPU.
 * ``memory``: peak RSS of every node during a kick.
+* ``idle``: CPU of every node at its default settings, nothing commanded.
 
 In-process work runs on one thread: BLAS is limited to one thread (threadpoolctl), since
 OpenBLAS's worker threads, competing for a loaded 2-core machine, turned a 1.7 ms fit into
@@ -54,6 +55,7 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
     from dmp_kick.bench import (
         dds,
         dmp_compare,
+        idle,
         memory,
         planning,
         quaternion_dmp,
@@ -76,6 +78,7 @@ def run_benchmarks(options: BenchOptions) -> list[Section]:
         ("simulator", lambda: [simulation.run(workdir / "sim", options.smoke)]),
         ("recorder", lambda: [recorder.run(workdir / "recorder", options.smoke)]),
         ("memory during a kick", lambda: [memory.run(workdir / "memory", options.smoke)]),
+        ("idle CPU", lambda: [idle.run(workdir / "idle", options.smoke)]),
     )
     sections: list[Section] = []
     with threadpool_limits(limits=1):

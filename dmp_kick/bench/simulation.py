@@ -179,7 +179,7 @@ def _island_comparison(rounds: int) -> tuple[Stats, Stats]:
     return Stats.of(times[0]), Stats.of(times[1])
 
 
-def _clock_sample(
+def clock_sample(
     node: Node, executor: SingleThreadedExecutor, group: NodeGroup
 ) -> tuple[float, int]:
     """(wall time, simulation time ns) of one /clock message, from a subscription made for it
@@ -211,9 +211,9 @@ def _running_loop(
         with driver_node("bench_lockstep", group.domain) as (node, executor):
             wait_for_nodes(node, executor, ["sim", "sim_bridge"], group)
             # Running once the clock moves; then a second to leave the start-up behind.
-            first = _clock_sample(node, executor, group)
+            first = clock_sample(node, executor, group)
             deadline = time.monotonic() + 60.0
-            while _clock_sample(node, executor, group)[1] <= first[1] + 10 * PERIOD_NS:
+            while clock_sample(node, executor, group)[1] <= first[1] + 10 * PERIOD_NS:
                 if time.monotonic() > deadline:
                     raise BenchError("timed out after 60 s waiting for the lock-step loop")
             yield group, node, executor
@@ -249,10 +249,10 @@ def _lockstep_run(
             spin_for(executor, windows * window_seconds)
             samples = ticks[start:]
         else:
-            samples = [_clock_sample(node, executor, group)]
+            samples = [clock_sample(node, executor, group)]
             for _ in range(windows):
                 spin_for(executor, window_seconds)
-                samples.append(_clock_sample(node, executor, group))
+                samples.append(clock_sample(node, executor, group))
         cpu = {name: cpu_seconds(group.pid(name)) - cpu_start[name] for name in cpu_start}
     if len(samples) < 2:
         raise RuntimeError("the simulation clock did not advance while measured")
