@@ -54,22 +54,21 @@ Readings (all per sample; the target is what eq. 9's midpoint becomes):
   follows the demonstration up to the decaying start transient; where it is not, the ZMP rides
   the bound and the backward part makes the pelvis lean early, just enough.
 
-Measured on the grid of docs/EVALUATION.md (50 balls, the shipped 2.3 s kick, ``make eval``):
-the midpoint target ignores the demonstration and centres the COM over the support sole, up to
-34 mm from the demonstrated pelvis (y +17 mm where the pattern holds −12 mm); the kicking ankle
-roll or the support hip roll then leaves its limit on 44 balls (refused by the IK), and the 6
-it plans tilt the support sole by 2.7-4.2° in simulation (for ball (0.17, −0.025) the support
-HipRoll comes within 2 mrad of its limit): 0/50 successful kicks for ``paper-start`` and
-``paper-backward``. ``paper-nearest`` plans all 50 with the model ZMP inside the bounds, within
-5.9 mm of the pattern (``qp``: 5.6 mm), and kicks 50/50 successfully; it is the reading
-docs/EVALUATION.md shows in its own Fig. 2. With today's 1.47 s power kick asked for 2 m it
-succeeds on 43/50 (``qp`` 49/50): 6 of its 7 refusals are the farthest balls (x ≥ 0.19 m),
-whose kicking knee needs 6.97-7.79 rad/s at the strike, over its 6.96 limit. Its pelvis is
-further behind the pattern there (x 21 mm in the support frame against qp's 27.5 and the pattern's
-30 mm at (0.192, −0.043)), so the leg is more extended: pinned to the demonstration's ZMP where
-that is inside the bounds, the pelvis's deviation from the pattern evolves as the free pendulum
-and can only grow towards the phases where the ZMP rides a bound; ``qp`` uses the band's room
-before them.
+Measured by ``make eval`` (docs/EVALUATION.md at 4ed8527: the 50 grid balls, the 1.47 s power
+kick asked for 2 m): the midpoint target ignores the demonstration and centres the COM over the
+support sole, far from the demonstrated pelvis, and ``paper-start`` and ``paper-backward`` are
+refused on all 50 (the kicking leg's reach, or its ankle roll 0.05-0.07 rad past its limit).
+``paper-nearest`` plans all 50 with the model ZMP inside the bounds, its pelvis within 23.8 mm of
+the pattern (median RMS 10.0 mm; ``qp`` 4.7 and 13.8 mm), and kicks 50/50 successfully; it is
+the reading docs/EVALUATION.md shows in its own Fig. 2. Its pelvis trails the pattern at the
+strike more than ``qp``'s (8.8 mm at (0.1945, −0.0353)), so the kicking leg is more extended
+there: from the two farthest balls (x 0.195 m) the knee would need 6.97-6.99 rad/s of its 6.96,
+and the planner strikes 1-2 % slower instead (``PlanOptions.joint_speed_slack``; the balls
+rolled 1.98 and 1.92 m). Pinned to the demonstration's ZMP where that is inside the bounds, the
+pelvis's deviation from the pattern evolves as the free pendulum and can only grow towards the
+phases where the ZMP rides a bound; ``qp`` uses the band's room before them. Asked for the
+largest distance ``qp`` serves, it is refused on 22 of the 50 balls (the knee's speed or the
+ankle roll's limit at the fastest strikes).
 
 Tried and dropped (test_pelvis.py::test_dropped_readings_diverge measures them on a 1.5 s kick):
 
