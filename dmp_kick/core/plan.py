@@ -684,7 +684,9 @@ class KickPlanner:
         plans so: no distance or direction law is needed for them). Raises
         :class:`~dmp_kick.core.kick_geometry.BallRefused` for a ball that must not be kicked,
         :class:`TargetRefused` for a target that cannot be served, and :class:`KickUnreachable` when
-        the joints cannot follow the plan; the message says why.
+        the joints cannot follow the plan (:class:`JointSpeedExceeded` for a joint's speed, once
+        a slower strike within ``joint_speed_slack`` of the distance has been tried too; never
+        for a ``contact_speed`` given); the message says why.
         """
         started = time.perf_counter()
         request = self.request(ball_position, target, contact_speed=contact_speed, aim=aim)
