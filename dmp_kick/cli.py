@@ -155,7 +155,7 @@ def _calibrate(args: argparse.Namespace) -> int:
     from dmp_kick.core.primitive_io import load_primitive
     from dmp_kick.progress import progress_bar
     from dmp_kick.resources import default_calibration_file, default_primitive_file
-    from dmp_kick.sim.calibration import calibrate, calibration_tasks
+    from dmp_kick.sim.calibration import calibrate, calibration_kick_count
 
     try:
         primitive = load_primitive(
@@ -163,7 +163,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         )
     except ValueError as error:
         raise CommandError(str(error)) from error
-    with progress_bar(len(calibration_tasks(primitive)), "calibrate") as bar:
+    with progress_bar(calibration_kick_count(primitive), "calibrate") as bar:
         try:
             model, runs = calibrate(
                 primitive, workers=args.workers, progress=lambda _done, _total: bar.update(1)

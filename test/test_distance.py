@@ -26,10 +26,12 @@ from dmp_kick.sim.calibration import (
     CALIBRATION_CASES,
     FASTEST_SPEED_RESOLUTION,
     STRAIGHT_SPEEDS,
+    CalibrationCase,
     _planner,
     _plans,
     case_speeds,
     floor_of,
+    straight_as_planned,
 )
 
 PRIMITIVE = load_primitive(default_primitive_file())
@@ -191,3 +193,32 @@ def test_a_straight_case_is_also_kicked_at_the_fastest_speed_its_joints_allow() 
     assert case_speeds(PRIMITIVE, middle) == STRAIGHT_SPEEDS
     aimed = next(c for c in CALIBRATION_CASES if c.aim != 0.0)
     assert case_speeds(PRIMITIVE, aimed) == aimed.speeds
+
+
+def test_the_second_pass_strikes_the_straight_cases_as_the_planner_strikes_straight() -> None:
+    """A straight request is struck along the direction law's aim for 0°, inwards by 1-2.4° at
+    1-1.4 m/s: the second pass kicks the straight cases so (a left kick mirrored) and leaves
+    the aimed cases as they were kicked."""
+    model = load_calibration(default_calibration_file())
+    right = CalibrationCase((0.17, -0.05), "right", 0.0, (1.0, 1.4))
+    left = CalibrationCase((0.17, 0.05), "left", 0.0, (1.0, 1.4))
+    aimed = CalibrationCase((0.17, -0.1), "right", math.radians(-30.0), (1.0,))
+    tasks = [(right, 1.0), (right, 1.4), (left, 1.4), (aimed, 1.0)]
+    again = straight_as_planned(model, tasks)
+    assert [(case.ball, speed) for case, speed in again] == [
+        ((0.17, -0.05), 1.0),
+        ((0.17, -0.05), 1.4),
+        ((0.17, 0.05), 1.4),
+    ]
+    aims = [case.aim for case, _ in again]
+    assert aims[0] == pytest.approx(model.aim_for(0.0, 1.0), abs=1e-12)
+    assert aims[1] == pytest.approx(model.aim_for(0.0, 1.4), abs=1e-12)
+    assert aims[2] == pytest.approx(-aims[1], abs=1e-12)
+    assert 0.5 < math.degrees(aims[1]) < 4.0 and aims[0] < aims[1]
+    # The shipped calibration was fitted so: its straight kicks (aimed kicks are 20° and more
+    # off) were struck within 0.3° of the aim its own direction law gives a straight request.
+    straight = [kick for kick in model.kicks if abs(kick.aim) < math.radians(10.0)]
+    assert len(straight) > 100
+    assert max(
+        abs(kick.aim - model.aim_for(0.0, kick.contact_speed)) for kick in straight
+    ) < math.radians(0.3)

@@ -1,35 +1,35 @@
 format_version: 3
 kind: dmp_kick/DistanceModel
 coefficients:
-- 0.0848552223725409
-- 0.9191268686874677
-- 0.17647999903674882
-- -1.4101261484807197
-- -0.9590503555981458
-- -0.05271724230563765
-- -0.3232509115620421
-- -0.01662030901137874
-- -0.1456162790796195
-- -5.516584228881131
-- 5.818893412432374
-- 3.404750423300941
-- -2.7212858742565884
+- 0.07001700412673383
+- 0.9690534266869807
+- 0.14232549865994637
+- -0.7717969242934423
+- -1.2062961975107886
+- -0.07152465871914208
+- -0.3013162310235825
+- -0.03210905371789629
+- -0.13968123054275627
+- -7.564038691133831
+- 6.832948917011052
+- 4.745707509528648
+- -3.3180790783258667
 direction_coefficients:
-- 0.037354841373586294
-- 0.8734540732398639
-- -0.011885006260444395
-- -0.05288840924133853
+- 0.036984470523232546
+- 0.8715342079389423
+- -0.009379564106297025
+- -0.05321031264443454
 aims:
 - -0.9599310885968813
 - 0.9599310885968813
-direction_residual_max_deg: 3.3200407671894054
+direction_residual_max_deg: 2.9958576680709177
 min_speed: 0.3
 max_speed: 1.4
 reference_ball:
 - 0.17
 - -0.045
-min_distance: 0.2362242369513285
-max_distance: 4.916536321689915
+min_distance: 0.23255645011617787
+max_distance: 4.848735280219993
 floor:
   rolling_deceleration: 0.3
   floor_friction: 1.0
@@ -113,955 +113,10 @@ strike:
 - -0.00123512
 - 0.013621051
 - -0.007903503
-residual_rms: 0.1308855675016189
-residual_max: 0.6709930601021341
-relative_residual_max: 0.3970540723359735
+residual_rms: 0.147060291058761
+residual_max: 0.6784575793624343
+relative_residual_max: 0.38355695984221716
 kicks:
-- contact_speed: 0.3
-  distance: 0.3532209711152564
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: 0.014932553439025763
-- contact_speed: 0.4
-  distance: 0.5413757787993215
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: 0.00700045685635317
-- contact_speed: 0.6
-  distance: 1.0012785294710884
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: -0.004550274112110694
-- contact_speed: 0.8
-  distance: 1.8802169281468235
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: -0.012437282547033114
-- contact_speed: 1.0
-  distance: 2.759577801100902
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: -0.019496051093057742
-- contact_speed: 1.2
-  distance: 3.8498272059839387
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: -0.024699416130419583
-- contact_speed: 1.3
-  distance: 4.741507294804907
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: -0.02708695587357573
-- contact_speed: 1.33
-  distance: 4.7574397620369355
-  ball:
-  - 0.15
-  - -0.03
-  aim: 0.0
-  direction: -0.02718262627363312
-- contact_speed: 0.3
-  distance: 0.1804362677482363
-  ball:
-  - 0.19
-  - -0.03
-  aim: 0.0
-  direction: 0.020279152624012888
-- contact_speed: 0.4
-  distance: 0.3084961947636259
-  ball:
-  - 0.19
-  - -0.03
-  aim: 0.0
-  direction: 0.008489604863681641
-- contact_speed: 0.6
-  distance: 0.7506524537754972
-  ball:
-  - 0.19
-  - -0.03
-  aim: 0.0
-  direction: -0.0056004738100244806
-- contact_speed: 0.8
-  distance: 1.2851052478124765
-  ball:
-  - 0.19
-  - -0.03
-  aim: 0.0
-  direction: -0.01022450443878739
-- contact_speed: 1.0
-  distance: 2.338467483367353
-  ball:
-  - 0.19
-  - -0.03
-  aim: 0.0
-  direction: -0.016354502345215738
-- contact_speed: 1.2
-  distance: 3.140213039077377
-  ball:
-  - 0.19
-  - -0.03
-  aim: 0.0
-  direction: -0.02008066140053006
-- contact_speed: 0.3
-  distance: 0.2930247421167971
-  ball:
-  - 0.15
-  - -0.07
-  aim: 0.0
-  direction: 0.04791330979001239
-- contact_speed: 0.4
-  distance: 0.45346664823958827
-  ball:
-  - 0.15
-  - -0.07
-  aim: 0.0
-  direction: 0.029520803830910297
-- contact_speed: 0.6
-  distance: 1.0135747868576492
-  ball:
-  - 0.15
-  - -0.07
-  aim: 0.0
-  direction: 0.0013176956041557012
-- contact_speed: 0.72
-  distance: 1.2645026742505125
-  ball:
-  - 0.15
-  - -0.07
-  aim: 0.0
-  direction: -0.004879827297956276
-- contact_speed: 0.3
-  distance: 0.15794094201378062
-  ball:
-  - 0.19
-  - -0.07
-  aim: 0.0
-  direction: 0.07633646553127015
-- contact_speed: 0.4
-  distance: 0.2554705934906969
-  ball:
-  - 0.19
-  - -0.07
-  aim: 0.0
-  direction: 0.041323176088480386
-- contact_speed: 0.6
-  distance: 0.6439441657102429
-  ball:
-  - 0.19
-  - -0.07
-  aim: 0.0
-  direction: 0.0016580414574433443
-- contact_speed: 0.61
-  distance: 0.6705659924545533
-  ball:
-  - 0.19
-  - -0.07
-  aim: 0.0
-  direction: 0.00037416764205516404
-- contact_speed: 0.3
-  distance: 0.31290310399742455
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: 0.015671019082180344
-- contact_speed: 0.4
-  distance: 0.49300872674203877
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: 0.006946425068950972
-- contact_speed: 0.6
-  distance: 1.0399293850085978
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: -0.006403709662014622
-- contact_speed: 0.8
-  distance: 1.7680639440509949
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: -0.013580743811552805
-- contact_speed: 1.0
-  distance: 2.668897132551742
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: -0.020664460301977373
-- contact_speed: 1.2
-  distance: 3.7181702481997636
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: -0.02577882313010989
-- contact_speed: 1.3
-  distance: 4.819765089522973
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: -0.028969531585484865
-- contact_speed: 1.4
-  distance: 4.867810486311804
-  ball:
-  - 0.155
-  - -0.03
-  aim: -0.0
-  direction: -0.02913934746185886
-- contact_speed: 0.3
-  distance: 0.1546357599054872
-  ball:
-  - 0.19
-  - -0.07
-  aim: -0.0
-  direction: 0.07943396128907838
-- contact_speed: 0.4
-  distance: 0.25194680702564526
-  ball:
-  - 0.19
-  - -0.07
-  aim: -0.0
-  direction: 0.04154209127590125
-- contact_speed: 0.6
-  distance: 0.6339922523265143
-  ball:
-  - 0.19
-  - -0.07
-  aim: -0.0
-  direction: 0.0007061640448414615
-- contact_speed: 0.61
-  distance: 0.6602689190328309
-  ball:
-  - 0.19
-  - -0.07
-  aim: -0.0
-  direction: -0.0004754879914408243
-- contact_speed: 0.3
-  distance: 0.24119780436543514
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: 0.020100277849438575
-- contact_speed: 0.4
-  distance: 0.38406553130086185
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: 0.009844305761217394
-- contact_speed: 0.6
-  distance: 0.8547522446973215
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: -0.004774494494708205
-- contact_speed: 0.8
-  distance: 1.457240763427854
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: -0.011023934963708893
-- contact_speed: 1.0
-  distance: 2.4654438494383815
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: -0.016879662291412263
-- contact_speed: 1.2
-  distance: 4.0322654566441924
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: -0.022604787428294294
-- contact_speed: 1.3
-  distance: 4.787120814846051
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: -0.024824624209290023
-- contact_speed: 1.4
-  distance: 5.352136043150108
-  ball:
-  - 0.17
-  - -0.03
-  aim: 0.0
-  direction: -0.02638735695689296
-- contact_speed: 0.3
-  distance: 0.2726434919968944
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: 0.015317678922829462
-- contact_speed: 0.4
-  distance: 0.4475223752232502
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: 0.006006832352249915
-- contact_speed: 0.6
-  distance: 0.8515065215872815
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: -0.004840979659879574
-- contact_speed: 0.8
-  distance: 1.7234150520524056
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: -0.013358416963952846
-- contact_speed: 1.0
-  distance: 2.429753758256335
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: -0.019880610378479883
-- contact_speed: 1.2
-  distance: 3.696595447419203
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: -0.0246955521364157
-- contact_speed: 1.3
-  distance: 4.416381251894544
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: -0.026535976099303565
-- contact_speed: 1.4
-  distance: 4.477831723272006
-  ball:
-  - 0.165
-  - -0.03
-  aim: -0.0
-  direction: -0.030182786739448145
-- contact_speed: 0.3
-  distance: 0.23982022902662484
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: 0.03426863788414866
-- contact_speed: 0.4
-  distance: 0.3936249230541785
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: 0.016703434286775537
-- contact_speed: 0.6
-  distance: 0.7710061278831509
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: 0.00029449466754128225
-- contact_speed: 0.8
-  distance: 1.5572359549503882
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: -0.01294760707155134
-- contact_speed: 1.0
-  distance: 2.2223079100776038
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: -0.019001878524154758
-- contact_speed: 1.2
-  distance: 3.2930714501971234
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: -0.02747948455769153
-- contact_speed: 1.3
-  distance: 4.145821007812623
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: -0.029852855944457708
-- contact_speed: 1.4
-  distance: 4.842245870803282
-  ball:
-  - 0.17
-  - -0.05
-  aim: 0.0
-  direction: -0.033062336060093
-- contact_speed: 0.3
-  distance: 0.256054737900213
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: 0.023232317862438234
-- contact_speed: 0.4
-  distance: 0.4085821400090099
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: 0.012230866082611523
-- contact_speed: 0.6
-  distance: 0.8585662599095343
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: -0.003130263343815247
-- contact_speed: 0.8
-  distance: 1.5086512875325733
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: -0.010921517899209006
-- contact_speed: 1.0
-  distance: 2.405949132809111
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: -0.018859616748739823
-- contact_speed: 1.2
-  distance: 3.878480545218906
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: -0.024148749462143657
-- contact_speed: 1.3
-  distance: 4.553473796474714
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: -0.026676221223334746
-- contact_speed: 1.4
-  distance: 4.945086236597291
-  ball:
-  - 0.165
-  - -0.035
-  aim: 0.0
-  direction: -0.02922239890010624
-- contact_speed: 0.3
-  distance: 0.20328531532865704
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: 0.048256442157304257
-- contact_speed: 0.4
-  distance: 0.30810956771765424
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: 0.03283822548621657
-- contact_speed: 0.6
-  distance: 0.7024126463575886
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: 0.0012659164903439024
-- contact_speed: 0.8
-  distance: 1.2272408951067832
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: -0.008042839721629775
-- contact_speed: 1.0
-  distance: 2.0173517816624384
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: -0.01801712616545647
-- contact_speed: 1.2
-  distance: 3.1206971575923594
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: -0.027866549193607856
-- contact_speed: 1.3
-  distance: 3.9262177145589034
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: -0.030595540209928062
-- contact_speed: 1.4
-  distance: 4.704918979123715
-  ball:
-  - 0.18
-  - -0.06
-  aim: 0.0
-  direction: -0.03376509287872648
-- contact_speed: 0.3
-  distance: 0.27728227288653706
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: 0.04273441362049842
-- contact_speed: 0.4
-  distance: 0.4308245342473486
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: 0.02513512636611201
-- contact_speed: 0.6
-  distance: 0.8637068632504145
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: 0.0009389544769851942
-- contact_speed: 0.8
-  distance: 1.455526335052032
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: -0.011594484473245417
-- contact_speed: 1.0
-  distance: 2.40717776384465
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: -0.02209346460752535
-- contact_speed: 1.2
-  distance: 3.8333457440906407
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: -0.03129934005238803
-- contact_speed: 1.3
-  distance: 4.499805557416089
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: -0.03542158118806869
-- contact_speed: 1.4
-  distance: 4.8861653408378265
-  ball:
-  - 0.155
-  - -0.06
-  aim: 0.0
-  direction: -0.03816242555620675
-- contact_speed: 0.3
-  distance: 0.2988787864229327
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: 0.028361780046367652
-- contact_speed: 0.4
-  distance: 0.4586430842885765
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: 0.015924325242723518
-- contact_speed: 0.6
-  distance: 0.94997928298893
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: -0.0033263282188048114
-- contact_speed: 0.8
-  distance: 1.630375862886064
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: -0.01274008396941254
-- contact_speed: 1.0
-  distance: 2.757084037082129
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: -0.022885915542670117
-- contact_speed: 1.2
-  distance: 3.6412322395372883
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: -0.02744814726534142
-- contact_speed: 1.3
-  distance: 4.202524417408374
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: -0.03046951022195761
-- contact_speed: 1.4
-  distance: 5.164602382164279
-  ball:
-  - 0.155
-  - -0.045
-  aim: 0.0
-  direction: -0.033743653061731146
-- contact_speed: 0.3
-  distance: 0.17127041701911055
-  ball:
-  - 0.19
-  - -0.05
-  aim: 0.0
-  direction: 0.042541641110499885
-- contact_speed: 0.4
-  distance: 0.2897445949177791
-  ball:
-  - 0.19
-  - -0.05
-  aim: 0.0
-  direction: 0.01983649427282497
-- contact_speed: 0.6
-  distance: 0.703748126203704
-  ball:
-  - 0.19
-  - -0.05
-  aim: 0.0
-  direction: -0.00305290474628487
-- contact_speed: 0.8
-  distance: 1.222373727168043
-  ball:
-  - 0.19
-  - -0.05
-  aim: 0.0
-  direction: -0.009733513795120583
-- contact_speed: 1.0
-  distance: 2.162802556807796
-  ball:
-  - 0.19
-  - -0.05
-  aim: 0.0
-  direction: -0.01883852428890907
-- contact_speed: 1.13
-  distance: 2.6303694101578055
-  ball:
-  - 0.19
-  - -0.05
-  aim: 0.0
-  direction: -0.019449187754737713
-- contact_speed: 0.3
-  distance: 0.19115428017570224
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: 0.03185730709502664
-- contact_speed: 0.4
-  distance: 0.31329825417206375
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: 0.01569779104125731
-- contact_speed: 0.6
-  distance: 0.7407066482514061
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: -0.004208100140314247
-- contact_speed: 0.8
-  distance: 1.2528349322160883
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: -0.011538913994557332
-- contact_speed: 1.0
-  distance: 2.2478967560543035
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: -0.018150124133800856
-- contact_speed: 1.2
-  distance: 3.1896136574516802
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: -0.021798945223022288
-- contact_speed: 1.3
-  distance: 3.7467192849409057
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: -0.026006365594138044
-- contact_speed: 1.32
-  distance: 3.907687801610982
-  ball:
-  - 0.185
-  - -0.04
-  aim: 0.0
-  direction: -0.025058637614055506
-- contact_speed: 0.3
-  distance: 0.22900280706681972
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: 0.0362233539478769
-- contact_speed: 0.4
-  distance: 0.3798804079069281
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: 0.017640302908544802
-- contact_speed: 0.6
-  distance: 0.7456864190245424
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: 0.00031562987209267373
-- contact_speed: 0.8
-  distance: 1.5207509234263694
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: -0.013599211473646775
-- contact_speed: 1.0
-  distance: 2.2419091416707846
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: -0.019500426972169325
-- contact_speed: 1.2
-  distance: 3.222673296067016
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: -0.028585604803084495
-- contact_speed: 1.3
-  distance: 4.058712304465
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: -0.03051266824393321
-- contact_speed: 1.4
-  distance: 4.700078860574611
-  ball:
-  - 0.17
-  - -0.05
-  aim: -0.0
-  direction: -0.03348029506035166
-- contact_speed: 0.3
-  distance: 0.22758841088233828
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: 0.025598913856810752
-- contact_speed: 0.4
-  distance: 0.38132210614260725
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: 0.009985730943502543
-- contact_speed: 0.6
-  distance: 0.7584554713395529
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: -0.00328886466613475
-- contact_speed: 0.8
-  distance: 1.367640341104066
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: -0.011877516600767253
-- contact_speed: 1.0
-  distance: 2.221734699246361
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: -0.01962047742107911
-- contact_speed: 1.2
-  distance: 3.4896515198437097
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: -0.026759294536589137
-- contact_speed: 1.3
-  distance: 4.409177955567529
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: -0.028945513783899552
-- contact_speed: 1.4
-  distance: 5.165404706950346
-  ball:
-  - 0.175
-  - -0.04
-  aim: -0.0
-  direction: -0.030365781506393085
-- contact_speed: 0.3
-  distance: 0.281129439003144
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: 0.03138434916682259
-- contact_speed: 0.4
-  distance: 0.40464453741395884
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: 0.0233385988255453
-- contact_speed: 0.6
-  distance: 0.8598478312377623
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: -0.0011165111378679824
-- contact_speed: 0.8
-  distance: 1.4795001482886978
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: -0.012024910615746424
-- contact_speed: 1.0
-  distance: 2.446534382378556
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: -0.022799005847405625
-- contact_speed: 1.2
-  distance: 3.9572919721001503
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: -0.03129196334242015
-- contact_speed: 1.3
-  distance: 4.015411731162539
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: -0.03204078839921658
-- contact_speed: 1.4
-  distance: 5.160450513484602
-  ball:
-  - 0.16
-  - -0.055
-  aim: -0.0
-  direction: -0.03811462163479992
-- contact_speed: 0.3
-  distance: 0.18632518331684217
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: 0.03857549271399743
-- contact_speed: 0.4
-  distance: 0.30562745291627447
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: 0.01889046706735877
-- contact_speed: 0.6
-  distance: 0.7088059466171444
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: -0.003717870462980782
-- contact_speed: 0.8
-  distance: 1.227669359079674
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: -0.012448169103004843
-- contact_speed: 1.0
-  distance: 2.1357220489893916
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: -0.01937614774465211
-- contact_speed: 1.2
-  distance: 3.3616569590399155
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: -0.027098511454098105
-- contact_speed: 1.3
-  distance: 4.23606725385603
-  ball:
-  - 0.185
-  - -0.045
-  aim: -0.0
-  direction: -0.028978270796743012
 - contact_speed: 0.5
   distance: 0.3249486614609326
   ball:
@@ -1398,4 +453,935 @@ kicks:
   - 0.02
   aim: 0.6981317007977318
   direction: 0.5784849544582816
+- contact_speed: 0.3
+  distance: 0.33307565436101805
+  ball:
+  - 0.15
+  - -0.03
+  aim: -0.024601746363709695
+  direction: -0.004254982758939732
+- contact_speed: 0.4
+  distance: 0.5610790610937725
+  ball:
+  - 0.15
+  - -0.03
+  aim: -0.01854654296562614
+  direction: -0.009688617877373433
+- contact_speed: 0.6
+  distance: 0.9969471774767468
+  ball:
+  - 0.15
+  - -0.03
+  aim: -0.006436284596859995
+  direction: -0.01013451265754434
+- contact_speed: 0.8
+  distance: 1.8639567389302825
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.005673896707609633
+  direction: -0.007622229246924004
+- contact_speed: 1.0
+  distance: 2.7786656532612803
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.017784145947913565
+  direction: -0.004635624440763463
+- contact_speed: 1.2
+  distance: 4.400987220235985
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.0298946081323172
+  direction: -0.0004924277474085184
+- contact_speed: 1.3
+  distance: 4.526432610412613
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.035949964400136904
+  direction: 0.0030259658613322788
+- contact_speed: 1.33
+  distance: 4.541382728891605
+  ball:
+  - 0.15
+  - -0.03
+  aim: 0.037766591442552074
+  direction: 0.0045562204902968835
+- contact_speed: 0.3
+  distance: 0.19113306464038235
+  ball:
+  - 0.19
+  - -0.03
+  aim: -0.024601746363709695
+  direction: -0.005087035890235074
+- contact_speed: 0.4
+  distance: 0.3210366732281415
+  ball:
+  - 0.19
+  - -0.03
+  aim: -0.01854654296562614
+  direction: -0.009108999929264044
+- contact_speed: 0.6
+  distance: 0.759926146463129
+  ball:
+  - 0.19
+  - -0.03
+  aim: -0.006436284596859995
+  direction: -0.011238025494483864
+- contact_speed: 0.8
+  distance: 1.2766879328863705
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.005673896707609633
+  direction: -0.005578996585669285
+- contact_speed: 1.0
+  distance: 2.292994770701911
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.017784145947913565
+  direction: -0.0013523745009506943
+- contact_speed: 1.2
+  distance: 3.172500384281429
+  ball:
+  - 0.19
+  - -0.03
+  aim: 0.0298946081323172
+  direction: 0.004673748591332258
+- contact_speed: 0.3
+  distance: 0.3131169253867359
+  ball:
+  - 0.15
+  - -0.07
+  aim: -0.024601746363709695
+  direction: 0.019930326137539593
+- contact_speed: 0.4
+  distance: 0.4731999063321331
+  ball:
+  - 0.15
+  - -0.07
+  aim: -0.01854654296562614
+  direction: 0.00957925940160904
+- contact_speed: 0.6
+  distance: 0.8829799600573852
+  ball:
+  - 0.15
+  - -0.07
+  aim: -0.006436284596859995
+  direction: 0.0010936159462860172
+- contact_speed: 0.3
+  distance: 0.1572367158294791
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.024601746363709695
+  direction: 0.0502579730982379
+- contact_speed: 0.4
+  distance: 0.2705594403421752
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.01854654296562614
+  direction: 0.016024002359484844
+- contact_speed: 0.6
+  distance: 0.588950298945638
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.006436284596859995
+  direction: 0.003080255752716295
+- contact_speed: 0.61
+  distance: 0.6071009754307721
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.0058307749066816034
+  direction: 0.0024439743620330544
+- contact_speed: 0.3
+  distance: 0.3314294201153411
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.024601746363709695
+  direction: -0.007210078435523979
+- contact_speed: 0.4
+  distance: 0.5092366906058696
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.01854654296562614
+  direction: -0.009923986334200035
+- contact_speed: 0.6
+  distance: 0.9148834723819079
+  ball:
+  - 0.155
+  - -0.03
+  aim: -0.006436284596859995
+  direction: -0.01019260756695065
+- contact_speed: 0.8
+  distance: 1.7539748822921652
+  ball:
+  - 0.155
+  - -0.03
+  aim: 0.005673896707609633
+  direction: -0.008733283875429538
+- contact_speed: 1.0
+  distance: 2.9190668207612345
+  ball:
+  - 0.155
+  - -0.03
+  aim: 0.017784145947913565
+  direction: -0.00707517727535191
+- contact_speed: 1.2
+  distance: 3.7619610866524327
+  ball:
+  - 0.155
+  - -0.03
+  aim: 0.0298946081323172
+  direction: -0.0009112936661025782
+- contact_speed: 1.3
+  distance: 4.615589450633559
+  ball:
+  - 0.155
+  - -0.03
+  aim: 0.035949964400136904
+  direction: 0.0011052933769765457
+- contact_speed: 1.4
+  distance: 4.448835845249532
+  ball:
+  - 0.155
+  - -0.03
+  aim: 0.04200542829458539
+  direction: 0.005213520969417646
+- contact_speed: 0.3
+  distance: 0.1549073797052021
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.024601746363709695
+  direction: 0.051867833090559076
+- contact_speed: 0.4
+  distance: 0.26356863382847034
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.01854654296562614
+  direction: 0.01735096692407252
+- contact_speed: 0.6
+  distance: 0.6438311861999071
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.006436284596859995
+  direction: -0.005557856674027392
+- contact_speed: 0.61
+  distance: 0.6697336702920432
+  ball:
+  - 0.19
+  - -0.07
+  aim: -0.0058307749066816034
+  direction: -0.006196221794282972
+- contact_speed: 0.3
+  distance: 0.24772972823985562
+  ball:
+  - 0.17
+  - -0.03
+  aim: -0.024601746363709695
+  direction: -0.0038284665728525007
+- contact_speed: 0.4
+  distance: 0.3915709712721853
+  ball:
+  - 0.17
+  - -0.03
+  aim: -0.01854654296562614
+  direction: -0.007346675741780435
+- contact_speed: 0.6
+  distance: 0.8629447032011728
+  ball:
+  - 0.17
+  - -0.03
+  aim: -0.006436284596859995
+  direction: -0.01058467705886655
+- contact_speed: 0.8
+  distance: 1.463634180444832
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.005673896707609633
+  direction: -0.006173944014045382
+- contact_speed: 1.0
+  distance: 2.4132018671801236
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.017784145947913565
+  direction: -0.0023794789300790866
+- contact_speed: 1.2
+  distance: 3.911081265803437
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.0298946081323172
+  direction: 0.0023118986358816977
+- contact_speed: 1.3
+  distance: 4.624303684519271
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.035949964400136904
+  direction: 0.005078933327699688
+- contact_speed: 1.4
+  distance: 5.069164857338879
+  ball:
+  - 0.17
+  - -0.03
+  aim: 0.04200542829458539
+  direction: 0.007499186434272637
+- contact_speed: 0.3
+  distance: 0.2606514493083051
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.024601746363709695
+  direction: -0.0035137532361445294
+- contact_speed: 0.4
+  distance: 0.41002231008342366
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.01854654296562614
+  direction: -0.007491306123900566
+- contact_speed: 0.6
+  distance: 0.8627256034109216
+  ball:
+  - 0.165
+  - -0.03
+  aim: -0.006436284596859995
+  direction: -0.01069111429452578
+- contact_speed: 0.8
+  distance: 1.7095782667046686
+  ball:
+  - 0.165
+  - -0.03
+  aim: 0.005673896707609633
+  direction: -0.008532322692729036
+- contact_speed: 1.0
+  distance: 2.3928871638404217
+  ball:
+  - 0.165
+  - -0.03
+  aim: 0.017784145947913565
+  direction: -0.005307885609309432
+- contact_speed: 1.2
+  distance: 3.5880235519502888
+  ball:
+  - 0.165
+  - -0.03
+  aim: 0.0298946081323172
+  direction: -0.00036541067579435677
+- contact_speed: 1.3
+  distance: 4.088006003315184
+  ball:
+  - 0.165
+  - -0.03
+  aim: 0.035949964400136904
+  direction: 0.0016694021717395065
+- contact_speed: 1.4
+  distance: 4.477947344760861
+  ball:
+  - 0.165
+  - -0.03
+  aim: 0.04200542829458539
+  direction: 0.004809115790100932
+- contact_speed: 0.3
+  distance: 0.23143771440535302
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.024601746363709695
+  direction: 0.0171461086501342
+- contact_speed: 0.4
+  distance: 0.36351548264176325
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.01854654296562614
+  direction: 0.005403501590624635
+- contact_speed: 0.6
+  distance: 0.7775300498715269
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.006436284596859995
+  direction: -0.0058080679222373656
+- contact_speed: 0.8
+  distance: 1.5506172017772806
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.005673896707609633
+  direction: -0.007813878794827905
+- contact_speed: 1.0
+  distance: 2.2431852219186688
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.017784145947913565
+  direction: -0.0030487885648927747
+- contact_speed: 1.2
+  distance: 3.163223285423787
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.0298946081323172
+  direction: -0.002451192217968486
+- contact_speed: 1.3
+  distance: 3.9716518737465245
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.035949964400136904
+  direction: 0.0010115738163524411
+- contact_speed: 1.4
+  distance: 4.596903924653248
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.04200542829458539
+  direction: 0.002583456817618808
+- contact_speed: 0.3
+  distance: 0.2604967767245783
+  ball:
+  - 0.165
+  - -0.035
+  aim: -0.024601746363709695
+  direction: 0.0001809211581265182
+- contact_speed: 0.4
+  distance: 0.4042101892433941
+  ball:
+  - 0.165
+  - -0.035
+  aim: -0.01854654296562614
+  direction: -0.004146059102168054
+- contact_speed: 0.6
+  distance: 0.8673439932875733
+  ball:
+  - 0.165
+  - -0.035
+  aim: -0.006436284596859995
+  direction: -0.009065044979897909
+- contact_speed: 0.8
+  distance: 1.716259839320737
+  ball:
+  - 0.165
+  - -0.035
+  aim: 0.005673896707609633
+  direction: -0.007770474082408313
+- contact_speed: 1.0
+  distance: 2.3695059439142665
+  ball:
+  - 0.165
+  - -0.035
+  aim: 0.017784145947913565
+  direction: -0.004404273633443559
+- contact_speed: 1.2
+  distance: 3.58088155796317
+  ball:
+  - 0.165
+  - -0.035
+  aim: 0.0298946081323172
+  direction: -0.0002661459656360235
+- contact_speed: 1.3
+  distance: 4.3600114375849275
+  ball:
+  - 0.165
+  - -0.035
+  aim: 0.035949964400136904
+  direction: 0.0032112218626528482
+- contact_speed: 1.4
+  distance: 4.710881210011346
+  ball:
+  - 0.165
+  - -0.035
+  aim: 0.04200542829458539
+  direction: 0.006042651609805365
+- contact_speed: 0.3
+  distance: 0.1943345959162617
+  ball:
+  - 0.18
+  - -0.06
+  aim: -0.024601746363709695
+  direction: 0.031615808066096845
+- contact_speed: 0.4
+  distance: 0.3052372880137343
+  ball:
+  - 0.18
+  - -0.06
+  aim: -0.01854654296562614
+  direction: 0.012485037130588957
+- contact_speed: 0.6
+  distance: 0.7081983324417405
+  ball:
+  - 0.18
+  - -0.06
+  aim: -0.006436284596859995
+  direction: -0.0051706581050740465
+- contact_speed: 0.8
+  distance: 1.2331290721705366
+  ball:
+  - 0.18
+  - -0.06
+  aim: 0.005673896707609633
+  direction: -0.0027967042885554557
+- contact_speed: 1.0
+  distance: 1.988836137308618
+  ball:
+  - 0.18
+  - -0.06
+  aim: 0.017784145947913565
+  direction: -0.002701605504322429
+- contact_speed: 1.2
+  distance: 2.9797016489859103
+  ball:
+  - 0.18
+  - -0.06
+  aim: 0.0298946081323172
+  direction: -0.002293998615798339
+- contact_speed: 1.3
+  distance: 3.72924435504429
+  ball:
+  - 0.18
+  - -0.06
+  aim: 0.035949964400136904
+  direction: 0.0005954115342024956
+- contact_speed: 0.3
+  distance: 0.2879349162341165
+  ball:
+  - 0.155
+  - -0.06
+  aim: -0.024601746363709695
+  direction: 0.019537767338417833
+- contact_speed: 0.4
+  distance: 0.4340211759924985
+  ball:
+  - 0.155
+  - -0.06
+  aim: -0.01854654296562614
+  direction: 0.009273015834973702
+- contact_speed: 0.6
+  distance: 0.8735837323690335
+  ball:
+  - 0.155
+  - -0.06
+  aim: -0.006436284596859995
+  direction: -0.004875575666158959
+- contact_speed: 0.8
+  distance: 1.4637190230665533
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.005673896707609633
+  direction: -0.006433491821086154
+- contact_speed: 1.0
+  distance: 2.345048321701193
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.017784145947913565
+  direction: -0.0069577457822343645
+- contact_speed: 1.2
+  distance: 3.691673640302696
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.0298946081323172
+  direction: -0.005410499627957095
+- contact_speed: 1.3
+  distance: 4.288592870749095
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.035949964400136904
+  direction: -0.0045810627047621075
+- contact_speed: 1.4
+  distance: 4.612357662028637
+  ball:
+  - 0.155
+  - -0.06
+  aim: 0.04200542829458539
+  direction: -0.0016102966323896485
+- contact_speed: 0.3
+  distance: 0.3172508743244679
+  ball:
+  - 0.155
+  - -0.045
+  aim: -0.024601746363709695
+  direction: 0.004026464848735298
+- contact_speed: 0.4
+  distance: 0.47965039941773696
+  ball:
+  - 0.155
+  - -0.045
+  aim: -0.01854654296562614
+  direction: -0.0020059669124377335
+- contact_speed: 0.6
+  distance: 0.9648001165068586
+  ball:
+  - 0.155
+  - -0.045
+  aim: -0.006436284596859995
+  direction: -0.008914866573767558
+- contact_speed: 0.8
+  distance: 1.6214234787442376
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.005673896707609633
+  direction: -0.007989365751484734
+- contact_speed: 1.0
+  distance: 2.6902608622293185
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.017784145947913565
+  direction: -0.0075792651265749285
+- contact_speed: 1.2
+  distance: 4.226443122377772
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.0298946081323172
+  direction: -0.0037979108116964803
+- contact_speed: 1.3
+  distance: 4.693580300109332
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.035949964400136904
+  direction: -0.0015737603680353804
+- contact_speed: 1.4
+  distance: 4.85582341924555
+  ball:
+  - 0.155
+  - -0.045
+  aim: 0.04200542829458539
+  direction: 0.0025141419276694817
+- contact_speed: 0.3
+  distance: 0.17150353056013604
+  ball:
+  - 0.19
+  - -0.05
+  aim: -0.024601746363709695
+  direction: 0.02033894273240751
+- contact_speed: 0.4
+  distance: 0.3022945609820766
+  ball:
+  - 0.19
+  - -0.05
+  aim: -0.01854654296562614
+  direction: -6.846770847355895e-05
+- contact_speed: 0.6
+  distance: 0.7097188226225629
+  ball:
+  - 0.19
+  - -0.05
+  aim: -0.006436284596859995
+  direction: -0.008777491256677351
+- contact_speed: 0.8
+  distance: 1.2128124653268135
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.005673896707609633
+  direction: -0.004892922242115172
+- contact_speed: 1.0
+  distance: 2.113257970668737
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.017784145947913565
+  direction: -0.003251396171802694
+- contact_speed: 1.13
+  distance: 2.865833366787583
+  ball:
+  - 0.19
+  - -0.05
+  aim: 0.025655913072442468
+  direction: -0.002134937120872723
+- contact_speed: 0.3
+  distance: 0.20327341185303216
+  ball:
+  - 0.185
+  - -0.04
+  aim: -0.024601746363709695
+  direction: 0.004783805498731847
+- contact_speed: 0.4
+  distance: 0.32670726905544084
+  ball:
+  - 0.185
+  - -0.04
+  aim: -0.01854654296562614
+  direction: -0.0029608826755239113
+- contact_speed: 0.6
+  distance: 0.7459869453092481
+  ball:
+  - 0.185
+  - -0.04
+  aim: -0.006436284596859995
+  direction: -0.010161901182351215
+- contact_speed: 0.8
+  distance: 1.2473085451818045
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.005673896707609633
+  direction: -0.006860678695295632
+- contact_speed: 1.0
+  distance: 2.200696598436311
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.017784145947913565
+  direction: -0.0029625283415269537
+- contact_speed: 1.2
+  distance: 3.4383074225363672
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.0298946081323172
+  direction: 0.00010724039902748118
+- contact_speed: 1.3
+  distance: 4.318860060537148
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.035949964400136904
+  direction: 0.003336455603887861
+- contact_speed: 1.32
+  distance: 3.8698764899799367
+  ball:
+  - 0.185
+  - -0.04
+  aim: 0.03716104798859236
+  direction: 0.005171363948896598
+- contact_speed: 0.3
+  distance: 0.24552062652545656
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.024601746363709695
+  direction: 0.009614681924482501
+- contact_speed: 0.4
+  distance: 0.39273953710913323
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.01854654296562614
+  direction: -0.0007548110784761507
+- contact_speed: 0.6
+  distance: 0.7519496609428377
+  ball:
+  - 0.17
+  - -0.05
+  aim: -0.006436284596859995
+  direction: -0.005619426224508256
+- contact_speed: 0.8
+  distance: 1.514803888011179
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.005673896707609633
+  direction: -0.008488503453470244
+- contact_speed: 1.0
+  distance: 2.250474006139367
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.017784145947913565
+  direction: -0.0034595847765381787
+- contact_speed: 1.2
+  distance: 3.1452089799603997
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.0298946081323172
+  direction: -0.0030842998835268498
+- contact_speed: 1.3
+  distance: 3.739307175059173
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.035949964400136904
+  direction: -0.002071051669621428
+- contact_speed: 1.4
+  distance: 4.499714194518674
+  ball:
+  - 0.17
+  - -0.05
+  aim: 0.04200542829458539
+  direction: 0.00236765962074753
+- contact_speed: 0.3
+  distance: 0.22162022839312995
+  ball:
+  - 0.175
+  - -0.04
+  aim: -0.024601746363709695
+  direction: 0.006703878339504528
+- contact_speed: 0.4
+  distance: 0.35071304441346
+  ball:
+  - 0.175
+  - -0.04
+  aim: -0.01854654296562614
+  direction: -0.0025938898805406008
+- contact_speed: 0.6
+  distance: 0.7682278941972238
+  ball:
+  - 0.175
+  - -0.04
+  aim: -0.006436284596859995
+  direction: -0.00937907198519495
+- contact_speed: 0.8
+  distance: 1.3682572359880463
+  ball:
+  - 0.175
+  - -0.04
+  aim: 0.005673896707609633
+  direction: -0.0069564833087991836
+- contact_speed: 1.0
+  distance: 2.1830366249057205
+  ball:
+  - 0.175
+  - -0.04
+  aim: 0.017784145947913565
+  direction: -0.0049900927964447546
+- contact_speed: 1.2
+  distance: 3.369563381856137
+  ball:
+  - 0.175
+  - -0.04
+  aim: 0.0298946081323172
+  direction: -0.0012814029338896957
+- contact_speed: 1.3
+  distance: 4.237115797204288
+  ball:
+  - 0.175
+  - -0.04
+  aim: 0.035949964400136904
+  direction: 0.0016596719564406272
+- contact_speed: 1.4
+  distance: 4.867809513563586
+  ball:
+  - 0.175
+  - -0.04
+  aim: 0.04200542829458539
+  direction: 0.004228597943034985
+- contact_speed: 0.3
+  distance: 0.2664700677168128
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.024601746363709695
+  direction: 0.015900085146956615
+- contact_speed: 0.4
+  distance: 0.41837689927494537
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.01854654296562614
+  direction: 0.00498436500446074
+- contact_speed: 0.6
+  distance: 0.8689911594449152
+  ball:
+  - 0.16
+  - -0.055
+  aim: -0.006436284596859995
+  direction: -0.006888659943999134
+- contact_speed: 0.8
+  distance: 1.4756969349217557
+  ball:
+  - 0.16
+  - -0.055
+  aim: 0.005673896707609633
+  direction: -0.007125363400224491
+- contact_speed: 1.0
+  distance: 2.392830421961477
+  ball:
+  - 0.16
+  - -0.055
+  aim: 0.017784145947913565
+  direction: -0.0072182489544806005
+- contact_speed: 1.2
+  distance: 3.822421453650446
+  ball:
+  - 0.16
+  - -0.055
+  aim: 0.0298946081323172
+  direction: -0.005661333790065671
+- contact_speed: 1.3
+  distance: 4.506456769720335
+  ball:
+  - 0.16
+  - -0.055
+  aim: 0.035949964400136904
+  direction: -0.004332042744028501
+- contact_speed: 1.4
+  distance: 4.882803250172613
+  ball:
+  - 0.16
+  - -0.055
+  aim: 0.04200542829458539
+  direction: -0.001767834137838246
+- contact_speed: 0.3
+  distance: 0.18885489758022486
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.024601746363709695
+  direction: 0.012170490164258444
+- contact_speed: 0.4
+  distance: 0.30588246974966526
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.01854654296562614
+  direction: 0.0009531617268295624
+- contact_speed: 0.6
+  distance: 0.7140827742184443
+  ball:
+  - 0.185
+  - -0.045
+  aim: -0.006436284596859995
+  direction: -0.009716253345188936
+- contact_speed: 0.8
+  distance: 1.228367004550307
+  ball:
+  - 0.185
+  - -0.045
+  aim: 0.005673896707609633
+  direction: -0.007582570365023175
+- contact_speed: 1.0
+  distance: 2.1159009360058665
+  ball:
+  - 0.185
+  - -0.045
+  aim: 0.017784145947913565
+  direction: -0.003952564879064863
+- contact_speed: 1.2
+  distance: 3.30079592109698
+  ball:
+  - 0.185
+  - -0.045
+  aim: 0.0298946081323172
+  direction: -0.0014940220997163634
+- contact_speed: 1.3
+  distance: 4.138308301152613
+  ball:
+  - 0.185
+  - -0.045
+  aim: 0.035949964400136904
+  direction: 0.0018642554094208698
 glancing: []

@@ -8,15 +8,18 @@ until the ball rests), over a few balls of both feet and speeds from slow to the
 joints allow: straight kicks from the middle and corners of the straight workspace, and kicks
 aimed inwards and outwards from balls where the legs serve those directions. A kick that falls,
 misses its contact point (the success rule's foot–ball error) or is refused by the planner is
-left out and reported; the others' rest distances and directions are fitted.
+left out and reported; the others' rest distances and directions are fitted. The straight
+kicks are then kicked again along the aim the fitted direction law strikes a straight request
+with, and the laws fitted again to those and the aimed kicks (:func:`calibrate` says why).
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -236,23 +239,70 @@ def calibrate(
     workers: int = 1,
     progress: Callable[[int, int], None] | None = None,
 ) -> tuple[DistanceModel, list[CalibrationRun]]:
-    """Simulate every case at each of its speeds and fit the distance model to the kicks that
-    count."""
+    """Simulate every case at each of its speeds, fit the laws, then kick the straight cases
+    again as the planner strikes a straight request, along the aim the fitted direction law
+    gives for straight ahead (``DistanceModel.aim_for(0, v)``), and fit again to those and the
+    aimed kicks; returns the model and the runs of the second fit.
+
+    Why twice: the direction law turns a straight request's strike inwards by up to 2.4° (at
+    1.4 m/s), and struck so, the fastest kicks from balls near the toe rolled 5 % less than
+    struck straight ((0.154, -0.031): 4.94 against 5.18 m; (0.151, -0.060): 4.42 against
+    4.67 m), which the law's aim terms, fitted over aims of 20-55°, did not see: the largest
+    kicks of ``make eval`` fell short by a median 6 % and up to 16 %."""
     data = primitive.to_dict()
-    tasks = [(data, params, case, speed) for case, speed in calibration_tasks(primitive, cases)]
-    runs: list[CalibrationRun] = []
-    if workers <= 1:
-        results = map(_run, tasks)
-        for done, run in enumerate(results, start=1):
+    first = [(data, params, case, speed) for case, speed in calibration_tasks(primitive, cases)]
+    straight = [task for task in first if task[2].aim == 0.0]
+    total = len(first) + len(straight)
+    done = 0
+
+    def simulate(
+        tasks: list[tuple[dict, SimParameters, CalibrationCase, float]],
+    ) -> list[CalibrationRun]:
+        nonlocal done
+        runs = []
+        for run in map(_run, tasks) if pool is None else pool.imap(_run, tasks):
             runs.append(run)
+            done += 1
             if progress is not None:
-                progress(done, len(tasks))
-    else:
-        with multiprocessing.get_context("spawn").Pool(workers) as pool:
-            for done, run in enumerate(pool.imap(_run, tasks), start=1):
-                runs.append(run)
-                if progress is not None:
-                    progress(done, len(tasks))
+                progress(done, total)
+        return runs
+
+    with contextlib.ExitStack() as stack:
+        pool = (
+            stack.enter_context(multiprocessing.get_context("spawn").Pool(workers))
+            if workers > 1
+            else None
+        )
+        runs = simulate(first)
+        model = _fit(runs, params, primitive)
+        again = straight_as_planned(model, [(case, speed) for _, _, case, speed in straight])
+        runs = [run for run in runs if run.case.aim != 0.0] + simulate(
+            [(data, params, case, speed) for case, speed in again]
+        )
+    return _fit(runs, params, primitive), runs
+
+
+def straight_as_planned(
+    model: DistanceModel, tasks: Sequence[tuple[CalibrationCase, float]]
+) -> list[tuple[CalibrationCase, float]]:
+    """The straight ``tasks`` struck along the aim ``model``'s direction law gives a straight
+    request at their speed (mirrored for a left kick); the aimed ones are left out."""
+    return [
+        (replace(case, aim=case.right_kick(model.aim_for(0.0, speed))), speed)
+        for case, speed in tasks
+        if case.aim == 0.0
+    ]
+
+
+def calibration_kick_count(primitive: KickPrimitive) -> int:
+    """How many kicks ``calibrate`` simulates: every task, and the straight ones again."""
+    tasks = calibration_tasks(primitive)
+    return len(tasks) + sum(case.aim == 0.0 for case, _ in tasks)
+
+
+def _fit(
+    runs: Sequence[CalibrationRun], params: SimParameters, primitive: KickPrimitive
+) -> DistanceModel:
     kicks = [
         CalibrationKick(
             run.contact_speed,
@@ -264,4 +314,4 @@ def calibrate(
         for run in runs
         if run.distance is not None and run.direction is not None
     ]
-    return fit_distance_model(kicks, floor_of(params), primitive), runs
+    return fit_distance_model(kicks, floor_of(params), primitive)
