@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from dmp_kick.core.compiled import kernel
+
 Array = NDArray[np.float64]
 
 IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
@@ -16,28 +18,52 @@ IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 
 def quaternion_to_matrix(quaternion: ArrayLike) -> Array:
     """Rotation matrices (…,3,3) of unit quaternions (…,4: w, x, y, z)."""
-    w, x, y, z = np.moveaxis(np.asarray(quaternion, dtype=float), -1, 0)
-    rows = [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
-        [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
-        [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
-    ]
-    return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
+    array = np.asarray(quaternion, dtype=float)
+    # Compiled: a plan turns ~150 sole quaternions several times, and the 36 numpy operations
+    # and stacks of the vectorised form cost 60 µs a call, the loop 2 µs.
+    rows = _matrices(np.ascontiguousarray(array.reshape(-1, 4)))
+    return rows.reshape(*array.shape[:-1], 3, 3)
+
+
+@kernel
+def _matrices(quaternions: Array) -> Array:
+    """``quaternion_to_matrix`` of rows (N,4), the same operations per entry."""
+    out = np.empty((len(quaternions), 3, 3))
+    for n in range(len(quaternions)):
+        w, x, y, z = quaternions[n, 0], quaternions[n, 1], quaternions[n, 2], quaternions[n, 3]
+        out[n, 0, 0] = 1.0 - 2.0 * (y * y + z * z)
+        out[n, 0, 1] = 2.0 * (x * y - z * w)
+        out[n, 0, 2] = 2.0 * (x * z + y * w)
+        out[n, 1, 0] = 2.0 * (x * y + z * w)
+        out[n, 1, 1] = 1.0 - 2.0 * (x * x + z * z)
+        out[n, 1, 2] = 2.0 * (y * z - x * w)
+        out[n, 2, 0] = 2.0 * (x * z - y * w)
+        out[n, 2, 1] = 2.0 * (y * z + x * w)
+        out[n, 2, 2] = 1.0 - 2.0 * (x * x + y * y)
+    return out
 
 
 def multiply(p: ArrayLike, q: ArrayLike) -> Array:
     """Hamilton product p ∗ q (…,4)."""
-    pw, px, py, pz = np.moveaxis(np.asarray(p, dtype=float), -1, 0)
-    qw, qx, qy, qz = np.moveaxis(np.asarray(q, dtype=float), -1, 0)
-    return np.stack(
-        [
-            pw * qw - px * qx - py * qy - pz * qz,
-            pw * qx + px * qw + py * qz - pz * qy,
-            pw * qy - px * qz + py * qw + pz * qx,
-            pw * qz + px * qy - py * qx + pz * qw,
-        ],
-        axis=-1,
+    left, right = np.broadcast_arrays(np.asarray(p, dtype=float), np.asarray(q, dtype=float))
+    products = _products(
+        np.ascontiguousarray(left.reshape(-1, 4)), np.ascontiguousarray(right.reshape(-1, 4))
     )
+    return products.reshape(left.shape)
+
+
+@kernel
+def _products(p: Array, q: Array) -> Array:
+    """``multiply`` of rows (N,4), compiled for the same reason as ``_matrices``."""
+    out = np.empty((len(p), 4))
+    for n in range(len(p)):
+        pw, px, py, pz = p[n, 0], p[n, 1], p[n, 2], p[n, 3]
+        qw, qx, qy, qz = q[n, 0], q[n, 1], q[n, 2], q[n, 3]
+        out[n, 0] = pw * qw - px * qx - py * qy - pz * qz
+        out[n, 1] = pw * qx + px * qw + py * qz - pz * qy
+        out[n, 2] = pw * qy - px * qz + py * qw + pz * qx
+        out[n, 3] = pw * qz + px * qy - py * qx + pz * qw
+    return out
 
 
 def about_z(angle: ArrayLike) -> Array:
