@@ -20,6 +20,7 @@ from dmp_kick.core.kick_geometry import (
     Workspace,
     foot_overlap,
     inward_strike_offset,
+    least_sole_clearance,
     sole_clearance,
     strike_geometry,
 )
@@ -227,6 +228,28 @@ def test_the_sole_clearance_is_the_gap_between_the_outlines() -> None:
     # Turned toe-in about its ankle, the sole's inner toe comes nearer the support foot.
     turned = sole_clearance(np.array([[0.0, -0.1, 0.0]] * 2), np.radians([5.0, 10.0]))
     assert gap[0] > turned[0] > turned[1]
+
+
+def test_the_least_sole_clearance_is_the_least_gap_and_its_first_sample() -> None:
+    rng = np.random.default_rng(5)
+    for trial in range(300):
+        count = int(rng.integers(1, 150))
+        if trial % 3 == 0:  # scattered over and around the support sole: overlaps and gaps
+            foot = np.column_stack(
+                [rng.uniform(-0.2, 0.2, count), rng.uniform(-0.2, 0.05, count), np.zeros(count)]
+            )
+            yaw = rng.uniform(-1.0, 1.0, count)
+        elif trial % 3 == 1:  # a swing past the support foot
+            s = np.linspace(0.0, 1.0, count)
+            lateral = 0.08 * rng.uniform() * np.sin(np.pi * s)
+            foot = np.column_stack([0.3 * s - 0.1, lateral - 0.1, np.zeros(count)])
+            yaw = rng.uniform(-0.5, 0.5) * np.sin(np.pi * s)
+        else:  # one pose held: every sample ties
+            foot = np.tile([0.0, rng.uniform(-0.15, -0.08), 0.0], (count, 1))
+            yaw = np.full(count, rng.uniform(-0.3, 0.3))
+        gaps = sole_clearance(foot, yaw)
+        nearest = int(np.argmin(gaps))
+        assert least_sole_clearance(foot, yaw) == (nearest, float(gaps[nearest]))
 
 
 def test_a_kick_whose_sole_would_strike_the_support_foot_is_refused_by_name() -> None:

@@ -253,6 +253,119 @@ def sole_clearance(foot: Array, foot_yaw: Array) -> Array:
     )
 
 
+def least_sole_clearance(foot: Array, foot_yaw: Array) -> tuple[int, float]:
+    """The sample (the first of equal ones) and the value of the smallest ``sole_clearance``
+    of ``foot`` (T,3) and ``foot_yaw`` (T,), T > 0: its ``np.argmin`` and minimum, bit for bit.
+
+    Most samples of a kick are far from the nearest one, and the outlines' bounding boxes prove
+    it: only the samples and corners a box does not rule out are measured (``_least_gap``), 0.4
+    ms of every plan for all of them. Non-finite input is measured in full, as numpy orders it.
+    """
+    position = np.ascontiguousarray(foot[:, :2], dtype=float)
+    turn = np.ascontiguousarray(foot_yaw, dtype=float)
+    if not (np.all(np.isfinite(position)) and np.all(np.isfinite(turn))):
+        gaps = sole_clearance(foot, foot_yaw)
+        nearest = int(np.argmin(gaps))
+        return nearest, float(gaps[nearest])
+    support, kicking = _sole_outlines()
+    nearest, gap = _least_gap(position, turn, support, kicking)
+    return int(nearest), float(gap)
+
+
+#: How far (m) a box bound must clear the best gap before it rules a sample or corner out:
+#: far above the rounding of either (1e-16 m), far below any gap that matters.
+_BOUND_MARGIN = 1e-9
+
+
+@kernel
+def _box_distance(
+    x: float, y: float, lower_x: float, lower_y: float, upper_x: float, upper_y: float
+) -> float:
+    """Distance from (x, y) to an axis-aligned box, 0 inside."""
+    dx = max(lower_x - x, 0.0, x - upper_x)
+    dy = max(lower_y - y, 0.0, y - upper_y)
+    return math.sqrt(dx * dx + dy * dy)
+
+
+@kernel
+def _least_gap(foot: Array, yaw: Array, support: Array, kicking: Array) -> tuple[int, float]:
+    """``least_sole_clearance`` of finite input. A sample's gap is at least the distance
+    between the two outlines' bounding boxes in S when they are apart, and a corner's depth in
+    the other outline at most minus its distance to that outline's box: samples are measured
+    in the order of their bound until the next bound exceeds the least gap found, and within a
+    sample a corner is measured only if its bound could deepen it, both by ``_BOUND_MARGIN``.
+    What is measured is ``_sole_gaps``'s arithmetic, so the least gap is its value."""
+    count, corners = len(foot), len(kicking) + len(support)
+    support_low_x, support_low_y = support[:, 0].min(), support[:, 1].min()
+    support_high_x, support_high_y = support[:, 0].max(), support[:, 1].max()
+    kicking_low_x, kicking_low_y = kicking[:, 0].min(), kicking[:, 1].min()
+    kicking_high_x, kicking_high_y = kicking[:, 0].max(), kicking[:, 1].max()
+    bounds = np.empty(count)
+    for t in range(count):
+        c, s = math.cos(yaw[t]), math.sin(yaw[t])
+        low_x = low_y = np.inf
+        high_x = high_y = -np.inf
+        for i in range(len(kicking)):
+            x, y = kicking[i, 0], kicking[i, 1]
+            px, py = c * x - s * y + foot[t, 0], s * x + c * y + foot[t, 1]
+            low_x, high_x = min(low_x, px), max(high_x, px)
+            low_y, high_y = min(low_y, py), max(high_y, py)
+        dx = max(support_low_x - high_x, 0.0, low_x - support_high_x)
+        dy = max(support_low_y - high_y, 0.0, low_y - support_high_y)
+        bounds[t] = math.sqrt(dx * dx + dy * dy) if dx > 0.0 or dy > 0.0 else -np.inf
+    order = np.argsort(bounds, kind="mergesort")
+    best, nearest = np.inf, -1
+    points = np.empty((corners, 2))
+    caps = np.empty(corners)
+    for t in order:
+        if bounds[t] - _BOUND_MARGIN > best:
+            break
+        c, s = math.cos(yaw[t]), math.sin(yaw[t])
+        # A corner's depth is at most minus its distance to the other outline's box (inside
+        # it: no bound); the corner with the highest cap is measured first.
+        first = 0
+        for i in range(len(kicking)):
+            x, y = kicking[i, 0], kicking[i, 1]
+            points[i, 0], points[i, 1] = c * x - s * y + foot[t, 0], s * x + c * y + foot[t, 1]
+            caps[i] = -_box_distance(
+                points[i, 0],
+                points[i, 1],
+                support_low_x,
+                support_low_y,
+                support_high_x,
+                support_high_y,
+            )
+        for i in range(len(support)):
+            x, y = support[i, 0] - foot[t, 0], support[i, 1] - foot[t, 1]
+            j = len(kicking) + i
+            points[j, 0], points[j, 1] = c * x + s * y, -s * x + c * y
+            caps[j] = -_box_distance(
+                points[j, 0],
+                points[j, 1],
+                kicking_low_x,
+                kicking_low_y,
+                kicking_high_x,
+                kicking_high_y,
+            )
+        for j in range(corners):
+            if caps[j] == 0.0:
+                caps[j] = np.inf
+            if caps[j] > caps[first]:
+                first = j
+        deepest = -np.inf
+        for step in range(corners):
+            j = first if step == 0 else step - 1 if step <= first else step
+            # Only depths above -best can make this sample's gap the least.
+            if caps[j] + _BOUND_MARGIN < max(deepest, -best):
+                continue
+            outline = support if j < len(kicking) else kicking
+            deepest = max(deepest, point_depth(points[j, 0], points[j, 1], outline))
+        gap = -deepest
+        if gap < best or (gap == best and t < nearest):
+            best, nearest = gap, t
+    return nearest, best
+
+
 @cache
 def _sole_outlines() -> tuple[Array, Array]:
     """The support (left) and kicking (right) sole outlines, CCW, of a right kick."""

@@ -41,8 +41,8 @@ from dmp_kick.core.kick_geometry import (
     Workspace,
     choose_kick_side,
     kick_target,
+    least_sole_clearance,
     mirror_if_left,
-    sole_clearance,
     strike_geometry,
     support_to_footprint,
 )
@@ -822,9 +822,7 @@ class KickPlanner:
         if len(low) == 0:
             return None
         yaw = np.arctan2(foot_rotation[low, 1, 0], foot_rotation[low, 0, 0])
-        gaps = sole_clearance(foot[low], yaw)
-        nearest = int(np.argmin(gaps))
-        gap = float(gaps[nearest])
+        nearest, gap = least_sole_clearance(foot[low], yaw)
         if gap >= self.options.sole_clearance:
             return None
         passes = (
