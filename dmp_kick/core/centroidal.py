@@ -23,6 +23,8 @@ keeps eq. 5's ZMP inside the bounds shifted by it (``KickPlanner``).
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
@@ -75,17 +77,21 @@ class CentroidalModel:
         q = self.configurations(pelvis, torso_yaw, joint_positions)
         count = len(q)
         model, data = self._model, self._data
-        forward = np.array([pin.difference(model, q[k], q[k + 1]) for k in range(count - 1)])
+        rows = list(q)  # rows once, not a slice per call: the loops are ~150 pinocchio calls
+        forward = np.array([pin.difference(model, a, b) for a, b in itertools.pairwise(rows)])
         # Central differences inside, one-sided at the ends (the plan starts and ends at rest).
         velocity = np.empty((count, model.nv))
         velocity[0], velocity[-1] = forward[0] / dt, forward[-1] / dt
         velocity[1:-1] = 0.5 * (forward[:-1] + forward[1:]) / dt
         com = np.empty((count, 3))
         momentum = np.empty((count, 3))
-        for k in range(count):
-            pin.ccrba(model, data, q[k], velocity[k])
-            com[k] = data.com[0]
-            momentum[k] = data.hg.angular
+        # data.com[0] and data.hg are views of data's own storage, which ccrba overwrites:
+        # looked up once and copied out after each call (the lookups cost as much as ccrba).
+        centre, centroidal = data.com[0], data.hg
+        for k, (configuration, rate) in enumerate(zip(rows, velocity, strict=True)):
+            pin.ccrba(model, data, configuration, rate)
+            com[k] = centre
+            momentum[k] = centroidal.angular
         com_acceleration = np.gradient(np.gradient(com, dt, axis=0), dt, axis=0)
         momentum_rate = np.gradient(momentum, dt, axis=0) / self._mass
         height = GRAVITY + com_acceleration[:, 2]
