@@ -111,6 +111,9 @@ _UNIFORM_RTOL = 1e-12
 _GRID_RTOL = 1e-9
 """Tolerance for "end time is a multiple of dt" and "τ is one of the given times"."""
 
+_GAINS_KEPT = 8
+"""Stage grids whose moving-goal and shift gains a DMP keeps (the oldest goes first)."""
+
 _DICT_KEYS = (
     "format_version",
     "n_dims",
@@ -228,6 +231,7 @@ class DMP:
         self.goal_velocity_window = _window(goal_velocity_window)
         self.regularization = _non_negative("regularization", regularization)
         self.smoothing = _non_negative("smoothing", smoothing)
+        self._kept_gains: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
 
     @property
     def n_dims(self) -> int:
@@ -315,7 +319,17 @@ class DMP:
         grid, steps = _grid(dt, times, end_time, tau)
         stages = _stage_times(grid, steps)
         shift = self._shift(goal_shift)
-        drive = self._drive(self.basis.phase(stages, tau), stages, g, gv, x0, tau, scale, shift)
+        drive = self._drive(
+            self.basis.phase(stages, tau),
+            stages,
+            g,
+            gv,
+            x0,
+            tau,
+            scale,
+            shift,
+            self._grid_gains(stages, tau),
+        )
         contact = np.flatnonzero(np.abs(grid - tau) <= _GRID_RTOL * tau)
         if not np.any(gv) or contact.size == 0 or contact[0] == grid.size - 1:
             x, v = _integrate(drive, steps, x0, v0, tau, self.stiffness, self.damping)
@@ -429,7 +443,7 @@ class DMP:
         stages = _stage_times(grid[: last + 1], steps)
         phase = self.basis.phase(stages, tau)
         gain = self.stiffness / tau
-        moving = self._moving_goal_gain(stages, tau)
+        moving, shift_gain = self._grid_gains(stages, tau)
         n = self.n_dims
         # Columns 0..n-1: the rollout with g = 0; n: unit goal; n + 1: unit goal velocity;
         # n + 2: unit goal shift.
@@ -438,7 +452,7 @@ class DMP:
         drive[:, :n] += moving[:, np.newaxis] * goal_velocity
         drive[:, n] = gain * (1.0 - phase)
         drive[:, n + 1] = moving
-        drive[:, n + 2] = self._shift_gain(stages, tau)
+        drive[:, n + 2] = shift_gain
         x, v = _integrate(
             drive,
             steps,
@@ -593,16 +607,33 @@ class DMP:
         tau: float,
         scale: np.ndarray,
         shift: np.ndarray,
+        gains: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> np.ndarray:
         """q = K (g − (g − x0) s + η f(s)) / τ + ġ (K w Q + D Q' + Q''/w)
-        + Δ (K P + D P'/w + P''/w²) / τ, shape (n_times, n_dims), for the phases at ``times``."""
+        + Δ (K P + D P'/w + P''/w²) / τ, shape (n_times, n_dims), for the phases at ``times``;
+        ``gains``: the moving-goal and shift gains at ``times`` if known (``_grid_gains``)."""
         s = phase[:, np.newaxis]
         drive = (self.stiffness / tau) * (goal - (goal - start) * s + scale * self.forcing(phase))
         if np.any(goal_velocity):
-            drive = drive + self._moving_goal_gain(times, tau)[:, np.newaxis] * goal_velocity
+            moving = self._moving_goal_gain(times, tau) if gains is None else gains[0]
+            drive = drive + moving[:, np.newaxis] * goal_velocity
         if np.any(shift):
-            drive = drive + self._shift_gain(times, tau)[:, np.newaxis] * shift
+            shift_gain = self._shift_gain(times, tau) if gains is None else gains[1]
+            drive = drive + shift_gain[:, np.newaxis] * shift
         return drive
+
+    def _grid_gains(self, stages: np.ndarray, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        """``_moving_goal_gain`` and ``_shift_gain`` at a rollout's stage times, kept by grid:
+        a planner asks for them at the same stage times and τ on every plan (the stepper's
+        one-step grids are not kept)."""
+        key = (stages.tobytes(), tau, self.stiffness, self.damping, self.goal_velocity_window)
+        if (kept := self._kept_gains.get(key)) is None:
+            moving, shift = self._moving_goal_gain(stages, tau), self._shift_gain(stages, tau)
+            moving.flags.writeable = shift.flags.writeable = False
+            if len(self._kept_gains) >= _GAINS_KEPT:
+                del self._kept_gains[next(iter(self._kept_gains))]
+            self._kept_gains[key] = kept = (moving, shift)
+        return kept
 
     def _shift_gain(self, times: np.ndarray, tau: float) -> np.ndarray:
         """(K P + D P'/w + P''/w²) / τ at u = (t − τ + wτ)/(wτ): the drive per unit shift Δ."""
@@ -1010,7 +1041,8 @@ def _finite_array(name: str, value: ArrayLike) -> np.ndarray:
         arr = np.array(value, dtype=float)
     except (TypeError, ValueError) as err:
         raise ValueError(f"{name} must be numeric: {err}") from None
-    if not np.all(np.isfinite(arr)):
+    # The method, not np.all: every rollout validates a dozen small vectors this way.
+    if not np.isfinite(arr).all():
         raise ValueError(f"{name} contains non-finite values (NaN or inf)")
     arr.flags.writeable = False
     return arr
