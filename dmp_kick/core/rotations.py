@@ -69,8 +69,10 @@ def _products(p: Array, q: Array) -> Array:
 def about_z(angle: ArrayLike) -> Array:
     """Quaternions (…,4) of turns by ``angle`` (rad) about the vertical."""
     half = 0.5 * np.asarray(angle, dtype=float)
-    zero = np.zeros_like(half)
-    return np.stack([np.cos(half), zero, zero, np.sin(half)], axis=-1)
+    turns = np.zeros((*half.shape, 4))
+    turns[..., 0] = np.cos(half)
+    turns[..., 3] = np.sin(half)
+    return turns
 
 
 def yaw(quaternion: ArrayLike) -> Array:
