@@ -22,6 +22,7 @@ import contextlib
 import math
 import time
 from dataclasses import dataclass, field
+from functools import cache
 from typing import NamedTuple
 
 import numpy as np
@@ -898,7 +899,7 @@ class VelocityExcess:
 def velocity_excess(names: tuple[str, ...], velocities: Array) -> VelocityExcess | None:
     """The joint a trajectory drives furthest beyond its motor's no-load speed (the table's),
     or None when every joint stays within its limit."""
-    limits = np.array([joint(name).velocity for name in names])
+    limits = _velocity_limits(names)
     ratio = np.abs(velocities) / limits
     sample, column = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
     if ratio[sample, column] <= 1.0:
@@ -906,6 +907,14 @@ def velocity_excess(names: tuple[str, ...], velocities: Array) -> VelocityExcess
     return VelocityExcess(
         names[column], float(abs(velocities[sample, column])), float(limits[column]), int(sample)
     )
+
+
+@cache
+def _velocity_limits(names: tuple[str, ...]) -> Array:
+    """The motors' no-load speeds (rad/s) of ``names``, looked up once per joint list."""
+    limits = np.array([joint(name).velocity for name in names])
+    limits.flags.writeable = False
+    return limits
 
 
 def _mirror_bounds(lower: Array, upper: Array) -> tuple[Array, Array]:
@@ -931,11 +940,20 @@ _SIGN_FLIPPED = (
 
 def mirror_joints(names: tuple[str, ...], positions: Array) -> tuple[tuple[str, ...], Array]:
     """Joint angles of the mirrored motion: L and R swap, roll and yaw joints change sign."""
+    partners, signs = _mirror_columns(names)
+    # A sign of ±1 changes no bits but the sign: the same angles as column by column.
+    return names, signs * positions[:, partners]
+
+
+@cache
+def _mirror_columns(names: tuple[str, ...]) -> tuple[NDArray[np.intp], Array]:
+    """Each column's partner in the mirror and its sign (``mirror_joints``), once per list."""
     index = {name: i for i, name in enumerate(names)}
-    mirrored = np.empty_like(positions)
-    for column, name in enumerate(names):
+    partners, signs = [], []
+    for name in names:
         swapped = {"L": "R", "R": "L"}.get(name[0], "") + name[1:]
-        partner = swapped if swapped in index else name
-        sign = -1.0 if name.endswith(_SIGN_FLIPPED) else 1.0
-        mirrored[:, column] = sign * positions[:, index[partner]]
-    return names, mirrored
+        partners.append(index[swapped] if swapped in index else index[name])
+        signs.append(-1.0 if name.endswith(_SIGN_FLIPPED) else 1.0)
+    columns, factors = np.array(partners, dtype=np.intp), np.array(signs)
+    columns.flags.writeable = factors.flags.writeable = False
+    return columns, factors
