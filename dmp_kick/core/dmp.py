@@ -1017,8 +1017,13 @@ def _integrate(
     (m11, m12), (m21, m22) = propagator[0]
     # e_k = Σ_j C[j] q_j per component, preceded by the initial state as a unit impulse so that
     # the filter output at index k is z_k itself.
-    ex = np.concatenate([x0[np.newaxis], np.tensordot(inputs[0, :, 0], stages, axes=1)])
-    ev = np.concatenate([v0[np.newaxis], np.tensordot(inputs[0, :, 1], stages, axes=1)])
+    # Σ_j C[j] q_j as np.tensordot(C[:, i], stages, axes=1) computes it, one (1, 3) by
+    # (3, n·c) np.dot, without its axis bookkeeping (a third of this function's time).
+    flat = stages.reshape(3, -1)
+    forced_x = np.dot(inputs[0, :, 0].reshape(1, 3), flat).reshape(stages.shape[1:])
+    forced_v = np.dot(inputs[0, :, 1].reshape(1, 3), flat).reshape(stages.shape[1:])
+    ex = np.concatenate([x0[np.newaxis], forced_x])
+    ev = np.concatenate([v0[np.newaxis], forced_v])
     # z = (zI − M)⁻¹ e and (zI − M)⁻¹ = adj(zI − M) / det(zI − M) give each component as the
     # all-pole filter 1 / (1 − tr M z⁻¹ + det M z⁻²) applied to a two-tap mix of the inputs.
     rx = ex.copy()
