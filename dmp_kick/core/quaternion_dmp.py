@@ -823,8 +823,36 @@ def _hemisphere_continuous(q: np.ndarray) -> np.ndarray:
 
 def _same_hemisphere(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """``q`` made continuous, its first sample on ``reference``'s side."""
-    continuous = _hemisphere_continuous(q)
-    return -continuous if continuous[0] @ reference < 0.0 else continuous
+    # Compiled: numpy's einsum, cumsum and flips cost 35 µs of every rollout. Only the signs
+    # of the dot products are used, and a rollout's consecutive samples (and its first against
+    # its start) have dot products near ±1, where any summation order gives the same sign.
+    return _continuous_from(
+        np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(reference, dtype=float)
+    )
+
+
+@kernel
+def _continuous_from(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``_same_hemisphere`` of rows (T,4), T > 0: each sample's sign flipped with every
+    predecessor whose dot product with its own successor is negative, then all of them if the
+    first one's with ``reference`` is."""
+    out = np.empty_like(q)
+    sign = 1.0
+    for i in range(len(q)):
+        if i > 0:
+            dot = q[i, 0] * q[i - 1, 0] + q[i, 1] * q[i - 1, 1]
+            dot += q[i, 2] * q[i - 1, 2] + q[i, 3] * q[i - 1, 3]
+            if dot < 0.0:
+                sign = -sign
+        for j in range(4):
+            out[i, j] = sign * q[i, j]
+    first = out[0, 0] * reference[0] + out[0, 1] * reference[1]
+    first += out[0, 2] * reference[2] + out[0, 3] * reference[3]
+    if first < 0.0:
+        for i in range(len(q)):
+            for j in range(4):
+                out[i, j] = -out[i, j]
+    return out
 
 
 def _unit_quaternions(name: str, value: ArrayLike, n: int | None = None) -> np.ndarray:
