@@ -22,6 +22,7 @@ import contextlib
 import math
 import time
 from dataclasses import dataclass, field
+from functools import cache
 from typing import NamedTuple
 
 import numpy as np
@@ -41,8 +42,8 @@ from dmp_kick.core.kick_geometry import (
     Workspace,
     choose_kick_side,
     kick_target,
+    least_sole_clearance,
     mirror_if_left,
-    sole_clearance,
     strike_geometry,
     support_to_footprint,
 )
@@ -377,7 +378,7 @@ def plan_foot(
     lever = quaternion_to_matrix(orientation[strike_steps]) @ strike.strike_point
     contact = ball_in_support - BALL_RADIUS * strike.unit - lever
     strike_velocity = contact_speed * strike.swing_unit + np.array([0.0, 0.0, ratio * straight[2]])
-    velocity = strike_velocity - np.cross(angular_velocity[strike_steps], lever)
+    velocity = strike_velocity - _cross(angular_velocity[strike_steps], lever)
     start = np.array(FOOT_REST)
     scale = np.array([ratio, 1.0, ratio])
     strike_dmp = primitive.foot_strike
@@ -471,7 +472,15 @@ def demonstrated_strike_velocity(primitive: KickPrimitive, strike: StrikeGeometr
     v_E + ω × (R p) of the demonstration."""
     lever = quaternion_to_matrix(primitive.contact_orientation) @ strike.strike_point
     angular = primitive.foot_strike_orientation.final_angular_velocity
-    return primitive.contact_velocity + np.cross(angular, lever)
+    return primitive.contact_velocity + _cross(angular, lever)
+
+
+def _cross(a: Array, b: Array) -> Array:
+    """a × b of two 3-vectors, term for term as ``np.cross`` computes it (whose axis handling
+    cost 10-20 µs a call, twice in every foot plan)."""
+    a0, a1, a2 = (float(value) for value in a)
+    b0, b1, b2 = (float(value) for value in b)
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
 def _pelvis_pattern(primitive: KickPrimitive, samples: int, dt: float) -> Array:
@@ -888,9 +897,7 @@ class KickPlanner:
         if len(low) == 0:
             return None
         yaw = np.arctan2(foot_rotation[low, 1, 0], foot_rotation[low, 0, 0])
-        gaps = sole_clearance(foot[low], yaw)
-        nearest = int(np.argmin(gaps))
-        gap = float(gaps[nearest])
+        nearest, gap = least_sole_clearance(foot[low], yaw)
         if gap >= self.options.sole_clearance:
             return None
         passes = (
@@ -958,7 +965,7 @@ class VelocityExcess:
 def velocity_excess(names: tuple[str, ...], velocities: Array) -> VelocityExcess | None:
     """The joint a trajectory drives furthest beyond its motor's no-load speed (the table's),
     or None when every joint stays within its limit."""
-    limits = np.array([joint(name).velocity for name in names])
+    limits = _velocity_limits(names)
     ratio = np.abs(velocities) / limits
     sample, column = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
     if ratio[sample, column] <= 1.0:
@@ -966,6 +973,14 @@ def velocity_excess(names: tuple[str, ...], velocities: Array) -> VelocityExcess
     return VelocityExcess(
         names[column], float(abs(velocities[sample, column])), float(limits[column]), int(sample)
     )
+
+
+@cache
+def _velocity_limits(names: tuple[str, ...]) -> Array:
+    """The motors' no-load speeds (rad/s) of ``names``, looked up once per joint list."""
+    limits = np.array([joint(name).velocity for name in names])
+    limits.flags.writeable = False
+    return limits
 
 
 def _mirror_bounds(lower: Array, upper: Array) -> tuple[Array, Array]:
@@ -991,11 +1006,20 @@ _SIGN_FLIPPED = (
 
 def mirror_joints(names: tuple[str, ...], positions: Array) -> tuple[tuple[str, ...], Array]:
     """Joint angles of the mirrored motion: L and R swap, roll and yaw joints change sign."""
+    partners, signs = _mirror_columns(names)
+    # A sign of ±1 changes no bits but the sign: the same angles as column by column.
+    return names, signs * positions[:, partners]
+
+
+@cache
+def _mirror_columns(names: tuple[str, ...]) -> tuple[NDArray[np.intp], Array]:
+    """Each column's partner in the mirror and its sign (``mirror_joints``), once per list."""
     index = {name: i for i, name in enumerate(names)}
-    mirrored = np.empty_like(positions)
-    for column, name in enumerate(names):
+    partners, signs = [], []
+    for name in names:
         swapped = {"L": "R", "R": "L"}.get(name[0], "") + name[1:]
-        partner = swapped if swapped in index else name
-        sign = -1.0 if name.endswith(_SIGN_FLIPPED) else 1.0
-        mirrored[:, column] = sign * positions[:, index[partner]]
-    return names, mirrored
+        partners.append(index[swapped] if swapped in index else index[name])
+        signs.append(-1.0 if name.endswith(_SIGN_FLIPPED) else 1.0)
+    columns, factors = np.array(partners, dtype=np.intp), np.array(signs)
+    columns.flags.writeable = factors.flags.writeable = False
+    return columns, factors
