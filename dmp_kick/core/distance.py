@@ -44,14 +44,15 @@ A kick that leaves more than 5° off the others' direction law is a glancing str
 out of both fits (listed in the calibration file as ``glancing``).
 
 On the default floor (``dmp-kick calibrate``, the shipped data/calibration/kick_distance.yaml):
-183 kicks at 0.3..1.4 m/s, none glancing (the strikes whose sole the planner finds would overlap
-the support foot are refused, not kicked); the rolling law leaves 0.131 m RMS (at most 0.67 m;
-relatively at most 40 %), the direction law 3.3° at most; the calibrated directions at 1 m/s
-span -48.3..+46.5°. The kick-to-kick scatter of the fastest kicks is of that size: when the
-calibration reached 1.5 m/s, the ball rolled 4.9, 5.7 and 5.3 m at that speed from three balls
-5 mm apart (x 0.165 m at y -0.035 and -0.03, x 0.17 at -0.03), and 4.9 and 5.1 m from one ball
-kicked by the right foot and its mirror by the left. The fit is
-used only where it rises, within the calibrated speeds and aims. It holds for the floor it was
+181 kicks at 0.3..1.4 m/s (the straight ones struck along the aim the planner strikes a straight
+request with: ``sim/calibration.calibrate``), none glancing (the strikes whose sole the planner
+finds would overlap the support foot are refused, not kicked); the rolling law leaves 0.147 m
+RMS (at most 0.68 m; relatively at most 38 %), the direction law 3.0° at most; the calibrated
+directions at 1 m/s span -48.4..+46.5°. The kick-to-kick scatter of the fastest kicks is of
+that size: when the calibration reached 1.5 m/s, the ball rolled 4.9, 5.7 and 5.3 m at that
+speed from three balls 5 mm apart (x 0.165 m at y -0.035 and -0.03, x 0.17 at -0.03), and 4.9
+and 5.1 m from one ball kicked by the right foot and its mirror by the left. The fit is used
+only where it rises, within the calibrated speeds and aims. It holds for the floor it was
 made on (``FloorParameters``: rolling deceleration, friction, the impact's restitution and
 contact time) and for the kick primitive it was made with (its strike's signature: the
 demonstrated strike sampled at 11 instants, compared to 1e-6, so that the last bits a CPU gives
