@@ -53,14 +53,14 @@ directions_deg:
 - 30.0
 - 45.0
 served_area_cm2:
-  '-45': 3.0
+  '-45': 2.0
   '-30': 13.0
   '-20': 38.0
-  '-10': 35.0
+  '-10': 34.0
   '+0': 49.0
-  '+10': 30.0
+  '+10': 31.0
   '+20': 28.0
-  '+30': 36.0
+  '+30': 34.0
   '+45': 10.0
 codes:
   '-45':
@@ -69,7 +69,7 @@ codes:
   - omsssssssssssssssss
   - aasssssssssssssssss
   - aaassssssssssssssss
-  - oaassssssssssssssss
+  - aaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
   - aaassssssssssssssss
@@ -104,7 +104,7 @@ codes:
   - lllooooosssssssssss
   - lllooooosssssssssss
   - lllloooosssssssssss
-  - lllloooosssssssssss
+  - lllloooasssssssssss
   - llllaaaasssssssssss
   - llllaaaasssssssssss
   '+0':
@@ -126,7 +126,7 @@ codes:
   - lllllllloooosssssss
   - lllllllloooosssssss
   - llllllllloooassssss
-  - lllllllllaaaossssss
+  - lllllllllaoaossssss
   - lllllllllaaaassssss
   - lllllllllaaaassssss
   '+20':
@@ -147,10 +147,10 @@ codes:
   - llllllllllooooossss
   - llllllllllooooossss
   - llllllllllaaooossss
-  - llllllllllaaaoossss
+  - llllllllllaaaaossss
   - llllllllllaaaaassss
+  - llllllllllooaaassss
   - lllllllllloooaassss
-  - llllllllllaoooassss
   '+45':
   - lllllllllllllooooss
   - lllllllllllllloooos
@@ -241,7 +241,7 @@ strike:
 - 0.013621051
 - -0.007903503
 direction_law:
-- 0.037354841373586294
-- 0.8734540732398639
-- -0.011885006260444395
-- -0.05288840924133853
+- 0.036984470523232546
+- 0.8715342079389423
+- -0.009379564106297025
+- -0.05321031264443454
