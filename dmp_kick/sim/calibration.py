@@ -247,8 +247,9 @@ def calibrate(
     Why twice: the direction law turns a straight request's strike inwards by up to 2.4° (at
     1.4 m/s), and struck so, the fastest kicks from balls near the toe rolled 5 % less than
     struck straight ((0.154, -0.031): 4.94 against 5.18 m; (0.151, -0.060): 4.42 against
-    4.67 m), which the law's aim terms, fitted over aims of 20-55°, did not see: the largest
-    kicks of ``make eval`` fell short by a median 6 % and up to 16 %."""
+    4.67 m), which the law's aim terms, fitted over aims of 20-55°, did not see: in ``make eval``
+    (at 4ed8527) the largest kicks from balls less than 0.165 m ahead fell short by a median 10 %
+    and up to 16 %."""
     data = primitive.to_dict()
     first = [(data, params, case, speed) for case, speed in calibration_tasks(primitive, cases)]
     straight = [task for task in first if task[2].aim == 0.0]
