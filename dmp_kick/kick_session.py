@@ -381,7 +381,8 @@ def ensure_calibration(options: SessionOptions) -> Path:
     if why is None:
         return shipped
     print(
-        f"the shipped distance calibration does not hold ({why}); refitting it (about a minute)",
+        f"the shipped distance calibration does not hold ({why}); refitting it"
+        " (about three minutes)",
         file=options.progress,
         flush=True,
     )
