@@ -212,10 +212,15 @@ def test_the_marker_topics_are_recorded_in_the_world_frame(bag: dict) -> None:
     polygon = messages["/viz/support_polygon"][-1].markers[0]
     assert polygon.points[0] == polygon.points[-1]  # a closed outline
     ball = {stamp_ns(m.header): m.pose.position for m in messages["/sim/ball_pose"]}
-    # The ball as recorded at the stamps of its markers (viz may have heard the sim before the
-    # recorder subscribed to it).
-    drawn = [a.markers[0] for a in messages["/viz/ball"] if stamp_ns(a.markers[0].header) in ball]
-    assert len(drawn) >= 0.9 * len(messages["/viz/ball"])
+    # The ball as recorded at the stamps of its markers, from the first recorded ball pose on:
+    # viz may have heard the sim before the recorder subscribed to it (in a fresh clone's first
+    # run the recorder was 1.4 s late to /sim/ball_pose: 80 of 432 markers came before its
+    # first pose), but not the kick.
+    span = range(min(ball), max(ball) + 1)
+    assert min(ball) <= start
+    drawn = [a.markers[0] for a in messages["/viz/ball"] if stamp_ns(a.markers[0].header) in span]
+    assert len(drawn) >= 0.5 * len(messages["/viz/ball"])
+    assert all(stamp_ns(marker.header) in ball for marker in drawn)
     for marker in drawn:
         recorded = ball[stamp_ns(marker.header)]
         assert (marker.pose.position.x, marker.pose.position.y) == (recorded.x, recorded.y)
