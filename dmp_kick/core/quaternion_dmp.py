@@ -815,17 +815,15 @@ def _log(q: np.ndarray) -> np.ndarray:
 
 def _hemisphere_continuous(q: np.ndarray) -> np.ndarray:
     """Each sample with the sign nearer its predecessor's (q and −q are one orientation)."""
-    flips = np.einsum("ij,ij->i", q[1:], q[:-1]) < 0.0
-    signs = np.ones(q.shape[0])
-    signs[1:] -= 2.0 * (np.cumsum(flips) & 1)
-    return q * signs[:, np.newaxis]
+    return _same_hemisphere(q, q[0])
 
 
 def _same_hemisphere(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """``q`` made continuous, its first sample on ``reference``'s side."""
     # Compiled: numpy's einsum, cumsum and flips cost 35 µs of every rollout. Only the signs
-    # of the dot products are used, and a rollout's consecutive samples (and its first against
-    # its start) have dot products near ±1, where any summation order gives the same sign.
+    # of the dot products are used, and consecutive samples of a rollout or a demonstration
+    # (and a rollout's first against its start) have dot products near ±1, where any
+    # summation order gives the same sign.
     return _continuous_from(
         np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(reference, dtype=float)
     )
