@@ -251,17 +251,15 @@ def calibrate(
     (at 4ed8527) the largest kicks from balls less than 0.165 m ahead fell short by a median 10 %
     and up to 16 %."""
     data = primitive.to_dict()
-    first = [(data, params, case, speed) for case, speed in calibration_tasks(primitive, cases)]
-    straight = [task for task in first if task[2].aim == 0.0]
-    total = len(first) + len(straight)
+    tasks = calibration_tasks(primitive, cases)
+    total = _kick_count(tasks)
     done = 0
 
-    def simulate(
-        tasks: list[tuple[dict, SimParameters, CalibrationCase, float]],
-    ) -> list[CalibrationRun]:
+    def simulate(batch: Sequence[tuple[CalibrationCase, float]]) -> list[CalibrationRun]:
         nonlocal done
         runs = []
-        for run in map(_run, tasks) if pool is None else pool.imap(_run, tasks):
+        jobs = [(data, params, case, speed) for case, speed in batch]
+        for run in map(_run, jobs) if pool is None else pool.imap(_run, jobs):
             runs.append(run)
             done += 1
             if progress is not None:
@@ -274,12 +272,9 @@ def calibrate(
             if workers > 1
             else None
         )
-        runs = simulate(first)
-        model = _fit(runs, params, primitive)
-        again = straight_as_planned(model, [(case, speed) for _, _, case, speed in straight])
-        runs = [run for run in runs if run.case.aim != 0.0] + simulate(
-            [(data, params, case, speed) for case, speed in again]
-        )
+        runs = simulate(tasks)
+        again = straight_as_planned(_fit(runs, params, primitive), tasks)
+        runs = [run for run in runs if run.case.aim != 0.0] + simulate(again)
     return _fit(runs, params, primitive), runs
 
 
@@ -296,8 +291,12 @@ def straight_as_planned(
 
 
 def calibration_kick_count(primitive: KickPrimitive) -> int:
-    """How many kicks ``calibrate`` simulates: every task, and the straight ones again."""
-    tasks = calibration_tasks(primitive)
+    """How many kicks ``calibrate`` simulates."""
+    return _kick_count(calibration_tasks(primitive))
+
+
+def _kick_count(tasks: Sequence[tuple[CalibrationCase, float]]) -> int:
+    """Every task, and the straight ones again."""
     return len(tasks) + sum(case.aim == 0.0 for case, _ in tasks)
 
 
