@@ -15,7 +15,7 @@ import pytest
 from dmp_kick.bench import sampling
 from dmp_kick.bench.processes import BenchError
 
-SPIN = "SingleThreadedExecutor.spin_once (rclpy/executors.py:839)"
+SPIN = "CachedWaitSetExecutor.spin_once (dmp_kick/nodes/executor.py:150)"
 ADVANCE = "Sim._advance (dmp_kick/nodes/sim.py:408)"
 RAW = "\n".join(
     [
@@ -57,8 +57,9 @@ def test_each_sample_goes_to_the_deepest_frame_that_names_a_category():
             "rclpy wait set (`rcl_wait`)": 0.0,
             # malloc under NaoWorld.joint_arrays counts to the Python that called it.
             "dmp_kick's Python (and the numpy it calls)": 10 / 75,
-            # contextlib's frame has no category; the rclpy frame above it has.
-            "rclpy's executor and node (Python)": 10 / 75,
+            # contextlib's frame has no category; the executor's above it has, and counts with
+            # rclpy's Python although it is dmp_kick's.
+            "the executor and rclpy's node (Python)": 10 / 75,
             "other": 0.0,
         }
     )

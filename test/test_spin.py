@@ -16,12 +16,12 @@ from pathlib import Path
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticStatus
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from ros_helpers import LATCHED, ros_context, spinning, wait_for
 from std_msgs.msg import Float64, Int32
 
 from dmp_kick.nodes.bridge_common import CONTROL_PERIOD_TOPIC
+from dmp_kick.nodes.executor import CachedWaitSetExecutor
 from dmp_kick.nodes.qos import RELIABLE_10
 from dmp_kick.nodes.spin import CONVERSION_GLITCH, spin_until_stopped
 
@@ -51,7 +51,7 @@ def _run(error: RuntimeError) -> tuple[FailingOnce, list[BaseException], bool]:
         publisher_node = Node("numbers_source", context=context)
         publisher = publisher_node.create_publisher(Int32, "numbers", RELIABLE_10)
 
-        executor = SingleThreadedExecutor(context=context)
+        executor = CachedWaitSetExecutor(context=context)
         executor.add_node(node)
 
         def spin() -> None:

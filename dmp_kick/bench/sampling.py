@@ -35,14 +35,17 @@ NATIVE_CATEGORIES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("rclpy wait set (`rcl_wait`)", ("rcl_wait",)),
 )
 #: (category, path part of a Python frame), for samples no native category claims.
+#: The first category whose path part a frame holds names it: the executor the node processes
+#: spin (``nodes/executor.py``) counts with rclpy's Python, not with the nodes' own.
 PYTHON_CATEGORIES: tuple[tuple[str, str], ...] = (
+    ("the executor and rclpy's node (Python)", "dmp_kick/nodes/executor.py"),
     ("dmp_kick's Python (and the numpy it calls)", "dmp_kick/"),
-    ("rclpy's executor and node (Python)", "rclpy/"),
+    ("the executor and rclpy's node (Python)", "rclpy/"),
 )
 OTHER = "other"
 CATEGORIES = (
     *(label for label, _ in NATIVE_CATEGORIES),
-    *(label for label, _ in PYTHON_CATEGORIES),
+    *dict.fromkeys(label for label, _ in PYTHON_CATEGORIES),
     OTHER,
 )
 

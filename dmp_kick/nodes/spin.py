@@ -14,11 +14,12 @@ from contextlib import contextmanager
 
 import rclpy
 from rclpy.context import Context
-from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.impl.rcutils_logger import RcutilsLogger
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from dmp_kick.nodes.executor import CachedWaitSetExecutor
 from dmp_kick.nodes.parent import PARENT_PID_ENV
 
 # What pybind11 says when the PyPI rclpy wheels fail to convert a taken message under load.
@@ -161,7 +162,7 @@ def run_node(
         with watchdog(teardown_timeout):
             rclpy.try_shutdown()
         return 1
-    executor = SingleThreadedExecutor(context=node.context)
+    executor = CachedWaitSetExecutor(context=node.context)
     executor.add_node(node)
     try:
         if stop.is_set():
