@@ -109,13 +109,14 @@ def test_a_subscription_added_while_spinning_is_served_and_a_destroyed_one_is_no
             # Created from a callback of the spinning node, as the recorder subscribes to the
             # topics it discovers.
             subscription: list = []
-            node.create_timer(
-                0.01,
-                lambda: subscription
-                or subscription.append(
-                    node.create_subscription(Int32, "late", lambda m: taken.append(m.data), 10)
-                ),
-            )
+
+            def subscribe_once() -> None:
+                if not subscription:
+                    subscription.append(
+                        node.create_subscription(Int32, "late", lambda m: taken.append(m.data), 10)
+                    )
+
+            node.create_timer(0.01, subscribe_once)
             wait_for(lambda: late.get_subscription_count() == 1, 10, "the late subscriber")
             late.publish(Int32(data=7))
             wait_for(lambda: taken == [7], 10, "the message on the late subscription")
