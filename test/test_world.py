@@ -283,6 +283,23 @@ def test_measurements_follow_new_targets_before_stepping() -> None:
     assert abs(after.point[0] - before.point[0]) > 0.002
 
 
+def test_the_floor_contacts_are_read_anew_for_every_state() -> None:
+    # The contacts are read once per state and kept for the CoP and FSR queries of that state.
+    watched, unwatched = NaoWorld(), NaoWorld()
+    leaned = {"LAnklePitch": STAND_INIT["LAnklePitch"] + 0.05}
+    for world in (watched, unwatched):
+        world.step(20)
+        world.set_targets(leaned)
+    readings = []
+    for _ in range(30):
+        watched.step()
+        readings.append((watched.center_of_pressure().point, watched.fsr("left")))
+    unwatched.step(30)
+    assert abs(readings[-1][0][0] - readings[0][0][0]) > 1e-3  # the pressure moved meanwhile
+    np.testing.assert_array_equal(readings[-1][0], unwatched.center_of_pressure().point)
+    np.testing.assert_array_equal(readings[-1][1], unwatched.fsr("left"))
+
+
 def test_support_polygon_covers_both_soles() -> None:
     world = NaoWorld()
     world.step(10)

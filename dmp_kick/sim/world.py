@@ -42,7 +42,7 @@ from dmp_kick.model.nao_table import (
     sole_hull,
 )
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
-from dmp_kick.sim.contact import center_of_pressure, floor_contacts
+from dmp_kick.sim.contact import FloorContacts, center_of_pressure, floor_contacts
 
 # The robot counts as fallen once its torso's up axis leans more than 30 deg from vertical.
 FALLEN_TILT = math.radians(30.0)
@@ -140,6 +140,7 @@ class NaoWorld:
         self._fsr_basis = {side: _fsr_basis(FSR_POSITIONS[side]) for side in ("left", "right")}
         self._ball_alone: tuple[mujoco.MjModel, mujoco.MjData] | None = None
         self._stale = True
+        self._contacts: FloorContacts | None = None
         self.reset()
 
     # --- commands -------------------------------------------------------------------------
@@ -243,6 +244,15 @@ class NaoWorld:
         if self._stale:
             mujoco.mj_forward(self.model, self.data)
             self._stale = False
+            self._contacts = None
+
+    def _floor_contacts(self) -> FloorContacts:
+        """The floor contacts of the current state, read once per state: a published period
+        asks for them three times (the CoP and both feet's FSRs)."""
+        self._sync()
+        if self._contacts is None:
+            self._contacts = floor_contacts(self.model, self.data, self._floor_geom)
+        return self._contacts
 
     @property
     def time(self) -> float:
@@ -268,8 +278,7 @@ class NaoWorld:
 
         None when that part of the robot carries no load.
         """
-        self._sync()
-        contacts = floor_contacts(self.model, self.data, self._floor_geom)
+        contacts = self._floor_contacts()
         if foot is None:
             selected = self._is_robot_geom[contacts.geoms]
         else:
