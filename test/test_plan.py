@@ -35,7 +35,7 @@ from dmp_kick.core.plan import (
     plan_kick,
 )
 from dmp_kick.core.primitive_io import load_primitive
-from dmp_kick.core.rotations import quaternion_to_matrix
+from dmp_kick.core.rotations import cross, quaternion_to_matrix
 from dmp_kick.core.support import signed_distance
 from dmp_kick.model import load_pinocchio_model
 from dmp_kick.model.nao_table import BALL_RADIUS, HIP_OFFSET_Y, joint, sole_hull
@@ -471,3 +471,11 @@ def test_cli_plan_bad_input_exits_2_with_a_clear_message(args, message) -> None:
     result = run_cli("plan", *args)
     assert result.returncode == 2
     assert message in result.stderr and result.stderr.startswith("dmp-kick plan:")
+
+
+def test_the_cross_product_is_numpys_to_the_bit() -> None:
+    rng = np.random.default_rng(3)
+    for a, b in rng.normal(size=(200, 2, 3)) * rng.uniform(1e-3, 1e3, size=(200, 2, 1)):
+        assert np.array_equal(cross(a, b), np.cross(a, b))
+    with pytest.raises(ValueError):
+        cross(np.ones(4), np.ones(3))

@@ -50,7 +50,7 @@ from dmp_kick.core.kick_geometry import (
 from dmp_kick.core.pelvis import METHODS as PELVIS_METHODS
 from dmp_kick.core.pelvis import PelvisPlanRefused, plan_pelvis
 from dmp_kick.core.primitive import KickPrimitive
-from dmp_kick.core.rotations import about_z, mirror, multiply, quaternion_to_matrix, yaw
+from dmp_kick.core.rotations import about_z, cross, mirror, multiply, quaternion_to_matrix, yaw
 from dmp_kick.core.support import zmp_bounds
 from dmp_kick.core.workspace_map import WorkspaceMap
 from dmp_kick.model.nao_table import BALL_RADIUS, joint, sole_hull, total_mass
@@ -378,7 +378,7 @@ def plan_foot(
     lever = quaternion_to_matrix(orientation[strike_steps]) @ strike.strike_point
     contact = ball_in_support - BALL_RADIUS * strike.unit - lever
     strike_velocity = contact_speed * strike.swing_unit + np.array([0.0, 0.0, ratio * straight[2]])
-    velocity = strike_velocity - _cross(angular_velocity[strike_steps], lever)
+    velocity = strike_velocity - cross(angular_velocity[strike_steps], lever)
     start = np.array(FOOT_REST)
     scale = np.array([ratio, 1.0, ratio])
     strike_dmp = primitive.foot_strike
@@ -472,15 +472,7 @@ def demonstrated_strike_velocity(primitive: KickPrimitive, strike: StrikeGeometr
     v_E + ω × (R p) of the demonstration."""
     lever = quaternion_to_matrix(primitive.contact_orientation) @ strike.strike_point
     angular = primitive.foot_strike_orientation.final_angular_velocity
-    return primitive.contact_velocity + _cross(angular, lever)
-
-
-def _cross(a: Array, b: Array) -> Array:
-    """a × b of two 3-vectors, term for term as ``np.cross`` computes it (whose axis handling
-    cost 10-20 µs a call, twice in every foot plan)."""
-    a0, a1, a2 = (float(value) for value in a)
-    b0, b1, b2 = (float(value) for value in b)
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+    return primitive.contact_velocity + cross(angular, lever)
 
 
 def _pelvis_pattern(primitive: KickPrimitive, samples: int, dt: float) -> Array:

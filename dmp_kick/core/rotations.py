@@ -1,4 +1,5 @@
-"""Unit quaternions (w, x, y, z) of the kicking sole: to matrices, yaw, turns and the mirror.
+"""Unit quaternions (w, x, y, z) of the kicking sole: to matrices, yaw, turns and the mirror;
+the cross product of two 3-vectors.
 
 Vectorised over leading axes. The sole's rotations in this package are R_z(yaw)·R_y(pitch)
 (docs/CONVENTIONS.md), so the yaw of a rotation is the heading of its x axis.
@@ -88,3 +89,12 @@ def mirror(quaternion: ArrayLike) -> Array:
     q[..., 1] *= -1.0
     q[..., 3] *= -1.0
     return q
+
+
+def cross(a: ArrayLike, b: ArrayLike) -> Array:
+    """a × b of two 3-vectors, term for term as ``np.cross`` computes it (same bits), without its
+    axis handling, which cost 10-20 µs a call: a foot plan and the simulator's IMU reading of
+    every control period make several."""
+    a0, a1, a2 = (float(value) for value in np.asarray(a).reshape(3))
+    b0, b1, b2 = (float(value) for value in np.asarray(b).reshape(3))
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])

@@ -17,6 +17,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike
 
+from dmp_kick.core.rotations import cross
 from dmp_kick.core.support import convex_hull
 from dmp_kick.model import load_mujoco_model
 from dmp_kick.model.mjcf import (
@@ -141,6 +142,9 @@ class NaoWorld:
         self._ball_alone: tuple[mujoco.MjModel, mujoco.MjData] | None = None
         self._stale = True
         self._contacts: FloorContacts | None = None
+        # (gravity, its turn): the IMU's attitude is read every control period, the gravity
+        # changes only when a test or the randomisation tilts the floor.
+        self._attitude_turn: tuple[tuple[float, ...], np.ndarray | None] = ((), None)
         self.reset()
 
     # --- commands -------------------------------------------------------------------------
@@ -320,16 +324,11 @@ class NaoWorld:
         """A world rotation turned into the frame whose z axis points against gravity: what an
         IMU's tilt refers to. The identity turn while gravity is -z (MuJoCo's default); a floor
         tilt is simulated by tilting gravity (:mod:`dmp_kick.sim.randomize`)."""
-        up = -self.model.opt.gravity / np.linalg.norm(self.model.opt.gravity)
-        axis = np.cross((0.0, 0.0, 1.0), up)
-        sine = float(np.linalg.norm(axis))
-        if sine < 1e-15:
-            return rotation
-        # Rodrigues: the smallest turn that takes the world's z onto "up", applied inverted.
-        k = axis / sine
-        cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-        turn = np.eye(3) + sine * cross + (1.0 - up[2]) * cross @ cross
-        return turn.T @ rotation
+        gravity = tuple(self.model.opt.gravity)
+        if self._attitude_turn[0] != gravity:
+            self._attitude_turn = (gravity, _gravity_turn(self.model.opt.gravity))
+        turn = self._attitude_turn[1]
+        return rotation if turn is None else turn.T @ rotation
 
     def sole_pose(self, side: str) -> Pose:
         return self._site_pose(self._sole_sites[side])
@@ -356,9 +355,7 @@ class NaoWorld:
         # rigid-body acceleration there is added (the gyrometer needs no lever: a rigid body
         # turns at one rate everywhere).
         lever = np.array(ACCELEROMETER_POSITION)
-        specific = (
-            acceleration[3:] + np.cross(alpha, lever) + np.cross(omega, np.cross(omega, lever))
-        )
+        specific = acceleration[3:] + cross(alpha, lever) + cross(omega, cross(omega, lever))
         roll = math.atan2(rotation[2, 1], rotation[2, 2])
         pitch = math.asin(float(np.clip(-rotation[2, 0], -1.0, 1.0)))
         return ImuReading(omega.copy(), specific, roll, pitch)
@@ -434,6 +431,19 @@ class NaoWorld:
     def joint_arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions and velocities of all 26 joints, in ``joint_names()`` order."""
         return self.data.qpos[self._qpos_columns], self.data.qvel[self._dof_columns]
+
+
+def _gravity_turn(gravity: np.ndarray) -> np.ndarray | None:
+    """The smallest turn that takes the world's z onto "up" (against ``gravity``), by
+    Rodrigues' formula; None while gravity is -z."""
+    up = -gravity / np.linalg.norm(gravity)
+    axis = np.cross((0.0, 0.0, 1.0), up)
+    sine = float(np.linalg.norm(axis))
+    if sine < 1e-15:
+        return None
+    k = axis / sine
+    skew = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + sine * skew + (1.0 - up[2]) * skew @ skew
 
 
 def _fsr_basis(positions: Sequence[tuple[float, float]]) -> np.ndarray:
