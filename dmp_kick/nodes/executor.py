@@ -10,7 +10,9 @@ entered handles and the rcl wait set from one wake to the next and rebuilds them
 executor's guard condition fired (rclpy triggers it whenever a node gains or loses an entity, and
 on ``add_node``, ``remove_node`` and ``wake``); each wake then refills the wait set, waits, and
 runs every ready callback directly, in rclpy's order (timers, subscriptions, guard conditions,
-services, then waitables such as the QoS-event handlers).
+services, then waitables). The QoS-event handlers, two per publisher and subscription by default,
+join the wait every :data:`EVENT_PERIOD` s rather than at every wake: an incompatible peer is
+still reported, within that period.
 
 What it serves is what the node processes use: subscriptions, timers, services, guard conditions
 and waitables with plain (not ``async``) callbacks. Service clients and their futures stay with
@@ -22,17 +24,22 @@ does; messages of the same wake not yet taken stay queued in DDS and come at the
 from __future__ import annotations
 
 import inspect
+import time
 from collections.abc import Callable
 from contextlib import ExitStack
 from typing import Any
 
 from rclpy.context import Context
+from rclpy.event_handler import EventHandler
 from rclpy.exceptions import InvalidHandle
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.subscription import Subscription
 from rclpy.utilities import timeout_sec_to_nsec
 from rclpy.waitable import NumberOfEntities, Waitable
+
+#: Seconds between two waits that include the QoS-event handlers (spin_once).
+EVENT_PERIOD = 0.1
 
 
 class CachedWaitSetExecutor(SingleThreadedExecutor):
@@ -50,6 +57,8 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
         self._node_guards: list[Any] = []
         self._guards: list[Any] = []
         self._waitables: list[Waitable] = []
+        self._data_waitables: list[Waitable] = []
+        self._events_due = 0.0
 
     def _rebuild(self) -> None:
         # Cleared first: an entity added from another thread while this runs marks it stale again.
@@ -114,6 +123,8 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
         self._node_guards = held["guards"]
         self._guards = guards
         self._waitables = waitables
+        self._data_waitables = [w for w in waitables if not isinstance(w, EventHandler)]
+        self._events_due = 0.0
 
     def _hold(self, handle: Any) -> bool:
         """Keep ``handle`` from being destroyed while the wait set points at it (rclpy defers
@@ -140,7 +151,16 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
             wait_set.add_service(service.handle)
         for guard in self._guards:
             wait_set.add_guard_condition(guard.handle)
-        for waitable in self._waitables:
+        # QoS events (an incompatible or a matched peer) are news of the graph, not data: they
+        # are waited for every EVENT_PERIOD, not at every wake. Each handler costs a Python call
+        # into and out of the wait set, and the recorder has two per recorded topic.
+        now = time.monotonic()
+        if now >= self._events_due:
+            self._events_due = now + EVENT_PERIOD
+            waiting = self._waitables
+        else:
+            waiting = self._data_waitables
+        for waitable in waiting:
             waitable.add_to_wait_set(wait_set)
         wait_set.wait(timeout_sec_to_nsec(timeout_sec))
         if self._is_shutdown:
@@ -151,7 +171,7 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
         if self._guard.handle.pointer in guards_ready:
             self._stale = True
         # Read before any callback runs: the wait set's readiness is only good until then.
-        waitables_ready = [w for w in self._waitables if w.is_ready(wait_set)]
+        waitables_ready = [w for w in waiting if w.is_ready(wait_set)]
         if self._timers:
             ready = wait_set.get_ready_entities("timer")
             for timer in self._timers:
