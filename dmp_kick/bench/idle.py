@@ -12,6 +12,8 @@ clock's advance over the same window shows the robot stood in real time.
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -36,15 +38,48 @@ IDLE_NODES = (*NODES, "player")
 #: Wall seconds left to the start-up once the clock moves: the planner plans once for nothing
 #: (0.2-0.3 s), the ik node builds its models.
 SETTLE_SECONDS = 3.0
+#: The references beside the nodes: processes that only take one 100 Hz stream with an empty
+#: callback, one spun by the nodes' executor, one by rclpy's. What the first costs, any node that
+#: takes such a stream pays.
+PROBE_TOPIC = "/sim/ball_pose"
+PROBE_EXECUTORS = {
+    "cached": "dmp_kick.nodes.executor.CachedWaitSetExecutor",
+    "rclpy": "rclpy.executors.SingleThreadedExecutor",
+}
+PROBE_SCRIPT = f"""
+import importlib, sys
+import rclpy
+from geometry_msgs.msg import PoseStamped
+from rclpy.node import Node
+from dmp_kick.nodes.qos import RELIABLE_100
+module, _, name = sys.argv[1].rpartition(".")
+rclpy.init()
+node = Node("idle_probe_" + name.lower(), start_parameter_services=False)
+node.create_subscription(PoseStamped, "{PROBE_TOPIC}", lambda message: None, RELIABLE_100)
+executor = getattr(importlib.import_module(module), name)()
+executor.add_node(node)
+while rclpy.ok():
+    executor.spin_once(timeout_sec=0.1)
+"""
 
 
 def run(workdir: Path, smoke: bool) -> Section:
     window = 0.5 if smoke else 20.0
     group = NodeGroup(workdir, bench_domain(9))
+    probes: dict[str, subprocess.Popen[bytes]] = {}
     try:
         for name in IDLE_NODES:
             extra = (f"bag_path:={workdir / 'bag'}",) if name == "recorder" else ()
             group.start(name, *extra)
+        probes = {
+            f"probe {kind}": subprocess.Popen(
+                [sys.executable, "-c", PROBE_SCRIPT, path],
+                env=group.env,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+            for kind, path in PROBE_EXECUTORS.items()
+        }
         with driver_node("bench_idle", group.domain) as (node, executor):
             wait_for_nodes(node, executor, list(IDLE_NODES), group, 120.0)
             first = clock_sample(node, executor, group)
@@ -54,21 +89,32 @@ def run(workdir: Path, smoke: bool) -> Section:
                     raise BenchError("timed out after 60 s waiting for the simulation clock")
             spin_for(executor, SETTLE_SECONDS)
             start_wall, start_sim = clock_sample(node, executor, group)
-            cpu_start = {name: cpu_seconds(group.pid(name)) for name in IDLE_NODES}
+            pids = {name: group.pid(name) for name in IDLE_NODES}
+            pids |= {name: probe.pid for name, probe in probes.items()}
+            cpu_start = {name: cpu_seconds(pid) for name, pid in pids.items()}
             # The driver sleeps rather than spins: it takes no share of the cores it measures.
             time.sleep(window)
-            cpu = {name: cpu_seconds(group.pid(name)) - cpu_start[name] for name in IDLE_NODES}
+            cpu = {name: cpu_seconds(pid) - cpu_start[name] for name, pid in pids.items()}
             end_wall, end_sim = clock_sample(node, executor, group)
         group.check_alive()
+        for name, probe in probes.items():
+            if probe.poll() is not None:
+                raise BenchError(f"the reference {name} exited with {probe.returncode}")
     finally:
         group.stop()
+        for probe in probes.values():
+            probe.kill()
+            probe.wait()
     wall = end_wall - start_wall
     factor = (end_sim - start_sim) * 1e-9 / wall
     shares = {name: seconds / wall for name, seconds in cpu.items()}
-    return idle_section(shares, factor, wall)
+    probe_shares = {kind: shares.pop(f"probe {kind}") for kind in PROBE_EXECUTORS}
+    return idle_section(shares, factor, wall, probe_shares)
 
 
-def idle_section(shares: dict[str, float], factor: float, wall: float) -> Section:
+def idle_section(
+    shares: dict[str, float], factor: float, wall: float, probe_shares: dict[str, float]
+) -> Section:
     section = Section("idle", "Idle CPU of every node at its default settings")
     section.add(
         "Every node of `dmp-kick kick` and the player as its own process with its"
@@ -92,12 +138,19 @@ def idle_section(shares: dict[str, float], factor: float, wall: float) -> Sectio
         ],
     )
     section.add(
-        "A node that takes a 100 Hz stream pays an executor wake per message (the simulator"
-        " section's wake table): the planner takes `/clock` (`dmp-kick kick` starts it on"
-        " `use_sim_time`, for the ball poses' sim-time stamps), viz `/sim/ball_pose` and"
-        " `/sim/zmp` (for its 25 Hz markers), the recorder every topic it records; sim and"
-        " sim_bridge run the lock-step loop at 100 periods a second (the simulator section's"
-        " CPU per period)."
+        "",
+        f"For reference, in the same window: a process that only takes `{PROBE_TOPIC}` (100 Hz)"
+        " with an empty callback and no parameter services, spun by the nodes' executor"
+        f" (`nodes/executor.py`'s `CachedWaitSetExecutor`): {100 * probe_shares['cached']:.1f} %"
+        " of a core; spun by rclpy's `SingleThreadedExecutor`, which rebuilds its wait set at"
+        " every wake and wakes twice per message (its own guard condition fires after every"
+        f" callback): {100 * probe_shares['rclpy']:.1f} %. Every message costs a wake, a take"
+        " and a conversion, and DDS's own receiving threads: a node that takes such a stream"
+        " pays at least the first figure. The planner takes `/clock` (`dmp-kick kick` starts it"
+        " on `use_sim_time`, for the ball poses' sim-time stamps), viz `/sim/ball_pose` and"
+        " `/sim/zmp` (for its 25 Hz markers), the recorder the eleven state streams it records"
+        " (and derives the transforms from `/joint_states`); sim and sim_bridge run the"
+        " lock-step loop at 100 periods a second (the simulator section's CPU per period).",
     )
     loop = {name: shares[name] for name in LOOP_NODES}
     others = {name: share for name, share in shares.items() if name not in LOOP_NODES}
