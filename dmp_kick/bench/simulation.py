@@ -18,7 +18,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import Executor, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
@@ -39,6 +39,7 @@ from dmp_kick.bench.processes import (
 from dmp_kick.bench.report import Check, Section
 from dmp_kick.bench.timing import Stats, format_stats
 from dmp_kick.nodes.conversions import ns_to_time, time_to_ns
+from dmp_kick.nodes.executor import CachedWaitSetExecutor
 from dmp_kick.nodes.qos import NO_WRITER_EVENTS, RELIABLE_10, RELIABLE_1000
 from dmp_kick.nodes.sim import PARAMETERS as SIM_PARAMETERS
 from dmp_kick.nodes.sim import kick_stance
@@ -274,10 +275,16 @@ def _lockstep_run(
     return factors, periods, cpu, float(wall[-1] - wall[0])
 
 
-def _wake_cost(with_writer_events: bool, wakes: int) -> Stats:
+def _wake_cost(with_writer_events: bool, wakes: int, cached: bool) -> Stats:
     """Wall time (s) of one executor wake that takes one message, for a node with the sim's
-    seven per-period publishers, with or without their default QoS-event handlers."""
-    with driver_node("bench_wake", bench_domain(6)) as (node, executor):
+    seven per-period publishers, with or without their default QoS-event handlers, spun by
+    rclpy's executor or (``cached``) by the nodes' own."""
+    with driver_node("bench_wake", bench_domain(6)) as (node, rclpy_executor):
+        executor: Executor = rclpy_executor
+        if cached:
+            rclpy_executor.remove_node(node)
+            executor = CachedWaitSetExecutor(context=node.context)
+            executor.add_node(node)
         events = {} if with_writer_events else {"event_callbacks": NO_WRITER_EVENTS}
         for topic in range(7):
             node.create_publisher(Int32, f"/bench/state_{topic}", RELIABLE_1000, **events)
@@ -291,6 +298,8 @@ def _wake_cost(with_writer_events: bool, wakes: int) -> Stats:
             start = time.perf_counter()
             executor.spin_once(timeout_sec=1.0)
             times.append(time.perf_counter() - start)
+        if cached:
+            executor.shutdown()
         if len(taken) < wakes // 2:
             raise BenchError(f"the wake benchmark took {len(taken)} of {wakes} messages")
     return Stats.of(times)
@@ -357,19 +366,22 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
             "",
         )
     wakes = 20 if smoke else 3000
-    with_events, without_events = _wake_cost(True, wakes), _wake_cost(False, wakes)
+    rows = [
+        ("rclpy's executor, the default event handlers", _wake_cost(True, wakes, False)),
+        ("rclpy's executor, none", _wake_cost(False, wakes, False)),
+        ("the nodes' executor, none (the sim, the bridge)", _wake_cost(False, wakes, True)),
+    ]
     _comparison(
         section,
         "One executor wake that takes one message, in a node with the sim's seven per-period"
-        f" publishers (this process, {wakes} wakes, wall µs): rclpy's executor rebuilds its wait"
-        " set at every wake, with two QoS-event handlers per publisher by default. The sim's"
-        " and the bridge's per-period publishers have none (`NO_WRITER_EVENTS` in"
-        " `nodes/qos.py`); the readers' handlers still log an incompatible QoS.",
-        ["publishers", "min / median / p99 µs"],
-        [
-            ("with the default event handlers", with_events),
-            ("without (as the sim and the bridge publish)", without_events),
-        ],
+        f" publishers (this process, {wakes} wakes, wall µs): rclpy's `SingleThreadedExecutor`"
+        " rebuilds its wait set at every wake, with two QoS-event handlers per publisher by"
+        " default; the nodes' `CachedWaitSetExecutor` (`nodes/executor.py`) keeps it and waits"
+        " for the event handlers every 0.1 s only. The sim's and the bridge's per-period"
+        " publishers have no event handlers (`NO_WRITER_EVENTS` in `nodes/qos.py`); the"
+        " readers' handlers still log an incompatible QoS.",
+        ["executor, publishers' event handlers", "min / median / p99 µs"],
+        rows,
         0,
     )
     conversions = 20 if smoke else 3000
@@ -409,16 +421,22 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
         " warning counters as one array; the fall check reads one matrix entry; the per-period"
         " publishers have no QoS-event handlers (the wake table above); `sim_bridge` runs"
         " without `use_sim_time`, one /clock wake less per period (the third row of the"
-        " real-time factors); MuJoCo's island discovery is off (the physics table). Tried and"
-        " not kept: rclpy's experimental C++ `EventsExecutor` for both nodes (faster, but once"
-        " a callback raises, every later"
-        " message of that subscription is delivered one message late, which would stall a"
-        " lock-step loop to one period per `republish_period`). What is left: 10× real time is"
-        " 1 ms per period for both processes and two DDS hops, and rclpy's executor and DDS"
-        " writes are most of it. Closing that needs fewer messages and wakes per period (the"
-        " state in one message) or several control periods per exchange: changes of the nodes'"
-        " interfaces (msg_docs/) that the per-topic recording and the kick analysis read, not"
-        " made here.",
+        " real-time factors); MuJoCo's island discovery is off (the physics table); both"
+        " processes spin `nodes/executor.py`'s `CachedWaitSetExecutor`, which keeps its wait"
+        " set from wake to wake and runs the ready callbacks directly (the wake table above;"
+        " rclpy's `SingleThreadedExecutor` rebuilt it twice per message: at db74274, 54 % of"
+        " the bridge's busy samples); the sim reads the floor contacts once per state (the"
+        " CoP and both FSRs asked for them three times) and its IMU without"
+        " `np.cross` and with the gravity's turn kept. Tried and not kept: rclpy's experimental"
+        " C++ `EventsExecutor` for both nodes (once a callback raises, every later message of"
+        " that subscription is delivered one message late, which would stall a lock-step loop"
+        " to one period per `republish_period`; `test_executor.py` holds the cached executor to"
+        " the next wake). What is left: 10× real time is 1 ms per period for both processes and"
+        " two DDS hops; MuJoCo's five steps are a quarter of it, and the sim's eleven DDS writes"
+        " and the numpy of its state readout most of the rest. Closing that needs fewer"
+        " messages per period (the state in one message) or several control periods per"
+        " exchange: changes of the nodes' interfaces (msg_docs/) that the per-topic recording"
+        " and the kick analysis read, not made here.",
         "",
     )
     section.checks.append(
