@@ -50,3 +50,15 @@ def test_pyramidal_cones_are_refused_by_name():
     world.model.opt.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL
     with pytest.raises(ValueError, match="elliptic"):
         floor_contacts(world.model, world.data, world.model.geom(FLOOR_GEOM).id)
+
+
+def test_nothing_on_the_floor_reads_no_contacts():
+    world = NaoWorld()
+    world.data.qpos[2] += 1.0  # the free root joint's z: the robot a metre up
+    world.place_ball((0.3, 0.0, 1.0))
+    world.hold_torso()
+    world.step(2)
+    contacts = floor_contacts(world.model, world.data, world.model.geom(FLOOR_GEOM).id)
+    assert contacts.geoms.shape == (0,) and contacts.geoms.dtype == np.int32
+    assert contacts.positions.shape == contacts.forces.shape == (0, 3)
+    assert world.center_of_pressure() is None

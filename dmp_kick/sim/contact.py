@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from dmp_kick.core.compiled import kernel
+
 # As a plain int: comparing with the pybind11 enum itself costs more than the forces.
 ELLIPTIC = int(mujoco.mjtCone.mjCONE_ELLIPTIC)
 
@@ -37,25 +39,51 @@ def floor_contacts(model: mujoco.MjModel, data: mujoco.MjData, floor_geom: int) 
             "floor_contacts reads elliptic-cone contact forces; the model is pyramidal"
         )
     contact = data.contact
-    geoms = contact.geom.reshape(-1, 2)
-    active = np.flatnonzero(
-        (contact.exclude == 0) & (contact.efc_address >= 0) & np.any(geoms == floor_geom, axis=1)
+    geoms, positions, forces = _floor_contact_rows(
+        *(contact.geom, contact.exclude, contact.efc_address, contact.dim),
+        *(contact.frame, contact.pos, data.efc_force, floor_geom),
     )
-    rows = contact.efc_address[active]
-    local = np.zeros((len(active), 3))
-    local[:, 0] = data.efc_force[rows]
-    # A frictionless contact (condim 1) has the normal row alone.
-    rubbing = contact.dim[active] >= 3
-    local[rubbing, 1] = data.efc_force[rows[rubbing] + 1]
-    local[rubbing, 2] = data.efc_force[rows[rubbing] + 2]
-    # The frame's rows are the contact axes; the force acts on geom[1] along +normal.
-    on_second = np.einsum("kji,kj->ki", contact.frame.reshape(-1, 3, 3)[active], local)
-    floor_is_second = geoms[active, 1] == floor_geom
-    return FloorContacts(
-        geoms=np.where(floor_is_second, geoms[active, 0], geoms[active, 1]),
-        positions=contact.pos.reshape(-1, 3)[active],
-        forces=np.where(floor_is_second[:, None], -on_second, on_second),
-    )
+    return FloorContacts(geoms=geoms, positions=positions, forces=forces)
+
+
+@kernel
+def _floor_contact_rows(
+    geom: np.ndarray,
+    exclude: np.ndarray,
+    efc_address: np.ndarray,
+    dim: np.ndarray,
+    frame: np.ndarray,
+    pos: np.ndarray,
+    efc_force: np.ndarray,
+    floor_geom: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The floor's contacts: the other geom, the position and the floor's force on it (world).
+
+    Compiled: in numpy the dozen small array operations of a read took 66 µs, and the simulator
+    reads the contacts every control period. The force is the contact frame's rows weighted by
+    the contact's force in that frame, summed in the row order of ``np.einsum``; the force acts
+    on geom[1] along +normal.
+    """
+    on_floor = (exclude == 0) & (efc_address >= 0)
+    for k in range(geom.shape[0]):
+        on_floor[k] &= geom[k, 0] == floor_geom or geom[k, 1] == floor_geom
+    count = int(np.sum(on_floor))
+    geoms = np.empty(count, dtype=np.int32)
+    positions = np.empty((count, 3))
+    forces = np.empty((count, 3))
+    for row, k in enumerate(np.flatnonzero(on_floor)):
+        address = efc_address[k]
+        normal = efc_force[address]
+        # A frictionless contact (condim 1) has the normal row alone.
+        first = efc_force[address + 1] if dim[k] >= 3 else 0.0
+        second = efc_force[address + 2] if dim[k] >= 3 else 0.0
+        floor_is_second = geom[k, 1] == floor_geom
+        for i in range(3):
+            on_second = frame[k, i] * normal + frame[k, 3 + i] * first + frame[k, 6 + i] * second
+            forces[row, i] = -on_second if floor_is_second else on_second
+            positions[row, i] = pos[k, i]
+        geoms[row] = geom[k, 0] if floor_is_second else geom[k, 1]
+    return geoms, positions, forces
 
 
 def center_of_pressure(contacts: FloorContacts) -> tuple[np.ndarray, float] | None:
