@@ -22,9 +22,6 @@ class FloorContacts:
     positions: np.ndarray  # (K, 3)
     forces: np.ndarray  # (K, 3)
 
-    def where(self, selected: np.ndarray) -> FloorContacts:
-        return FloorContacts(self.geoms[selected], self.positions[selected], self.forces[selected])
-
 
 def floor_contacts(model: mujoco.MjModel, data: mujoco.MjData, floor_geom: int) -> FloorContacts:
     """Active floor contacts of the current ``data`` (call after ``mj_forward``).
@@ -86,10 +83,34 @@ def _floor_contact_rows(
     return geoms, positions, forces
 
 
-def center_of_pressure(contacts: FloorContacts) -> tuple[np.ndarray, float] | None:
-    """CoP on a floor at z = 0 and the total normal force, or None without load."""
-    normal = float(np.sum(contacts.forces[:, 2]))
-    if len(contacts.geoms) == 0 or normal <= 0.0:
+def center_of_pressure(
+    contacts: FloorContacts, selected: np.ndarray
+) -> tuple[np.ndarray, float] | None:
+    """CoP on a floor at z = 0 and the total normal force of the ``selected`` contacts (a mask
+    over them), or None without load."""
+    x, y, normal, count = _pressure_centre(contacts.positions, contacts.forces, selected)
+    if count == 0 or normal <= 0.0:
         return None
-    xy = contacts.forces[:, 2] @ contacts.positions[:, :2] / normal
-    return np.array([xy[0], xy[1], 0.0]), normal
+    return np.array([x, y, 0.0]), normal
+
+
+@kernel
+def _pressure_centre(
+    positions: np.ndarray, forces: np.ndarray, selected: np.ndarray
+) -> tuple[float, float, float, int]:
+    """(Σ f_z x / Σ f_z, Σ f_z y / Σ f_z, Σ f_z, count) over the selected contacts, summed in
+    contact order. Compiled: the simulator asks for three of them every control period."""
+    normal = 0.0
+    moment_x = 0.0
+    moment_y = 0.0
+    count = 0
+    for k in range(len(selected)):
+        if selected[k]:
+            force = forces[k, 2]
+            normal += force
+            moment_x += force * positions[k, 0]
+            moment_y += force * positions[k, 1]
+            count += 1
+    if count == 0 or normal <= 0.0:
+        return 0.0, 0.0, normal, count
+    return moment_x / normal, moment_y / normal, normal, count

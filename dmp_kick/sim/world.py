@@ -287,7 +287,7 @@ class NaoWorld:
             selected = self._is_robot_geom[contacts.geoms]
         else:
             selected = self.model.geom_bodyid[contacts.geoms] == self._foot_bodies[foot]
-        result = center_of_pressure(contacts.where(selected))
+        result = center_of_pressure(contacts, selected)
         return None if result is None else PressureCenter(*result)
 
     def servo_loads(self) -> dict[str, float]:
