@@ -187,13 +187,18 @@ def test_qos_event_callbacks_run():
         other.destroy_node()
 
 
-def test_a_node_with_a_service_client_is_refused_by_name():
+def test_a_node_with_a_service_client_or_a_task_is_refused_by_name():
     with ros_context() as context:
         node = Node("asker", context=context, parameter_overrides=[Parameter("x", value=1)])
         node.create_client(Trigger, "/some/reset")
         executor = CachedWaitSetExecutor(context=context)
         executor.add_node(node)
-        with pytest.raises(TypeError, match=r"node 'asker' has a service client \(/some/reset\)"):
-            executor.spin_once(timeout_sec=0.0)
+        for _ in range(2):  # refused at every spin, not once
+            with pytest.raises(
+                TypeError, match=r"node 'asker' has a service client \(/some/reset\)"
+            ):
+                executor.spin_once(timeout_sec=0.0)
+        with pytest.raises(TypeError, match="runs no tasks"):
+            executor.create_task(lambda: None)
         executor.shutdown()
         node.destroy_node()

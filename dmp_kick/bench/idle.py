@@ -138,7 +138,6 @@ def idle_section(
         ],
     )
     section.add(
-        "",
         f"For reference, in the same window: a process that only takes `{PROBE_TOPIC}` (100 Hz)"
         " with an empty callback and no parameter services, spun by the nodes' executor"
         f" (`nodes/executor.py`'s `CachedWaitSetExecutor`): {100 * probe_shares['cached']:.1f} %"
@@ -148,7 +147,7 @@ def idle_section(
         " and a conversion, and DDS's own receiving threads: a node that takes such a stream"
         " pays at least the first figure. The planner takes `/clock` (`dmp-kick kick` starts it"
         " on `use_sim_time`, for the ball poses' sim-time stamps), viz `/sim/ball_pose` and"
-        " `/sim/zmp` (for its 25 Hz markers), the recorder the eleven state streams it records"
+        " `/sim/zmp` (for its 25 Hz markers), the recorder the ten state streams it records"
         " (and derives the transforms from `/joint_states`); sim and sim_bridge run the"
         " lock-step loop at 100 periods a second (the simulator section's CPU per period).",
     )

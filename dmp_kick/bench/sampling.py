@@ -27,10 +27,13 @@ Stack = tuple[str, ...]
 
 #: Native frames of a thread that sleeps until it is woken.
 ASLEEP = ("pthread_cond_timedwait", "pthread_cond_wait", "epoll_wait", "nanosleep", "poll (")
+DDS_WRITE = "DDS write (`rcl_publish`)"
+EXECUTOR = "the executor and rclpy's node (Python)"
+NODE_PYTHON = "dmp_kick's Python (and the numpy it calls)"
 #: (category, substrings of a native frame that put a sample in it), deepest frame first.
 NATIVE_CATEGORIES: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("MuJoCo", ("libmujoco",)),
-    ("DDS write (`rcl_publish`)", ("rcl_publish",)),
+    (DDS_WRITE, ("rcl_publish",)),
     ("DDS take and message conversion", ("rcl_take", "convert_to_py", "convert_from_py")),
     ("rclpy wait set (`rcl_wait`)", ("rcl_wait",)),
 )
@@ -38,9 +41,9 @@ NATIVE_CATEGORIES: tuple[tuple[str, tuple[str, ...]], ...] = (
 #: The first category whose path part a frame holds names it: the executor the node processes
 #: spin (``nodes/executor.py``) counts with rclpy's Python, not with the nodes' own.
 PYTHON_CATEGORIES: tuple[tuple[str, str], ...] = (
-    ("the executor and rclpy's node (Python)", "dmp_kick/nodes/executor.py"),
-    ("dmp_kick's Python (and the numpy it calls)", "dmp_kick/"),
-    ("the executor and rclpy's node (Python)", "rclpy/"),
+    (EXECUTOR, "dmp_kick/nodes/executor.py"),
+    (NODE_PYTHON, "dmp_kick/"),
+    (EXECUTOR, "rclpy/"),
 )
 OTHER = "other"
 CATEGORIES = (

@@ -277,7 +277,7 @@ def _lockstep_run(
 
 def _wake_cost(with_writer_events: bool, wakes: int, cached: bool) -> Stats:
     """Wall time (s) of one executor wake that takes one message, for a node with the sim's
-    seven per-period publishers, with or without their default QoS-event handlers, spun by
+    ten per-period publishers, with or without their default QoS-event handlers, spun by
     rclpy's executor or (``cached``) by the nodes' own."""
     with driver_node("bench_wake", bench_domain(6)) as (node, rclpy_executor):
         executor: Executor = rclpy_executor
@@ -286,7 +286,7 @@ def _wake_cost(with_writer_events: bool, wakes: int, cached: bool) -> Stats:
             executor = CachedWaitSetExecutor(context=node.context)
             executor.add_node(node)
         events = {} if with_writer_events else {"event_callbacks": NO_WRITER_EVENTS}
-        for topic in range(7):
+        for topic in range(10):
             node.create_publisher(Int32, f"/bench/state_{topic}", RELIABLE_1000, **events)
         taken: list[int] = []
         node.create_subscription(Int32, "/bench/command", lambda m: taken.append(m.data), 10)
@@ -373,7 +373,7 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     ]
     _comparison(
         section,
-        "One executor wake that takes one message, in a node with the sim's seven per-period"
+        "One executor wake that takes one message, in a node with the sim's ten per-period"
         f" publishers (this process, {wakes} wakes, wall µs): rclpy's `SingleThreadedExecutor`"
         " rebuilds its wait set at every wake, with two QoS-event handlers per publisher by"
         " default; the nodes' `CachedWaitSetExecutor` (`nodes/executor.py`) keeps it and waits"
@@ -414,7 +414,7 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
     section.add(
         "What was done for the loop: the sim publishes `/joint_states` and `/sim/torso_pose`"
         " first, so that `sim_bridge` computes the next command while the sim publishes the"
-        " rest (the two processes overlap on the two cores); the sim's seven state messages"
+        " rest (the two processes overlap on the two cores); the sim's ten state messages"
         " and the bridge's command are written into fixed CDR templates (`nodes/fixed_cdr.py`,"
         " the conversion table above) instead of being built as rclpy objects; the floor"
         " contact forces are read for all contacts at once (`sim/contact.py`) and MuJoCo's"
@@ -432,7 +432,7 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
         " that subscription is delivered one message late, which would stall a lock-step loop"
         " to one period per `republish_period`; `test_executor.py` holds the cached executor to"
         " the next wake). What is left: 10× real time is 1 ms per period for both processes and"
-        " two DDS hops; MuJoCo's five steps are a quarter of it, and the sim's eleven DDS writes"
+        " two DDS hops; MuJoCo's five steps are a quarter of it, and the sim's ten DDS writes"
         " and the numpy of its state readout most of the rest. Closing that needs fewer"
         " messages per period (the state in one message) or several control periods per"
         " exchange: changes of the nodes' interfaces (msg_docs/) that the per-topic recording"
@@ -483,13 +483,13 @@ def _profile_section(section: Section, workdir: Path, smoke: bool) -> None:
     section.add(
         f"Reading: MuJoCo is {100 * sim['MuJoCo']:.0f} % of the sim's busy samples. The rest of"
         " both processes is the ROS side of a period: handing messages to DDS (the sim writes"
-        f" seven per period: {100 * sim[sampling.NATIVE_CATEGORIES[1][0]]:.0f} %), rclpy's"
-        f" executor in Python ({100 * sim[sampling.PYTHON_CATEGORIES[1][0]]:.0f} % in the sim,"
-        f" {100 * bridge[sampling.PYTHON_CATEGORIES[1][0]]:.0f} % in the bridge: it rebuilds"
-        " the wait set of all the node's entities at every wake, and the bridge wakes twice a"
-        " period, for `/joint_states` and `/sim/torso_pose`), taking messages, and the nodes'"
-        " own Python (the sim applies the command, reads the state out of MuJoCo and fills its"
-        " templates).",
+        f" ten per period: {100 * sim[sampling.DDS_WRITE]:.0f} %), the executor in Python"
+        f" ({100 * sim[sampling.EXECUTOR]:.0f} % in the sim,"
+        f" {100 * bridge[sampling.EXECUTOR]:.0f} % in the bridge, which wakes twice a period,"
+        " for `/joint_states` and `/sim/torso_pose`), taking messages, and the nodes' own"
+        f" Python ({100 * sim[sampling.NODE_PYTHON]:.0f} % and"
+        f" {100 * bridge[sampling.NODE_PYTHON]:.0f} %: the sim applies the command, reads the"
+        " state out of MuJoCo and fills its templates; the bridge follows the trajectory).",
         "",
     )
 

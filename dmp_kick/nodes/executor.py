@@ -9,16 +9,17 @@ for a second rebuild. A node fed a 100 Hz stream spends most of its idle CPU the
 entered handles and the rcl wait set from one wake to the next and rebuilds them only when the
 executor's guard condition fired (rclpy triggers it whenever a node gains or loses an entity, and
 on ``add_node``, ``remove_node`` and ``wake``); each wake then refills the wait set, waits, and
-runs every ready callback directly, in rclpy's order (timers, subscriptions, guard conditions,
-services, then waitables). The QoS-event handlers, two per publisher and subscription by default,
-join the wait every :data:`EVENT_PERIOD` s rather than at every wake: an incompatible peer is
-still reported, within that period.
+runs every ready callback directly: timers, subscriptions, guard conditions and services in
+rclpy's order, then the waitables. The QoS-event handlers, two per publisher and subscription by
+default, join the wait every :data:`EVENT_PERIOD` s rather than at every wake: an incompatible
+peer is still reported, within that period.
 
 What it serves is what the node processes use: subscriptions, timers, services, guard conditions
-and waitables with plain (not ``async``) callbacks. Service clients and their futures stay with
-rclpy's executors (the drivers and tests spin those); a node that has one is refused with a
-``TypeError`` naming it. A callback that raises ends ``spin_once`` with its exception as rclpy's
-does; messages of the same wake not yet taken stay queued in DDS and come at the next wake.
+and waitables with plain (not ``async``) callbacks. Service clients, their futures and tasks stay
+with rclpy's executors (the drivers and tests spin those); a node with a client, an ``async``
+callback or a ``create_task`` is refused with a ``TypeError`` that names it. A callback that
+raises ends ``spin_once`` with its exception as rclpy's does; messages of the same wake not yet
+taken stay queued in DDS and come at the next wake.
 """
 
 from __future__ import annotations
@@ -61,32 +62,21 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
         self._events_due = 0.0
 
     def _rebuild(self) -> None:
-        # Cleared first: an entity added from another thread while this runs marks it stale again.
+        # Cleared before the entities are read: one added from another thread meanwhile marks
+        # the wait set stale again.
         self._stale = False
-        self._held.close()
-        self._held = ExitStack()
         nodes = list(self.get_nodes())
-        for node in nodes:
-            for client in node.clients:
-                raise TypeError(
-                    f"node {node.get_name()!r} has a service client ({client.srv_name}): "
-                    "CachedWaitSetExecutor serves none; spin it with rclpy's executors"
-                )
         entities: dict[str, list[Any]] = {
             kind: [e for node in nodes for e in getattr(node, kind)]
             for kind in ("subscriptions", "timers", "services", "guards", "waitables")
         }
-        for entity in (
-            *entities["subscriptions"],
-            *entities["timers"],
-            *entities["services"],
-            *entities["guards"],
-        ):
-            callback = getattr(entity, "callback", None)
-            if callback is not None and inspect.iscoroutinefunction(callback):
-                raise TypeError(
-                    f"{entity!r} has an async callback: CachedWaitSetExecutor runs none"
-                )
+        try:
+            _refuse_unserved(nodes, entities)
+        except TypeError:
+            self._stale = True
+            raise
+        self._held.close()
+        self._held = ExitStack()
         held = {
             kind: [e for e in found if self._hold(e.handle)]
             for kind, found in entities.items()
@@ -209,8 +199,28 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
             coroutine.close()
             raise TypeError(f"{waitable!r} awaited: CachedWaitSetExecutor runs no async work")
 
+    def create_task(self, callback: Any, *args: Any, **kwargs: Any) -> Any:
+        raise TypeError("CachedWaitSetExecutor runs no tasks; spin them with rclpy's executors")
+
     def shutdown(self, timeout_sec: float | None = None) -> bool:
         # The held handles first: the node's own destruction comes next (nodes/spin.py).
         self._held.close()
         self._wait_set = None
         return super().shutdown(timeout_sec)
+
+
+def _refuse_unserved(nodes: list[Any], entities: dict[str, list[Any]]) -> None:
+    """TypeError naming the first service client or ``async`` callback among the entities."""
+    for node in nodes:
+        for client in node.clients:
+            raise TypeError(
+                f"node {node.get_name()!r} has a service client ({client.srv_name}): "
+                "CachedWaitSetExecutor serves none; spin it with rclpy's executors"
+            )
+    for kind in ("subscriptions", "timers", "services", "guards"):
+        for entity in entities[kind]:
+            callback = getattr(entity, "callback", None)
+            if callback is not None and inspect.iscoroutinefunction(callback):
+                raise TypeError(
+                    f"{entity!r} has an async callback: CachedWaitSetExecutor runs none"
+                )

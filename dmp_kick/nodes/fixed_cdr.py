@@ -1,9 +1,9 @@
 """CDR of messages whose layout never changes, written into a template: the sim's state, and the
 transforms the recorder derives into a bag.
 
-Every control period the simulator publishes the same seven messages with new numbers: the
-joint names and frame ids, and so every byte offset, stay the same. Building them as rclpy
-message objects took a large share of a lock-step period (a py-spy profile of the sim). A
+Every control period the simulator publishes the same messages with new numbers (ten; seven in
+mode lola): the joint names and frame ids, and so every byte offset, stay the same. Building them
+as rclpy message objects took a large share of a lock-step period (a py-spy profile of the sim). A
 :class:`FixedLayout` is serialised once by the CDR rules (XCDR1, little endian, as
 rmw_fastrtps writes; see :mod:`dmp_kick.nodes.cdr`), and each period writes the stamp and the
 numbers at their offsets into a copy and publishes the bytes. Readers see ordinary messages.
