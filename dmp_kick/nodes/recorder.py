@@ -306,9 +306,9 @@ class Recorder(Node):
         if self._closed:
             return
         batch = [(_receive_stamp(info), data)]
-        # The messages DDS already holds for this topic are taken here, up to DRAIN_LIMIT: rclpy's
-        # executor rebuilds its whole wait set for every message it hands out, and that, not the
-        # recording, was most of the recorder's time under a 1 kHz stream (py-spy).
+        # The messages DDS already holds for this topic are taken here, up to DRAIN_LIMIT: an
+        # executor wake per message (rclpy's rebuilt its whole wait set for each, the nodes' one
+        # still refills it and waits) was most of the recorder's time under a 1 kHz stream.
         subscription = self._recordings[topic]
         with subscription.handle:
             while len(batch) < DRAIN_LIMIT:
