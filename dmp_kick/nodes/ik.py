@@ -22,6 +22,7 @@ from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.core.demonstration import FOOT_REST, PELVIS_REST
 from dmp_kick.core.ik import KickIK
+from dmp_kick.core.rotations import about_z, quaternion_to_matrix
 from dmp_kick.nodes.cdr import CdrError, PathArrays, decode_path, encode_joint_trajectory
 from dmp_kick.nodes.collection import collection_paused
 from dmp_kick.nodes.conversions import (
@@ -54,6 +55,9 @@ PARAMETERS = ParameterTable(
     ),
 )
 
+#: rad: the turned sole of the warm-up solve.
+WARM_UP_YAW = 0.1
+
 KICK_SIDE_OF_FRAME = {
     frame: ("right" if side == "left" else "left") for side, frame in SUPPORT_FRAMES.items()
 }
@@ -64,13 +68,20 @@ class IKNode(Node):
         super().__init__("ik", **node_options)
         self.params = PARAMETERS.declare(self)
         self.solvers = {side: KickIK(side) for side in ("left", "right")}
+        # The rest stance (the right kick's, mirrored for the left), the sole flat and turned.
+        warm_up_turn = quaternion_to_matrix(about_z(np.array([0.0, WARM_UP_YAW])))
         for side, solver in self.solvers.items():
             # The first solve of a process compiles (or loads from numba's cache) the IK
-            # kernels, 0.3-5 s: solved now at the rest stance (the right kick's, mirrored for
-            # the left), it does not fall on the first plan, whose trajectory would then reach
-            # a bridge stale.
+            # kernels, 0.3-5 s: solved now, it does not fall on the first plan, whose trajectory
+            # would then reach a bridge stale. A turned sole takes the kernels a plan takes (a
+            # flat one alone left the first kick of each side 17 ms instead of 1.5).
             mirror = np.array([1.0, 1.0 if side == "right" else -1.0, 1.0])
-            solver.solve(mirror * PELVIS_REST, mirror * FOOT_REST)
+            solver.solve(
+                np.array([mirror * PELVIS_REST] * 2),
+                np.array([mirror * FOOT_REST] * 2),
+                warm_up_turn,
+                verify=self.params.get("verify", bool),
+            )
         self.pending: dict[str, PathArrays] = {}
         self.trajectory_pub = self.create_publisher(
             JointTrajectory, "/kick/joint_trajectory", LATCHED
