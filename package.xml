@@ -31,6 +31,8 @@
   <exec_depend>python3-rosbags-pip</exec_depend>
   <exec_depend>python3-imageio-ffmpeg-pip</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-numba</exec_depend>
+  <exec_depend>python3-threadpoolctl-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
