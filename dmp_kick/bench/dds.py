@@ -38,7 +38,7 @@ from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
 from dmp_kick.bench.message_objects import path_arrays, path_message, trajectory_message
-from dmp_kick.bench.planning import served_requests
+from dmp_kick.bench.planning import served_requests, shipped_kicks
 from dmp_kick.bench.processes import (
     BenchError,
     NodeGroup,
@@ -50,9 +50,7 @@ from dmp_kick.bench.processes import (
 )
 from dmp_kick.bench.report import Check, Section
 from dmp_kick.bench.timing import Stats, format_stats, full_collections, profile_rows, repeat
-from dmp_kick.core.plan import KickPlanner, KickUnreachable
-from dmp_kick.core.primitive_io import load_primitive
-from dmp_kick.kick_data import load_kick_data
+from dmp_kick.core.plan import KickUnreachable
 from dmp_kick.nodes.cdr import (
     decode_joint_trajectory,
     decode_path,
@@ -63,7 +61,6 @@ from dmp_kick.nodes.conversions import ns_to_time
 from dmp_kick.nodes.ik import IKNode
 from dmp_kick.nodes.planner import TARGET_TOPIC, Planner
 from dmp_kick.nodes.qos import LATCHED, RELIABLE_10, RELIABLE_LATEST
-from dmp_kick.resources import default_primitive_file
 
 Array = NDArray[np.float64]
 #: A ball (base_footprint, m) and its rest point, or None for a straight default kick.
@@ -358,14 +355,13 @@ def _requests(count: int, seed: int) -> tuple[list[Request], int]:
     every other one with a target, that this process plans (``served_requests`` draws what
     ``KickPlanner.request`` accepts; a plan can still be refused at its end, for a joint's
     speed); and the samples of the first one's kick."""
-    primitive = load_primitive(default_primitive_file())
-    data = load_kick_data(primitive)
-    planner = KickPlanner(primitive, calibration=data.calibration, workspace_map=data.workspace_map)
+    kicks = shipped_kicks()  # the targeted one only where the calibration holds
+    planner = kicks[0].planner()
     rng = np.random.default_rng(seed)
     requests: list[Request] = []
     samples = 0
     while len(requests) < count:
-        targeted = data.calibration is not None and len(requests) % 2 == 1
+        targeted = kicks[len(requests) % len(kicks)].targeted
         ((ball, target),) = served_requests(1, planner, rng, targeted)
         try:
             plan = planner.plan(ball, target)

@@ -101,10 +101,9 @@ class Kick:
         )
 
 
-def kick_types(workdir: Path) -> list[Kick]:
-    """The shipped power kick without a target (straight, ``default_distance``) and, where its
-    calibration holds, with a target; the instep and quick primitives learned from the shipped
-    demonstrations (``dmp-kick learn``), with the calibration and map only if they hold."""
+def shipped_kicks() -> list[Kick]:
+    """The shipped power kick as the planner node loads it: without a target (straight,
+    ``default_distance``) and, where its calibration holds, with a target."""
     power = load_primitive(default_primitive_file())
     data = load_kick_data(power)
     kicks = [Kick("power (shipped), no target", power, data.calibration, data.workspace_map, False)]
@@ -118,6 +117,14 @@ def kick_types(workdir: Path) -> list[Kick]:
                 True,
             )
         )
+    return kicks
+
+
+def kick_types(workdir: Path) -> list[Kick]:
+    """The shipped kicks (:func:`shipped_kicks`); the instep and quick primitives learned from
+    the shipped demonstrations (``dmp-kick learn``), with the calibration and map only if they
+    hold."""
+    kicks = shipped_kicks()
     for style in ("instep", "quick"):
         out = workdir / f"{style}.yaml"
         subprocess.run(

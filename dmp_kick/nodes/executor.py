@@ -83,9 +83,8 @@ class CachedWaitSetExecutor(SingleThreadedExecutor):
             if kind != "waitables"
         }
         waitables = [w for w in entities["waitables"] if self._hold(w)]
-        guards = [*held["guards"], self._guard, self._sigint_gc]
-        for guard in guards[-2:]:
-            self._held.enter_context(guard.handle)
+        own = [g for g in (self._guard, self._sigint_gc) if self._hold(g.handle)]
+        guards = [*held["guards"], *own]
         self._held.enter_context(self._context.handle)
         counts = sum((w.get_num_entities() for w in waitables), NumberOfEntities())
         self._wait_set = _rclpy.WaitSet(

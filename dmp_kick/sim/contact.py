@@ -88,18 +88,20 @@ def center_of_pressure(
 ) -> tuple[np.ndarray, float] | None:
     """CoP on a floor at z = 0 and the total normal force of the ``selected`` contacts (a mask
     over them), or None without load."""
-    x, y, normal, count = _pressure_centre(contacts.positions, contacts.forces, selected)
+    normal, moment_x, moment_y, count = _pressure_sums(
+        contacts.positions, contacts.forces, selected
+    )
     if count == 0 or normal <= 0.0:
         return None
-    return np.array([x, y, 0.0]), normal
+    return np.array([moment_x / normal, moment_y / normal, 0.0]), normal
 
 
 @kernel
-def _pressure_centre(
+def _pressure_sums(
     positions: np.ndarray, forces: np.ndarray, selected: np.ndarray
 ) -> tuple[float, float, float, int]:
-    """(Σ f_z x / Σ f_z, Σ f_z y / Σ f_z, Σ f_z, count) over the selected contacts, summed in
-    contact order. Compiled: the simulator asks for three of them every control period."""
+    """(Σ f_z, Σ f_z x, Σ f_z y, count) over the selected contacts, summed in contact order.
+    Compiled: the simulator asks for three of them every control period."""
     normal = 0.0
     moment_x = 0.0
     moment_y = 0.0
@@ -111,6 +113,4 @@ def _pressure_centre(
             moment_x += force * positions[k, 0]
             moment_y += force * positions[k, 1]
             count += 1
-    if count == 0 or normal <= 0.0:
-        return 0.0, 0.0, normal, count
-    return moment_x / normal, moment_y / normal, normal, count
+    return normal, moment_x, moment_y, count
