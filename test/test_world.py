@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from dmp_kick.core.support import signed_distance
-from dmp_kick.model.mjcf import FOOT_SHELL_HEIGHT, ROOT_JOINT
-from dmp_kick.model.nao_table import BALL_RADIUS, STAND_INIT, sole_hull
+from dmp_kick.model.mjcf import FLOOR_GEOM, FOOT_SHELL_HEIGHT, ROOT_JOINT, TORSO_SITE
+from dmp_kick.model.nao_table import BALL_RADIUS, ROOT_LINK, STAND_INIT, foot_link, sole_hull
 from dmp_kick.model.servo import SimParameters
 from dmp_kick.sim.world import NaoWorld
 
@@ -385,3 +385,94 @@ def test_the_resting_foot_pushes_away_a_ball_placed_into_its_toe() -> None:
         travels.append(float(np.linalg.norm(world.ball_position()[:2] - start)))
     assert travels[0] > 0.02
     assert travels[1] < 0.001
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.02], ids=["servo", "delayed-servo"])
+def test_a_step_after_a_read_is_mj_step_to_the_bit(monkeypatch, delay) -> None:
+    # A read runs mj_forward; the next step reuses its position and velocity stages unless the
+    # state was moved since (here once, behind the world's back).
+    import mujoco
+
+    skipped = []
+    forward_skip = mujoco.mj_forwardSkip
+    monkeypatch.setattr(mujoco, "mj_forwardSkip", lambda *a: skipped.append(1) or forward_skip(*a))
+    read, unread = (NaoWorld(SimParameters(actuator_delay=delay)) for _ in range(2))
+    for k in range(60):
+        targets = {
+            "LKneePitch": STAND_INIT["LKneePitch"] + 0.3 * math.sin(k / 7),
+            "RAnklePitch": STAND_INIT["RAnklePitch"] + 0.1 * math.sin(k / 5),
+        }
+        for world in (read, unread):
+            world.set_targets(targets)
+        read.center_of_pressure()
+        read.imu()
+        if k == 30:
+            for world in (read, unread):
+                world.data.qvel[6] += 0.5
+        for world in (read, unread):
+            world.step()
+    assert len(skipped) == 59
+    np.testing.assert_array_equal(read.data.qpos, unread.data.qpos)
+    np.testing.assert_array_equal(read.data.qvel, unread.data.qvel)
+    np.testing.assert_array_equal(read.data.act, unread.data.act)
+
+
+def test_the_centres_of_pressure_are_the_contacts_sums_in_contact_order() -> None:
+    from dmp_kick.sim.contact import floor_contacts
+
+    world = standing_world()
+    world.place_ball((0.3, 0.0))
+    world.step(20)
+    world.com()  # the read's mj_forward: the contacts of this state
+    model = world.model
+    contacts = floor_contacts(model, world.data, model.geom(FLOOR_GEOM).id)
+    bodies = model.geom_bodyid[contacts.geoms]
+    parts = {
+        None: model.body_rootid[bodies] == model.body(ROOT_LINK).id,
+        "left": bodies == model.body(foot_link("left")).id,
+        "right": bodies == model.body(foot_link("right")).id,
+    }
+    assert 0 < parts["left"].sum() < parts[None].sum() < len(bodies)  # the ball is on the floor
+    for part, mask in parts.items():
+        normal = moment_x = moment_y = 0.0
+        for position, force in zip(contacts.positions[mask], contacts.forces[mask], strict=True):
+            normal += force[2]
+            moment_x += force[2] * position[0]
+            moment_y += force[2] * position[1]
+        pressure = world.center_of_pressure(part)
+        assert pressure.normal_force == normal
+        np.testing.assert_array_equal(pressure.point, [moment_x / normal, moment_y / normal, 0])
+
+
+def test_the_fsr_split_is_the_least_squares_split_of_numpy() -> None:
+    world = standing_world()
+    world.set_targets({"LAnklePitch": STAND_INIT["LAnklePitch"] + 0.04})
+    world.step(3)
+    for side in ("left", "right"):
+        pressure = world.center_of_pressure(side)
+        sole = world.sole_pose(side)
+        local = sole.rotation.T @ (pressure.point - sole.position)
+        shares = np.clip(world._fsr_basis[side] @ [1.0, local[0], local[1]], 0.0, None)
+        expected = np.minimum(pressure.normal_force * shares / shares.sum(), 25.0)
+        np.testing.assert_allclose(world.fsr(side), expected, rtol=0.0, atol=1e-13)
+
+
+def test_the_imu_s_specific_force_is_numpy_s_to_the_bit() -> None:
+    import mujoco
+
+    from dmp_kick.model.nao_table import ACCELEROMETER_POSITION
+
+    world = standing_world()
+    world.set_targets({"LHipRoll": 0.3, "RHipRoll": -0.3})
+    world.step(8)  # moving and turning
+    imu = world.imu()
+    model, data = world.model, world.data
+    site = model.site(TORSO_SITE).id
+    velocity, acceleration = np.zeros(6), np.zeros(6)
+    mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_SITE, site, velocity, 1)
+    mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE, site, acceleration, 1)
+    omega, alpha, lever = velocity[:3], acceleration[:3], np.array(ACCELEROMETER_POSITION)
+    expected = acceleration[3:] + np.cross(alpha, lever) + np.cross(omega, np.cross(omega, lever))
+    assert np.abs(omega).max() > 0.01
+    np.testing.assert_array_equal(imu.linear_acceleration, expected)
+    np.testing.assert_array_equal(imu.angular_velocity, omega)

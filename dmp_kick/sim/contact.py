@@ -83,34 +83,45 @@ def _floor_contact_rows(
     return geoms, positions, forces
 
 
-def center_of_pressure(
-    contacts: FloorContacts, selected: np.ndarray
-) -> tuple[np.ndarray, float] | None:
-    """CoP on a floor at z = 0 and the total normal force of the ``selected`` contacts (a mask
-    over them), or None without load."""
-    normal, moment_x, moment_y, count = _pressure_sums(
-        contacts.positions, contacts.forces, selected
+#: The parts :func:`pressure_sums` sums over, in its rows' order.
+PRESSURE_PARTS = (None, "left", "right")
+
+
+def pressure_sums(
+    contacts: FloorContacts,
+    is_robot_geom: np.ndarray,
+    geom_body: np.ndarray,
+    foot_bodies: tuple[int, int],
+) -> np.ndarray:
+    """(3,4): for the whole robot, its left and its right foot (:data:`PRESSURE_PARTS`), the
+    sums (Σ f_z, Σ f_z x, Σ f_z y, count) over their floor contacts, the CoP's numerator and
+    denominator; ``is_robot_geom`` and ``geom_body`` per geom of the model, ``foot_bodies``
+    the (left, right) foot bodies."""
+    return _pressure_sums(
+        contacts.positions, contacts.forces, contacts.geoms, is_robot_geom, geom_body, foot_bodies
     )
-    if count == 0 or normal <= 0.0:
-        return None
-    return np.array([moment_x / normal, moment_y / normal, 0.0]), normal
 
 
 @kernel
 def _pressure_sums(
-    positions: np.ndarray, forces: np.ndarray, selected: np.ndarray
-) -> tuple[float, float, float, int]:
-    """(Σ f_z, Σ f_z x, Σ f_z y, count) over the selected contacts, summed in contact order.
-    Compiled: the simulator asks for three of them every control period."""
-    normal = 0.0
-    moment_x = 0.0
-    moment_y = 0.0
-    count = 0
-    for k in range(len(selected)):
-        if selected[k]:
-            force = forces[k, 2]
-            normal += force
-            moment_x += force * positions[k, 0]
-            moment_y += force * positions[k, 1]
-            count += 1
-    return normal, moment_x, moment_y, count
+    positions: np.ndarray,
+    forces: np.ndarray,
+    geoms: np.ndarray,
+    is_robot_geom: np.ndarray,
+    geom_body: np.ndarray,
+    foot_bodies: tuple[int, int],
+) -> np.ndarray:
+    """:func:`pressure_sums`, each part summed in contact order. Compiled: the simulator asks
+    for all three every control period, and numpy's masks for them cost more than the sums."""
+    sums = np.zeros((3, 4))
+    for k in range(len(geoms)):
+        geom = geoms[k]
+        body = geom_body[geom]
+        force = forces[k, 2]
+        for part in range(3):
+            if is_robot_geom[geom] if part == 0 else body == foot_bodies[part - 1]:
+                sums[part, 0] += force
+                sums[part, 1] += force * positions[k, 0]
+                sums[part, 2] += force * positions[k, 1]
+                sums[part, 3] += 1.0
+    return sums

@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike
 
-from dmp_kick.core.rotations import cross
+from dmp_kick.core.compiled import kernel
 from dmp_kick.core.support import convex_hull
 from dmp_kick.model import load_mujoco_model
 from dmp_kick.model.mjcf import (
@@ -43,13 +43,16 @@ from dmp_kick.model.nao_table import (
     sole_hull,
 )
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
-from dmp_kick.sim.contact import FloorContacts, center_of_pressure, floor_contacts
+from dmp_kick.sim.contact import PRESSURE_PARTS, FloorContacts, floor_contacts, pressure_sums
 
 # The robot counts as fallen once its torso's up axis leans more than 30 deg from vertical.
 FALLEN_TILT = math.radians(30.0)
 COS_FALLEN_TILT = math.cos(FALLEN_TILT)
 # Coupled joint targets must agree to this (rad); IK that respects the coupling gives equality.
 COUPLING_TOLERANCE = 1e-6
+_ACCELEROMETER = np.array(ACCELEROMETER_POSITION)
+# The integrators mj_implicit serves, as plain ints (comparing pybind11 enums costs more).
+_IMPLICIT = (int(mujoco.mjtIntegrator.mjINT_IMPLICIT), int(mujoco.mjtIntegrator.mjINT_IMPLICITFAST))
 
 
 @dataclass(frozen=True)
@@ -140,8 +143,11 @@ class NaoWorld:
         self._bias = model.actuator_biasprm[:, 1:3].copy()
         self._fsr_basis = {side: _fsr_basis(FSR_POSITIONS[side]) for side in ("left", "right")}
         self._ball_alone: tuple[mujoco.MjModel, mujoco.MjData] | None = None
+        # The state (_moved) the last read's mj_forward was of; None once a method moved it.
+        self._forwarded: bytes | None = None
         self._stale = True
         self._contacts: FloorContacts | None = None
+        self._pressure: np.ndarray | None = None  # pressure_sums of the current state
         # (gravity, its turn): the IMU's attitude is read every control period, the gravity
         # changes only when a test or the randomisation tilts the floor.
         self._attitude_turn: tuple[tuple[float, ...], np.ndarray | None] = ((), None)
@@ -154,6 +160,7 @@ class NaoWorld:
         mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key(keyframe).id)
         self.data.eq_active[self._hold_equality] = 0
         self.hold_targets_in_history()
+        self._forwarded = None
         self._stale = True
 
     def hold_targets_in_history(self) -> None:
@@ -216,8 +223,22 @@ class NaoWorld:
 
     def step(self, periods: int = 1) -> None:
         """Advance ``periods`` control periods with the targets held."""
-        for _ in range(periods * self.physics_steps_per_period):
-            mujoco.mj_step(self.model, self.data)
+        model, data = self.model, self.data
+        steps = periods * self.physics_steps_per_period
+        if self._forwarded is not None and model.opt.integrator in _IMPLICIT:
+            mujoco.mj_checkPos(model, data)
+            mujoco.mj_checkVel(model, data)
+            if _moved(data) == self._forwarded:
+                # What mj_step does, without the position and velocity stages of its
+                # mj_forward: the last read computed them for this very state (only the
+                # acceleration stage reads the targets), so the step is the same to the bit.
+                mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 0)
+                mujoco.mj_checkAcc(model, data)
+                mujoco.mj_implicit(model, data)
+                steps -= 1
+        for _ in range(steps):
+            mujoco.mj_step(model, data)
+        self._forwarded = None
         self._stale = True
 
     def hold_torso(self, hold: bool = True) -> None:
@@ -229,6 +250,7 @@ class NaoWorld:
                 self.data.mocap_quat[self._hold_anchor], self.data.site_xmat[self._torso_site]
             )
         self.data.eq_active[self._hold_equality] = int(hold)
+        self._forwarded = None
         self._stale = True
 
     def place_ball(self, position: ArrayLike, velocity: ArrayLike = (0.0, 0.0, 0.0)) -> None:
@@ -240,15 +262,19 @@ class NaoWorld:
         self.data.qpos[self._ball_qpos + 3 : self._ball_qpos + 7] = (1.0, 0.0, 0.0, 0.0)
         self.data.qvel[self._ball_dof : self._ball_dof + 3] = np.asarray(velocity, dtype=float)
         self.data.qvel[self._ball_dof + 3 : self._ball_dof + 6] = 0.0
+        self._forwarded = None
         self._stale = True
 
     # --- measurements ---------------------------------------------------------------------
 
     def _sync(self) -> None:
         if self._stale:
-            mujoco.mj_forward(self.model, self.data)
+            data = self.data
+            mujoco.mj_forward(self.model, data)
+            self._forwarded = _moved(data)
             self._stale = False
             self._contacts = None
+            self._pressure = None
 
     def _floor_contacts(self) -> FloorContacts:
         """The floor contacts of the current state, read once per state: a published period
@@ -282,13 +308,18 @@ class NaoWorld:
 
         None when that part of the robot carries no load.
         """
-        contacts = self._floor_contacts()
-        if foot is None:
-            selected = self._is_robot_geom[contacts.geoms]
-        else:
-            selected = self.model.geom_bodyid[contacts.geoms] == self._foot_bodies[foot]
-        result = center_of_pressure(contacts, selected)
-        return None if result is None else PressureCenter(*result)
+        self._sync()
+        if self._pressure is None:
+            self._pressure = pressure_sums(
+                self._floor_contacts(),
+                self._is_robot_geom,
+                self.model.geom_bodyid,
+                (self._foot_bodies["left"], self._foot_bodies["right"]),
+            )
+        normal, moment_x, moment_y, count = self._pressure[PRESSURE_PARTS.index(foot)]
+        if count == 0 or normal <= 0.0:
+            return None
+        return PressureCenter(np.array([moment_x / normal, moment_y / normal, 0.0]), normal)
 
     def servo_loads(self) -> dict[str, float]:
         """Each servo's |torque| over its limit (the actuator's force range: 1 is saturated,
@@ -341,24 +372,23 @@ class NaoWorld:
         # sensor; MuJoCo's cacc of the world is -gravity, so the result is the specific force.
         mujoco.mj_rnePostConstraint(model, data)
         rotation = data.site_xmat[self._torso_site].reshape(3, 3)
-        velocity = np.zeros(6)
-        acceleration = np.zeros(6)
+        velocity = np.empty(6)
+        acceleration = np.empty(6)
         mujoco.mj_objectVelocity(
             model, data, mujoco.mjtObj.mjOBJ_SITE, self._torso_site, velocity, 1
         )
         mujoco.mj_objectAcceleration(
             model, data, mujoco.mjtObj.mjOBJ_SITE, self._torso_site, acceleration, 1
         )
-        omega, alpha = velocity[:3], acceleration[:3]
         rotation = self.attitude(rotation)
-        # The torso site is the torso frame's origin; the accelerometer sits off it, so its
-        # rigid-body acceleration there is added (the gyrometer needs no lever: a rigid body
-        # turns at one rate everywhere).
-        lever = np.array(ACCELEROMETER_POSITION)
-        specific = acceleration[3:] + cross(alpha, lever) + cross(omega, cross(omega, lever))
         roll = math.atan2(rotation[2, 1], rotation[2, 2])
-        pitch = math.asin(float(np.clip(-rotation[2, 0], -1.0, 1.0)))
-        return ImuReading(omega.copy(), specific, roll, pitch)
+        pitch = math.asin(min(max(-float(rotation[2, 0]), -1.0), 1.0))
+        return ImuReading(
+            velocity[:3].copy(),
+            _specific_force(velocity, acceleration, _ACCELEROMETER),
+            roll,
+            pitch,
+        )
 
     def fsr(self, side: str) -> np.ndarray:
         """Forces (4,) on the FSRs of one foot, N, LoLA order (FSR_POSITIONS), each within the
@@ -372,11 +402,15 @@ class NaoWorld:
         pressure = self.center_of_pressure(side)
         if pressure is None:
             return np.zeros(4)
-        sole = self.sole_pose(side)
-        local = sole.rotation.T @ (pressure.point - sole.position)
-        shares = np.clip(self._fsr_basis[side] @ np.array([1.0, local[0], local[1]]), 0.0, None)
-        forces = pressure.normal_force * shares / np.sum(shares)
-        return np.minimum(forces, FSR_RANGE)
+        site = self._sole_sites[side]
+        return _fsr_forces(
+            pressure.point,
+            pressure.normal_force,
+            self.data.site_xpos[site],
+            self.data.site_xmat[site],
+            self._fsr_basis[side],
+            FSR_RANGE,
+        )
 
     def fallen(self) -> bool:
         # Pose.tilt > FALLEN_TILT without building the pose: checked every control period.
@@ -444,6 +478,68 @@ def _gravity_turn(gravity: np.ndarray) -> np.ndarray | None:
     k = axis / sine
     skew = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
     return np.eye(3) + sine * skew + (1.0 - up[2]) * skew @ skew
+
+
+def _moved(data: mujoco.MjData) -> bytes:
+    """What the position and velocity stages of ``mj_forward`` read from ``data``: the state,
+    the active equalities and the mocap bodies' poses, as bytes (comparing five small arrays
+    with numpy cost 14 µs, most of what skipping those stages saves)."""
+    return b"".join(
+        values.tobytes()
+        for values in (data.qpos, data.qvel, data.eq_active, data.mocap_pos, data.mocap_quat)
+    )
+
+
+@kernel
+def _specific_force(
+    velocity: np.ndarray, acceleration: np.ndarray, lever: np.ndarray
+) -> np.ndarray:
+    """The specific force at the accelerometer, ``lever`` off the torso frame's origin, from
+    that origin's spatial velocity and acceleration (angular, then linear; torso axes): the
+    origin's plus the rigid body's a x r + w x (w x r) (the gyrometer needs no lever: a rigid
+    body turns at one rate everywhere). Each term as ``np.cross`` and numpy's sums give it, to
+    the bit; compiled, as the IMU is read every control period."""
+    w0, w1, w2 = velocity[0], velocity[1], velocity[2]
+    a0, a1, a2 = acceleration[0], acceleration[1], acceleration[2]
+    r0, r1, r2 = lever[0], lever[1], lever[2]
+    turn = (a1 * r2 - a2 * r1, a2 * r0 - a0 * r2, a0 * r1 - a1 * r0)
+    spin0, spin1, spin2 = w1 * r2 - w2 * r1, w2 * r0 - w0 * r2, w0 * r1 - w1 * r0
+    spin = (w1 * spin2 - w2 * spin1, w2 * spin0 - w0 * spin2, w0 * spin1 - w1 * spin0)
+    specific = np.empty(3)
+    for i in range(3):
+        specific[i] = acceleration[3 + i] + turn[i] + spin[i]
+    return specific
+
+
+@kernel
+def _fsr_forces(
+    point: np.ndarray,
+    normal_force: float,
+    sole_position: np.ndarray,
+    sole_rotation: np.ndarray,
+    basis: np.ndarray,
+    limit: float,
+) -> np.ndarray:
+    """:meth:`NaoWorld.fsr` of a loaded foot: the CoP ``point`` (world) in the frame of the sole
+    (``sole_rotation`` row-major), the basis's shares of it, cut at 0 and rescaled to
+    ``normal_force``, each within ``limit``. Compiled: numpy's dozen small array operations
+    cost five times as much; the sums run in a fixed order where numpy's BLAS products took
+    their own, a difference of a few 1e-15 N."""
+    local_x = 0.0
+    local_y = 0.0
+    for k in range(3):
+        offset = point[k] - sole_position[k]
+        local_x += sole_rotation[3 * k] * offset
+        local_y += sole_rotation[3 * k + 1] * offset
+    shares = np.empty(4)
+    total = 0.0
+    for i in range(4):
+        shares[i] = max(basis[i, 0] + basis[i, 1] * local_x + basis[i, 2] * local_y, 0.0)
+        total += shares[i]
+    forces = np.empty(4)
+    for i in range(4):
+        forces[i] = min(normal_force * shares[i] / total, limit)
+    return forces
 
 
 def _fsr_basis(positions: Sequence[tuple[float, float]]) -> np.ndarray:
