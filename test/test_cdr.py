@@ -13,8 +13,10 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from dmp_kick.bench.message_objects import path_message, trajectory_message
 from dmp_kick.nodes.cdr import (
     CdrError,
+    decode_joint_positions,
     decode_joint_trajectory,
     decode_path,
+    decode_stamp,
     encode_joint_trajectory,
     encode_path,
 )
@@ -213,3 +215,25 @@ def test_malformed_trajectory_bytes_raise_a_cdr_error_naming_the_problem(cut, wo
     data = encode_joint_trajectory("l_sole", START_NS, ["a", "b", "c"], times, positions, positions)
     with pytest.raises(CdrError, match=words):
         decode_joint_trajectory(data[:cut])
+
+
+@pytest.mark.parametrize("frame", FRAMES)
+def test_the_stamp_of_a_joint_state_and_its_positions_are_what_rclpy_serialised(frame):
+    from sensor_msgs.msg import JointState
+
+    message = JointState(name=["HeadYaw", "LHipRoll"], position=[0.25, -1.5])
+    message.header.stamp = ns_to_time(START_NS)
+    message.header.frame_id = frame
+    data = serialize_message(message)
+    assert decode_stamp(data) == START_NS
+    stamp, names, positions, _ = decode_joint_positions(data)
+    assert (stamp, names) == (START_NS, ("HeadYaw", "LHipRoll"))
+    np.testing.assert_array_equal(positions, [0.25, -1.5])
+
+
+def test_a_stamp_cut_short_raises_a_cdr_error():
+    from sensor_msgs.msg import JointState
+
+    data = serialize_message(JointState())
+    with pytest.raises(CdrError, match="header stamp"):
+        decode_stamp(data[:8])

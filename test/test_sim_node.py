@@ -406,3 +406,17 @@ def test_the_robot_s_imu_and_fsrs_are_published_as_the_lola_bridge_publishes_the
         cop = (-wrench.wrench.torque.y / force, wrench.wrench.torque.x / force)
         assert signed_distance(cop, np.array(sole_hull(side)))[0] > 0.01
     assert weight == pytest.approx(sim.world.robot_mass * 9.81, rel=0.02)
+
+
+@pytest.mark.parametrize(
+    "values",
+    [[0.5, -3.0, 2.0], [0.0], [1e300, -1e301], [0.1, math.nan, 5.0], [math.inf], [-math.inf, 1.0]],
+)
+def test_the_divergence_check_is_numpy_s_finiteness_and_extreme(values):
+    from dmp_kick.nodes.sim import _finite_extreme
+
+    array = np.array(values)
+    finite, worst = _finite_extreme(array)
+    assert finite == bool(np.all(np.isfinite(array)))
+    if finite:
+        assert worst == float(np.max(np.abs(array)))

@@ -392,6 +392,12 @@ def decode_pose_stamped(data: bytes) -> tuple[int, str, Array]:
     return stamp_ns, frame_id, np.array(_read("<7d", body, offset, "pose"))
 
 
+def decode_stamp(data: bytes) -> int:
+    """The header stamp (ns) of a message that starts with a ``std_msgs/Header``; CdrError
+    names what is wrong."""
+    return _read_header(_payload(data))[0]
+
+
 def decode_joint_positions(
     data: bytes, known_names: tuple[bytes, tuple[str, ...]] | None = None
 ) -> tuple[int, tuple[str, ...], Array, tuple[bytes, tuple[str, ...]]]:

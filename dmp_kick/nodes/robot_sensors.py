@@ -61,10 +61,14 @@ def imu_message(
     )
 
 
+#: Per foot, the sensors' (x, y), m, sole frame: one row each.
+_FSR_XY = {side: np.array(FSR_POSITIONS[side]) for side in FSR_TOPICS}
+
+
 def fsr_wrench(side: str, forces: ArrayLike) -> Array:
     """(6,) force and torque of one foot's four FSR forces (N, LoLA order) about its sole."""
     f = np.asarray(forces, dtype=float)
-    xy = np.array(FSR_POSITIONS[side])
+    xy = _FSR_XY[side]
     return np.array([0.0, 0.0, f.sum(), f @ xy[:, 1], -(f @ xy[:, 0]), 0.0])
 
 

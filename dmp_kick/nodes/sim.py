@@ -45,7 +45,7 @@ import math
 import sys
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import mujoco
@@ -60,11 +60,12 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
+from dmp_kick.core.compiled import kernel
 from dmp_kick.core.kick_control import kick_stance
 from dmp_kick.model.mjcf import BALL_JOINT
 from dmp_kick.model.nao_table import COUPLED_JOINTS, LOLA_CYCLE, joint_names
 from dmp_kick.model.servo import DEFAULT_SIM_PARAMETERS, SimParameters
-from dmp_kick.nodes.conversions import time_to_ns
+from dmp_kick.nodes.cdr import CdrError, decode_joint_positions, decode_stamp
 from dmp_kick.nodes.fixed_cdr import (
     BOOL_LAYOUT,
     CLOCK_LAYOUT,
@@ -255,22 +256,38 @@ PARAMETERS = ParameterTable(
 )
 
 
+@kernel
+def _finite_extreme(values: np.ndarray) -> tuple[bool, float]:
+    """Whether every value is finite, and the largest |value| (of the finite ones): the
+    divergence check of every control period in one pass (numpy's four took 25 µs)."""
+    worst = 0.0
+    for value in values:
+        if not math.isfinite(value):
+            return False, math.nan
+        worst = max(worst, abs(value))
+    return True, worst
+
+
 class CommandRejected(ValueError):
     """A /joint_commands message that cannot be applied; the message says why."""
 
 
-def merged_targets(targets: Mapping[str, float], command: JointState) -> dict[str, float]:
-    """``targets`` (all 26 joints) updated by ``command``, the coupled pair kept equal."""
-    names = list(command.name)
+def merged_targets(
+    targets: Mapping[str, float], names: Sequence[str], positions: Sequence[float]
+) -> dict[str, float]:
+    """``targets`` (all 26 joints) updated by a command's joint ``names`` and ``positions``, the
+    coupled pair kept equal."""
+    names = list(names)
     if not names:
         raise CommandRejected("it names no joints")
-    if len(command.position) != len(names):
-        raise CommandRejected(f"{len(command.position)} positions for {len(names)} joint names")
+    if len(positions) != len(names):
+        raise CommandRejected(f"{len(positions)} positions for {len(names)} joint names")
     if unknown := [n for n in names if n not in targets]:
         raise CommandRejected(f"unknown joint names {unknown}")
-    if duplicates := sorted({n for n in names if names.count(n) > 1}):
+    if len(set(names)) != len(names):
+        duplicates = sorted({n for n in names if names.count(n) > 1})
         raise CommandRejected(f"joints listed twice: {duplicates}")
-    given = dict(zip(names, (float(p) for p in command.position), strict=True))
+    given = dict(zip(names, map(float, positions), strict=True))
     if bad := {n: p for n, p in given.items() if not math.isfinite(p)}:
         raise CommandRejected(f"non-finite positions {bad}")
     merged = dict(targets) | given
@@ -347,7 +364,12 @@ class Sim(Node):
                 side: self._state_publisher(WrenchStamped, topic)
                 for side, topic in FSR_TOPICS.items()
             }
-            self.create_subscription(JointState, "/joint_commands", self._on_command, RELIABLE_10)
+            # Raw: rclpy's JointState object, 26 name strings and three arrays, took a share of
+            # a lock-step period to build; the names' bytes repeat and are decoded once.
+            self.create_subscription(
+                JointState, "/joint_commands", self._on_command, RELIABLE_10, raw=True
+            )
+            self._command_names: tuple[bytes, tuple[str, ...]] | None = None
         self.create_subscription(PointStamped, "/sim/place_ball", self._on_place_ball, RELIABLE_10)
         self.create_service(Trigger, "/sim/reset", self._on_reset)
 
@@ -409,8 +431,12 @@ class Sim(Node):
 
     # --- inputs ---------------------------------------------------------------------------
 
-    def _on_command(self, command: JointState) -> None:
-        when = time_to_ns(command.header.stamp)
+    def _on_command(self, data: bytes) -> None:
+        try:
+            when = decode_stamp(data)
+        except CdrError as err:
+            self.get_logger().error(f"ignored /joint_commands: {err}")
+            return
         if self._lockstep and when != self._time_ns:
             if when > self._time_ns:
                 self.get_logger().warning(
@@ -421,8 +447,11 @@ class Sim(Node):
             # Earlier stamps are answers to a republished state, already applied.
             return
         try:
-            targets = merged_targets(self._targets, command)
-        except CommandRejected as err:
+            _, names, positions, self._command_names = decode_joint_positions(
+                data, self._command_names
+            )
+            targets = merged_targets(self._targets, names, positions)
+        except (CdrError, CommandRejected) as err:
             self.get_logger().error(
                 f"rejected /joint_commands stamped {when / S_TO_NS:.3f} s: {err};"
                 " keeping the previous targets"
@@ -512,18 +541,22 @@ class Sim(Node):
     def _divergence(self) -> str | None:
         data = self._world.data
         counts = self._warning_counts()
-        raised = np.flatnonzero(counts > self._warnings)
-        self._warnings = counts
-        if raised.size:
-            return "MuJoCo warning " + ", ".join(mujoco.mjtWarning(int(i)).name for i in raised)
+        # Comparing first is the cheap common case: no warning since the last period.
+        if not np.array_equal(counts, self._warnings):
+            raised = np.flatnonzero(counts > self._warnings)
+            self._warnings = counts
+            if raised.size:
+                names = ", ".join(mujoco.mjtWarning(int(i)).name for i in raised)
+                return "MuJoCo warning " + names
         for label, values, limit in (
             ("qpos", data.qpos, math.inf),
             ("qvel", data.qvel, MAX_SPEED),
             ("qacc", data.qacc, MAX_ACCELERATION),
         ):
-            if not np.all(np.isfinite(values)):
+            finite, worst = _finite_extreme(values)
+            if not finite:
                 return f"non-finite {label}"
-            if (worst := float(np.max(np.abs(values)))) > limit:
+            if worst > limit:
                 return f"|{label}| reached {worst:.3g}"
         return None
 
