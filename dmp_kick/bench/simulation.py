@@ -404,8 +404,9 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
         section.add(
             f"Per 10 ms control period the loop takes {per_period:.2f} ms of wall time; the"
             f" processes' CPU per period: `sim` {1e3 * cpu['sim'] / periods:.2f} ms (of which"
-            " MuJoCo: the physics-only step above times 5, and one `mj_forward` for the"
-            f" published state), `sim_bridge` {1e3 * cpu['sim_bridge'] / periods:.2f} ms"
+            " MuJoCo: the physics-only step above times 5, and the published state's"
+            " `mj_forward`, whose position and velocity stages the next step reuses),"
+            f" `sim_bridge` {1e3 * cpu['sim_bridge'] / periods:.2f} ms"
             " (`/proc/<pid>/stat`). The rest is the two DDS hops of each period (state out,"
             " command back) and the wake-ups.",
             "",
@@ -426,17 +427,20 @@ def _lockstep(section: Section, workdir: Path, smoke: bool) -> None:
         " set from wake to wake and runs the ready callbacks directly (the wake table above;"
         " rclpy's `SingleThreadedExecutor` rebuilt it twice per message: at db74274, 54 % of"
         " the bridge's busy samples); the sim reads the floor contacts once per state (the"
-        " CoP and both FSRs asked for them three times) and its IMU without"
-        " `np.cross` and with the gravity's turn kept. Tried and not kept: rclpy's experimental"
+        " CoP and both FSRs asked for them three times), the three centres of pressure in one"
+        " compiled pass, the FSR split and the IMU's specific force compiled and its IMU with"
+        " the gravity's turn kept; its next step reuses the position and velocity stages of"
+        " the published state's `mj_forward` (`NaoWorld.step`: the same step to the bit); it"
+        " takes the bridge's commands raw (`nodes/cdr.py`, the names decoded once) and checks"
+        " for divergence in one compiled pass. Tried and not kept: rclpy's experimental"
         " C++ `EventsExecutor` for both nodes (once a callback raises, every later message of"
         " that subscription is delivered one message late, which would stall a lock-step loop"
         " to one period per `republish_period`; `test_executor.py` holds the cached executor to"
-        " the next wake). What is left: 10× real time is 1 ms per period for both processes and"
-        " two DDS hops; MuJoCo's five steps are a quarter of it, and the sim's ten DDS writes"
-        " and the numpy of its state readout most of the rest. Closing that needs fewer"
-        " messages per period (the state in one message) or several control periods per"
-        " exchange: changes of the nodes' interfaces (msg_docs/) that the per-topic recording"
-        " and the kick analysis read, not made here.",
+        " the next wake). What is left of a period: MuJoCo's five steps are a quarter of it,"
+        " the sim's ten DDS writes most of the rest; fewer needs fewer messages per period (the"
+        " state in one message) or several control periods per exchange: changes of the"
+        " nodes' interfaces (msg_docs/) that the per-topic recording and the kick analysis"
+        " read, not made here.",
         "",
     )
     section.checks.append(
