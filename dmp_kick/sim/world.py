@@ -232,6 +232,9 @@ class NaoWorld:
                 # What mj_step does, without the position and velocity stages of its
                 # mj_forward: the last read computed them for this very state (only the
                 # acceleration stage reads the targets), so the step is the same to the bit.
+                # The model is taken to hold still between a read and a step: the world's own
+                # edits of it either touch the acceleration stage alone (set_stiffness) or end
+                # in a reset (the randomisation).
                 mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 0)
                 mujoco.mj_checkAcc(model, data)
                 mujoco.mj_implicit(model, data)
