@@ -122,12 +122,16 @@ def test_the_tree_connects_every_link_and_the_ball_at_every_joint_state_time(
     ]
     # A transform needs the state's torso and ball poses; the recorder subscribes to the three
     # topics within one discovery of each other, so at most the first few states lack them,
-    # and it stops while the simulator runs on, so the last state's poses may come too late.
+    # and it stops while the simulator runs on, so the last states' poses may come too late:
+    # each topic has its own reader, and the lock-step simulator publishes a period about
+    # every millisecond of wall time (10-11x real time), so the readers' last deliveries can
+    # lie a period or two apart (two states once in three runs of the suite; one before the
+    # simulator was made faster).
     complete = [s for s in states if all(s in p for p in poses)]
     first, last = complete[0], complete[-1]
     assert len(complete) >= 0.95 * len(states)
     assert [s for s in states if first <= s <= last] == complete
-    assert len([s for s in states if s > last]) <= 1
+    assert len([s for s in states if s > last]) <= 3
     assert sorted(moving) == complete
     for stamp in complete:
         edges = static | moving[stamp]
