@@ -244,6 +244,23 @@ def test_an_invalid_command_is_rejected_and_the_targets_kept(loop, names, positi
     assert sim.world.targets() == before | {"HeadYaw": pytest.approx(0.2)}
 
 
+@pytest.mark.parametrize(
+    "data",
+    [b"\x00\x01\x00\x00\x39\x30", b"\x00\x00\x00\x00" + b"\x00" * 12],
+    ids=["stamp-cut-short", "big-endian"],
+)
+def test_a_command_whose_stamp_cannot_be_read_is_ignored_and_the_loop_goes_on(loop, data, capfd):
+    # Only a raw publisher can send such bytes: the sim cannot tell which instant they answer.
+    sim, driver = loop
+    end = driver.run(0.05)
+    before = sim.world.targets()
+    driver.commands.publish(data)
+    wait_for(lambda: "ignored /joint_commands: " in capfd.readouterr().err, 5, "the error log")
+    after = driver.run(0.05)
+    assert sim.time_ns == after > end
+    assert sim.world.targets() == before
+
+
 def test_a_fall_is_detected_and_latched_until_reset(loop):
     _, driver = loop
     driver.settle(driver.run(0.05))
