@@ -445,6 +445,8 @@ def test_the_centres_of_pressure_are_the_contacts_sums_in_contact_order() -> Non
 
 
 def test_the_fsr_split_is_the_least_squares_split_of_numpy() -> None:
+    from dmp_kick.model.nao_table import FSR_POSITIONS
+
     world = standing_world()
     world.set_targets({"LAnklePitch": STAND_INIT["LAnklePitch"] + 0.04})
     world.step(3)
@@ -452,7 +454,10 @@ def test_the_fsr_split_is_the_least_squares_split_of_numpy() -> None:
         pressure = world.center_of_pressure(side)
         sole = world.sole_pose(side)
         local = sole.rotation.T @ (pressure.point - sole.position)
-        shares = np.clip(world._fsr_basis[side] @ [1.0, local[0], local[1]], 0.0, None)
+        # The minimum-norm shares with the foot's sum and centre of pressure.
+        sensors = np.array(FSR_POSITIONS[side])
+        basis = np.linalg.pinv(np.vstack([np.ones(len(sensors)), sensors.T]))
+        shares = np.clip(basis @ [1.0, local[0], local[1]], 0.0, None)
         expected = np.minimum(pressure.normal_force * shares / shares.sum(), 25.0)
         np.testing.assert_allclose(world.fsr(side), expected, rtol=0.0, atol=1e-13)
 

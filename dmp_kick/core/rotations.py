@@ -93,8 +93,14 @@ def mirror(quaternion: ArrayLike) -> Array:
 
 def cross(a: ArrayLike, b: ArrayLike) -> Array:
     """a × b of two 3-vectors, term for term as ``np.cross`` computes it (same bits), without its
-    axis handling, which cost 10-20 µs a call: a foot plan and the simulator's IMU reading of
-    every control period make several."""
-    a0, a1, a2 = (float(value) for value in np.asarray(a).reshape(3))
-    b0, b1, b2 = (float(value) for value in np.asarray(b).reshape(3))
+    axis handling, which cost 10-20 µs a call: a foot plan makes several (and the simulator's
+    IMU reading of every control period, compiled, :func:`cross3`)."""
+    return cross3(np.asarray(a, dtype=float).reshape(3), np.asarray(b, dtype=float).reshape(3))
+
+
+@kernel
+def cross3(a: Array, b: Array) -> Array:
+    """:func:`cross` of two float 3-vectors, for compiled callers."""
+    a0, a1, a2 = a[0], a[1], a[2]
+    b0, b1, b2 = b[0], b[1], b[2]
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from dmp_kick.core.compiled import kernel
+from dmp_kick.core.rotations import cross3
 from dmp_kick.core.support import convex_hull
 from dmp_kick.model import load_mujoco_model
 from dmp_kick.model.mjcf import (
@@ -502,12 +503,9 @@ def _specific_force(
     origin's plus the rigid body's a x r + w x (w x r) (the gyrometer needs no lever: a rigid
     body turns at one rate everywhere). Each term as ``np.cross`` and numpy's sums give it, to
     the bit; compiled, as the IMU is read every control period."""
-    w0, w1, w2 = velocity[0], velocity[1], velocity[2]
-    a0, a1, a2 = acceleration[0], acceleration[1], acceleration[2]
-    r0, r1, r2 = lever[0], lever[1], lever[2]
-    turn = (a1 * r2 - a2 * r1, a2 * r0 - a0 * r2, a0 * r1 - a1 * r0)
-    spin0, spin1, spin2 = w1 * r2 - w2 * r1, w2 * r0 - w0 * r2, w0 * r1 - w1 * r0
-    spin = (w1 * spin2 - w2 * spin1, w2 * spin0 - w0 * spin2, w0 * spin1 - w1 * spin0)
+    omega, alpha = velocity[:3], acceleration[:3]
+    turn = cross3(alpha, lever)
+    spin = cross3(omega, cross3(omega, lever))
     specific = np.empty(3)
     for i in range(3):
         specific[i] = acceleration[3 + i] + turn[i] + spin[i]
